@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Installs, idempotently, every tool the build and the tests need, from the package
+# registries only (crates.io, npm, Debian). Sourced by serve.sh and test.sh; safe to
+# run on its own. Versions and the reasons for them: ../shared/TOOLCHAIN.md.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+TRUNK_VERSION="0.21.14"
+BINARYEN_VERSION="132"
+# The wasm-bindgen CLI must match the library version resolved in Cargo.lock exactly.
+WASM_BINDGEN_VERSION="$(awk '/^name = "wasm-bindgen"$/{getline; gsub(/[^0-9.]/,""); print; exit}' Cargo.lock)"
+
+log() { printf '[tools] %s\n' "$*" >&2; }
+
+export PATH="$HOME/.cargo/bin:$root/.tools/node_modules/.bin:$PATH"
+
+ensure_rust() {
+  # RUSTUP_AUTO_INSTALL=0 here: install the pinned toolchain and its targets explicitly.
+  if ! rustup target list --installed 2>/dev/null | grep -q '^wasm32-unknown-unknown$' \
+     || ! cargo fmt --version >/dev/null 2>&1 || ! cargo clippy --version >/dev/null 2>&1; then
+    log "installing the Rust toolchain from rust-toolchain.toml"
+    rustup toolchain install
+  fi
+}
+
+ensure_trunk() {
+  if [ "$(trunk --version 2>/dev/null)" != "trunk $TRUNK_VERSION" ]; then
+    log "installing trunk $TRUNK_VERSION (about 14 minutes on 2 cores)"
+    cargo install trunk --version "$TRUNK_VERSION" --locked
+  fi
+}
+
+ensure_wasm_bindgen() {
+  if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then
+    log "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION"
+    # Not --locked: its lock file pins a webpki-roots the registry lacks.
+    cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
+  fi
+}
+
+ensure_npm_tools() {
+  # binaryen from npm, never Debian's (108 silently breaks the bundle); playwright-core
+  # drives Debian's Chromium in the end-to-end tests. Both project-local.
+  if ! [ -x .tools/node_modules/.bin/wasm-opt ] \
+     || [ "$(.tools/node_modules/.bin/wasm-opt --version 2>/dev/null | awk '{print $3}')" != "$BINARYEN_VERSION" ] \
+     || ! [ -d .tools/node_modules/playwright-core ]; then
+    log "installing binaryen $BINARYEN_VERSION and playwright-core into .tools/"
+    mkdir -p .tools
+    (cd .tools && { [ -f package.json ] || echo '{"private":true}' > package.json; } \
+      && npm install --no-audit --no-fund "binaryen@$BINARYEN_VERSION" playwright-core@1)
+  fi
+}
+
+ensure_chromium() {
+  if ! [ -x /usr/bin/chromium ] || ! [ -x /usr/bin/chromedriver ]; then
+    log "installing Debian's chromium and chromium-driver"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -q
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q chromium chromium-driver
+  fi
+}
+
+ensure_build_tools() { ensure_rust; ensure_npm_tools; ensure_wasm_bindgen; ensure_trunk; }
+ensure_test_tools() { ensure_build_tools; ensure_chromium; }
+
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then
+  case "${1:-test}" in
+    build) ensure_build_tools ;;
+    test) ensure_test_tools ;;
+    *) echo "usage: scripts/tools.sh [build|test]" >&2; exit 2 ;;
+  esac
+fi

@@ -1,0 +1,180 @@
+use std::fmt;
+
+/// A parsed expression. Every node keeps the column (1-based, in characters) where it
+/// starts, so that errors found later (an unknown symbol, say) can point at it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Expr {
+    /// A decimal literal, kept as written (`0.35`) so an exact reading stays possible.
+    Number {
+        /// The value as an `f64`.
+        value: f64,
+        /// The literal exactly as typed.
+        text: String,
+        /// Column of the first character.
+        column: usize,
+    },
+    /// The constant π, written `pi`.
+    Pi {
+        /// Column of the first character.
+        column: usize,
+    },
+    /// A name: a parameter, a joint coordinate, or `t`.
+    Symbol {
+        /// The name as typed.
+        name: String,
+        /// Column of the first character.
+        column: usize,
+    },
+    /// Unary minus.
+    Neg(Box<Expr>),
+    /// A binary operation.
+    Binary(BinaryOp, Box<Expr>, Box<Expr>),
+    /// A call of one of the known functions.
+    Call {
+        /// Which function.
+        function: Function,
+        /// Its single argument.
+        arg: Box<Expr>,
+        /// Column of the function's name.
+        column: usize,
+    },
+}
+
+/// The binary operators, in the usual precedence: `+ -` < `* /` < `^`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BinaryOp {
+    /// `a + b`
+    Add,
+    /// `a - b`
+    Sub,
+    /// `a * b`
+    Mul,
+    /// `a / b`
+    Div,
+    /// `a ^ b` (right-associative)
+    Pow,
+}
+
+/// The functions an expression may call.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Function {
+    /// `sin(x)`, radians
+    Sin,
+    /// `cos(x)`, radians
+    Cos,
+    /// `tan(x)`, radians
+    Tan,
+    /// `sqrt(x)`
+    Sqrt,
+}
+
+impl Function {
+    /// The function named `name`, if there is one.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "sin" => Some(Self::Sin),
+            "cos" => Some(Self::Cos),
+            "tan" => Some(Self::Tan),
+            "sqrt" => Some(Self::Sqrt),
+            _ => None,
+        }
+    }
+
+    /// The name as written in an expression.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Sin => "sin",
+            Self::Cos => "cos",
+            Self::Tan => "tan",
+            Self::Sqrt => "sqrt",
+        }
+    }
+}
+
+impl Expr {
+    /// The column (1-based) where this expression starts.
+    #[must_use]
+    pub fn column(&self) -> usize {
+        match self {
+            Self::Number { column, .. }
+            | Self::Pi { column }
+            | Self::Symbol { column, .. }
+            | Self::Call { column, .. } => *column,
+            Self::Neg(e) => e.column().saturating_sub(1).max(1),
+            Self::Binary(_, a, _) => a.column(),
+        }
+    }
+
+    /// Every symbol the expression mentions, with its column, in order of appearance.
+    #[must_use]
+    pub fn symbols(&self) -> Vec<(&str, usize)> {
+        let mut out = Vec::new();
+        self.collect_symbols(&mut out);
+        out
+    }
+
+    fn collect_symbols<'a>(&'a self, out: &mut Vec<(&'a str, usize)>) {
+        match self {
+            Self::Number { .. } | Self::Pi { .. } => {}
+            Self::Symbol { name, column } => out.push((name, *column)),
+            Self::Neg(e) | Self::Call { arg: e, .. } => e.collect_symbols(out),
+            Self::Binary(_, a, b) => {
+                a.collect_symbols(out);
+                b.collect_symbols(out);
+            }
+        }
+    }
+
+    fn precedence(&self) -> u8 {
+        match self {
+            Self::Binary(BinaryOp::Add | BinaryOp::Sub, ..) => 1,
+            Self::Neg(_) => 2,
+            Self::Binary(BinaryOp::Mul | BinaryOp::Div, ..) => 3,
+            Self::Binary(BinaryOp::Pow, ..) => 4,
+            _ => 5,
+        }
+    }
+}
+
+/// Prints the expression in the input syntax, with only the parentheses it needs, so that
+/// `parse(&e.to_string())` gives back the same tree (columns aside).
+impl fmt::Display for Expr {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Number { text, .. } => f.write_str(text),
+            Self::Pi { .. } => f.write_str("pi"),
+            Self::Symbol { name, .. } => f.write_str(name),
+            Self::Neg(e) => {
+                if e.precedence() <= 3 {
+                    write!(f, "-({e})")
+                } else {
+                    write!(f, "-{e}")
+                }
+            }
+            Self::Call { function, arg, .. } => write!(f, "{}({arg})", function.name()),
+            Self::Binary(op, a, b) => {
+                let p = self.precedence();
+                let (sym, left_paren, right_paren) = match op {
+                    BinaryOp::Add => ("+", a.precedence() < p, b.precedence() < p),
+                    BinaryOp::Sub => (" - ", a.precedence() < p, b.precedence() <= p),
+                    BinaryOp::Mul => ("*", a.precedence() < p, b.precedence() <= p),
+                    BinaryOp::Div => ("/", a.precedence() < p, b.precedence() <= p),
+                    BinaryOp::Pow => ("^", a.precedence() <= p, b.precedence() < p),
+                };
+                let sym = if *op == BinaryOp::Add { " + " } else { sym };
+                let wrap = |f: &mut fmt::Formatter<'_>, e: &Expr, paren: bool| {
+                    if paren {
+                        write!(f, "({e})")
+                    } else {
+                        write!(f, "{e}")
+                    }
+                };
+                wrap(f, a, left_paren)?;
+                f.write_str(sym)?;
+                wrap(f, b, right_paren)
+            }
+        }
+    }
+}

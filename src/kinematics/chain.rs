@@ -1,0 +1,676 @@
+//! Open kinematic chains: members 1..n+1, the transforms T_i,i+1 between them, and the
+//! point M in the last member's frame.
+
+use std::collections::HashMap;
+use std::fmt;
+
+use glam::{DMat4, DVec3, DVec4};
+
+use super::dh::{expansion, DhRow};
+use super::elementary::{parse_operation, Elementary};
+use super::grid::TimeGrid;
+use super::jet::Jet;
+use super::matjet::{MatJet, PointJet};
+use super::motion::MotionLaw;
+use super::program::{Binding, Program};
+use super::units::Unit;
+use crate::expr::{self, Expr, ParseError};
+
+/// A named constant of the chain (a length such as `l2`, an offset such as `b`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    /// The name used in expressions.
+    pub name: String,
+    /// The value in SI units (metres or radians).
+    pub value: f64,
+    /// The unit it is shown in.
+    pub unit: Unit,
+}
+
+/// A joint coordinate (generalised coordinate) and how it moves.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Joint {
+    /// The name used in expressions (`phi2`, `xi23`).
+    pub name: String,
+    /// The generalised coordinate it is in the paper (`q1`), if given.
+    pub label: Option<String>,
+    /// The unit it is shown in (`rad` for a rotation, `m` for a translation).
+    pub unit: Unit,
+    /// Its motion law, in SI units.
+    pub motion: MotionLaw,
+}
+
+/// How one transform T_i,i+1 is written.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TransformSpec {
+    /// An ordered product of elementary matrices, each written like `T_Z6(phi2)`.
+    Operations(Vec<String>),
+    /// A Denavit–Hartenberg row, expanded into four elementary matrices.
+    Dh(DhRow),
+}
+
+/// Everything that defines a chain, as plain data (what a chain file holds).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainSpec {
+    /// Short identifier, e.g. `rr-paper`.
+    pub name: String,
+    /// Human title.
+    pub title: String,
+    /// A paragraph about the model and where it comes from.
+    pub description: String,
+    /// Named constants.
+    pub parameters: Vec<Parameter>,
+    /// Joint coordinates with their motion laws.
+    pub joints: Vec<Joint>,
+    /// T_12, T_23, ...
+    pub transforms: Vec<TransformSpec>,
+    /// The point M in the last member's frame: x, y, z as expressions.
+    pub point: [String; 3],
+    /// The default time grid `t0:dt:t1`.
+    pub time: (f64, f64, f64),
+}
+
+/// Where in a chain something is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Place {
+    /// The parameter with this index.
+    Parameter(usize),
+    /// The joint with this index.
+    Joint(usize),
+    /// Operation `op` (0-based) of transform `transform` (0-based: 0 is T_12).
+    Operation {
+        /// transform index, 0 is T_12
+        transform: usize,
+        /// operation index within it
+        op: usize,
+    },
+    /// A field of the DH row of transform `transform`.
+    Dh {
+        /// transform index, 0 is T_12
+        transform: usize,
+        /// `theta`, `d`, `a` or `alpha`
+        field: &'static str,
+    },
+    /// Component 0, 1 or 2 (x, y, z) of the point M.
+    Point(usize),
+    /// The time grid.
+    Time,
+    /// The chain as a whole.
+    Chain,
+}
+
+impl fmt::Display for Place {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Parameter(i) => write!(f, "parameter {}", i + 1),
+            Self::Joint(i) => write!(f, "joint {}", i + 1),
+            Self::Operation { transform, op } => {
+                write!(f, "{}, matrix {}", transform_label(*transform), op + 1)
+            }
+            Self::Dh { transform, field } => write!(f, "{}, DH {field}", transform_label(*transform)),
+            Self::Point(c) => write!(f, "point M, {}", ["x", "y", "z"][(*c).min(2)]),
+            Self::Time => f.write_str("time grid"),
+            Self::Chain => f.write_str("chain"),
+        }
+    }
+}
+
+/// Why a chain cannot be built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ChainError {
+    /// An expression or operation does not parse.
+    Syntax {
+        /// where
+        place: Place,
+        /// what and at which column
+        error: ParseError,
+    },
+    /// An expression names something the chain does not define.
+    UnknownSymbol {
+        /// where
+        place: Place,
+        /// the name
+        name: String,
+        /// 1-based column in the expression
+        column: usize,
+        /// the names that are defined
+        known: Vec<String>,
+    },
+    /// Two parameters or joints share a name.
+    DuplicateName {
+        /// where the second one is
+        place: Place,
+        /// the name
+        name: String,
+    },
+    /// A name that is not allowed (`t`, `pi`, a function name, or not an identifier).
+    BadName {
+        /// where
+        place: Place,
+        /// the name
+        name: String,
+        /// why
+        reason: &'static str,
+    },
+    /// A number is NaN or infinite.
+    NotFinite {
+        /// where
+        place: Place,
+    },
+    /// The chain has no transforms.
+    NoTransforms,
+}
+
+impl ChainError {
+    /// Where the problem is.
+    #[must_use]
+    pub fn place(&self) -> Place {
+        match self {
+            Self::Syntax { place, .. }
+            | Self::UnknownSymbol { place, .. }
+            | Self::DuplicateName { place, .. }
+            | Self::BadName { place, .. }
+            | Self::NotFinite { place } => place.clone(),
+            Self::NoTransforms => Place::Chain,
+        }
+    }
+
+    /// The 1-based column inside the expression, when the problem is in one.
+    #[must_use]
+    pub fn column(&self) -> Option<usize> {
+        match self {
+            Self::Syntax { error, .. } => Some(error.column),
+            Self::UnknownSymbol { column, .. } => Some(*column),
+            _ => None,
+        }
+    }
+
+    /// The message without the place.
+    #[must_use]
+    pub fn message(&self) -> String {
+        match self {
+            Self::Syntax { error, .. } => format!("column {}: {}", error.column, error.message),
+            Self::UnknownSymbol {
+                name, column, known, ..
+            } => format!(
+                "column {column}: unknown symbol '{name}' (defined: {})",
+                if known.is_empty() { "none".to_string() } else { known.join(", ") }
+            ),
+            Self::DuplicateName { name, .. } => format!("the name '{name}' is defined twice"),
+            Self::BadName { name, reason, .. } => format!("'{name}' cannot be used as a name: {reason}"),
+            Self::NotFinite { .. } => "the value must be a finite number".into(),
+            Self::NoTransforms => "the chain needs at least one transform T_12".into(),
+        }
+    }
+}
+
+impl fmt::Display for ChainError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.place(), self.message())
+    }
+}
+
+impl std::error::Error for ChainError {}
+
+/// A quantity came out NaN or infinite (a division by zero, the square root of a negative).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NotFiniteError {
+    /// The time at which it happened.
+    pub t: f64,
+}
+
+impl fmt::Display for NotFiniteError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "at t = {} a result is not a finite number: check the expressions for a division by zero or the square root of a negative number",
+            self.t
+        )
+    }
+}
+
+impl std::error::Error for NotFiniteError {}
+
+/// The label of transform `i` (0-based): `T_12`, `T_23`, ..., `T_9,10`.
+#[must_use]
+pub fn transform_label(i: usize) -> String {
+    member_pair_label("T", i + 1, i + 2)
+}
+
+/// `T_1k`-style labels with a comma once a number has two digits.
+#[must_use]
+pub fn member_pair_label(prefix: &str, a: usize, b: usize) -> String {
+    if a < 10 && b < 10 {
+        format!("{prefix}_{a}{b}")
+    } else {
+        format!("{prefix}_{a},{b}")
+    }
+}
+
+/// One elementary matrix of a transform, compiled.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Operation {
+    /// Which elementary matrix.
+    pub kind: Elementary,
+    /// Its argument.
+    pub arg: Expr,
+    program: Program,
+}
+
+impl Operation {
+    /// `T_Z6(phi2)`.
+    #[must_use]
+    pub fn to_text(&self) -> String {
+        format!("{}({})", self.kind.name(), self.arg)
+    }
+}
+
+/// A transform T_i,i+1, compiled.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transform {
+    /// Its elementary matrices, in order of multiplication.
+    pub operations: Vec<Operation>,
+}
+
+/// A validated chain, ready to evaluate.
+///
+/// # Examples
+/// The paper's R-T-T manipulator (eqs. 11–17):
+/// ```
+/// use chainlab::kinematics::*;
+/// let spec = ChainSpec {
+///     name: "rtt".into(),
+///     title: "R-T-T".into(),
+///     description: String::new(),
+///     parameters: vec![
+///         Parameter { name: "d4".into(), value: 0.5, unit: Unit::Metre },
+///         Parameter { name: "b".into(), value: 0.3, unit: Unit::Metre },
+///     ],
+///     joints: vec![
+///         Joint { name: "phi12".into(), label: None, unit: Unit::Radian, motion: MotionLaw::Linear { q0: 0.0, omega: 0.35 } },
+///         Joint { name: "xi23".into(), label: None, unit: Unit::Metre, motion: MotionLaw::Linear { q0: 0.0, omega: 0.1 } },
+///         Joint { name: "eta34".into(), label: None, unit: Unit::Metre, motion: MotionLaw::Linear { q0: 0.0, omega: 0.1 } },
+///     ],
+///     transforms: vec![
+///         TransformSpec::Operations(vec!["T_Z6(phi12)".into()]),
+///         TransformSpec::Operations(vec!["T_Z3(xi23)".into()]),
+///         TransformSpec::Operations(vec!["T_Z1(eta34)".into()]),
+///     ],
+///     point: ["d4".into(), "0".into(), "b".into()],
+///     time: (1.0, 0.001, 30.0),
+/// };
+/// let chain = Chain::new(spec)?;
+/// let k = chain.evaluate(2.0)?;
+/// let (phi, eta) = (0.7_f64, 0.2);
+/// assert!((k.r_1m().x - (0.5 + eta) * phi.cos()).abs() < 1e-12);
+/// assert!((k.r_1m().z - (0.3 + 0.2)).abs() < 1e-12);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chain {
+    spec: ChainSpec,
+    transforms: Vec<Transform>,
+    point: [Program; 3],
+    point_exprs: [Expr; 3],
+    grid: TimeGrid,
+}
+
+const RESERVED: [&str; 7] = ["t", "pi", "π", "sin", "cos", "tan", "sqrt"];
+
+fn check_name(name: &str, place: &Place) -> Result<(), ChainError> {
+    let bad = |reason| {
+        Err(ChainError::BadName {
+            place: place.clone(),
+            name: name.to_string(),
+            reason,
+        })
+    };
+    if RESERVED.contains(&name) {
+        return bad("it is reserved (t is time, pi is π, the others are functions)");
+    }
+    let mut chars = name.chars();
+    let first_ok = chars.next().is_some_and(|c| c.is_alphabetic() || c == '_');
+    if !first_ok || !chars.all(|c| c.is_alphanumeric() || c == '_') {
+        return bad("a name starts with a letter and has only letters, digits and '_'");
+    }
+    Ok(())
+}
+
+impl Chain {
+    /// Validates and compiles a chain.
+    ///
+    /// # Errors
+    /// A [`ChainError`] naming the place (parameter, joint, transform and matrix, point
+    /// component) and, inside an expression, the column.
+    pub fn new(spec: ChainSpec) -> Result<Self, ChainError> {
+        let mut names: HashMap<String, Binding> = HashMap::new();
+        names.insert("t".into(), Binding::Time);
+        for (i, p) in spec.parameters.iter().enumerate() {
+            let place = Place::Parameter(i);
+            check_name(&p.name, &place)?;
+            if !p.value.is_finite() {
+                return Err(ChainError::NotFinite { place });
+            }
+            if names.insert(p.name.clone(), Binding::Constant(p.value)).is_some() {
+                return Err(ChainError::DuplicateName {
+                    place,
+                    name: p.name.clone(),
+                });
+            }
+        }
+        for (i, j) in spec.joints.iter().enumerate() {
+            let place = Place::Joint(i);
+            check_name(&j.name, &place)?;
+            if j.motion.coefficients().iter().any(|c| !c.is_finite()) {
+                return Err(ChainError::NotFinite { place });
+            }
+            if names.insert(j.name.clone(), Binding::Joint(i)).is_some() {
+                return Err(ChainError::DuplicateName {
+                    place,
+                    name: j.name.clone(),
+                });
+            }
+        }
+        if spec.transforms.is_empty() {
+            return Err(ChainError::NoTransforms);
+        }
+        let (t0, dt, t1) = spec.time;
+        let grid = TimeGrid::new(t0, dt, t1).map_err(|_| ChainError::NotFinite { place: Place::Time })?;
+        let mut known: Vec<String> = names.keys().cloned().collect();
+        known.sort();
+        let compile = |expr: &Expr, place: Place| -> Result<Program, ChainError> {
+            Program::compile(expr, &names).map_err(|u| ChainError::UnknownSymbol {
+                place,
+                name: u.name.to_string(),
+                column: u.column,
+                known: known.clone(),
+            })
+        };
+
+        let mut transforms = Vec::with_capacity(spec.transforms.len());
+        for (ti, t) in spec.transforms.iter().enumerate() {
+            let mut operations = Vec::new();
+            match t {
+                TransformSpec::Operations(ops) => {
+                    for (oi, text) in ops.iter().enumerate() {
+                        let place = Place::Operation { transform: ti, op: oi };
+                        let (kind, arg) = parse_operation(text).map_err(|error| ChainError::Syntax {
+                            place: place.clone(),
+                            error,
+                        })?;
+                        let program = compile(&arg, place)?;
+                        operations.push(Operation { kind, arg, program });
+                    }
+                }
+                TransformSpec::Dh(row) => {
+                    for (field, kind, text) in expansion(row) {
+                        let place = Place::Dh { transform: ti, field };
+                        let arg = expr::parse(text).map_err(|error| ChainError::Syntax {
+                            place: place.clone(),
+                            error,
+                        })?;
+                        let program = compile(&arg, place)?;
+                        operations.push(Operation { kind, arg, program });
+                    }
+                }
+            }
+            transforms.push(Transform { operations });
+        }
+        let mut point_exprs = Vec::with_capacity(3);
+        let mut point = Vec::with_capacity(3);
+        for (c, text) in spec.point.iter().enumerate() {
+            let e = expr::parse(text).map_err(|error| ChainError::Syntax {
+                place: Place::Point(c),
+                error,
+            })?;
+            point.push(compile(&e, Place::Point(c))?);
+            point_exprs.push(e);
+        }
+        let (Ok(point), Ok(point_exprs)) = (point.try_into(), point_exprs.try_into()) else {
+            return Err(ChainError::NoTransforms); // ok-unreachable: exactly three were pushed
+        };
+        Ok(Self {
+            spec,
+            transforms,
+            point,
+            point_exprs,
+            grid,
+        })
+    }
+
+    /// The definition this chain was built from.
+    #[must_use]
+    pub fn spec(&self) -> &ChainSpec {
+        &self.spec
+    }
+
+    /// The compiled transforms T_12, T_23, ...
+    #[must_use]
+    pub fn transforms(&self) -> &[Transform] {
+        &self.transforms
+    }
+
+    /// The point M's coordinates in the last member's frame, as expressions.
+    #[must_use]
+    pub fn point(&self) -> &[Expr; 3] {
+        &self.point_exprs
+    }
+
+    /// The joint coordinates.
+    #[must_use]
+    pub fn joints(&self) -> &[Joint] {
+        &self.spec.joints
+    }
+
+    /// The number of members, base included (one more than the transforms).
+    #[must_use]
+    pub fn members(&self) -> usize {
+        self.transforms.len() + 1
+    }
+
+    /// The default time grid.
+    #[must_use]
+    pub fn grid(&self) -> TimeGrid {
+        self.grid
+    }
+
+    /// The joint coordinates q, q̇, q̈ at time `t`.
+    #[must_use]
+    pub fn joint_positions(&self, t: f64) -> Vec<Jet> {
+        self.spec.joints.iter().map(|j| j.motion.at(t)).collect()
+    }
+
+    /// Every matrix of the chain at time `t`, with exact velocities and accelerations
+    /// (product rule through the chain).
+    ///
+    /// # Errors
+    /// [`NotFiniteError`] if a result is NaN or infinite.
+    pub fn evaluate(&self, t: f64) -> Result<Kinematics, NotFiniteError> {
+        let joints = self.joint_positions(t);
+        let mut stack = Vec::new();
+        let mut elementary = Vec::with_capacity(self.transforms.len());
+        let mut transforms = Vec::with_capacity(self.transforms.len());
+        for tr in &self.transforms {
+            let mut product = MatJet::IDENTITY;
+            let mut ops = Vec::with_capacity(tr.operations.len());
+            for op in &tr.operations {
+                let m = op.kind.matrix_jet(op.program.eval(&joints, t, &mut stack));
+                ops.push(m);
+                product = product * m;
+            }
+            elementary.push(ops);
+            transforms.push(product);
+        }
+        let mut partial = Vec::with_capacity(transforms.len());
+        let mut acc = MatJet::IDENTITY;
+        for m in &transforms {
+            acc = acc * *m;
+            partial.push(acc);
+        }
+        let point = self.point_jet(&joints, t, &mut stack);
+        let end = acc * point;
+        let k = Kinematics {
+            t,
+            joints,
+            elementary,
+            transforms,
+            partial,
+            point_local: point,
+            end,
+        };
+        if k.is_finite() {
+            Ok(k)
+        } else {
+            Err(NotFiniteError { t })
+        }
+    }
+
+    fn point_jet(&self, joints: &[Jet], t: f64, stack: &mut Vec<Jet>) -> PointJet {
+        let [x, y, z] = self.point.each_ref().map(|p| p.eval(joints, t, stack));
+        PointJet {
+            r: DVec3::new(x.value, y.value, z.value),
+            v: DVec3::new(x.d1, y.d1, z.d1),
+            a: DVec3::new(x.d2, y.d2, z.d2),
+        }
+    }
+
+    /// r_1M, v_1M and a_1M at time `t` by the fast path: the elementary matrices applied to
+    /// the point from the right, never forming a 4×4 product.
+    #[must_use]
+    pub fn point_at(&self, t: f64, joints: &mut Vec<Jet>, stack: &mut Vec<Jet>) -> PointJet {
+        joints.clear();
+        joints.extend(self.spec.joints.iter().map(|j| j.motion.at(t)));
+        let mut p = self.point_jet(joints, t, stack);
+        for tr in self.transforms.iter().rev() {
+            for op in tr.operations.iter().rev() {
+                p = op.kind.apply(op.program.eval(joints, t, stack), p);
+            }
+        }
+        p
+    }
+
+    /// Samples t, q, r_1M, v_1M, a_1M on `grid`.
+    ///
+    /// # Errors
+    /// [`NotFiniteError`] at the first time where a result is NaN or infinite.
+    pub fn sample(&self, grid: &TimeGrid) -> Result<Trajectory, NotFiniteError> {
+        let n = grid.len();
+        let mut out = Trajectory {
+            t: Vec::with_capacity(n),
+            q: vec![Vec::with_capacity(n); self.spec.joints.len()],
+            r: Vec::with_capacity(n),
+            v: Vec::with_capacity(n),
+            a: Vec::with_capacity(n),
+        };
+        let mut joints = Vec::with_capacity(self.spec.joints.len());
+        let mut stack = Vec::new();
+        for t in grid.times() {
+            let p = self.point_at(t, &mut joints, &mut stack);
+            if !(p.r + p.v + p.a).is_finite() {
+                return Err(NotFiniteError { t });
+            }
+            out.t.push(t);
+            for (col, q) in out.q.iter_mut().zip(&joints) {
+                col.push(*q);
+            }
+            out.r.push(p.r);
+            out.v.push(p.v);
+            out.a.push(p.a);
+        }
+        Ok(out)
+    }
+}
+
+/// Every matrix of a chain at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Kinematics {
+    /// The time.
+    pub t: f64,
+    /// q, q̇, q̈ of each joint.
+    pub joints: Vec<Jet>,
+    /// Each transform's elementary matrices, with derivatives.
+    pub elementary: Vec<Vec<MatJet>>,
+    /// T_12, T_23, ... with derivatives.
+    pub transforms: Vec<MatJet>,
+    /// The partial products T_12, T_13, ..., T_1n (the last is the whole chain).
+    pub partial: Vec<MatJet>,
+    /// The point M in the last member's frame.
+    pub point_local: PointJet,
+    /// The point M in the base frame.
+    pub end: PointJet,
+}
+
+impl Kinematics {
+    /// T_1n, the product of all transforms (eq. 2 / eq. 10).
+    #[must_use]
+    pub fn t_1n(&self) -> DMat4 {
+        self.partial.last().map_or(DMat4::IDENTITY, |m| m.m)
+    }
+
+    /// r_1M = T_12·T_23·…·r_nM, homogeneous (w = 1): eqs. (1), (9).
+    #[must_use]
+    pub fn r_1m(&self) -> DVec4 {
+        self.end.r.extend(1.0)
+    }
+
+    /// v_1M = ṙ_1M (w = 0): eq. (18).
+    #[must_use]
+    pub fn v_1m(&self) -> DVec4 {
+        self.end.v.extend(0.0)
+    }
+
+    /// a_1M = r̈_1M (w = 0): eq. (19).
+    #[must_use]
+    pub fn a_1m(&self) -> DVec4 {
+        self.end.a.extend(0.0)
+    }
+
+    /// r_nM, the point in the last member's frame (w = 1).
+    #[must_use]
+    pub fn r_nm(&self) -> DVec4 {
+        self.point_local.r.extend(1.0)
+    }
+
+    fn is_finite(&self) -> bool {
+        let mats = self
+            .elementary
+            .iter()
+            .flatten()
+            .chain(&self.transforms)
+            .chain(&self.partial);
+        mats.clone().all(|m| m.m.is_finite() && m.d1.is_finite() && m.d2.is_finite())
+            && self.end.r.is_finite()
+            && self.end.v.is_finite()
+            && self.end.a.is_finite()
+            && self.joints.iter().all(|j| j.is_finite())
+    }
+}
+
+/// A sampled trajectory of M: one entry per time of the grid.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Trajectory {
+    /// times
+    pub t: Vec<f64>,
+    /// q, q̇, q̈ of each joint: `q[joint][sample]`
+    pub q: Vec<Vec<Jet>>,
+    /// r_1M
+    pub r: Vec<DVec3>,
+    /// v_1M
+    pub v: Vec<DVec3>,
+    /// a_1M
+    pub a: Vec<DVec3>,
+}
+
+impl Trajectory {
+    /// Number of samples.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// Whether there are no samples.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+}

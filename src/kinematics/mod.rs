@@ -1,0 +1,24 @@
+//! The numeric kinematic core: Brát's elementary matrices, chains, motion laws,
+//! evaluation with exact velocities and accelerations, and trajectory sampling.
+
+mod chain;
+mod dh;
+mod elementary;
+mod grid;
+mod jet;
+mod matjet;
+mod motion;
+mod program;
+mod units;
+
+pub use chain::{
+    member_pair_label, transform_label, Chain, ChainError, ChainSpec, Joint, Kinematics, NotFiniteError,
+    Operation, Parameter, Place, Trajectory, Transform, TransformSpec,
+};
+pub use dh::{dh_matrix, DhConvention, DhRow};
+pub use elementary::{parse_operation, Axis, Elementary};
+pub use grid::{GridError, TimeGrid, MAX_SAMPLES};
+pub use jet::Jet;
+pub use matjet::{MatJet, PointJet};
+pub use motion::MotionLaw;
+pub use units::Unit;

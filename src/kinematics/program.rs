@@ -1,0 +1,166 @@
+//! Expressions compiled against a chain's names, evaluated on jets.
+
+use std::collections::HashMap;
+
+use super::jet::Jet;
+use crate::expr::{BinaryOp, Expr, Function};
+
+/// What a name in an expression stands for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Binding {
+    /// A parameter: a constant with this value.
+    Constant(f64),
+    /// The joint coordinate with this index.
+    Joint(usize),
+    /// Time.
+    Time,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Instr {
+    Const(Jet),
+    Joint(usize),
+    Time,
+    Neg,
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+    Call(Function),
+}
+
+/// An expression in postfix form with constants folded. A single-instruction program
+/// (a bare joint, a number) is the common case and skips the stack.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Program {
+    code: Vec<Instr>,
+}
+
+/// A name the bindings do not know, with its column.
+pub(crate) struct Unknown<'a> {
+    pub name: &'a str,
+    pub column: usize,
+}
+
+impl Program {
+    pub fn compile<'a>(expr: &'a Expr, names: &HashMap<String, Binding>) -> Result<Self, Unknown<'a>> {
+        let mut code = Vec::new();
+        emit(expr, names, &mut code)?;
+        Ok(Self { code })
+    }
+
+    pub fn eval(&self, joints: &[Jet], t: f64, stack: &mut Vec<Jet>) -> Jet {
+        if let [only] = self.code.as_slice() {
+            return leaf(*only, joints, t);
+        }
+        stack.clear();
+        for &instr in &self.code {
+            match instr {
+                Instr::Const(_) | Instr::Joint(_) | Instr::Time => stack.push(leaf(instr, joints, t)),
+                Instr::Neg | Instr::Call(_) => {
+                    let x = stack.pop().unwrap_or_default();
+                    stack.push(unary(instr, x));
+                }
+                _ => {
+                    let b = stack.pop().unwrap_or_default();
+                    let a = stack.pop().unwrap_or_default();
+                    stack.push(binary(instr, a, b));
+                }
+            }
+        }
+        stack.pop().unwrap_or_default()
+    }
+}
+
+fn leaf(instr: Instr, joints: &[Jet], t: f64) -> Jet {
+    match instr {
+        Instr::Const(c) => c,
+        Instr::Joint(j) => joints.get(j).copied().unwrap_or_default(),
+        Instr::Time => Jet::new(t, 1.0, 0.0),
+        _ => Jet::default(),
+    }
+}
+
+fn unary(instr: Instr, x: Jet) -> Jet {
+    match instr {
+        Instr::Neg => -x,
+        Instr::Call(Function::Sin) => x.sin(),
+        Instr::Call(Function::Cos) => x.cos(),
+        Instr::Call(Function::Tan) => x.tan(),
+        Instr::Call(Function::Sqrt) => x.sqrt(),
+        _ => x,
+    }
+}
+
+fn binary(instr: Instr, a: Jet, b: Jet) -> Jet {
+    match instr {
+        Instr::Add => a + b,
+        Instr::Sub => a - b,
+        Instr::Mul => a * b,
+        Instr::Div => a / b,
+        Instr::Pow => a.pow(b),
+        _ => a,
+    }
+}
+
+fn emit<'a>(expr: &'a Expr, names: &HashMap<String, Binding>, code: &mut Vec<Instr>) -> Result<(), Unknown<'a>> {
+    match expr {
+        Expr::Number { value, .. } => code.push(Instr::Const(Jet::constant(*value))),
+        Expr::Pi { .. } => code.push(Instr::Const(Jet::constant(std::f64::consts::PI))),
+        Expr::Symbol { name, column } => code.push(match names.get(name) {
+            Some(Binding::Constant(v)) => Instr::Const(Jet::constant(*v)),
+            Some(Binding::Joint(j)) => Instr::Joint(*j),
+            Some(Binding::Time) => Instr::Time,
+            None => {
+                return Err(Unknown {
+                    name,
+                    column: *column,
+                })
+            }
+        }),
+        Expr::Neg(e) => {
+            emit(e, names, code)?;
+            push_folded(code, Instr::Neg, 1);
+        }
+        Expr::Call { function, arg, .. } => {
+            emit(arg, names, code)?;
+            push_folded(code, Instr::Call(*function), 1);
+        }
+        Expr::Binary(op, a, b) => {
+            emit(a, names, code)?;
+            emit(b, names, code)?;
+            let instr = match op {
+                BinaryOp::Add => Instr::Add,
+                BinaryOp::Sub => Instr::Sub,
+                BinaryOp::Mul => Instr::Mul,
+                BinaryOp::Div => Instr::Div,
+                BinaryOp::Pow => Instr::Pow,
+            };
+            push_folded(code, instr, 2);
+        }
+    }
+    Ok(())
+}
+
+/// Pushes an operator, or, when its `arity` operands are constants, their result.
+fn push_folded(code: &mut Vec<Instr>, instr: Instr, arity: usize) {
+    let n = code.len();
+    if n >= arity {
+        match (arity, &code[n - arity..]) {
+            (1, [Instr::Const(x)]) => {
+                let r = unary(instr, *x);
+                code[n - 1] = Instr::Const(r);
+                return;
+            }
+            (2, [Instr::Const(a), Instr::Const(b)]) => {
+                let r = binary(instr, *a, *b);
+                code.truncate(n - 2);
+                code.push(Instr::Const(r));
+                return;
+            }
+            _ => {}
+        }
+    }
+    code.push(instr);
+}
