@@ -107,6 +107,22 @@ impl Expr {
         }
     }
 
+    /// Moves every column by `by`, for an expression parsed out of a longer text.
+    pub fn shift_columns(&mut self, by: usize) {
+        match self {
+            Self::Number { column, .. } | Self::Pi { column } | Self::Symbol { column, .. } => *column += by,
+            Self::Call { column, arg, .. } => {
+                *column += by;
+                arg.shift_columns(by);
+            }
+            Self::Neg(e) => e.shift_columns(by),
+            Self::Binary(_, a, b) => {
+                a.shift_columns(by);
+                b.shift_columns(by);
+            }
+        }
+    }
+
     /// Every symbol the expression mentions, with its column, in order of appearance.
     #[must_use]
     pub fn symbols(&self) -> Vec<(&str, usize)> {

@@ -189,11 +189,9 @@ impl ChainError {
     #[must_use]
     pub fn message(&self) -> String {
         match self {
-            Self::Syntax { error, .. } => format!("column {}: {}", error.column, error.message),
-            Self::UnknownSymbol {
-                name, column, known, ..
-            } => format!(
-                "column {column}: unknown symbol '{name}' (defined: {})",
+            Self::Syntax { error, .. } => error.message.clone(),
+            Self::UnknownSymbol { name, known, .. } => format!(
+                "unknown symbol '{name}' (defined: {})",
                 if known.is_empty() { "none".to_string() } else { known.join(", ") }
             ),
             Self::DuplicateName { name, .. } => format!("the name '{name}' is defined twice"),
@@ -206,7 +204,10 @@ impl ChainError {
 
 impl fmt::Display for ChainError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.place(), self.message())
+        match self.column() {
+            Some(c) => write!(f, "{}, column {c}: {}", self.place(), self.message()),
+            None => write!(f, "{}: {}", self.place(), self.message()),
+        }
     }
 }
 

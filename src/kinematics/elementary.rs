@@ -246,9 +246,10 @@ pub fn parse_operation(text: &str) -> Result<(Elementary, Expr), ParseError> {
         let n = trimmed.chars().count();
         trimmed.chars().skip(1).take(n - 2).collect()
     };
-    let arg = expr::parse(&inner).map_err(|e| ParseError {
+    let mut arg = expr::parse(&inner).map_err(|e| ParseError {
         column: e.column + open,
         message: e.message,
     })?;
+    arg.shift_columns(open);
     Ok((kind, arg))
 }

@@ -1,0 +1,71 @@
+//! The models shipped with Chainlab, compiled into the binary from `models/*.toml`.
+
+use super::file::{load, ModelError};
+use crate::kinematics::Chain;
+
+/// A model shipped with Chainlab.
+#[derive(Debug, Clone, Copy)]
+pub struct Builtin {
+    /// The name to ask for it by (`rr-paper`), also its file name.
+    pub name: &'static str,
+    /// The file's text.
+    pub source: &'static str,
+}
+
+macro_rules! models {
+    ($($name:literal),* $(,)?) => {
+        /// Every built-in model, in the order the page lists them.
+        pub const BUILTIN: &[Builtin] = &[
+            $(Builtin { name: $name, source: include_str!(concat!("../../models/", $name, ".toml")) },)*
+        ];
+    };
+}
+
+models!(
+    "rr-paper",
+    "rr-conventional",
+    "rtt-paper",
+    "rrtr-basket",
+    "planar-3r",
+    "scara",
+    "puma560",
+);
+
+/// The built-in model called `name`.
+#[must_use]
+pub fn builtin(name: &str) -> Option<&'static Builtin> {
+    BUILTIN.iter().find(|b| b.name == name)
+}
+
+/// The names of the built-in models.
+#[must_use]
+pub fn builtin_names() -> Vec<&'static str> {
+    BUILTIN.iter().map(|b| b.name).collect()
+}
+
+/// Loads the built-in model called `name`.
+///
+/// # Errors
+/// A [`ModelError`] if there is no such model (or, which the tests rule out, if its file
+/// is invalid).
+///
+/// # Examples
+/// ```
+/// let chain = chainlab::model::load_builtin("rtt-paper")?;
+/// assert_eq!(chain.members(), 4);
+/// # Ok::<(), chainlab::model::ModelError>(())
+/// ```
+pub fn load_builtin(name: &str) -> Result<Chain, ModelError> {
+    match builtin(name) {
+        Some(b) => load(b.source),
+        None => Err(ModelError {
+            line: 0,
+            column: 0,
+            field: String::new(),
+            message: format!(
+                "there is no built-in model '{name}' (there are: {})",
+                builtin_names().join(", ")
+            ),
+        }),
+    }
+}

@@ -1,0 +1,506 @@
+//! Reading chain files (TOML). Every error names the line, the column and the field.
+
+use std::fmt;
+use std::ops::Range;
+
+use indexmap::IndexMap;
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::kinematics::{
+    Chain, ChainError, ChainSpec, DhConvention, DhRow, Joint, MotionLaw, Parameter, Place, TransformSpec, Unit,
+};
+
+/// The version of the chain file format this build reads (`chainlab = 1`).
+pub const FORMAT_VERSION: i64 = 1;
+
+/// A problem in a chain file, and where it is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ModelError {
+    /// 1-based line in the file (0 when the problem is not in a file).
+    pub line: usize,
+    /// 1-based column in that line.
+    pub column: usize,
+    /// The field, as a path: `transforms[2].ops[1]`, `parameters.l2`.
+    pub field: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.line, self.field.is_empty()) {
+            (0, true) => f.write_str(&self.message),
+            (0, false) => write!(f, "{}: {}", self.field, self.message),
+            (_, true) => write!(f, "line {}, column {}: {}", self.line, self.column, self.message),
+            (_, false) => write!(
+                f,
+                "line {}, column {} ({}): {}",
+                self.line, self.column, self.field, self.message
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    chainlab: Spanned<i64>,
+    name: Spanned<String>,
+    #[serde(default)]
+    title: String,
+    #[serde(default)]
+    description: String,
+    point: Spanned<Vec<Spanned<Value>>>,
+    #[serde(default)]
+    parameters: IndexMap<String, Spanned<ParameterValue>>,
+    #[serde(default)]
+    joints: Vec<Spanned<JointEntry>>,
+    transforms: Spanned<Vec<Spanned<TransformEntry>>>,
+    time: Option<Spanned<TimeEntry>>,
+}
+
+/// A number or an expression.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Value {
+    Number(f64),
+    Text(String),
+}
+
+impl Value {
+    fn to_text(&self) -> String {
+        match self {
+            Self::Number(x) => format!("{x:?}"),
+            Self::Text(s) => s.clone(),
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum ParameterValue {
+    Plain(f64),
+    WithUnit(ParameterWithUnit),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ParameterWithUnit {
+    value: f64,
+    #[serde(default)]
+    unit: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct JointEntry {
+    name: String,
+    #[serde(default)]
+    label: Option<String>,
+    #[serde(default)]
+    unit: Option<Spanned<String>>,
+    motion: Spanned<MotionEntry>,
+}
+
+#[derive(Deserialize)]
+#[serde(tag = "law", rename_all = "lowercase", deny_unknown_fields)]
+enum MotionEntry {
+    Constant {
+        q0: f64,
+    },
+    Linear {
+        #[serde(default)]
+        q0: f64,
+        omega: f64,
+    },
+    Quadratic {
+        #[serde(default)]
+        q0: f64,
+        #[serde(default)]
+        omega: f64,
+        epsilon: f64,
+    },
+    Harmonic {
+        #[serde(default)]
+        centre: f64,
+        amplitude: f64,
+        frequency: f64,
+        #[serde(default)]
+        phase: f64,
+    },
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TransformEntry {
+    #[serde(default)]
+    ops: Option<Vec<Spanned<String>>>,
+    #[serde(default)]
+    dh: Option<Spanned<DhEntry>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DhEntry {
+    #[serde(default)]
+    convention: Option<String>,
+    theta: Spanned<Value>,
+    d: Spanned<Value>,
+    a: Spanned<Value>,
+    alpha: Spanned<Value>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TimeEntry {
+    t0: f64,
+    dt: f64,
+    t1: f64,
+}
+
+/// Maps byte offsets of the file to lines and columns.
+struct Source<'a> {
+    text: &'a str,
+}
+
+impl Source<'_> {
+    fn position(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let before = self.text.get(..offset).unwrap_or("");
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        let column = self.text.get(line_start..offset).map_or(1, |s| s.chars().count() + 1);
+        (line, column)
+    }
+
+    fn error(&self, span: Range<usize>, field: impl Into<String>, message: impl Into<String>) -> ModelError {
+        let (line, column) = self.position(span.start);
+        ModelError {
+            line,
+            column,
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+fn unit(src: &Source<'_>, s: &Spanned<String>, field: String, angle: Option<bool>) -> Result<Unit, ModelError> {
+    let Some(u) = Unit::from_symbol(s.get_ref()) else {
+        return Err(src.error(
+            s.span(),
+            field,
+            format!("unknown unit '{}': use m, mm, rad or deg", s.get_ref()),
+        ));
+    };
+    Ok(match angle {
+        Some(want) if want != u.is_angle() => {
+            return Err(src.error(s.span(), field, format!("'{}' is not a unit of {}", u.symbol(), if want { "angle" } else { "length" })))
+        }
+        _ => u,
+    })
+}
+
+/// Reads a chain file into a [`ChainSpec`] without compiling its expressions, with the
+/// spans needed to place later errors.
+///
+/// # Errors
+/// A [`ModelError`] with line, column and field.
+pub fn parse_spec(text: &str) -> Result<ChainSpec, ModelError> {
+    parse_with_spans(text).map(|(spec, _)| spec)
+}
+
+/// Where, in the file, each [`Place`] of the chain was written.
+struct Spans {
+    parameters: Vec<(Range<usize>, String)>,
+    joints: Vec<Range<usize>>,
+    ops: Vec<Vec<Range<usize>>>,
+    dh: Vec<Option<[Range<usize>; 4]>>,
+    point: Vec<Range<usize>>,
+    time: Range<usize>,
+    transforms: Range<usize>,
+}
+
+fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
+    let src = Source { text };
+    let file: File = toml::from_str(text).map_err(|e| {
+        let span = e.span().unwrap_or(0..0);
+        let message = e.message().trim().to_string();
+        src.error(span, "", message)
+    })?;
+    if *file.chainlab.get_ref() != FORMAT_VERSION {
+        return Err(src.error(
+            file.chainlab.span(),
+            "chainlab",
+            format!(
+                "this file is format version {}, this Chainlab reads version {FORMAT_VERSION}",
+                file.chainlab.get_ref()
+            ),
+        ));
+    }
+    let mut spans = Spans {
+        parameters: Vec::new(),
+        joints: Vec::new(),
+        ops: Vec::new(),
+        dh: Vec::new(),
+        point: Vec::new(),
+        time: file.time.as_ref().map_or(0..0, Spanned::span),
+        transforms: file.transforms.span(),
+    };
+
+    let mut parameters = Vec::new();
+    for (name, value) in &file.parameters {
+        let field = format!("parameters.{name}");
+        let (v, u) = match value.get_ref() {
+            ParameterValue::Plain(v) => (*v, Unit::Metre),
+            ParameterValue::WithUnit(p) => {
+                let u = match &p.unit {
+                    None => Unit::Metre,
+                    Some(s) => Unit::from_symbol(s).ok_or_else(|| {
+                        src.error(value.span(), field.clone(), format!("unknown unit '{s}': use m, mm, rad or deg"))
+                    })?,
+                };
+                (u.to_si(p.value), u)
+            }
+        };
+        spans.parameters.push((value.span(), field));
+        parameters.push(Parameter {
+            name: name.clone(),
+            value: v,
+            unit: u,
+        });
+    }
+
+    let mut joints = Vec::new();
+    for (i, j) in file.joints.iter().enumerate() {
+        let entry = j.get_ref();
+        let u = match &entry.unit {
+            None => Unit::Radian,
+            Some(s) => unit(&src, s, format!("joints[{i}].unit"), None)?,
+        };
+        let c = |x: f64| u.to_si(x);
+        let motion = match *entry.motion.get_ref() {
+            MotionEntry::Constant { q0 } => MotionLaw::Constant { q0: c(q0) },
+            MotionEntry::Linear { q0, omega } => MotionLaw::Linear {
+                q0: c(q0),
+                omega: c(omega),
+            },
+            MotionEntry::Quadratic { q0, omega, epsilon } => MotionLaw::Quadratic {
+                q0: c(q0),
+                omega: c(omega),
+                epsilon: c(epsilon),
+            },
+            MotionEntry::Harmonic {
+                centre,
+                amplitude,
+                frequency,
+                phase,
+            } => MotionLaw::Harmonic {
+                centre: c(centre),
+                amplitude: c(amplitude),
+                frequency,
+                phase,
+            },
+        };
+        spans.joints.push(j.span());
+        joints.push(Joint {
+            name: entry.name.clone(),
+            label: entry.label.clone(),
+            unit: u,
+            motion,
+        });
+    }
+
+    let mut transforms = Vec::new();
+    for (i, t) in file.transforms.get_ref().iter().enumerate() {
+        let field = format!("transforms[{i}]");
+        match (&t.get_ref().ops, &t.get_ref().dh) {
+            (Some(ops), None) => {
+                spans.ops.push(ops.iter().map(Spanned::span).collect());
+                spans.dh.push(None);
+                transforms.push(TransformSpec::Operations(ops.iter().map(|o| o.get_ref().clone()).collect()));
+            }
+            (None, Some(dh)) => {
+                let d = dh.get_ref();
+                let convention = match d.convention.as_deref() {
+                    None | Some("standard") => DhConvention::Standard,
+                    Some("modified") => DhConvention::Modified,
+                    Some(other) => {
+                        return Err(src.error(
+                            dh.span(),
+                            format!("{field}.dh.convention"),
+                            format!("unknown DH convention '{other}': use standard or modified"),
+                        ))
+                    }
+                };
+                spans.ops.push(Vec::new());
+                spans.dh.push(Some([d.theta.span(), d.d.span(), d.a.span(), d.alpha.span()]));
+                transforms.push(TransformSpec::Dh(DhRow {
+                    convention,
+                    theta: d.theta.get_ref().to_text(),
+                    d: d.d.get_ref().to_text(),
+                    a: d.a.get_ref().to_text(),
+                    alpha: d.alpha.get_ref().to_text(),
+                }));
+            }
+            _ => {
+                return Err(src.error(
+                    t.span(),
+                    field,
+                    "a transform has either ops = [...] or dh = { ... }, exactly one of them",
+                ))
+            }
+        }
+    }
+
+    let point_entries = file.point.get_ref();
+    if point_entries.len() != 3 {
+        return Err(src.error(
+            file.point.span(),
+            "point",
+            format!("the point M needs 3 coordinates [x, y, z], this has {}", point_entries.len()),
+        ));
+    }
+    spans.point = point_entries.iter().map(Spanned::span).collect();
+    let point = [0, 1, 2].map(|k| point_entries[k].get_ref().to_text());
+
+    let time = file.time.as_ref().map_or((0.0, 0.01, 10.0), |t| {
+        let t = t.get_ref();
+        (t.t0, t.dt, t.t1)
+    });
+    if let Err(e) = crate::kinematics::TimeGrid::new(time.0, time.1, time.2) {
+        return Err(src.error(spans.time.clone(), "time", e.to_string()));
+    }
+
+    Ok((
+        ChainSpec {
+            name: file.name.get_ref().clone(),
+            title: file.title,
+            description: file.description,
+            parameters,
+            joints,
+            transforms,
+            point,
+            time,
+        },
+        spans,
+    ))
+}
+
+/// Reads and validates a chain file.
+///
+/// # Errors
+/// A [`ModelError`] with the line, column and field of the first problem; inside an
+/// expression the column points at the offending character.
+///
+/// # Examples
+/// ```
+/// let err = chainlab::model::load("chainlab = 1\nname = \"x\"\npoint = [0, 0, 0]\n[[transforms]]\nops = [\"T_Z6(q9)\"]\n").unwrap_err();
+/// assert_eq!(err.line, 5);
+/// assert_eq!(err.field, "transforms[0].ops[0]");
+/// assert!(err.message.contains("unknown symbol 'q9'"));
+/// ```
+pub fn load(text: &str) -> Result<Chain, ModelError> {
+    let (spec, spans) = parse_with_spans(text)?;
+    let src = Source { text };
+    Chain::new(spec).map_err(|e| chain_error(&src, &spans, &e))
+}
+
+fn chain_error(src: &Source<'_>, spans: &Spans, e: &ChainError) -> ModelError {
+    let (span, field) = match e.place() {
+        Place::Parameter(i) => spans.parameters.get(i).cloned().unwrap_or((0..0, "parameters".into())),
+        Place::Joint(i) => (spans.joints.get(i).cloned().unwrap_or(0..0), format!("joints[{i}]")),
+        Place::Operation { transform, op } => (
+            spans.ops.get(transform).and_then(|o| o.get(op)).cloned().unwrap_or(0..0),
+            format!("transforms[{transform}].ops[{op}]"),
+        ),
+        Place::Dh { transform, field } => {
+            let k = ["theta", "d", "a", "alpha"].iter().position(|f| *f == field).unwrap_or(0);
+            (
+                spans
+                    .dh
+                    .get(transform)
+                    .and_then(|d| d.as_ref())
+                    .map_or(0..0, |d| d[k].clone()),
+                format!("transforms[{transform}].dh.{field}"),
+            )
+        }
+        Place::Point(c) => (spans.point.get(c).cloned().unwrap_or(0..0), format!("point[{c}]")),
+        Place::Time => (spans.time.clone(), "time".into()),
+        Place::Chain => (spans.transforms.clone(), "transforms".into()),
+    };
+    let mut err = src.error(span.clone(), field, e.message());
+    // Point into the string: past the opening quote, then to the column in the expression.
+    if let Some(col) = e.column() {
+        if src.text.get(span.start..span.start + 1) == Some("\"") {
+            err.column += col;
+        }
+    }
+    err
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    const HEAD: &str = "chainlab = 1\nname = \"x\"\npoint = [\"l\", 0, 0]\n";
+
+    fn err(body: &str) -> ModelError {
+        load(&format!("{HEAD}{body}")).unwrap_err()
+    }
+
+    #[test]
+    fn every_builtin_loads() {
+        for b in crate::model::BUILTIN {
+            let chain = load(b.source).unwrap_or_else(|e| panic!("{}: {e}", b.name));
+            assert_eq!(chain.spec().name, b.name);
+            assert!(chain.evaluate(chain.grid().time(0)).is_ok());
+        }
+    }
+
+    #[test]
+    fn expression_errors_point_into_the_string() {
+        let e = err("[parameters]\nl = 1\n[[joints]]\nname = \"q1\"\nmotion = { law = \"constant\", q0 = 0 }\n[[transforms]]\nops = [\"T_Z6(q1)\", \"T_Z1(l + l4)\"]\n");
+        // `ops = ["T_Z6(q1)", "T_Z1(l + l4)"]`: the second string opens at column 20 and
+        // `l4` is character 10 of its text.
+        assert_eq!((e.line, e.column), (10, 30));
+        assert!(e.message.starts_with("unknown symbol 'l4'"), "{}", e.message);
+    }
+
+    #[test]
+    fn structural_errors_name_line_and_field() {
+        let e = err("[[transforms]]\nops = [\"T_Z9(1)\"]\n");
+        assert_eq!((e.line, e.column), (5, 9));
+        assert!(e.message.contains("unknown elementary matrix 'T_Z9'"));
+        let e = err("[[transforms]]\nops = [\"T_Z1(1)\"]\nfoo = 3\n");
+        assert_eq!(e.line, 6);
+        assert!(e.message.contains("foo"), "{}", e.message);
+        let e = err("[[transforms]]\n");
+        assert!(e.message.contains("exactly one"), "{}", e.message);
+        let e = err("[parameters]\nl = { value = 1, unit = \"inch\" }\n[[transforms]]\nops = [\"T_Z1(l)\"]\n");
+        assert_eq!((e.line, e.field.as_str()), (5, "parameters.l"));
+        let e = err("[time]\nt0 = 0\ndt = 0\nt1 = 1\n[[transforms]]\nops = [\"T_Z1(1)\"]\n");
+        assert_eq!(e.field, "time");
+        assert!(e.message.contains("dt must be positive"));
+        let e = load("chainlab = 2\nname = \"x\"\npoint = [0, 0, 0]\ntransforms = []\n").unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (1, "chainlab"));
+        let e = load("chainlab = 1\nname = \"x\"\npoint = [0, 0]\n[[transforms]]\nops = []\n").unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (3, "point"));
+        let e = load("chainlab = 1\nname = = \"x\"\n").unwrap_err();
+        assert_eq!(e.line, 2);
+    }
+
+    #[test]
+    fn units_are_converted_to_si() {
+        let chain = load(&format!(
+            "{HEAD}[parameters]\nl = {{ value = 300, unit = \"mm\" }}\n[[joints]]\nname = \"q\"\nunit = \"deg\"\nmotion = {{ law = \"linear\", q0 = 90, omega = 180 }}\n[[transforms]]\nops = [\"T_Z6(q)\"]\n"
+        ))
+        .unwrap();
+        let k = chain.evaluate(0.0).unwrap();
+        assert!((k.r_1m().y - 0.3).abs() < 1e-15);
+        assert!((k.v_1m().x + 0.3 * std::f64::consts::PI).abs() < 1e-12);
+    }
+}

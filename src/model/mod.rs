@@ -1,0 +1,8 @@
+//! Chain files: the human-writable TOML format (see `docs/chain-format.md`) and the
+//! built-in models under `models/`.
+
+mod builtin;
+mod file;
+
+pub use builtin::{builtin, builtin_names, load_builtin, Builtin, BUILTIN};
+pub use file::{load, parse_spec, ModelError, FORMAT_VERSION};
