@@ -110,7 +110,9 @@ impl Expr {
     /// Moves every column by `by`, for an expression parsed out of a longer text.
     pub fn shift_columns(&mut self, by: usize) {
         match self {
-            Self::Number { column, .. } | Self::Pi { column } | Self::Symbol { column, .. } => *column += by,
+            Self::Number { column, .. } | Self::Pi { column } | Self::Symbol { column, .. } => {
+                *column += by
+            }
             Self::Call { column, arg, .. } => {
                 *column += by;
                 arg.shift_columns(by);

@@ -61,10 +61,7 @@ pub fn parse(text: &str) -> Result<Expr, ParseError> {
             column: tok.column,
             message: match &tok.kind {
                 TokenKind::Close => "unexpected ')' with no matching '('".into(),
-                other => format!(
-                    "expected an operator before {}",
-                    other.describe()
-                ),
+                other => format!("expected an operator before {}", other.describe()),
             },
         }),
     }
@@ -106,7 +103,9 @@ fn tokenize(text: &str) -> Result<Vec<Token>, ParseError> {
         let column = i + 1;
         if c.is_whitespace() {
             i += 1;
-        } else if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(char::is_ascii_digit)) {
+        } else if c.is_ascii_digit()
+            || (c == '.' && chars.get(i + 1).is_some_and(char::is_ascii_digit))
+        {
             let start = i;
             while i < chars.len() && chars[i].is_ascii_digit() {
                 i += 1;
@@ -212,7 +211,11 @@ impl Parser {
         while let Some(op @ ('+' | '-')) = self.peek_op() {
             self.pos += 1;
             let right = self.operand_after(op, Self::product)?;
-            let op = if op == '+' { BinaryOp::Add } else { BinaryOp::Sub };
+            let op = if op == '+' {
+                BinaryOp::Add
+            } else {
+                BinaryOp::Sub
+            };
             left = Expr::Binary(op, Box::new(left), Box::new(right));
         }
         Ok(left)
@@ -223,7 +226,11 @@ impl Parser {
         while let Some(op @ ('*' | '/')) = self.peek_op() {
             self.pos += 1;
             let right = self.operand_after(op, Self::unary)?;
-            let op = if op == '*' { BinaryOp::Mul } else { BinaryOp::Div };
+            let op = if op == '*' {
+                BinaryOp::Mul
+            } else {
+                BinaryOp::Div
+            };
             left = Expr::Binary(op, Box::new(left), Box::new(right));
         }
         Ok(left)
@@ -255,7 +262,11 @@ impl Parser {
             self.pos += 1;
             let exponent = self.operand_after('^', Self::unary)?;
             self.depth -= 1;
-            return Ok(Expr::Binary(BinaryOp::Pow, Box::new(base), Box::new(exponent)));
+            return Ok(Expr::Binary(
+                BinaryOp::Pow,
+                Box::new(base),
+                Box::new(exponent),
+            ));
         }
         Ok(base)
     }
@@ -406,13 +417,25 @@ mod tests {
     fn errors_name_the_column() {
         assert_eq!(err(""), (1, "empty expression".into()));
         assert_eq!(err("2q1"), (2, "expected an operator before 'q1'".into()));
-        assert_eq!(err("q1 +"), (5, "expected a number or a name after '+'".into()));
-        assert_eq!(err("q1 * * 2"), (6, "expected a number or a name after '*'".into()));
+        assert_eq!(
+            err("q1 +"),
+            (5, "expected a number or a name after '+'".into())
+        );
+        assert_eq!(
+            err("q1 * * 2"),
+            (6, "expected a number or a name after '*'".into())
+        );
         assert_eq!(err("cos(q1"), (4, "missing ')'".into()));
-        assert_eq!(err("q1)"), (3, "unexpected ')' with no matching '('".into()));
+        assert_eq!(
+            err("q1)"),
+            (3, "unexpected ')' with no matching '('".into())
+        );
         assert_eq!(err("foo(q1)"), (1, "unknown function 'foo'".into()));
         assert_eq!(err("q1 # 2"), (4, "unexpected character '#'".into()));
-        assert_eq!(err("sin + 1"), (1, "'sin' needs an argument in parentheses: sin(...)".into()));
+        assert_eq!(
+            err("sin + 1"),
+            (1, "'sin' needs an argument in parentheses: sin(...)".into())
+        );
         assert_eq!(err("()"), (1, "empty parentheses".into()));
         assert_eq!(err("1e999"), (1, "'1e999' is too large".into()));
     }

@@ -107,7 +107,9 @@ impl fmt::Display for Place {
             Self::Operation { transform, op } => {
                 write!(f, "{}, matrix {}", transform_label(*transform), op + 1)
             }
-            Self::Dh { transform, field } => write!(f, "{}, DH {field}", transform_label(*transform)),
+            Self::Dh { transform, field } => {
+                write!(f, "{}, DH {field}", transform_label(*transform))
+            }
             Self::Point(c) => write!(f, "point M, {}", ["x", "y", "z"][(*c).min(2)]),
             Self::Time => f.write_str("time grid"),
             Self::Chain => f.write_str("chain"),
@@ -192,10 +194,16 @@ impl ChainError {
             Self::Syntax { error, .. } => error.message.clone(),
             Self::UnknownSymbol { name, known, .. } => format!(
                 "unknown symbol '{name}' (defined: {})",
-                if known.is_empty() { "none".to_string() } else { known.join(", ") }
+                if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                }
             ),
             Self::DuplicateName { name, .. } => format!("the name '{name}' is defined twice"),
-            Self::BadName { name, reason, .. } => format!("'{name}' cannot be used as a name: {reason}"),
+            Self::BadName { name, reason, .. } => {
+                format!("'{name}' cannot be used as a name: {reason}")
+            }
             Self::NotFinite { .. } => "the value must be a finite number".into(),
             Self::NoTransforms => "the chain needs at least one transform T_12".into(),
         }
@@ -273,6 +281,37 @@ pub struct Transform {
     pub operations: Vec<Operation>,
 }
 
+/// An elementary matrix prepared for the fast path.
+#[derive(Debug, Clone, PartialEq)]
+enum Applied {
+    /// A constant argument, with its sine and cosine computed once.
+    Fixed {
+        kind: Elementary,
+        arg: Jet,
+        sin_cos: (f64, f64),
+    },
+    /// An argument that changes with time.
+    Moving { kind: Elementary, program: Program },
+}
+
+impl Applied {
+    /// `None` for an identity (a constant zero argument: `d = 0` in a DH row).
+    fn new(op: &Operation) -> Option<Self> {
+        if !op.program.is_constant() {
+            return Some(Self::Moving {
+                kind: op.kind,
+                program: op.program.clone(),
+            });
+        }
+        let arg = op.program.eval(&[], 0.0, &mut Vec::new());
+        (arg.value != 0.0).then(|| Self::Fixed {
+            kind: op.kind,
+            arg,
+            sin_cos: arg.value.sin_cos(),
+        })
+    }
+}
+
 /// A validated chain, ready to evaluate.
 ///
 /// # Examples
@@ -313,6 +352,11 @@ pub struct Chain {
     transforms: Vec<Transform>,
     point: [Program; 3],
     point_exprs: [Expr; 3],
+    /// The point when it does not depend on time (the usual case), evaluated once.
+    point_fixed: Option<PointJet>,
+    /// Every elementary matrix in the order the fast path applies them (last first),
+    /// identities left out.
+    applied: Vec<Applied>,
     grid: TimeGrid,
 }
 
@@ -352,7 +396,10 @@ impl Chain {
             if !p.value.is_finite() {
                 return Err(ChainError::NotFinite { place });
             }
-            if names.insert(p.name.clone(), Binding::Constant(p.value)).is_some() {
+            if names
+                .insert(p.name.clone(), Binding::Constant(p.value))
+                .is_some()
+            {
                 return Err(ChainError::DuplicateName {
                     place,
                     name: p.name.clone(),
@@ -376,7 +423,8 @@ impl Chain {
             return Err(ChainError::NoTransforms);
         }
         let (t0, dt, t1) = spec.time;
-        let grid = TimeGrid::new(t0, dt, t1).map_err(|_| ChainError::NotFinite { place: Place::Time })?;
+        let grid =
+            TimeGrid::new(t0, dt, t1).map_err(|_| ChainError::NotFinite { place: Place::Time })?;
         let mut known: Vec<String> = names.keys().cloned().collect();
         known.sort();
         let compile = |expr: &Expr, place: Place| -> Result<Program, ChainError> {
@@ -394,18 +442,25 @@ impl Chain {
             match t {
                 TransformSpec::Operations(ops) => {
                     for (oi, text) in ops.iter().enumerate() {
-                        let place = Place::Operation { transform: ti, op: oi };
-                        let (kind, arg) = parse_operation(text).map_err(|error| ChainError::Syntax {
-                            place: place.clone(),
-                            error,
-                        })?;
+                        let place = Place::Operation {
+                            transform: ti,
+                            op: oi,
+                        };
+                        let (kind, arg) =
+                            parse_operation(text).map_err(|error| ChainError::Syntax {
+                                place: place.clone(),
+                                error,
+                            })?;
                         let program = compile(&arg, place)?;
                         operations.push(Operation { kind, arg, program });
                     }
                 }
                 TransformSpec::Dh(row) => {
                     for (field, kind, text) in expansion(row) {
-                        let place = Place::Dh { transform: ti, field };
+                        let place = Place::Dh {
+                            transform: ti,
+                            field,
+                        };
                         let arg = expr::parse(text).map_err(|error| ChainError::Syntax {
                             place: place.clone(),
                             error,
@@ -430,13 +485,25 @@ impl Chain {
         let (Ok(point), Ok(point_exprs)) = (point.try_into(), point_exprs.try_into()) else {
             return Err(ChainError::NoTransforms); // ok-unreachable: exactly three were pushed
         };
-        Ok(Self {
+        let applied = transforms
+            .iter()
+            .rev()
+            .flat_map(|t| t.operations.iter().rev())
+            .filter_map(Applied::new)
+            .collect();
+        let mut chain = Self {
             spec,
             transforms,
             point,
             point_exprs,
+            point_fixed: None,
+            applied,
             grid,
-        })
+        };
+        if chain.point.iter().all(Program::is_constant) {
+            chain.point_fixed = Some(chain.point_jet(&[], 0.0, &mut Vec::new()));
+        }
+        Ok(chain)
     }
 
     /// The definition this chain was built from.
@@ -541,11 +608,15 @@ impl Chain {
     pub fn point_at(&self, t: f64, joints: &mut Vec<Jet>, stack: &mut Vec<Jet>) -> PointJet {
         joints.clear();
         joints.extend(self.spec.joints.iter().map(|j| j.motion.at(t)));
-        let mut p = self.point_jet(joints, t, stack);
-        for tr in self.transforms.iter().rev() {
-            for op in tr.operations.iter().rev() {
-                p = op.kind.apply(op.program.eval(joints, t, stack), p);
-            }
+        let mut p = match self.point_fixed {
+            Some(p) => p,
+            None => self.point_jet(joints, t, stack),
+        };
+        for op in &self.applied {
+            p = match op {
+                Applied::Fixed { kind, arg, sin_cos } => kind.apply_with(*arg, *sin_cos, p),
+                Applied::Moving { kind, program } => kind.apply(program.eval(joints, t, stack), p),
+            };
         }
         p
     }
@@ -555,30 +626,46 @@ impl Chain {
     /// # Errors
     /// [`NotFiniteError`] at the first time where a result is NaN or infinite.
     pub fn sample(&self, grid: &TimeGrid) -> Result<Trajectory, NotFiniteError> {
+        let mut out = Trajectory::default();
+        self.sample_into(grid, &mut out)?;
+        Ok(out)
+    }
+
+    /// Like [`sample`](Self::sample), reusing the buffers of `out` (what a slider that
+    /// re-samples on every move wants).
+    ///
+    /// # Errors
+    /// [`NotFiniteError`] at the first time where a result is NaN or infinite; `out` then
+    /// holds the samples before it.
+    pub fn sample_into(&self, grid: &TimeGrid, out: &mut Trajectory) -> Result<(), NotFiniteError> {
         let n = grid.len();
-        let mut out = Trajectory {
-            t: Vec::with_capacity(n),
-            q: vec![Vec::with_capacity(n); self.spec.joints.len()],
-            r: Vec::with_capacity(n),
-            v: Vec::with_capacity(n),
-            a: Vec::with_capacity(n),
-        };
-        let mut joints = Vec::with_capacity(self.spec.joints.len());
+        let nj = self.spec.joints.len();
+        out.t.resize(n, 0.0);
+        out.q.resize_with(nj, Vec::new);
+        for col in &mut out.q {
+            col.resize(n, Jet::default());
+        }
+        out.r.resize(n, DVec3::ZERO);
+        out.v.resize(n, DVec3::ZERO);
+        out.a.resize(n, DVec3::ZERO);
+        let mut joints = Vec::with_capacity(nj);
         let mut stack = Vec::new();
-        for t in grid.times() {
+        for k in 0..n {
+            let t = grid.time(k);
             let p = self.point_at(t, &mut joints, &mut stack);
             if !(p.r + p.v + p.a).is_finite() {
+                out.truncate(k);
                 return Err(NotFiniteError { t });
             }
-            out.t.push(t);
+            out.t[k] = t;
             for (col, q) in out.q.iter_mut().zip(&joints) {
-                col.push(*q);
+                col[k] = *q;
             }
-            out.r.push(p.r);
-            out.v.push(p.v);
-            out.a.push(p.a);
+            out.r[k] = p.r;
+            out.v[k] = p.v;
+            out.a[k] = p.a;
         }
-        Ok(out)
+        Ok(())
     }
 }
 
@@ -639,7 +726,8 @@ impl Kinematics {
             .flatten()
             .chain(&self.transforms)
             .chain(&self.partial);
-        mats.clone().all(|m| m.m.is_finite() && m.d1.is_finite() && m.d2.is_finite())
+        mats.clone()
+            .all(|m| m.m.is_finite() && m.d1.is_finite() && m.d2.is_finite())
             && self.end.r.is_finite()
             && self.end.v.is_finite()
             && self.end.a.is_finite()
@@ -673,5 +761,15 @@ impl Trajectory {
     #[must_use]
     pub fn is_empty(&self) -> bool {
         self.t.is_empty()
+    }
+
+    fn truncate(&mut self, n: usize) {
+        self.t.truncate(n);
+        for col in &mut self.q {
+            col.truncate(n);
+        }
+        self.r.truncate(n);
+        self.v.truncate(n);
+        self.a.truncate(n);
     }
 }

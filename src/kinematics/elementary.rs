@@ -175,7 +175,21 @@ impl Elementary {
     /// Applies the matrix, with argument jet `x`, to the point jet `p`: the fast path used
     /// for trajectories. Equal to `self.matrix_jet(x) * p`.
     #[must_use]
+    #[inline]
     pub fn apply(self, x: Jet, p: PointJet) -> PointJet {
+        let sc = if self.is_rotation() {
+            super::trig::sin_cos(x.value)
+        } else {
+            (0.0, 1.0)
+        };
+        self.apply_with(x, sc, p)
+    }
+
+    /// [`apply`](Self::apply) with `sin_cos = (sin x, cos x)` already known (for a
+    /// constant argument, computed once rather than at every sample).
+    #[must_use]
+    #[inline]
+    pub fn apply_with(self, x: Jet, sin_cos: (f64, f64), p: PointJet) -> PointJet {
         let e = self.axis().unit();
         if !self.is_rotation() {
             return PointJet {
@@ -184,22 +198,40 @@ impl Elementary {
                 a: p.a + e * x.d2,
             };
         }
-        // r = R p; ṙ = R (ṗ + θ̇ K p); r̈ = R (p̈ + 2θ̇ K ṗ + θ̈ K p + θ̇² K K p).
-        let kp = e.cross(p.r);
-        let kv = e.cross(p.v);
-        let kkp = e.cross(kp);
-        let (s, c) = x.value.sin_cos();
-        let rot = |u: DVec3| -> DVec3 {
+        // r = R p; ṙ = R (ṗ + θ̇ K p); r̈ = R (p̈ + 2θ̇ K ṗ + θ̈ K p + θ̇² K K p), with K the
+        // cross-product matrix of the axis. In the plane normal to the axis, with
+        // coordinates (u, w) such that (u, w, axis) is right-handed, K (u, w) = (−w, u)
+        // and K K (u, w) = −(u, w).
+        let (s, c) = sin_cos;
+        let (w1, w2) = (x.d1, x.d2);
+        let split = |q: DVec3| -> (f64, f64, f64) {
             match self {
-                Self::Z4 => DVec3::new(u.x, c * u.y - s * u.z, s * u.y + c * u.z),
-                Self::Z5 => DVec3::new(c * u.x + s * u.z, u.y, -s * u.x + c * u.z),
-                _ => DVec3::new(c * u.x - s * u.y, s * u.x + c * u.y, u.z),
+                Self::Z4 => (q.y, q.z, q.x),
+                Self::Z5 => (q.z, q.x, q.y),
+                _ => (q.x, q.y, q.z),
             }
         };
+        let join = |u: f64, w: f64, along: f64| -> DVec3 {
+            match self {
+                Self::Z4 => DVec3::new(along, u, w),
+                Self::Z5 => DVec3::new(w, along, u),
+                _ => DVec3::new(u, w, along),
+            }
+        };
+        let (pu, pw, pa) = split(p.r);
+        let (vu, vw, va) = split(p.v);
+        let (au, aw, aa) = split(p.a);
+        let (kpu, kpw) = (-pw, pu); // K p
+        let (kvu, kvw) = (-vw, vu); // K ṗ
+        let (vu, vw) = (vu + w1 * kpu, vw + w1 * kpw);
+        let (au, aw) = (
+            au + 2.0 * w1 * kvu + w2 * kpu - w1 * w1 * pu,
+            aw + 2.0 * w1 * kvw + w2 * kpw - w1 * w1 * pw,
+        );
         PointJet {
-            r: rot(p.r),
-            v: rot(p.v + kp * x.d1),
-            a: rot(p.a + kv * (2.0 * x.d1) + kp * x.d2 + kkp * (x.d1 * x.d1)),
+            r: join(c * pu - s * pw, s * pu + c * pw, pa),
+            v: join(c * vu - s * vw, s * vu + c * vw, va),
+            a: join(c * au - s * aw, s * au + c * aw, aa),
         }
     }
 }
@@ -212,7 +244,10 @@ impl Elementary {
 pub fn parse_operation(text: &str) -> Result<(Elementary, Expr), ParseError> {
     let lead = text.chars().take_while(|c| c.is_whitespace()).count();
     let rest: String = text.chars().skip(lead).collect();
-    let name_len = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').count();
+    let name_len = rest
+        .chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .count();
     let name: String = rest.chars().take(name_len).collect();
     let after: String = rest.chars().skip(name_len).collect();
     let column = lead + 1;
@@ -225,7 +260,9 @@ pub fn parse_operation(text: &str) -> Result<(Elementary, Expr), ParseError> {
     let Some(kind) = Elementary::from_name(&name) else {
         return Err(ParseError {
             column,
-            message: format!("unknown elementary matrix '{name}': use T_Z1..T_Z6 (or Tx, Ty, Tz, Rx, Ry, Rz)"),
+            message: format!(
+                "unknown elementary matrix '{name}': use T_Z1..T_Z6 (or Tx, Ty, Tz, Rx, Ry, Rz)"
+            ),
         });
     };
     let trimmed = after.trim_end();
@@ -252,4 +289,45 @@ pub fn parse_operation(text: &str) -> Result<(Elementary, Expr), ParseError> {
     })?;
     arg.shift_columns(open);
     Ok((kind, arg))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fast_path_equals_matrix_product() {
+        let p = PointJet {
+            r: DVec3::new(0.3, -1.2, 0.7),
+            v: DVec3::new(-0.4, 0.25, 1.1),
+            a: DVec3::new(0.9, 0.05, -0.6),
+        };
+        for kind in Elementary::ALL {
+            for x in [
+                Jet::new(0.7, 0.35, -0.2),
+                Jet::new(-2.9, -1.5, 3.0),
+                Jet::constant(0.0),
+            ] {
+                let fast = kind.apply(x, p);
+                let slow = kind.matrix_jet(x) * p;
+                for (a, b) in [(fast.r, slow.r), (fast.v, slow.v), (fast.a, slow.a)] {
+                    assert!(a.abs_diff_eq(b, 1e-14), "{kind:?} {x:?}: {a} vs {b}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn operations_parse_with_columns() {
+        let (k, e) = parse_operation("  Rz(q1 + pi/2)").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(k, Elementary::Z6);
+        assert_eq!(e.symbols(), vec![("q1", 6)]);
+        let err = parse_operation("T_Z1 l2").unwrap_err();
+        assert_eq!(err.column, 5);
+        let err = parse_operation("T_Z1(l2 +)").unwrap_err();
+        assert_eq!(
+            (err.column, err.message.as_str()),
+            (10, "expected a number or a name after '+'")
+        );
+    }
 }

@@ -182,10 +182,25 @@ mod tests {
 
     #[test]
     fn bad_grids_are_errors() {
-        assert_eq!(TimeGrid::new(0.0, 0.0, 1.0), Err(GridError::StepNotPositive { dt: 0.0 }));
-        assert!(matches!(TimeGrid::new(0.0, -1.0, 1.0), Err(GridError::StepNotPositive { .. })));
-        assert!(matches!(TimeGrid::new(2.0, 0.1, 1.0), Err(GridError::EndBeforeStart { .. })));
-        assert!(matches!(TimeGrid::new(0.0, 1e-9, 1.0), Err(GridError::TooManySamples { .. })));
-        assert!(matches!(TimeGrid::new(f64::NAN, 0.1, 1.0), Err(GridError::NotFinite { field: "t0" })));
+        assert_eq!(
+            TimeGrid::new(0.0, 0.0, 1.0),
+            Err(GridError::StepNotPositive { dt: 0.0 })
+        );
+        assert!(matches!(
+            TimeGrid::new(0.0, -1.0, 1.0),
+            Err(GridError::StepNotPositive { .. })
+        ));
+        assert!(matches!(
+            TimeGrid::new(2.0, 0.1, 1.0),
+            Err(GridError::EndBeforeStart { .. })
+        ));
+        assert!(matches!(
+            TimeGrid::new(0.0, 1e-9, 1.0),
+            Err(GridError::TooManySamples { .. })
+        ));
+        assert!(matches!(
+            TimeGrid::new(f64::NAN, 0.1, 1.0),
+            Err(GridError::NotFinite { field: "t0" })
+        ));
     }
 }

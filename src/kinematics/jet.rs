@@ -47,14 +47,14 @@ impl Jet {
     /// sin of the jet.
     #[must_use]
     pub fn sin(self) -> Self {
-        let (s, c) = self.value.sin_cos();
+        let (s, c) = super::trig::sin_cos(self.value);
         self.chain(s, c, -s)
     }
 
     /// cos of the jet.
     #[must_use]
     pub fn cos(self) -> Self {
-        let (s, c) = self.value.sin_cos();
+        let (s, c) = super::trig::sin_cos(self.value);
         self.chain(c, -s, -c)
     }
 
@@ -96,7 +96,11 @@ impl Jet {
         if exponent.d1 == 0.0 && exponent.d2 == 0.0 {
             return self.powf(exponent.value);
         }
-        let ln = self.chain(self.value.ln(), 1.0 / self.value, -1.0 / (self.value * self.value));
+        let ln = self.chain(
+            self.value.ln(),
+            1.0 / self.value,
+            -1.0 / (self.value * self.value),
+        );
         let e = (exponent * ln).value.exp();
         (exponent * ln).chain(e, e, e)
     }
@@ -143,7 +147,11 @@ impl Mul for Jet {
 impl Div for Jet {
     type Output = Self;
     fn div(self, o: Self) -> Self {
-        let inv = o.chain(1.0 / o.value, -1.0 / (o.value * o.value), 2.0 / (o.value * o.value * o.value));
+        let inv = o.chain(
+            1.0 / o.value,
+            -1.0 / (o.value * o.value),
+            2.0 / (o.value * o.value * o.value),
+        );
         self * inv
     }
 }

@@ -9,11 +9,12 @@ mod jet;
 mod matjet;
 mod motion;
 mod program;
+mod trig;
 mod units;
 
 pub use chain::{
-    member_pair_label, transform_label, Chain, ChainError, ChainSpec, Joint, Kinematics, NotFiniteError,
-    Operation, Parameter, Place, Trajectory, Transform, TransformSpec,
+    member_pair_label, transform_label, Chain, ChainError, ChainSpec, Joint, Kinematics,
+    NotFiniteError, Operation, Parameter, Place, Trajectory, Transform, TransformSpec,
 };
 pub use dh::{dh_matrix, DhConvention, DhRow};
 pub use elementary::{parse_operation, Axis, Elementary};

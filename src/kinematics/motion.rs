@@ -50,20 +50,23 @@ impl MotionLaw {
     /// assert_eq!((q.value, q.d1, q.d2), (0.7, 0.35, 0.0));
     /// ```
     #[must_use]
+    #[inline]
     pub fn at(&self, t: f64) -> Jet {
         match *self {
             Self::Constant { q0 } => Jet::constant(q0),
             Self::Linear { q0, omega } => Jet::new(q0 + omega * t, omega, 0.0),
-            Self::Quadratic { q0, omega, epsilon } => {
-                Jet::new(q0 + omega * t + 0.5 * epsilon * t * t, omega + epsilon * t, epsilon)
-            }
+            Self::Quadratic { q0, omega, epsilon } => Jet::new(
+                q0 + omega * t + 0.5 * epsilon * t * t,
+                omega + epsilon * t,
+                epsilon,
+            ),
             Self::Harmonic {
                 centre,
                 amplitude,
                 frequency,
                 phase,
             } => {
-                let (s, c) = (frequency * t + phase).sin_cos();
+                let (s, c) = super::trig::sin_cos(frequency * t + phase);
                 Jet::new(
                     centre + amplitude * s,
                     amplitude * frequency * c,

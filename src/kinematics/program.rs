@@ -44,12 +44,24 @@ pub(crate) struct Unknown<'a> {
 }
 
 impl Program {
-    pub fn compile<'a>(expr: &'a Expr, names: &HashMap<String, Binding>) -> Result<Self, Unknown<'a>> {
+    pub fn compile<'a>(
+        expr: &'a Expr,
+        names: &HashMap<String, Binding>,
+    ) -> Result<Self, Unknown<'a>> {
         let mut code = Vec::new();
         emit(expr, names, &mut code)?;
         Ok(Self { code })
     }
 
+    /// Whether the value cannot change with time.
+    pub fn is_constant(&self) -> bool {
+        !self
+            .code
+            .iter()
+            .any(|i| matches!(i, Instr::Joint(_) | Instr::Time))
+    }
+
+    #[inline]
     pub fn eval(&self, joints: &[Jet], t: f64, stack: &mut Vec<Jet>) -> Jet {
         if let [only] = self.code.as_slice() {
             return leaf(*only, joints, t);
@@ -57,7 +69,9 @@ impl Program {
         stack.clear();
         for &instr in &self.code {
             match instr {
-                Instr::Const(_) | Instr::Joint(_) | Instr::Time => stack.push(leaf(instr, joints, t)),
+                Instr::Const(_) | Instr::Joint(_) | Instr::Time => {
+                    stack.push(leaf(instr, joints, t))
+                }
                 Instr::Neg | Instr::Call(_) => {
                     let x = stack.pop().unwrap_or_default();
                     stack.push(unary(instr, x));
@@ -104,7 +118,11 @@ fn binary(instr: Instr, a: Jet, b: Jet) -> Jet {
     }
 }
 
-fn emit<'a>(expr: &'a Expr, names: &HashMap<String, Binding>, code: &mut Vec<Instr>) -> Result<(), Unknown<'a>> {
+fn emit<'a>(
+    expr: &'a Expr,
+    names: &HashMap<String, Binding>,
+    code: &mut Vec<Instr>,
+) -> Result<(), Unknown<'a>> {
     match expr {
         Expr::Number { value, .. } => code.push(Instr::Const(Jet::constant(*value))),
         Expr::Pi { .. } => code.push(Instr::Const(Jet::constant(std::f64::consts::PI))),

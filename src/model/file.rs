@@ -8,7 +8,8 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::kinematics::{
-    Chain, ChainError, ChainSpec, DhConvention, DhRow, Joint, MotionLaw, Parameter, Place, TransformSpec, Unit,
+    Chain, ChainError, ChainSpec, DhConvention, DhRow, Joint, MotionLaw, Parameter, Place,
+    TransformSpec, Unit,
 };
 
 /// The version of the chain file format this build reads (`chainlab = 1`).
@@ -32,7 +33,11 @@ impl fmt::Display for ModelError {
         match (self.line, self.field.is_empty()) {
             (0, true) => f.write_str(&self.message),
             (0, false) => write!(f, "{}: {}", self.field, self.message),
-            (_, true) => write!(f, "line {}, column {}: {}", self.line, self.column, self.message),
+            (_, true) => write!(
+                f,
+                "line {}, column {}: {}",
+                self.line, self.column, self.message
+            ),
             (_, false) => write!(
                 f,
                 "line {}, column {} ({}): {}",
@@ -172,11 +177,19 @@ impl Source<'_> {
         let before = self.text.get(..offset).unwrap_or("");
         let line = before.matches('\n').count() + 1;
         let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-        let column = self.text.get(line_start..offset).map_or(1, |s| s.chars().count() + 1);
+        let column = self
+            .text
+            .get(line_start..offset)
+            .map_or(1, |s| s.chars().count() + 1);
         (line, column)
     }
 
-    fn error(&self, span: Range<usize>, field: impl Into<String>, message: impl Into<String>) -> ModelError {
+    fn error(
+        &self,
+        span: Range<usize>,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) -> ModelError {
         let (line, column) = self.position(span.start);
         ModelError {
             line,
@@ -187,7 +200,12 @@ impl Source<'_> {
     }
 }
 
-fn unit(src: &Source<'_>, s: &Spanned<String>, field: String, angle: Option<bool>) -> Result<Unit, ModelError> {
+fn unit(
+    src: &Source<'_>,
+    s: &Spanned<String>,
+    field: String,
+    angle: Option<bool>,
+) -> Result<Unit, ModelError> {
     let Some(u) = Unit::from_symbol(s.get_ref()) else {
         return Err(src.error(
             s.span(),
@@ -197,7 +215,15 @@ fn unit(src: &Source<'_>, s: &Spanned<String>, field: String, angle: Option<bool
     };
     Ok(match angle {
         Some(want) if want != u.is_angle() => {
-            return Err(src.error(s.span(), field, format!("'{}' is not a unit of {}", u.symbol(), if want { "angle" } else { "length" })))
+            return Err(src.error(
+                s.span(),
+                field,
+                format!(
+                    "'{}' is not a unit of {}",
+                    u.symbol(),
+                    if want { "angle" } else { "length" }
+                ),
+            ))
         }
         _ => u,
     })
@@ -259,7 +285,11 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
                 let u = match &p.unit {
                     None => Unit::Metre,
                     Some(s) => Unit::from_symbol(s).ok_or_else(|| {
-                        src.error(value.span(), field.clone(), format!("unknown unit '{s}': use m, mm, rad or deg"))
+                        src.error(
+                            value.span(),
+                            field.clone(),
+                            format!("unknown unit '{s}': use m, mm, rad or deg"),
+                        )
                     })?,
                 };
                 (u.to_si(p.value), u)
@@ -320,7 +350,9 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
             (Some(ops), None) => {
                 spans.ops.push(ops.iter().map(Spanned::span).collect());
                 spans.dh.push(None);
-                transforms.push(TransformSpec::Operations(ops.iter().map(|o| o.get_ref().clone()).collect()));
+                transforms.push(TransformSpec::Operations(
+                    ops.iter().map(|o| o.get_ref().clone()).collect(),
+                ));
             }
             (None, Some(dh)) => {
                 let d = dh.get_ref();
@@ -336,7 +368,12 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
                     }
                 };
                 spans.ops.push(Vec::new());
-                spans.dh.push(Some([d.theta.span(), d.d.span(), d.a.span(), d.alpha.span()]));
+                spans.dh.push(Some([
+                    d.theta.span(),
+                    d.d.span(),
+                    d.a.span(),
+                    d.alpha.span(),
+                ]));
                 transforms.push(TransformSpec::Dh(DhRow {
                     convention,
                     theta: d.theta.get_ref().to_text(),
@@ -360,7 +397,10 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
         return Err(src.error(
             file.point.span(),
             "point",
-            format!("the point M needs 3 coordinates [x, y, z], this has {}", point_entries.len()),
+            format!(
+                "the point M needs 3 coordinates [x, y, z], this has {}",
+                point_entries.len()
+            ),
         ));
     }
     spans.point = point_entries.iter().map(Spanned::span).collect();
@@ -410,14 +450,29 @@ pub fn load(text: &str) -> Result<Chain, ModelError> {
 
 fn chain_error(src: &Source<'_>, spans: &Spans, e: &ChainError) -> ModelError {
     let (span, field) = match e.place() {
-        Place::Parameter(i) => spans.parameters.get(i).cloned().unwrap_or((0..0, "parameters".into())),
-        Place::Joint(i) => (spans.joints.get(i).cloned().unwrap_or(0..0), format!("joints[{i}]")),
+        Place::Parameter(i) => spans
+            .parameters
+            .get(i)
+            .cloned()
+            .unwrap_or((0..0, "parameters".into())),
+        Place::Joint(i) => (
+            spans.joints.get(i).cloned().unwrap_or(0..0),
+            format!("joints[{i}]"),
+        ),
         Place::Operation { transform, op } => (
-            spans.ops.get(transform).and_then(|o| o.get(op)).cloned().unwrap_or(0..0),
+            spans
+                .ops
+                .get(transform)
+                .and_then(|o| o.get(op))
+                .cloned()
+                .unwrap_or(0..0),
             format!("transforms[{transform}].ops[{op}]"),
         ),
         Place::Dh { transform, field } => {
-            let k = ["theta", "d", "a", "alpha"].iter().position(|f| *f == field).unwrap_or(0);
+            let k = ["theta", "d", "a", "alpha"]
+                .iter()
+                .position(|f| *f == field)
+                .unwrap_or(0);
             (
                 spans
                     .dh
@@ -427,7 +482,10 @@ fn chain_error(src: &Source<'_>, spans: &Spans, e: &ChainError) -> ModelError {
                 format!("transforms[{transform}].dh.{field}"),
             )
         }
-        Place::Point(c) => (spans.point.get(c).cloned().unwrap_or(0..0), format!("point[{c}]")),
+        Place::Point(c) => (
+            spans.point.get(c).cloned().unwrap_or(0..0),
+            format!("point[{c}]"),
+        ),
         Place::Time => (spans.time.clone(), "time".into()),
         Place::Chain => (spans.transforms.clone(), "transforms".into()),
     };
@@ -467,7 +525,11 @@ mod tests {
         // `ops = ["T_Z6(q1)", "T_Z1(l + l4)"]`: the second string opens at column 20 and
         // `l4` is character 10 of its text.
         assert_eq!((e.line, e.column), (10, 30));
-        assert!(e.message.starts_with("unknown symbol 'l4'"), "{}", e.message);
+        assert!(
+            e.message.starts_with("unknown symbol 'l4'"),
+            "{}",
+            e.message
+        );
     }
 
     #[test]
@@ -485,9 +547,11 @@ mod tests {
         let e = err("[time]\nt0 = 0\ndt = 0\nt1 = 1\n[[transforms]]\nops = [\"T_Z1(1)\"]\n");
         assert_eq!(e.field, "time");
         assert!(e.message.contains("dt must be positive"));
-        let e = load("chainlab = 2\nname = \"x\"\npoint = [0, 0, 0]\ntransforms = []\n").unwrap_err();
+        let e =
+            load("chainlab = 2\nname = \"x\"\npoint = [0, 0, 0]\ntransforms = []\n").unwrap_err();
         assert_eq!((e.line, e.field.as_str()), (1, "chainlab"));
-        let e = load("chainlab = 1\nname = \"x\"\npoint = [0, 0]\n[[transforms]]\nops = []\n").unwrap_err();
+        let e = load("chainlab = 1\nname = \"x\"\npoint = [0, 0]\n[[transforms]]\nops = []\n")
+            .unwrap_err();
         assert_eq!((e.line, e.field.as_str()), (3, "point"));
         let e = load("chainlab = 1\nname = = \"x\"\n").unwrap_err();
         assert_eq!(e.line, 2);

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Runs every test: formatting, clippy on both targets, native tests with doctests,
+# wasm-bindgen tests in headless Chromium, and the end-to-end test of the release page.
+# Installs what is missing first (scripts/tools.sh); on a warm machine that takes seconds.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+# shellcheck source=scripts/tools.sh
+source scripts/tools.sh
+ensure_test_tools
+
+step() { printf '\n==> %s\n' "$*" >&2; }
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+
+step "clippy (native, all targets)"
+cargo clippy --all-targets --locked -- -D warnings
+
+step "clippy (wasm32: library, page, browser tests)"
+cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --locked -- -D warnings
+
+step "native tests and doctests"
+cargo test --locked
+
+step "browser tests (wasm-bindgen-test in headless Chromium)"
+cargo test --target wasm32-unknown-unknown --test web --locked
+
+step "end-to-end: release page in headless Chromium"
+trunk build --release
+node tests/e2e/page.mjs dist
+
+step "all tests passed"
