@@ -5,3 +5,4 @@
 pub mod expr;
 pub mod kinematics;
 pub mod model;
+pub mod report;

@@ -1,1 +1,294 @@
-fn main(){}
+//! `chainlab`: the command-line tool for teachers. It lists the built-in models, prints
+//! every matrix of a chain at given times (the answer key of an exercise) and writes
+//! sampled trajectories as CSV. See `docs/cli.md`.
+//!
+//! Results go to stdout, errors to stderr as `chainlab: <message>`. Exit codes: 0 on
+//! success, 2 for usage errors and unreadable or invalid input, 1 when a result is not a
+//! finite number or the output cannot be written.
+//!
+//! clap is a native-only dependency: on wasm32 this binary is an empty `main`.
+
+#![warn(clippy::unwrap_used, clippy::expect_used)]
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli {
+    use std::fs::{self, File};
+    use std::io::{self, BufWriter, Write};
+    use std::path::{Path, PathBuf};
+    use std::process::ExitCode;
+
+    use chainlab::kinematics::{Chain, TimeGrid};
+    use chainlab::model::{self, BUILTIN};
+    use chainlab::report::{self, Report};
+    use clap::{Args, Parser, Subcommand, ValueEnum};
+
+    /// Kinematics of open kinematic chains by Brát's matrix method (Hroncová 2018).
+    ///
+    /// Prints every matrix of a chain at chosen times, for answer keys, and samples the
+    /// point M on a time grid as CSV. All values are in SI units (m, rad, s).
+    #[derive(Debug, Parser)]
+    #[command(name = "chainlab", version)]
+    struct Cli {
+        #[command(subcommand)]
+        command: Command,
+    }
+
+    /// The subcommands. Each takes its own argument struct; the model argument and the
+    /// loading, error and output helpers below are shared between them.
+    #[derive(Debug, Subcommand)]
+    enum Command {
+        /// List the built-in models with their titles.
+        Models,
+        /// Print every matrix of a chain at one or more times (an answer key).
+        ///
+        /// At each time: the joints q, q̇, q̈; each transform T_i,i+1 with its elementary
+        /// matrices; the partial products T_13, T_14, ...; T_1n; and r_nM, r_1M, v_1M, a_1M.
+        Show(ShowArgs),
+        /// Sample the joints and the point M on a time grid and write CSV.
+        ///
+        /// One row per time: t, then q, q̇, q̈ of each joint, then r_1M, v_1M, a_1M (x, y,
+        /// z), in full precision.
+        Trajectory(TrajectoryArgs),
+    }
+
+    /// Which model to read.
+    #[derive(Debug, Args)]
+    struct ModelArg {
+        /// A built-in model (see `chainlab models`) or a chain file. It is read as a
+        /// file if it contains '/', ends in .toml or names an existing file.
+        #[arg(value_name = "MODEL")]
+        model: String,
+    }
+
+    #[derive(Debug, Args)]
+    struct ShowArgs {
+        #[command(flatten)]
+        model: ModelArg,
+        /// A time in seconds; repeat for several times [default: the first time of the
+        /// model's grid].
+        #[arg(short, long = "t", value_name = "SECONDS", value_parser = finite, allow_negative_numbers = true)]
+        t: Vec<f64>,
+        /// How to print the report.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    }
+
+    /// How `show` prints.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum Format {
+        /// Aligned plain text with six decimals.
+        Table,
+        /// JSON in full precision, for programs.
+        Json,
+    }
+
+    #[derive(Debug, Args)]
+    struct TrajectoryArgs {
+        #[command(flatten)]
+        model: ModelArg,
+        /// Start time in seconds [default: the model's].
+        #[arg(long, value_name = "SECONDS", value_parser = finite, allow_negative_numbers = true)]
+        t0: Option<f64>,
+        /// Time step in seconds, positive [default: the model's].
+        #[arg(long, value_name = "SECONDS", value_parser = finite, allow_negative_numbers = true)]
+        dt: Option<f64>,
+        /// End time in seconds, included when the grid reaches it [default: the model's].
+        #[arg(long, value_name = "SECONDS", value_parser = finite, allow_negative_numbers = true)]
+        t1: Option<f64>,
+        /// Write the CSV to this file instead of stdout.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<PathBuf>,
+    }
+
+    /// Why a command failed; decides the exit code.
+    #[derive(Debug)]
+    enum Failure {
+        /// An unknown model, an unreadable or invalid file, a bad time grid: exit 2.
+        Input(String),
+        /// A result is NaN or infinite: exit 1.
+        Evaluation(String),
+        /// The output cannot be written: exit 1.
+        Output(String),
+    }
+
+    impl Failure {
+        fn code(&self) -> u8 {
+            match self {
+                Self::Input(_) => 2,
+                Self::Evaluation(_) | Self::Output(_) => 1,
+            }
+        }
+
+        fn message(&self) -> &str {
+            match self {
+                Self::Input(m) | Self::Evaluation(m) | Self::Output(m) => m,
+            }
+        }
+    }
+
+    /// Reads a number for clap, refusing NaN and infinities.
+    fn finite(s: &str) -> Result<f64, String> {
+        let x: f64 = s
+            .trim()
+            .parse()
+            .map_err(|_| format!("'{s}' is not a number"))?;
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(format!("'{s}' is not a finite number"))
+        }
+    }
+
+    fn looks_like_path(model: &str) -> bool {
+        model.contains('/')
+            || model.contains(std::path::MAIN_SEPARATOR)
+            || model.ends_with(".toml")
+            || Path::new(model).is_file()
+    }
+
+    /// Loads a built-in model by name or a chain file by path.
+    fn load_model(arg: &ModelArg) -> Result<Chain, Failure> {
+        let name = arg.model.as_str();
+        if looks_like_path(name) {
+            let text = fs::read_to_string(name)
+                .map_err(|e| Failure::Input(format!("{name}: cannot read the file: {e}")))?;
+            model::load(&text).map_err(|e| Failure::Input(format!("{name}: {e}")))
+        } else {
+            model::load_builtin(name).map_err(|e| {
+                if e.line == 0 {
+                    Failure::Input(format!("{e}; to read a chain file, give its path"))
+                } else {
+                    Failure::Input(format!("built-in model {name}: {e}"))
+                }
+            })
+        }
+    }
+
+    /// Writes `bytes` to stdout. A closed pipe (`chainlab ... | head`) is not an error.
+    fn write_stdout(bytes: &[u8]) -> Result<(), Failure> {
+        let mut out = io::stdout().lock();
+        match out.write_all(bytes).and_then(|()| out.flush()) {
+            Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
+                Err(Failure::Output(format!("cannot write to stdout: {e}")))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    fn models() -> Result<(), Failure> {
+        let width = BUILTIN.iter().map(|b| b.name.len()).max().unwrap_or(0);
+        let mut text = String::new();
+        for b in BUILTIN {
+            let spec = model::parse_spec(b.source)
+                .map_err(|e| Failure::Input(format!("built-in model {}: {e}", b.name)))?;
+            text.push_str(format!("{:<width$}  {}", b.name, spec.title).trim_end());
+            text.push('\n');
+        }
+        write_stdout(text.as_bytes())
+    }
+
+    fn show(args: &ShowArgs) -> Result<(), Failure> {
+        let chain = load_model(&args.model)?;
+        let times = if args.t.is_empty() {
+            vec![chain.grid().time(0)]
+        } else {
+            args.t.clone()
+        };
+        let report = Report::new(&chain, &times)
+            .map_err(|e| Failure::Evaluation(format!("{}: {e}", args.model.model)))?;
+        let text = match args.format {
+            Format::Table => report.to_table(),
+            Format::Json => {
+                let mut json = serde_json::to_string_pretty(&report).map_err(|e| {
+                    Failure::Output(format!("cannot write the report as JSON: {e}"))
+                })?;
+                json.push('\n');
+                json
+            }
+        };
+        write_stdout(text.as_bytes())
+    }
+
+    fn trajectory(args: &TrajectoryArgs) -> Result<(), Failure> {
+        let chain = load_model(&args.model)?;
+        let (t0, dt, t1) = chain.grid().bounds();
+        let grid = TimeGrid::new(
+            args.t0.unwrap_or(t0),
+            args.dt.unwrap_or(dt),
+            args.t1.unwrap_or(t1),
+        )
+        .map_err(|e| Failure::Input(format!("bad time grid: {e}")))?;
+        // Sample first: on failure no file is created or overwritten.
+        let trajectory = chain
+            .sample(&grid)
+            .map_err(|e| Failure::Evaluation(format!("{}: {e}", args.model.model)))?;
+        match &args.output {
+            Some(path) => {
+                let shown = path.display();
+                let file = File::create(path).map_err(|e| {
+                    Failure::Output(format!("{shown}: cannot create the file: {e}"))
+                })?;
+                let mut out = BufWriter::new(file);
+                report::write_trajectory_csv(&mut out, &chain, &trajectory)
+                    .and_then(|()| out.flush())
+                    .map_err(|e| Failure::Output(format!("{shown}: cannot write the file: {e}")))
+            }
+            None => {
+                let mut out = BufWriter::new(io::stdout().lock());
+                match report::write_trajectory_csv(&mut out, &chain, &trajectory)
+                    .and_then(|()| out.flush())
+                {
+                    Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
+                        Err(Failure::Output(format!("cannot write to stdout: {e}")))
+                    }
+                    _ => Ok(()),
+                }
+            }
+        }
+    }
+
+    /// Writes to stderr, ignoring a failure (there is nowhere left to report it).
+    fn report_error(text: &str) {
+        let _ = io::stderr().lock().write_all(text.as_bytes());
+    }
+
+    /// Parses the arguments, runs the subcommand and returns the exit code.
+    pub fn run() -> ExitCode {
+        let cli = match Cli::try_parse() {
+            Ok(cli) => cli,
+            Err(e) => {
+                if !e.use_stderr() {
+                    // --help, --version
+                    let _ = e.print();
+                    return ExitCode::SUCCESS;
+                }
+                let text = e.render().to_string();
+                match text.strip_prefix("error: ") {
+                    Some(rest) => report_error(&format!("chainlab: {rest}")),
+                    None => report_error(&text),
+                }
+                return ExitCode::from(2);
+            }
+        };
+        let result = match &cli.command {
+            Command::Models => models(),
+            Command::Show(args) => show(args),
+            Command::Trajectory(args) => trajectory(args),
+        };
+        match result {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(failure) => {
+                report_error(&format!("chainlab: {}\n", failure.message()));
+                ExitCode::from(failure.code())
+            }
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    cli::run()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}

@@ -78,7 +78,7 @@ enum Value {
 impl Value {
     fn to_text(&self) -> String {
         match self {
-            Self::Number(x) => format!("{x:?}"),
+            Self::Number(x) => format!("{x}"),
             Self::Text(s) => s.clone(),
         }
     }

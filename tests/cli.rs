@@ -1,0 +1,406 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! The `chainlab` binary, run as a teacher runs it: arguments in, stdout, stderr and the
+//! exit code out. The paper's eqs. (17) and (18) are the oracle for the numbers.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn chainlab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_chainlab"))
+        .args(args)
+        .output()
+        .expect("the chainlab binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).expect("stdout is UTF-8")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).expect("stderr is UTF-8")
+}
+
+/// Runs chainlab and asserts it succeeded with nothing on stderr.
+fn ok(args: &[&str]) -> String {
+    let o = chainlab(args);
+    assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
+    assert!(o.stderr.is_empty(), "{args:?}: {}", stderr(&o));
+    stdout(&o)
+}
+
+/// Runs chainlab and asserts it failed with `code`, nothing on stdout and one
+/// `chainlab: ` message on stderr, which it returns.
+fn fails(args: &[&str], code: i32) -> String {
+    let o = chainlab(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
+    assert!(
+        o.stdout.is_empty(),
+        "{args:?} printed to stdout: {}",
+        stdout(&o)
+    );
+    assert!(err.starts_with("chainlab: "), "{args:?}: {err}");
+    err
+}
+
+/// A fresh directory for one test, removed when the test ends.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new(test: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!("chainlab-cli-{}-{test}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        Self(dir)
+    }
+
+    fn file(&self, name: &str) -> PathBuf {
+        self.0.join(name)
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-12
+}
+
+fn vector(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .expect("a vector is an array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
+
+#[test]
+fn show_json_matches_eqs_17_and_18() {
+    let json: Value =
+        serde_json::from_str(&ok(&["show", "rtt-paper", "--t", "2", "--format", "json"])).unwrap();
+    assert_eq!(json["model"]["name"], "rtt-paper");
+    assert_eq!(json["members"], 4);
+    let s = &json["snapshots"][0];
+    assert_eq!(s["t"], 2.0);
+
+    let (d4, b, t) = (0.5, 0.3, 2.0_f64);
+    let (phi12, xi23, eta34) = (0.35 * t, 0.1 * t, 0.1 * t);
+    let (phi12_dot, xi23_dot, eta34_dot) = (0.35, 0.1, 0.1);
+    // eq. (17)
+    let r = [
+        (d4 + eta34) * phi12.cos(),
+        (d4 + eta34) * phi12.sin(),
+        b + xi23,
+        1.0,
+    ];
+    // eq. (18)
+    let v = [
+        eta34_dot * phi12.cos() - (d4 + eta34) * phi12_dot * phi12.sin(),
+        eta34_dot * phi12.sin() + (d4 + eta34) * phi12_dot * phi12.cos(),
+        xi23_dot,
+        0.0,
+    ];
+    let (r_1m, v_1m) = (vector(&s["r_1m"]), vector(&s["v_1m"]));
+    assert_eq!(r_1m.len(), 4);
+    assert_eq!(v_1m.len(), 4);
+    for c in 0..4 {
+        assert!(close(r_1m[c], r[c]), "r_1M[{c}] = {} != {}", r_1m[c], r[c]);
+        assert!(close(v_1m[c], v[c]), "v_1M[{c}] = {} != {}", v_1m[c], v[c]);
+    }
+    assert_eq!(vector(&s["r_nm"]), [0.5, 0.0, 0.3, 1.0]);
+
+    // The joints at t, and the matrices by name, row by row.
+    let joints = s["joints"].as_array().unwrap();
+    let names: Vec<&str> = joints.iter().map(|j| j["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["phi12", "xi23", "eta34"]);
+    assert!(close(joints[0]["q"].as_f64().unwrap(), phi12));
+    assert!(close(joints[0]["q_dot"].as_f64().unwrap(), phi12_dot));
+    assert_eq!(joints[1]["unit"], "m");
+    let t_12 = &s["transforms"][0];
+    assert_eq!(t_12["label"], "T_12");
+    assert_eq!(t_12["operations"][0]["text"], "T_Z6(phi12)");
+    let row0 = vector(&t_12["matrix"][0]);
+    assert!(close(row0[0], phi12.cos()) && close(row0[1], -phi12.sin()));
+    assert_eq!(s["transforms"][1]["label"], "T_23");
+    let partial: Vec<&str> = s["partial_products"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["label"].as_str().unwrap())
+        .collect();
+    assert_eq!(partial, ["T_13", "T_14"]);
+    assert_eq!(s["t_1n"]["label"], "T_14");
+    // The translation column of T_14 is eq. (16): [η34 cos φ12, η34 sin φ12, ξ23].
+    let m = &s["t_1n"]["matrix"];
+    assert!(close(m[0][3].as_f64().unwrap(), eta34 * phi12.cos()));
+    assert!(close(m[1][3].as_f64().unwrap(), eta34 * phi12.sin()));
+    assert!(close(m[2][3].as_f64().unwrap(), xi23));
+}
+
+#[test]
+fn show_several_times_gives_one_snapshot_each() {
+    let json: Value = serde_json::from_str(&ok(&[
+        "show", "rr-paper", "-t", "1.5", "--t", "30", "--t", "-1", "--format", "json",
+    ]))
+    .unwrap();
+    let times: Vec<f64> = json["snapshots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["t"].as_f64().unwrap())
+        .collect();
+    assert_eq!(times, [1.5, 30.0, -1.0]);
+}
+
+#[test]
+fn show_defaults_to_the_first_time_of_the_grid() {
+    let json: Value = serde_json::from_str(&ok(&["show", "rr-paper", "--format", "json"])).unwrap();
+    assert_eq!(json["snapshots"].as_array().unwrap().len(), 1);
+    assert_eq!(json["snapshots"][0]["t"], 1.0);
+}
+
+#[test]
+fn show_table_names_every_matrix() {
+    let table = ok(&["show", "rtt-paper", "--t", "2"]);
+    for label in [
+        "T_12",
+        "T_23",
+        "T_34",
+        "T_13",
+        "T_14",
+        "r_4M",
+        "r_1M",
+        "v_1M",
+        "a_1M",
+        "T_Z6(phi12)",
+    ] {
+        assert!(table.contains(label), "{label} missing from\n{table}");
+    }
+    assert!(table.contains("== t = 2 s =="), "{table}");
+    assert!(!table.contains("-0.000000"), "{table}");
+    // The default format is the table.
+    assert_eq!(
+        ok(&["show", "rtt-paper", "--t", "2", "--format", "table"]),
+        table
+    );
+    let r_1m = table
+        .lines()
+        .find(|l| l.trim_start().starts_with("r_1M"))
+        .unwrap();
+    let numbers: Vec<f64> = r_1m
+        .split_whitespace()
+        .skip(1)
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(numbers.len(), 4);
+    assert!(
+        (numbers[2] - 0.5).abs() < 1e-6 && numbers[3] == 1.0,
+        "{r_1m}"
+    );
+}
+
+#[test]
+fn show_reads_a_chain_file_by_path() {
+    let dir = Scratch::new("path");
+    let path = dir.file("slide.toml");
+    std::fs::write(
+        &path,
+        "chainlab = 1\nname = \"slide\"\npoint = [0, 0, 0]\n[[joints]]\nname = \"x\"\nunit = \"m\"\nmotion = { law = \"linear\", omega = 2 }\n[[transforms]]\nops = [\"T_Z1(x)\"]\n",
+    )
+    .unwrap();
+    let json: Value = serde_json::from_str(&ok(&[
+        "show",
+        path.to_str().unwrap(),
+        "--t",
+        "3",
+        "--format",
+        "json",
+    ]))
+    .unwrap();
+    assert_eq!(json["model"]["name"], "slide");
+    assert_eq!(vector(&json["snapshots"][0]["r_1m"]), [6.0, 0.0, 0.0, 1.0]);
+    assert_eq!(vector(&json["snapshots"][0]["v_1m"]), [2.0, 0.0, 0.0, 0.0]);
+    // A single transform is the whole chain.
+    assert_eq!(json["snapshots"][0]["t_1n"]["label"], "T_12");
+}
+
+#[test]
+fn models_lists_every_builtin_with_its_title() {
+    let list = ok(&["models"]);
+    let lines: Vec<&str> = list.lines().collect();
+    assert_eq!(lines.len(), chainlab::model::BUILTIN.len());
+    for (line, b) in lines.iter().zip(chainlab::model::BUILTIN) {
+        assert_eq!(line.split_whitespace().next(), Some(b.name));
+    }
+    assert!(list.contains("R-T-T manipulator"), "{list}");
+}
+
+#[test]
+fn trajectory_of_rr_paper_has_29001_rows_ending_at_30() {
+    let csv = ok(&["trajectory", "rr-paper"]);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "t,phi2,phi2_dot,phi2_ddot,phi3,phi3_dot,phi3_ddot,x1M,y1M,z1M,vx1M,vy1M,vz1M,ax1M,ay1M,az1M"
+    );
+    assert_eq!(lines.len(), 29_001 + 1);
+    let first: Vec<f64> = lines[1].split(',').map(|x| x.parse().unwrap()).collect();
+    let last: Vec<f64> = lines[29_001]
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(first[0], 1.0);
+    assert_eq!(last[0], 30.0);
+    assert_eq!(last.len(), 16);
+    // As written, eq. (5) puts M on a circle of radius l2 + l3 at the angle φ2 + φ3.
+    let angle = 0.35 * 30.0 * 2.0_f64;
+    assert!(close(last[7], 0.7 * angle.cos()) && close(last[8], 0.7 * angle.sin()));
+}
+
+#[test]
+fn trajectory_writes_a_file_on_a_given_grid() {
+    let dir = Scratch::new("grid");
+    let path = dir.file("out.csv");
+    let out = ok(&[
+        "trajectory",
+        "rtt-paper",
+        "--t0",
+        "0",
+        "--dt",
+        "0.5",
+        "--t1",
+        "2",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert!(out.is_empty());
+    let csv = std::fs::read_to_string(&path).unwrap();
+    let times: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(times, ["0", "0.5", "1", "1.5", "2"]);
+    // Only some bounds given: the others are the model's (1:0.001:30).
+    let csv = ok(&["trajectory", "rtt-paper", "--dt", "1"]);
+    assert_eq!(csv.lines().count(), 30 + 1);
+    assert!(csv.lines().nth(1).unwrap().starts_with("1,"));
+}
+
+#[test]
+fn an_invalid_file_names_line_and_column() {
+    let dir = Scratch::new("invalid");
+    let path = dir.file("x.toml");
+    std::fs::write(
+        &path,
+        "chainlab = 1\nname = \"x\"\npoint = [0, 0, 0]\n[[transforms]]\nops = [\"T_Z6(q9)\"]\n",
+    )
+    .unwrap();
+    let shown = path.to_str().unwrap();
+    let err = fails(&["show", shown], 2);
+    assert!(
+        err.starts_with(&format!(
+            "chainlab: {shown}: line 5, column 14 (transforms[0].ops[0]): unknown symbol 'q9'"
+        )),
+        "{err}"
+    );
+    let err = fails(&["trajectory", shown], 2);
+    assert!(err.contains("line 5, column"), "{err}");
+}
+
+#[test]
+fn an_unreadable_file_is_an_input_error() {
+    let dir = Scratch::new("unreadable");
+    let missing = dir.file("nothing-here.toml");
+    let err = fails(&["show", missing.to_str().unwrap()], 2);
+    assert!(
+        err.contains("nothing-here.toml: cannot read the file"),
+        "{err}"
+    );
+    let err = fails(&["show", dir.file("").to_str().unwrap()], 2);
+    assert!(err.contains("cannot read the file"), "{err}");
+}
+
+#[test]
+fn an_unknown_model_lists_the_builtins() {
+    let err = fails(&["show", "no-such-arm"], 2);
+    assert!(err.contains("no-such-arm"), "{err}");
+    for b in chainlab::model::BUILTIN {
+        assert!(err.contains(b.name), "{} missing from {err}", b.name);
+    }
+}
+
+#[test]
+fn bad_grids_are_input_errors() {
+    let err = fails(&["trajectory", "rr-paper", "--dt", "0"], 2);
+    assert!(err.contains("dt must be positive"), "{err}");
+    let err = fails(&["trajectory", "rr-paper", "--t0", "40"], 2);
+    assert!(err.contains("before the start"), "{err}");
+    let err = fails(&["trajectory", "rr-paper", "--dt", "1e-12"], 2);
+    assert!(err.contains("samples"), "{err}");
+    fails(&["trajectory", "rr-paper", "--dt", "inf"], 2);
+    fails(&["show", "rr-paper", "--t", "NaN"], 2);
+}
+
+#[test]
+fn a_result_that_is_not_finite_exits_1() {
+    let dir = Scratch::new("nan");
+    let path = dir.file("sqrt.toml");
+    std::fs::write(
+        &path,
+        "chainlab = 1\nname = \"sqrt\"\npoint = [\"sqrt(0 - t)\", 0, 0]\n[[transforms]]\nops = [\"T_Z1(0)\"]\n",
+    )
+    .unwrap();
+    let shown = path.to_str().unwrap();
+    let err = fails(&["show", shown, "--t", "1"], 1);
+    assert!(err.contains("at t = 1"), "{err}");
+    let out = dir.file("never.csv");
+    fails(
+        &[
+            "trajectory",
+            shown,
+            "--t0",
+            "1",
+            "--dt",
+            "1",
+            "--t1",
+            "2",
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        1,
+    );
+    assert!(!out.exists(), "no file is written when sampling fails");
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    let err = fails(&["show"], 2);
+    assert!(err.contains("MODEL"), "{err}");
+    fails(&["show", "rr-paper", "--format", "xml"], 2);
+    fails(&["frobnicate"], 2);
+    fails(&["show", "rr-paper", "--t", "two"], 2);
+    let o = chainlab(&[]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn help_and_version_work() {
+    let help = ok(&["--help"]);
+    for word in ["models", "show", "trajectory"] {
+        assert!(help.contains(word), "{help}");
+    }
+    let show = ok(&["show", "--help"]);
+    assert!(show.contains("--format") && show.contains("--t"), "{show}");
+    let trajectory = ok(&["trajectory", "--help"]);
+    for option in ["--t0", "--dt", "--t1", "--output"] {
+        assert!(trajectory.contains(option), "{trajectory}");
+    }
+    assert!(ok(&["--version"]).starts_with("chainlab "));
+}
