@@ -6,3 +6,5 @@ pub mod expr;
 pub mod kinematics;
 pub mod model;
 pub mod report;
+#[cfg(target_arch = "wasm32")]
+pub mod ui;

@@ -1,1 +1,16 @@
-fn main(){}
+//! The web page's entry point: installs the panic hook and mounts [`chainlab::ui::App`].
+//! Built for wasm32 by Trunk (see `www/index.html` and `Trunk.toml`).
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    console_error_panic_hook::set_once();
+    leptos::mount::mount_to_body(chainlab::ui::App);
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() {
+    println!(
+        "chainlab-web is the web page: build it with `trunk build --release` (output in dist/) \
+         or serve it with `trunk serve`; the command-line tool is `chainlab`"
+    );
+}

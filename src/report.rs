@@ -528,8 +528,7 @@ fn push_vector(line: &mut String, v: DVec3) {
 /// `-0` written as `0`.
 ///
 /// # Errors
-/// An error from `out`, or [`io::ErrorKind::InvalidInput`] if the trajectory has a
-/// different number of joints than the chain.
+/// An error from `out`.
 ///
 /// # Examples
 /// ```
@@ -548,23 +547,12 @@ pub fn write_trajectory_csv<W: io::Write>(
     chain: &Chain,
     trajectory: &Trajectory,
 ) -> io::Result<()> {
-    if trajectory.q.len() != chain.joints().len() {
-        return Err(io::Error::new(
-            io::ErrorKind::InvalidInput,
-            format!(
-                "the trajectory has {} joints, the chain {}",
-                trajectory.q.len(),
-                chain.joints().len()
-            ),
-        ));
-    }
     writeln!(out, "{}", csv_header(chain))?;
     let mut line = String::new();
     for (k, &t) in trajectory.t.iter().enumerate() {
         line.clear();
         line.push_str(&unsigned_zero(t).to_string());
-        for q in &trajectory.q {
-            let q = q.get(k).copied().unwrap_or_default();
+        for q in chain.joint_positions(t) {
             for x in [q.value, q.d1, q.d2] {
                 push_number(&mut line, x);
             }
@@ -581,8 +569,7 @@ pub fn write_trajectory_csv<W: io::Write>(
 /// [`write_trajectory_csv`] into a string.
 ///
 /// # Errors
-/// [`io::ErrorKind::InvalidInput`] if the trajectory has a different number of joints
-/// than the chain.
+/// Never in practice (writing to memory); the type is that of [`write_trajectory_csv`].
 pub fn trajectory_csv(chain: &Chain, trajectory: &Trajectory) -> io::Result<String> {
     let mut out = Vec::new();
     write_trajectory_csv(&mut out, chain, trajectory)?;

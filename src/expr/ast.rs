@@ -26,7 +26,12 @@ pub enum Expr {
         column: usize,
     },
     /// Unary minus.
-    Neg(Box<Expr>),
+    Neg {
+        /// The negated expression.
+        arg: Box<Expr>,
+        /// Column of the minus sign.
+        column: usize,
+    },
     /// A binary operation.
     Binary(BinaryOp, Box<Expr>, Box<Expr>),
     /// A call of one of the known functions.
@@ -101,8 +106,8 @@ impl Expr {
             Self::Number { column, .. }
             | Self::Pi { column }
             | Self::Symbol { column, .. }
-            | Self::Call { column, .. } => *column,
-            Self::Neg(e) => e.column().saturating_sub(1).max(1),
+            | Self::Call { column, .. }
+            | Self::Neg { column, .. } => *column,
             Self::Binary(_, a, _) => a.column(),
         }
     }
@@ -113,11 +118,10 @@ impl Expr {
             Self::Number { column, .. } | Self::Pi { column } | Self::Symbol { column, .. } => {
                 *column += by
             }
-            Self::Call { column, arg, .. } => {
+            Self::Call { column, arg, .. } | Self::Neg { column, arg } => {
                 *column += by;
                 arg.shift_columns(by);
             }
-            Self::Neg(e) => e.shift_columns(by),
             Self::Binary(_, a, b) => {
                 a.shift_columns(by);
                 b.shift_columns(by);
@@ -137,7 +141,7 @@ impl Expr {
         match self {
             Self::Number { .. } | Self::Pi { .. } => {}
             Self::Symbol { name, column } => out.push((name, *column)),
-            Self::Neg(e) | Self::Call { arg: e, .. } => e.collect_symbols(out),
+            Self::Neg { arg: e, .. } | Self::Call { arg: e, .. } => e.collect_symbols(out),
             Self::Binary(_, a, b) => {
                 a.collect_symbols(out);
                 b.collect_symbols(out);
@@ -148,7 +152,7 @@ impl Expr {
     fn precedence(&self) -> u8 {
         match self {
             Self::Binary(BinaryOp::Add | BinaryOp::Sub, ..) => 1,
-            Self::Neg(_) => 2,
+            Self::Neg { .. } => 2,
             Self::Binary(BinaryOp::Mul | BinaryOp::Div, ..) => 3,
             Self::Binary(BinaryOp::Pow, ..) => 4,
             _ => 5,
@@ -164,7 +168,7 @@ impl fmt::Display for Expr {
             Self::Number { text, .. } => f.write_str(text),
             Self::Pi { .. } => f.write_str("pi"),
             Self::Symbol { name, .. } => f.write_str(name),
-            Self::Neg(e) => {
+            Self::Neg { arg: e, .. } => {
                 if e.precedence() <= 3 {
                     write!(f, "-({e})")
                 } else {
@@ -175,7 +179,7 @@ impl fmt::Display for Expr {
             Self::Binary(op, a, b) => {
                 let p = self.precedence();
                 let (sym, left_paren, right_paren) = match op {
-                    BinaryOp::Add => ("+", a.precedence() < p, b.precedence() < p),
+                    BinaryOp::Add => ("+", a.precedence() < p, b.precedence() <= p),
                     BinaryOp::Sub => (" - ", a.precedence() < p, b.precedence() <= p),
                     BinaryOp::Mul => ("*", a.precedence() < p, b.precedence() <= p),
                     BinaryOp::Div => ("/", a.precedence() < p, b.precedence() <= p),

@@ -9,4 +9,4 @@ mod ast;
 mod parse;
 
 pub use ast::{BinaryOp, Expr, Function};
-pub use parse::{parse, ParseError};
+pub use parse::{parse, ParseError, MAX_OPERATORS};

@@ -22,6 +22,10 @@ impl std::error::Error for ParseError {}
 /// Deeper nesting than this is refused rather than risking the stack.
 const MAX_DEPTH: usize = 200;
 
+/// More operators than this are refused: a long flat sum is as deep a tree as deep
+/// nesting, and everything that walks the tree recurses.
+pub const MAX_OPERATORS: usize = 1000;
+
 /// Parses `text` into an expression.
 ///
 /// Grammar, loosest first: `+ -`, then `* /`, then unary `-`/`+`, then `^`
@@ -42,6 +46,16 @@ const MAX_DEPTH: usize = 200;
 /// ```
 pub fn parse(text: &str) -> Result<Expr, ParseError> {
     let tokens = tokenize(text)?;
+    let operators = tokens
+        .iter()
+        .filter(|t| matches!(t.kind, TokenKind::Op(_)))
+        .count();
+    if operators > MAX_OPERATORS {
+        return Err(ParseError {
+            column: 1,
+            message: format!("expression too long: {operators} operators, at most {MAX_OPERATORS}"),
+        });
+    }
     let mut parser = Parser {
         tokens,
         pos: 0,
@@ -245,7 +259,10 @@ impl Parser {
                 let inner = self.operand_after(op, Self::unary)?;
                 self.depth -= 1;
                 Ok(if op == '-' {
-                    Expr::Neg(Box::new(inner))
+                    Expr::Neg {
+                        arg: Box::new(inner),
+                        column,
+                    }
                 } else {
                     inner
                 })
@@ -396,6 +413,7 @@ mod tests {
     fn precedence_and_round_trip() {
         for (text, shown) in [
             ("a+b*c", "a + b*c"),
+            ("1+(a+b)", "1 + (a + b)"),
             ("(a+b)*c", "(a + b)*c"),
             ("-x^2", "-x^2"),
             ("(-x)^2", "(-x)^2"),
@@ -444,7 +462,7 @@ mod tests {
     fn deep_nesting_is_an_error_not_a_crash() {
         let deep = format!("{}1{}", "(".repeat(10_000), ")".repeat(10_000));
         assert_eq!(err(&deep).1, "expression nested too deeply");
-        let minus = "-".repeat(10_000) + "1";
+        let minus = "-".repeat(500) + "1";
         assert_eq!(err(&minus).1, "expression nested too deeply");
     }
 }

@@ -8,7 +8,7 @@ use glam::{DMat4, DVec3, DVec4};
 
 use super::dh::{expansion, DhRow};
 use super::elementary::{parse_operation, Elementary};
-use super::grid::TimeGrid;
+use super::grid::{GridError, TimeGrid};
 use super::jet::Jet;
 use super::matjet::{MatJet, PointJet};
 use super::motion::MotionLaw;
@@ -159,6 +159,8 @@ pub enum ChainError {
         /// where
         place: Place,
     },
+    /// The time grid cannot be made.
+    Grid(GridError),
     /// The chain has no transforms.
     NoTransforms,
 }
@@ -173,6 +175,7 @@ impl ChainError {
             | Self::DuplicateName { place, .. }
             | Self::BadName { place, .. }
             | Self::NotFinite { place } => place.clone(),
+            Self::Grid(_) => Place::Time,
             Self::NoTransforms => Place::Chain,
         }
     }
@@ -205,6 +208,7 @@ impl ChainError {
                 format!("'{name}' cannot be used as a name: {reason}")
             }
             Self::NotFinite { .. } => "the value must be a finite number".into(),
+            Self::Grid(e) => e.to_string(),
             Self::NoTransforms => "the chain needs at least one transform T_12".into(),
         }
     }
@@ -283,7 +287,7 @@ pub struct Transform {
 
 /// An elementary matrix prepared for the fast path.
 #[derive(Debug, Clone, PartialEq)]
-enum Applied {
+pub(super) enum Applied {
     /// A constant argument, with its sine and cosine computed once.
     Fixed {
         kind: Elementary,
@@ -423,8 +427,7 @@ impl Chain {
             return Err(ChainError::NoTransforms);
         }
         let (t0, dt, t1) = spec.time;
-        let grid =
-            TimeGrid::new(t0, dt, t1).map_err(|_| ChainError::NotFinite { place: Place::Time })?;
+        let grid = TimeGrid::new(t0, dt, t1).map_err(ChainError::Grid)?;
         let mut known: Vec<String> = names.keys().cloned().collect();
         known.sort();
         let compile = |expr: &Expr, place: Place| -> Result<Program, ChainError> {
@@ -593,7 +596,7 @@ impl Chain {
         }
     }
 
-    fn point_jet(&self, joints: &[Jet], t: f64, stack: &mut Vec<Jet>) -> PointJet {
+    pub(super) fn point_jet(&self, joints: &[Jet], t: f64, stack: &mut Vec<Jet>) -> PointJet {
         let [x, y, z] = self.point.each_ref().map(|p| p.eval(joints, t, stack));
         PointJet {
             r: DVec3::new(x.value, y.value, z.value),
@@ -631,41 +634,12 @@ impl Chain {
         Ok(out)
     }
 
-    /// Like [`sample`](Self::sample), reusing the buffers of `out` (what a slider that
-    /// re-samples on every move wants).
-    ///
-    /// # Errors
-    /// [`NotFiniteError`] at the first time where a result is NaN or infinite; `out` then
-    /// holds the samples before it.
-    pub fn sample_into(&self, grid: &TimeGrid, out: &mut Trajectory) -> Result<(), NotFiniteError> {
-        let n = grid.len();
-        let nj = self.spec.joints.len();
-        out.t.resize(n, 0.0);
-        out.q.resize_with(nj, Vec::new);
-        for col in &mut out.q {
-            col.resize(n, Jet::default());
-        }
-        out.r.resize(n, DVec3::ZERO);
-        out.v.resize(n, DVec3::ZERO);
-        out.a.resize(n, DVec3::ZERO);
-        let mut joints = Vec::with_capacity(nj);
-        let mut stack = Vec::new();
-        for k in 0..n {
-            let t = grid.time(k);
-            let p = self.point_at(t, &mut joints, &mut stack);
-            if !(p.r + p.v + p.a).is_finite() {
-                out.truncate(k);
-                return Err(NotFiniteError { t });
-            }
-            out.t[k] = t;
-            for (col, q) in out.q.iter_mut().zip(&joints) {
-                col[k] = *q;
-            }
-            out.r[k] = p.r;
-            out.v[k] = p.v;
-            out.a[k] = p.a;
-        }
-        Ok(())
+    pub(super) fn point_fixed(&self) -> Option<PointJet> {
+        self.point_fixed
+    }
+
+    pub(super) fn applied(&self) -> &[Applied] {
+        &self.applied
     }
 }
 
@@ -738,10 +712,8 @@ impl Kinematics {
 /// A sampled trajectory of M: one entry per time of the grid.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Trajectory {
-    /// times
+    /// times (the joint coordinates at them are [`Chain::joint_positions`])
     pub t: Vec<f64>,
-    /// q, q̇, q̈ of each joint: `q[joint][sample]`
-    pub q: Vec<Vec<Jet>>,
     /// r_1M
     pub r: Vec<DVec3>,
     /// v_1M
@@ -763,11 +735,8 @@ impl Trajectory {
         self.t.is_empty()
     }
 
-    fn truncate(&mut self, n: usize) {
+    pub(super) fn truncate(&mut self, n: usize) {
         self.t.truncate(n);
-        for col in &mut self.q {
-            col.truncate(n);
-        }
         self.r.truncate(n);
         self.v.truncate(n);
         self.a.truncate(n);

@@ -9,6 +9,7 @@ mod jet;
 mod matjet;
 mod motion;
 mod program;
+mod sampler;
 mod trig;
 mod units;
 

@@ -53,6 +53,14 @@ impl Program {
         Ok(Self { code })
     }
 
+    /// The joint's index when the program is that joint coordinate alone.
+    pub fn as_joint(&self) -> Option<usize> {
+        match self.code.as_slice() {
+            [Instr::Joint(j)] => Some(*j),
+            _ => None,
+        }
+    }
+
     /// Whether the value cannot change with time.
     pub fn is_constant(&self) -> bool {
         !self
@@ -137,7 +145,7 @@ fn emit<'a>(
                 })
             }
         }),
-        Expr::Neg(e) => {
+        Expr::Neg { arg: e, .. } => {
             emit(e, names, code)?;
             push_folded(code, Instr::Neg, 1);
         }

@@ -21,6 +21,28 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= LIMIT {
         return x.sin_cos();
     }
+    kernel(x)
+}
+
+/// `sin_cos` of every element of `x` into `s` and `c` (the first `x.len()` of them).
+/// Branch-free inside the loop so that the compiler can vectorise it.
+pub fn sin_cos_slice(x: &[f64], s: &mut [f64], c: &mut [f64]) {
+    let n = x.len().min(s.len()).min(c.len());
+    let (x, s, c) = (&x[..n], &mut s[..n], &mut c[..n]);
+    if x.iter().all(|v| v.abs() < LIMIT) {
+        for k in 0..n {
+            (s[k], c[k]) = kernel(x[k]);
+        }
+    } else {
+        for k in 0..n {
+            (s[k], c[k]) = sin_cos(x[k]);
+        }
+    }
+}
+
+/// sin and cos for |x| < `LIMIT`.
+#[inline(always)]
+fn kernel(x: f64) -> (f64, f64) {
     // Round to nearest by truncating after adding ±0.5 (no libm call for `round`).
     #[allow(clippy::cast_possible_truncation)] // ok: |x| < LIMIT
     let ki = (x * (1.0 / FRAC_PI_2) + 0.5_f64.copysign(x)) as i64;
@@ -30,14 +52,14 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let r2 = r * r;
     // Taylor series on |r| ≤ π/4; the first omitted terms are below 5e-17 (sin) and
     // 2e-18 (cos), within the half-ulp of the results.
-    let s = r + r * r2 * poly(r2, &SIN);
-    let c = 1.0 - 0.5 * r2 + r2 * r2 * poly(r2, &COS);
-    match ki & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    let sr = r + r * r2 * poly(r2, &SIN);
+    let cr = 1.0 - 0.5 * r2 + r2 * r2 * poly(r2, &COS);
+    // Quadrant q = k mod 4: sin x = (sr, cr, −sr, −cr)[q], cos x = (cr, −sr, −cr, sr)[q].
+    let odd = ki & 1 != 0;
+    let (a, b) = if odd { (cr, sr) } else { (sr, cr) };
+    let sin = if ki & 2 != 0 { -a } else { a };
+    let cos = if (ki + 1) & 2 != 0 { -b } else { b };
+    (sin, cos)
 }
 
 /// Coefficients of r^3, r^5, ... divided by r^3: (−1)^n / (2n+1)!.
@@ -110,6 +132,25 @@ mod tests {
             x *= 1.003;
         }
         assert!(worst <= 2.5e-16, "worst absolute difference {worst}");
+    }
+
+    #[test]
+    fn slice_version_equals_scalar() {
+        let x: Vec<f64> = (0..300)
+            .map(|k| (f64::from(k) - 150.0) * 0.37)
+            .chain([1e7, f64::NAN])
+            .collect();
+        let (mut s, mut c) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        sin_cos_slice(&x, &mut s, &mut c);
+        for k in 0..x.len() {
+            let (es, ec) = sin_cos(x[k]);
+            assert!(
+                s[k].to_bits() == es.to_bits() && c[k].to_bits() == ec.to_bits(),
+                "{}",
+                x[k]
+            );
+        }
+        sin_cos_slice(&x[..10], &mut s, &mut c);
     }
 
     #[test]

@@ -1,0 +1,315 @@
+//! The trajectory sampler: r_1M, v_1M and a_1M over a whole time grid.
+//!
+//! Samples are processed in blocks, one elementary matrix at a time over the whole block
+//! (structure of arrays), so that a translation touches one coordinate and a rotation two,
+//! and the inner loops are free of branches the compiler cannot vectorise. The numbers
+//! are those of [`Elementary::apply`] applied sample by sample (tested).
+
+// The loops index several arrays in step (structure of arrays): iterators would hide that.
+#![allow(clippy::needless_range_loop)]
+
+use glam::DVec3;
+
+use super::chain::{Applied, Chain, NotFiniteError, Trajectory};
+use super::elementary::{Axis, Elementary};
+use super::grid::TimeGrid;
+use super::jet::Jet;
+use super::motion::MotionLaw;
+use super::trig::sin_cos_slice;
+
+const BLOCK: usize = 128;
+
+/// Values, first and second derivatives of one quantity over a block.
+#[derive(Clone)]
+struct Lanes {
+    value: [f64; BLOCK],
+    d1: [f64; BLOCK],
+    d2: [f64; BLOCK],
+}
+
+impl Lanes {
+    const ZERO: Self = Self {
+        value: [0.0; BLOCK],
+        d1: [0.0; BLOCK],
+        d2: [0.0; BLOCK],
+    };
+}
+
+/// The point over a block: `p[axis]` holds r, v and a of that coordinate.
+struct Point {
+    p: [Lanes; 3],
+}
+
+impl Point {
+    /// The two coordinates (u, w) of the plane a rotation about `axis` turns, ordered so
+    /// that (u, w, axis) is right-handed.
+    fn plane(&mut self, axis: Axis) -> (&mut Lanes, &mut Lanes) {
+        let [x, y, z] = &mut self.p;
+        match axis {
+            Axis::X => (y, z),
+            Axis::Y => (z, x),
+            Axis::Z => (x, y),
+        }
+    }
+}
+
+/// Reusable scratch space.
+pub(super) struct Scratch {
+    joints: Vec<Lanes>,
+    arg: Lanes,
+    sin: [f64; BLOCK],
+    cos: [f64; BLOCK],
+    point: Point,
+    jets: Vec<Jet>,
+    stack: Vec<Jet>,
+}
+
+impl Scratch {
+    fn new(joints: usize) -> Box<Self> {
+        Box::new(Self {
+            joints: vec![Lanes::ZERO; joints],
+            arg: Lanes::ZERO,
+            sin: [0.0; BLOCK],
+            cos: [0.0; BLOCK],
+            point: Point {
+                p: [Lanes::ZERO, Lanes::ZERO, Lanes::ZERO],
+            },
+            jets: Vec::new(),
+            stack: Vec::new(),
+        })
+    }
+}
+
+fn motion(law: &MotionLaw, t: &[f64], out: &mut Lanes) {
+    let n = t.len();
+    match *law {
+        MotionLaw::Linear { q0, omega } => {
+            for k in 0..n {
+                out.value[k] = q0 + omega * t[k];
+            }
+            out.d1[..n].fill(omega);
+            out.d2[..n].fill(0.0);
+        }
+        _ => {
+            for k in 0..n {
+                let j = law.at(t[k]);
+                (out.value[k], out.d1[k], out.d2[k]) = (j.value, j.d1, j.d2);
+            }
+        }
+    }
+}
+
+/// Translation along an axis by the argument lanes `x` (n samples).
+fn translate(coord: &mut Lanes, x: &Lanes, n: usize) {
+    for k in 0..n {
+        coord.value[k] += x.value[k];
+        coord.d1[k] += x.d1[k];
+        coord.d2[k] += x.d2[k];
+    }
+}
+
+/// Rotation in the (u, w) plane by the argument lanes `x`, with sin and cos given.
+/// r = R p; ṙ = R (ṗ + θ̇ K p); r̈ = R (p̈ + 2θ̇ K ṗ + θ̈ K p − θ̇² p), K (u, w) = (−w, u).
+fn rotate(u: &mut Lanes, w: &mut Lanes, x: &Lanes, sin: &[f64], cos: &[f64], n: usize) {
+    for k in 0..n {
+        let (s, c) = (sin[k], cos[k]);
+        let (w1, w2) = (x.d1[k], x.d2[k]);
+        let (pu, pw) = (u.value[k], w.value[k]);
+        let (vu, vw) = (u.d1[k], w.d1[k]);
+        let (au, aw) = (u.d2[k], w.d2[k]);
+        let (vu2, vw2) = (vu - w1 * pw, vw + w1 * pu);
+        let au2 = au - 2.0 * w1 * vw - w2 * pw - w1 * w1 * pu;
+        let aw2 = aw + 2.0 * w1 * vu + w2 * pu - w1 * w1 * pw;
+        u.value[k] = c * pu - s * pw;
+        w.value[k] = s * pu + c * pw;
+        u.d1[k] = c * vu2 - s * vw2;
+        w.d1[k] = s * vu2 + c * vw2;
+        u.d2[k] = c * au2 - s * aw2;
+        w.d2[k] = s * au2 + c * aw2;
+    }
+}
+
+fn apply(
+    kind: Elementary,
+    x: &Lanes,
+    sin: &mut [f64; BLOCK],
+    cos: &mut [f64; BLOCK],
+    point: &mut Point,
+    n: usize,
+) {
+    if kind.is_rotation() {
+        sin_cos_slice(&x.value[..n], sin, cos);
+        let (u, w) = point.plane(kind.axis());
+        rotate(u, w, x, sin, cos, n);
+    } else {
+        translate(&mut point.p[axis_index(kind.axis())], x, n);
+    }
+}
+
+fn axis_index(axis: Axis) -> usize {
+    match axis {
+        Axis::X => 0,
+        Axis::Y => 1,
+        Axis::Z => 2,
+    }
+}
+
+impl Chain {
+    fn sample_block(&self, t: &[f64], s: &mut Scratch) {
+        let n = t.len();
+        for (law, lanes) in self.spec().joints.iter().zip(&mut s.joints) {
+            motion(&law.motion, t, lanes);
+        }
+        // The point in the last member's frame.
+        for k in 0..n {
+            let p = match self.point_fixed() {
+                Some(p) => p,
+                None => {
+                    s.jets.clear();
+                    s.jets.extend(
+                        s.joints
+                            .iter()
+                            .map(|l| Jet::new(l.value[k], l.d1[k], l.d2[k])),
+                    );
+                    self.point_jet(&s.jets, t[k], &mut s.stack)
+                }
+            };
+            for (axis, lanes) in s.point.p.iter_mut().enumerate() {
+                (lanes.value[k], lanes.d1[k], lanes.d2[k]) = (p.r[axis], p.v[axis], p.a[axis]);
+            }
+        }
+        for op in self.applied() {
+            match op {
+                Applied::Fixed { kind, arg, sin_cos } => {
+                    s.arg.value[..n].fill(arg.value);
+                    s.arg.d1[..n].fill(0.0);
+                    s.arg.d2[..n].fill(0.0);
+                    if kind.is_rotation() {
+                        s.sin[..n].fill(sin_cos.0);
+                        s.cos[..n].fill(sin_cos.1);
+                        let (u, w) = s.point.plane(kind.axis());
+                        rotate(u, w, &s.arg, &s.sin, &s.cos, n);
+                    } else {
+                        translate(&mut s.point.p[axis_index(kind.axis())], &s.arg, n);
+                    }
+                }
+                Applied::Moving { kind, program } => {
+                    if let Some(j) = program.as_joint() {
+                        let x = &s.joints[j];
+                        apply(*kind, x, &mut s.sin, &mut s.cos, &mut s.point, n);
+                    } else {
+                        for k in 0..n {
+                            s.jets.clear();
+                            s.jets.extend(
+                                s.joints
+                                    .iter()
+                                    .map(|l| Jet::new(l.value[k], l.d1[k], l.d2[k])),
+                            );
+                            let x = program.eval(&s.jets, t[k], &mut s.stack);
+                            (s.arg.value[k], s.arg.d1[k], s.arg.d2[k]) = (x.value, x.d1, x.d2);
+                        }
+                        apply(*kind, &s.arg, &mut s.sin, &mut s.cos, &mut s.point, n);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Like [`sample`](Self::sample), reusing the buffers of `out` (what a slider that
+    /// re-samples on every move wants).
+    ///
+    /// # Errors
+    /// [`NotFiniteError`] at the first time where a result is NaN or infinite; `out` then
+    /// holds the samples before it.
+    pub fn sample_into(&self, grid: &TimeGrid, out: &mut Trajectory) -> Result<(), NotFiniteError> {
+        let total = grid.len();
+        out.t.resize(total, 0.0);
+        out.r.resize(total, DVec3::ZERO);
+        out.v.resize(total, DVec3::ZERO);
+        out.a.resize(total, DVec3::ZERO);
+        let mut s = Scratch::new(self.spec().joints.len());
+        let mut times = [0.0; BLOCK];
+        let mut start = 0;
+        while start < total {
+            let n = BLOCK.min(total - start);
+            for (k, t) in times[..n].iter_mut().enumerate() {
+                *t = grid.time(start + k);
+            }
+            self.sample_block(&times[..n], &mut s);
+            let [x, y, z] = &s.point.p;
+            for k in 0..n {
+                let i = start + k;
+                out.t[i] = times[k];
+                out.r[i] = DVec3::new(x.value[k], y.value[k], z.value[k]);
+                out.v[i] = DVec3::new(x.d1[k], y.d1[k], z.d1[k]);
+                out.a[i] = DVec3::new(x.d2[k], y.d2[k], z.d2[k]);
+            }
+            let bad = (0..n)
+                .find(|&k| !(out.r[start + k] + out.v[start + k] + out.a[start + k]).is_finite());
+            if let Some(k) = bad {
+                out.truncate(start + k);
+                return Err(NotFiniteError { t: times[k] });
+            }
+            start += n;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{load, BUILTIN};
+
+    fn assert_matches_point_by_point(chain: &Chain, grid: &TimeGrid) {
+        let traj = chain.sample(grid).unwrap();
+        assert_eq!(traj.len(), grid.len());
+        let (mut joints, mut stack) = (Vec::new(), Vec::new());
+        for k in 0..grid.len() {
+            let p = chain.point_at(grid.time(k), &mut joints, &mut stack);
+            assert_eq!(traj.t[k], grid.time(k));
+            for (a, b) in [(traj.r[k], p.r), (traj.v[k], p.v), (traj.a[k], p.a)] {
+                assert!(
+                    a.abs_diff_eq(b, 1e-12 * (1.0 + b.length())),
+                    "{} t={}: {a} vs {b}",
+                    chain.spec().name,
+                    grid.time(k)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn blocks_equal_the_sample_by_sample_path() {
+        for b in BUILTIN {
+            let chain = load(b.source).unwrap();
+            // 301 samples: two full blocks and a partial one.
+            assert_matches_point_by_point(&chain, &TimeGrid::new(-1.0, 0.05, 14.0).unwrap());
+        }
+    }
+
+    #[test]
+    fn general_arguments_and_a_moving_point() {
+        let chain = load(
+            "chainlab = 1\nname = \"x\"\npoint = [\"0.1*t\", \"sin(q)\", \"l\"]\n[parameters]\nl = 0.2\n\
+             [[joints]]\nname = \"q\"\nmotion = { law = \"quadratic\", q0 = 0.1, omega = 0.2, epsilon = 0.3 }\n\
+             [[transforms]]\nops = [\"Rx(q^2/2 - pi/4)\", \"Ty(l*q)\", \"Ry(-q)\", \"Tz(t)\"]\n",
+        )
+        .unwrap();
+        assert_matches_point_by_point(&chain, &TimeGrid::new(0.0, 0.01, 3.0).unwrap());
+    }
+
+    #[test]
+    fn a_non_finite_sample_stops_with_its_time() {
+        let chain = load(
+            "chainlab = 1\nname = \"x\"\npoint = [1, 0, 0]\n[[joints]]\nname = \"q\"\nmotion = { law = \"linear\", q0 = -1, omega = 1 }\n\
+             [[transforms]]\nops = [\"Tx(1/q)\"]\n",
+        )
+        .unwrap();
+        let grid = TimeGrid::new(0.0, 0.25, 2.0).unwrap();
+        let mut out = Trajectory::default();
+        let err = chain.sample_into(&grid, &mut out).unwrap_err();
+        assert_eq!(err.t, 1.0);
+        assert_eq!(out.len(), 4);
+    }
+}

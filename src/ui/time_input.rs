@@ -1,0 +1,95 @@
+//! Reading the time a student types into the "t [s]" field.
+
+use std::fmt;
+
+use super::format::shortest;
+
+/// Why the typed time cannot be used. The text itself stays in the field.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TimeError {
+    /// The field is empty.
+    Empty,
+    /// The text is not a finite number.
+    NotANumber {
+        /// what was typed
+        text: String,
+    },
+    /// The number lies outside the model's time grid.
+    OutOfRange {
+        /// the number typed, in seconds
+        t: f64,
+        /// the grid's first time
+        t0: f64,
+        /// the grid's last time
+        t1: f64,
+    },
+}
+
+impl fmt::Display for TimeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Empty => f.write_str("enter a time in seconds, e.g. 2.5"),
+            Self::NotANumber { text } => {
+                write!(
+                    f,
+                    "'{text}' is not a number: enter a time in seconds, e.g. 2.5"
+                )
+            }
+            Self::OutOfRange { t, t0, t1 } => write!(
+                f,
+                "t = {} s is outside the model's time grid: choose a time from {} s to {} s",
+                shortest(*t),
+                shortest(*t0),
+                shortest(*t1)
+            ),
+        }
+    }
+}
+
+impl std::error::Error for TimeError {}
+
+/// Reads a number of seconds: surrounding spaces are ignored and a decimal comma is
+/// accepted (`2,5` is 2.5).
+///
+/// # Errors
+/// [`TimeError::Empty`] or [`TimeError::NotANumber`].
+pub fn parse_shortest(text: &str) -> Result<f64, TimeError> {
+    let trimmed = text.trim();
+    if trimmed.is_empty() {
+        return Err(TimeError::Empty);
+    }
+    let normalised = if trimmed.contains('.') {
+        trimmed.to_string()
+    } else {
+        trimmed.replacen(',', ".", 1)
+    };
+    match normalised.parse::<f64>() {
+        Ok(t) if t.is_finite() => Ok(t),
+        _ => Err(TimeError::NotANumber {
+            text: text.to_string(),
+        }),
+    }
+}
+
+/// Reads a time that must lie in the grid `t0..=t1` (given as the grid's bounds `(t0, dt, t1)`).
+///
+/// # Errors
+/// A [`TimeError`] saying what is wrong.
+pub fn parse_time(text: &str, (t0, _, t1): (f64, f64, f64)) -> Result<f64, TimeError> {
+    let t = parse_shortest(text)?;
+    if t < t0 || t > t1 {
+        return Err(TimeError::OutOfRange { t, t0, t1 });
+    }
+    Ok(t)
+}
+
+/// When another model is picked: the text to put in the field instead of `text`, if `text`
+/// is a number outside the new grid (it is moved to the nearest end). Text that is not a
+/// number is left as typed, with its message.
+#[must_use]
+pub fn clamp_text(text: &str, (t0, _, t1): (f64, f64, f64)) -> Option<String> {
+    match parse_shortest(text) {
+        Ok(t) if t < t0 || t > t1 => Some(shortest(t.clamp(t0, t1))),
+        _ => None,
+    }
+}

@@ -1,0 +1,78 @@
+#![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::unwrap_used)]
+//! The shipped model files are the paper's chains: each `models/*.toml` that the paper
+//! defines is compared with the chain built here from the paper's equations.
+
+#[macro_use]
+mod support;
+
+use chainlab::kinematics::{Chain, MotionLaw, TimeGrid};
+use chainlab::model::load_builtin;
+use support::*;
+
+fn assert_same_motion(file: &Chain, paper: &Chain) {
+    let (t0, dt, t1) = paper.grid().bounds();
+    assert_eq!(
+        file.grid().bounds(),
+        (t0, dt, t1),
+        "{}: time grid",
+        file.spec().name
+    );
+    assert_eq!(file.grid().len(), paper.grid().len());
+    let grid = TimeGrid::new(t0, (t1 - t0) / 37.0, t1).unwrap();
+    for t in grid.times() {
+        let (a, b) = (file.evaluate(t).unwrap(), paper.evaluate(t).unwrap());
+        for (x, y) in a.partial.iter().zip(&b.partial) {
+            assert!(x.m.abs_diff_eq(y.m, 1e-13), "{} t={t}", file.spec().name);
+        }
+        assert!(a.end.r.abs_diff_eq(b.end.r, 1e-13));
+        assert!(a.end.v.abs_diff_eq(b.end.v, 1e-13));
+        assert!(a.end.a.abs_diff_eq(b.end.a, 1e-13));
+    }
+}
+
+#[test]
+fn rr_paper_file_is_eqs_4_to_6() {
+    assert_same_motion(&load_builtin("rr-paper").unwrap(), &build(rr_paper()));
+}
+
+#[test]
+fn rr_conventional_file_swaps_only_t23() {
+    assert_same_motion(
+        &load_builtin("rr-conventional").unwrap(),
+        &build(rr_conventional()),
+    );
+}
+
+#[test]
+fn rtt_paper_file_is_eqs_11_to_15() {
+    assert_same_motion(&load_builtin("rtt-paper").unwrap(), &build(rtt_paper()));
+}
+
+#[test]
+fn puma560_file_is_the_standard_dh_table() {
+    let file = load_builtin("puma560").unwrap();
+    let laws: Vec<MotionLaw> = file.joints().iter().map(|j| j.motion).collect();
+    let mut paper = puma560(laws.try_into().unwrap());
+    paper.time = file.spec().time;
+    paper.point = ["0".into(), "0".into(), "0".into()]; // the file's M is the flange centre
+    assert_same_motion(&file, &build(paper));
+}
+
+#[test]
+fn the_two_rr_arms_differ_where_the_lesson_says() {
+    // At φ2 = φ3 = 0.35 rad (t = 1) the paper's arm is straight, the conventional one bent.
+    let t = 1.0;
+    let paper = load_builtin("rr-paper").unwrap().evaluate(t).unwrap().end.r;
+    let conventional = load_builtin("rr-conventional")
+        .unwrap()
+        .evaluate(t)
+        .unwrap()
+        .end
+        .r;
+    let (s, c) = 0.7_f64.sin_cos();
+    assert_close!(paper.x, 0.7 * c, 1e-15);
+    assert_close!(paper.y, 0.7 * s, 1e-15);
+    assert_close!(conventional.x, 0.4 * 0.35_f64.cos() + 0.3 * c, 1e-15);
+    assert!((paper - conventional).length() > 0.01);
+}
