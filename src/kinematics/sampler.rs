@@ -146,6 +146,21 @@ fn apply(
     }
 }
 
+/// Rotation in the (u, w) plane by a constant angle: r, v and a all simply turn.
+fn rotate_fixed(u: &mut Lanes, w: &mut Lanes, (s, c): (f64, f64), n: usize) {
+    for (a, b) in [
+        (&mut u.value, &mut w.value),
+        (&mut u.d1, &mut w.d1),
+        (&mut u.d2, &mut w.d2),
+    ] {
+        for k in 0..n {
+            let (pu, pw) = (a[k], b[k]);
+            a[k] = c * pu - s * pw;
+            b[k] = s * pu + c * pw;
+        }
+    }
+}
+
 fn axis_index(axis: Axis) -> usize {
     match axis {
         Axis::X => 0,
@@ -181,16 +196,14 @@ impl Chain {
         for op in self.applied() {
             match op {
                 Applied::Fixed { kind, arg, sin_cos } => {
-                    s.arg.value[..n].fill(arg.value);
-                    s.arg.d1[..n].fill(0.0);
-                    s.arg.d2[..n].fill(0.0);
                     if kind.is_rotation() {
-                        s.sin[..n].fill(sin_cos.0);
-                        s.cos[..n].fill(sin_cos.1);
                         let (u, w) = s.point.plane(kind.axis());
-                        rotate(u, w, &s.arg, &s.sin, &s.cos, n);
+                        rotate_fixed(u, w, *sin_cos, n);
                     } else {
-                        translate(&mut s.point.p[axis_index(kind.axis())], &s.arg, n);
+                        let coord = &mut s.point.p[axis_index(kind.axis())];
+                        for x in &mut coord.value[..n] {
+                            *x += arg.value;
+                        }
                     }
                 }
                 Applied::Moving { kind, program } => {
@@ -223,10 +236,16 @@ impl Chain {
     /// holds the samples before it.
     pub fn sample_into(&self, grid: &TimeGrid, out: &mut Trajectory) -> Result<(), NotFiniteError> {
         let total = grid.len();
-        out.t.resize(total, 0.0);
-        out.r.resize(total, DVec3::ZERO);
-        out.v.resize(total, DVec3::ZERO);
-        out.a.resize(total, DVec3::ZERO);
+        // Filled by extending, not resized first: a second pass over fresh memory would
+        // cost as much as the sampling.
+        out.t.clear();
+        out.r.clear();
+        out.v.clear();
+        out.a.clear();
+        out.t.reserve(total);
+        out.r.reserve(total);
+        out.v.reserve(total);
+        out.a.reserve(total);
         let mut s = Scratch::new(self.spec().joints.len());
         let mut times = [0.0; BLOCK];
         let mut start = 0;
@@ -237,18 +256,14 @@ impl Chain {
             }
             self.sample_block(&times[..n], &mut s);
             let [x, y, z] = &s.point.p;
-            for k in 0..n {
-                let i = start + k;
-                out.t[i] = times[k];
-                out.r[i] = DVec3::new(x.value[k], y.value[k], z.value[k]);
-                out.v[i] = DVec3::new(x.d1[k], y.d1[k], z.d1[k]);
-                out.a[i] = DVec3::new(x.d2[k], y.d2[k], z.d2[k]);
-            }
-            let bad = (0..n)
-                .find(|&k| !(out.r[start + k] + out.v[start + k] + out.a[start + k]).is_finite());
-            if let Some(k) = bad {
-                out.truncate(start + k);
-                return Err(NotFiniteError { t: times[k] });
+            out.t.extend_from_slice(&times[..n]);
+            out.r.extend((0..n).map(|k| DVec3::new(x.value[k], y.value[k], z.value[k])));
+            out.v.extend((0..n).map(|k| DVec3::new(x.d1[k], y.d1[k], z.d1[k])));
+            out.a.extend((0..n).map(|k| DVec3::new(x.d2[k], y.d2[k], z.d2[k])));
+            let bad = (start..start + n).find(|&i| !(out.r[i] + out.v[i] + out.a[i]).is_finite());
+            if let Some(i) = bad {
+                out.truncate(i);
+                return Err(NotFiniteError { t: times[i - start] });
             }
             start += n;
         }
