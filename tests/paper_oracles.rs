@@ -601,3 +601,23 @@ fn puma560_home_pose_matches_corke() {
     assert_eq!(chain.members(), 7);
     assert_eq!(k.elementary.iter().map(Vec::len).sum::<usize>(), 24);
 }
+
+#[test]
+fn joints_given_by_hand_override_the_motion_laws() {
+    let chain = build(rtt_paper());
+    let by_hand = vec![
+        Jet::new(0.3, 0.0, 0.0),
+        Jet::new(0.2, 0.0, 0.0),
+        Jet::new(0.1, 0.5, 0.0),
+    ];
+    let k = chain.evaluate_with_joints(7.0, by_hand).unwrap();
+    // eq. (17) and (18) at φ12 = 0.3, ξ23 = 0.2, η34 = 0.1, η̇34 = 0.5, the rest still
+    let (s, c) = 0.3_f64.sin_cos();
+    assert_close!(k.r_1m(), DVec4::new(0.6 * c, 0.6 * s, 0.5, 1.0), 1e-15);
+    assert_close!(k.v_1m(), DVec4::new(0.5 * c, 0.5 * s, 0.0, 0.0), 1e-15);
+    assert_eq!(k.t, 7.0);
+    let short = chain
+        .evaluate_with_joints(0.0, vec![Jet::new(0.3, 0.0, 0.0)])
+        .unwrap();
+    assert_close!(short.r_1m(), DVec4::new(0.5 * c, 0.5 * s, 0.3, 1.0), 1e-15);
+}

@@ -557,7 +557,21 @@ impl Chain {
     /// # Errors
     /// [`NotFiniteError`] if a result is NaN or infinite.
     pub fn evaluate(&self, t: f64) -> Result<Kinematics, NotFiniteError> {
-        let joints = self.joint_positions(t);
+        self.evaluate_with_joints(t, self.joint_positions(t))
+    }
+
+    /// Like [`evaluate`](Self::evaluate), with the joint coordinates given instead of
+    /// taken from the motion laws (a joint slider moved by hand). Missing entries are
+    /// zero; extra ones are ignored.
+    ///
+    /// # Errors
+    /// [`NotFiniteError`] if a result is NaN or infinite.
+    pub fn evaluate_with_joints(
+        &self,
+        t: f64,
+        mut joints: Vec<Jet>,
+    ) -> Result<Kinematics, NotFiniteError> {
+        joints.resize(self.spec.joints.len(), Jet::default());
         let mut stack = Vec::new();
         let mut elementary = Vec::with_capacity(self.transforms.len());
         let mut transforms = Vec::with_capacity(self.transforms.len());
