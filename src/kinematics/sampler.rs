@@ -257,13 +257,18 @@ impl Chain {
             self.sample_block(&times[..n], &mut s);
             let [x, y, z] = &s.point.p;
             out.t.extend_from_slice(&times[..n]);
-            out.r.extend((0..n).map(|k| DVec3::new(x.value[k], y.value[k], z.value[k])));
-            out.v.extend((0..n).map(|k| DVec3::new(x.d1[k], y.d1[k], z.d1[k])));
-            out.a.extend((0..n).map(|k| DVec3::new(x.d2[k], y.d2[k], z.d2[k])));
+            out.r
+                .extend((0..n).map(|k| DVec3::new(x.value[k], y.value[k], z.value[k])));
+            out.v
+                .extend((0..n).map(|k| DVec3::new(x.d1[k], y.d1[k], z.d1[k])));
+            out.a
+                .extend((0..n).map(|k| DVec3::new(x.d2[k], y.d2[k], z.d2[k])));
             let bad = (start..start + n).find(|&i| !(out.r[i] + out.v[i] + out.a[i]).is_finite());
             if let Some(i) = bad {
                 out.truncate(i);
-                return Err(NotFiniteError { t: times[i - start] });
+                return Err(NotFiniteError {
+                    t: times[i - start],
+                });
             }
             start += n;
         }
