@@ -6,5 +6,6 @@ pub mod expr;
 pub mod kinematics;
 pub mod model;
 pub mod report;
+pub mod steps;
 #[cfg(target_arch = "wasm32")]
 pub mod ui;

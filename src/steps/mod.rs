@@ -1,0 +1,185 @@
+//! The steps of the matrix method for a chain, in the paper's order: each elementary
+//! matrix of each member, each T_i,i+1, the partial products T_13, T_14, ..., then r_1M,
+//! v_1M and a_1M. A student works through them on the page; a teacher's exercise picks
+//! and orders them; an answer file names them.
+
+use std::fmt;
+
+use crate::kinematics::{member_pair_label, transform_label, Chain};
+
+/// What a step asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum StepKind {
+    /// Elementary matrix `op` (0-based) of transform `transform` (0 is T_12).
+    Elementary {
+        /// transform index, 0 is T_12
+        transform: usize,
+        /// index of the matrix within the transform
+        op: usize,
+    },
+    /// T_i,i+1 with i = index + 1.
+    Transform(usize),
+    /// The partial product T_1,k+2 = T_12·…·T_k+1,k+2 (index k ≥ 1; k = 0 is T_12 itself).
+    Partial(usize),
+    /// r_1M, the position of M in the base frame.
+    Position,
+    /// v_1M = ṙ_1M.
+    Velocity,
+    /// a_1M = r̈_1M.
+    Acceleration,
+}
+
+/// Whether a step's answer is a 4×4 matrix or a 4-vector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shape {
+    /// a homogeneous 4×4 matrix
+    Matrix,
+    /// a homogeneous column vector [x y z w]ᵀ
+    Vector,
+}
+
+/// One step of the method.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Step {
+    /// What it asks for.
+    pub kind: StepKind,
+    /// Its name, as in answer files and on the page: `T_23[2]`, `T_23`, `T_13`, `r_1M`.
+    pub name: String,
+    /// What it is, in words: `T_Z1(l2), the 2nd matrix of T_23`.
+    pub title: String,
+}
+
+impl Step {
+    /// A matrix or a vector.
+    #[must_use]
+    pub fn shape(&self) -> Shape {
+        match self.kind {
+            StepKind::Elementary { .. } | StepKind::Transform(_) | StepKind::Partial(_) => {
+                Shape::Matrix
+            }
+            StepKind::Position | StepKind::Velocity | StepKind::Acceleration => Shape::Vector,
+        }
+    }
+}
+
+impl fmt::Display for Step {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.name)
+    }
+}
+
+fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (1, 11) | (2, 12) | (3, 13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
+}
+
+/// Every step for `chain`, in the paper's order.
+///
+/// A transform made of a single elementary matrix has no separate elementary step (it
+/// would ask the same matrix twice); a chain of one transform has no partial products.
+///
+/// # Examples
+/// ```
+/// let chain = chainlab::model::load_builtin("rr-paper")?;
+/// let names: Vec<String> = chainlab::steps::steps(&chain).into_iter().map(|s| s.name).collect();
+/// assert_eq!(names, ["T_12", "T_23[1]", "T_23[2]", "T_23", "T_13", "r_1M", "v_1M", "a_1M"]);
+/// # Ok::<(), chainlab::model::ModelError>(())
+/// ```
+#[must_use]
+pub fn steps(chain: &Chain) -> Vec<Step> {
+    let mut out = Vec::new();
+    let n = chain.transforms().len();
+    for (i, t) in chain.transforms().iter().enumerate() {
+        let label = transform_label(i);
+        if t.operations.len() > 1 {
+            for (j, op) in t.operations.iter().enumerate() {
+                out.push(Step {
+                    kind: StepKind::Elementary {
+                        transform: i,
+                        op: j,
+                    },
+                    name: format!("{label}[{}]", j + 1),
+                    title: format!("{}, the {} matrix of {label}", op.to_text(), ordinal(j + 1)),
+                });
+            }
+        }
+        let ops: Vec<String> = t.operations.iter().map(|o| o.to_text()).collect();
+        out.push(Step {
+            kind: StepKind::Transform(i),
+            name: label.clone(),
+            title: format!("{label} = {}", ops.join("·")),
+        });
+    }
+    for k in 1..n {
+        let name = member_pair_label("T", 1, k + 2);
+        let factors: Vec<String> = (0..=k).map(transform_label).collect();
+        out.push(Step {
+            kind: StepKind::Partial(k),
+            name: name.clone(),
+            title: format!("{name} = {}", factors.join("·")),
+        });
+    }
+    let t_1n = member_pair_label("T", 1, n + 1);
+    let members = n + 1;
+    out.push(Step {
+        kind: StepKind::Position,
+        name: "r_1M".into(),
+        title: format!("r_1M = {t_1n}·r_{members}M, the position of M"),
+    });
+    out.push(Step {
+        kind: StepKind::Velocity,
+        name: "v_1M".into(),
+        title: "v_1M = dr_1M/dt, the velocity of M".into(),
+    });
+    out.push(Step {
+        kind: StepKind::Acceleration,
+        name: "a_1M".into(),
+        title: "a_1M = dv_1M/dt, the acceleration of M".into(),
+    });
+    out
+}
+
+/// The step of `chain` called `name` (as [`steps`] names them).
+#[must_use]
+pub fn find(chain: &Chain, name: &str) -> Option<Step> {
+    steps(chain).into_iter().find(|s| s.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::load_builtin;
+
+    #[test]
+    fn rtt_has_no_elementary_steps_and_two_partials() {
+        let chain = load_builtin("rtt-paper").unwrap();
+        let names: Vec<String> = steps(&chain).into_iter().map(|s| s.name).collect();
+        assert_eq!(
+            names,
+            ["T_12", "T_23", "T_34", "T_13", "T_14", "r_1M", "v_1M", "a_1M"]
+        );
+        let s = find(&chain, "T_14").unwrap();
+        assert_eq!(s.title, "T_14 = T_12·T_23·T_34");
+        assert_eq!(s.shape(), Shape::Matrix);
+        assert_eq!(find(&chain, "r_1M").unwrap().shape(), Shape::Vector);
+        assert!(find(&chain, "T_15").is_none());
+    }
+
+    #[test]
+    fn dh_rows_have_four_elementary_steps_each() {
+        let chain = load_builtin("puma560").unwrap();
+        let all = steps(&chain);
+        assert_eq!(all.len(), 6 * 5 + 5 + 3);
+        assert_eq!(all[0].title, "T_Z6(q1), the 1st matrix of T_12");
+        assert_eq!(all[3].name, "T_12[4]");
+        assert!(all.iter().any(|s| s.name == "T_17"));
+        assert_eq!(ordinal(12), "12th");
+        assert_eq!(ordinal(22), "22nd");
+    }
+}
