@@ -6,7 +6,9 @@
 //! about chains: a symbol is just a name, resolved by whoever evaluates the expression.
 
 mod ast;
+mod matrix;
 mod parse;
 
 pub use ast::{BinaryOp, Expr, Function};
+pub use matrix::{split_matrix, Cell};
 pub use parse::{parse, ParseError, MAX_OPERATORS};
