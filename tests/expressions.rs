@@ -136,7 +136,7 @@ proptest! {
 fn precedence_follows_matlab() {
     for (text, shown) in [
         ("-x^2", "-x^2"),
-        ("2^-1", "2^(-1)"),
+        ("2^-1", "2^-1"),
         ("a - b - c", "a - b - c"),
         ("a - (b - c)", "a - (b - c)"),
         ("a/b/c", "a/b/c"),

@@ -169,7 +169,8 @@ impl fmt::Display for Expr {
             Self::Pi { .. } => f.write_str("pi"),
             Self::Symbol { name, .. } => f.write_str(name),
             Self::Neg { arg: e, .. } => {
-                if e.precedence() <= 3 {
+                // `--x` and `-x^2` need no parentheses; `-(a + b)` and `-(a*b)` do.
+                if matches!(e.precedence(), 1 | 3) {
                     write!(f, "-({e})")
                 } else {
                     write!(f, "-{e}")
@@ -186,6 +187,12 @@ impl fmt::Display for Expr {
                     BinaryOp::Pow => ("^", a.precedence() <= p, b.precedence() < p),
                 };
                 let sym = if *op == BinaryOp::Add { " + " } else { sym };
+                // A negation reads back the same without parentheses anywhere but as the
+                // base of a power (`a*-b`, `-a*b`, `a^-b`): adding them would make the
+                // printed form nest deeper than what was typed.
+                let is_neg = |e: &Expr| matches!(e, Expr::Neg { .. });
+                let left_paren = left_paren && !(is_neg(a) && *op != BinaryOp::Pow);
+                let right_paren = right_paren && !is_neg(b);
                 let wrap = |f: &mut fmt::Formatter<'_>, e: &Expr, paren: bool| {
                     if paren {
                         write!(f, "({e})")
