@@ -7,5 +7,6 @@ pub mod kinematics;
 pub mod model;
 pub mod report;
 pub mod steps;
+pub mod symbolic;
 #[cfg(target_arch = "wasm32")]
 pub mod ui;

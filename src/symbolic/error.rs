@@ -1,0 +1,155 @@
+//! Why an exact symbolic computation could not be done.
+
+use std::fmt;
+
+use crate::expr::Function;
+use crate::kinematics::Place;
+
+/// Why an expression is outside the exact class (polynomials in the symbols times sines
+/// and cosines of rational linear combinations of symbols, with rational coefficients).
+///
+/// Outside the class the caller falls back to a numeric check; none of these is a
+/// mistake of the student's, only a limit of exact algebra.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum OutsideReason {
+    /// `tan(...)` or `sqrt(...)`.
+    Function(Function),
+    /// `a / b` where `b` is not a rational constant.
+    DivisionByNonConstant,
+    /// `a / 0`.
+    DivisionByZero,
+    /// `a ^ b` where `b` is not an integer constant.
+    NonIntegerPower,
+    /// `a ^ -n` where `a` is not a rational constant.
+    NegativePower,
+    /// `sin(...)` or `cos(...)` of something that is not a rational linear combination of
+    /// symbols plus a multiple of π.
+    NonAffineArgument,
+    /// A constant offset inside `sin`/`cos` that is not a multiple of π/2 (`cos(q + 0.3)`),
+    /// or a constant angle whose sine or cosine is irrational (`cos(1)`, `sin(pi/4)`).
+    IrrationalOffset,
+    /// `pi` outside a sine or cosine (`2*pi*l`): π is not a rational number.
+    PiOutsideTrig,
+    /// A number literal whose text is not a decimal number.
+    UnreadableNumber(String),
+}
+
+impl fmt::Display for OutsideReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Function(fun) => write!(f, "{}(...) is outside exact algebra", fun.name()),
+            Self::DivisionByNonConstant => {
+                f.write_str("division by an expression that is not a rational constant")
+            }
+            Self::DivisionByZero => f.write_str("division by zero"),
+            Self::NonIntegerPower => f.write_str("a power whose exponent is not an integer"),
+            Self::NegativePower => {
+                f.write_str("a negative power of an expression that is not a constant")
+            }
+            Self::NonAffineArgument => f.write_str(
+                "the argument of sin or cos is not a linear combination of symbols and pi",
+            ),
+            Self::IrrationalOffset => {
+                f.write_str("a constant angle inside sin or cos that is not a multiple of pi/2")
+            }
+            Self::PiOutsideTrig => f.write_str("pi outside a sine or cosine"),
+            Self::UnreadableNumber(text) => write!(f, "'{text}' is not a decimal number"),
+        }
+    }
+}
+
+/// Why a symbolic computation failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SymbolicError {
+    /// An exact rational number grew beyond 128 bits (about 38 digits).
+    Overflow {
+        /// The 1-based column of the expression where it happened, when known.
+        column: Option<usize>,
+    },
+    /// The expression is outside the exact class; a numeric check must decide.
+    Outside {
+        /// Why.
+        reason: OutsideReason,
+        /// The 1-based column of the offending part.
+        column: usize,
+    },
+    /// An exact result would have more terms than the limit
+    /// ([`MAX_TERMS`](super::MAX_TERMS), or an exponent above
+    /// [`MAX_EXPONENT`](super::MAX_EXPONENT)).
+    TooLarge {
+        /// The 1-based column of the expression where it happened, when known.
+        column: Option<usize>,
+    },
+    /// A numeric evaluation met a symbol that has no value.
+    Unbound {
+        /// The symbol.
+        name: String,
+    },
+    /// A symbol of the chain has the name of a derivative of a joint coordinate
+    /// (`q_dot` when `q` is a joint), so derivatives would be ambiguous.
+    NameClash {
+        /// The name.
+        name: String,
+    },
+    /// A problem at a place of a chain.
+    InChain {
+        /// Where in the chain.
+        place: Place,
+        /// What.
+        error: Box<SymbolicError>,
+    },
+}
+
+impl SymbolicError {
+    /// The same error, with `column` filled in where the error did not know it yet.
+    #[must_use]
+    pub(crate) fn at(self, at: usize) -> Self {
+        match self {
+            Self::Overflow { column: None } => Self::Overflow { column: Some(at) },
+            Self::TooLarge { column: None } => Self::TooLarge { column: Some(at) },
+            other => other,
+        }
+    }
+
+    /// The 1-based column inside the expression, when the error is in one.
+    #[must_use]
+    pub fn column(&self) -> Option<usize> {
+        match self {
+            Self::Overflow { column } | Self::TooLarge { column } => *column,
+            Self::Outside { column, .. } => Some(*column),
+            Self::InChain { error, .. } => error.column(),
+            Self::Unbound { .. } | Self::NameClash { .. } => None,
+        }
+    }
+
+    pub(crate) const OVERFLOW: Self = Self::Overflow { column: None };
+    pub(crate) const TOO_LARGE: Self = Self::TooLarge { column: None };
+}
+
+impl fmt::Display for SymbolicError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Overflow { column } => {
+                if let Some(c) = column {
+                    write!(f, "column {c}: ")?;
+                }
+                f.write_str("a number grew too large for exact arithmetic (over 38 digits)")
+            }
+            Self::Outside { reason, column } => write!(f, "column {column}: {reason}"),
+            Self::TooLarge { column } => {
+                if let Some(c) = column {
+                    write!(f, "column {c}: ")?;
+                }
+                f.write_str("the exact result would have too many terms")
+            }
+            Self::Unbound { name } => write!(f, "the symbol '{name}' has no value"),
+            Self::NameClash { name } => write!(
+                f,
+                "'{name}' is the name of a derivative of a joint coordinate: rename it"
+            ),
+            Self::InChain { place, error } => write!(f, "{place}: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for SymbolicError {}

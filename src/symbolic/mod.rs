@@ -1,0 +1,75 @@
+//! Exact symbolic algebra for Brát's matrix method: the same matrices as
+//! [`crate::kinematics`], multiplied out with symbols instead of numbers, so a student's
+//! hand derivation can be checked term by term.
+//!
+//! # The exact class and its canonical form
+//! A [`Form`] is a finite Fourier sum Σ c·m·trig(k·θ): a nonzero [`Rational`] c, a
+//! [`Monomial`] m (symbols to positive powers), cos or sin ([`Trig`]) of a
+//! [`Frequency`] k·θ (a rational combination of symbols, normalised so its first
+//! coefficient is positive). Products go through the product-to-sum identities, so
+//! every expression built from rational numbers, symbols, `+ - *`, integer powers,
+//! division by constants and `sin`/`cos` of affine arguments (`q1 + q2 - pi/2`) has
+//! exactly one form: **two such expressions are equal as functions if and only if their
+//! forms are equal.** Nothing is rounded; an overflow of the 128-bit rationals is an
+//! error ([`SymbolicError::Overflow`]), never a wrong answer.
+//!
+//! Outside the class (`sqrt`, `tan`, division by a symbol, `cos(q + 0.3)`, `pi` as a
+//! factor, …) [`Form::from_expr`] says why and where ([`SymbolicError::Outside`]), and
+//! [`equivalent`] falls back to a documented randomised numeric check.
+//!
+//! # The pieces
+//! - [`Form::from_expr`]: expression → canonical form;
+//! - [`equivalent`], [`equivalent_to_form`]: are two expressions the same function?
+//! - [`time_derivative`]: d/dt with joint coordinates varying in time (`q ↦ q_dot`);
+//! - [`SymbolicChain`]: every matrix of a chain, r_1M, v_1M and a_1M;
+//! - [`render`] (also `Display`): a form as readable text that parses back to itself.
+//!
+//! # Examples
+//! Eq. (18) of the paper, v_1M of the R-T-T, against two ways a student may write it:
+//! ```
+//! use chainlab::expr::parse;
+//! use chainlab::symbolic::{equivalent_to_form, CheckOptions, DecidedBy, SymbolicChain};
+//! let chain = chainlab::model::load_builtin("rtt-paper")?;
+//! let s = SymbolicChain::new(&chain)?;
+//! let vx = &s.v_1m().entries()[0];
+//! assert_eq!(vx.to_string(), "eta34_dot*cos(phi12) - (d4 + eta34)*phi12_dot*sin(phi12)");
+//! let student = parse("eta34_dot*cos(phi12) - d4*phi12_dot*sin(phi12) - eta34*phi12_dot*sin(phi12)")?;
+//! let v = equivalent_to_form(&student, vx, &CheckOptions::default());
+//! assert!(v.is_equivalent());
+//! assert_eq!(v.decided_by, DecidedBy::Exact);
+//! let wrong = parse("eta34_dot*cos(phi12) + (d4 + eta34)*phi12_dot*sin(phi12)")?;
+//! assert!(equivalent_to_form(&wrong, vx, &CheckOptions::default()).is_different());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod chain;
+mod derivative;
+mod equivalence;
+mod error;
+mod evaluate;
+mod form;
+mod frequency;
+mod from_expr;
+mod matrix;
+mod monomial;
+mod random;
+mod rational;
+mod render;
+mod symbol;
+
+pub use chain::{elementary_matrix, SymbolicChain};
+pub use derivative::{time_derivative, Rate, TimeDependence};
+pub use equivalence::{
+    equivalent, equivalent_to_form, CheckOptions, DecidedBy, Equivalence, Evidence, Verdict,
+    Witness,
+};
+pub use error::{OutsideReason, SymbolicError};
+pub use evaluate::evaluate;
+pub use form::{Form, Term, Trig, MAX_TERMS};
+pub use frequency::Frequency;
+pub use from_expr::{cos_sin, MAX_EXPONENT};
+pub use matrix::{Matrix4, Vector4};
+pub use monomial::Monomial;
+pub use rational::Rational;
+pub use render::{render, render_frequency, render_monomial, TrigGroup};
+pub use symbol::Symbol;
