@@ -2,6 +2,9 @@
 #![warn(missing_docs)]
 #![warn(clippy::unwrap_used, clippy::expect_used)]
 
+pub mod bench;
+#[cfg(target_arch = "wasm32")]
+pub mod bench_page;
 pub mod expr;
 pub mod kinematics;
 pub mod model;

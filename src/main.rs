@@ -1,10 +1,22 @@
-//! The web page's entry point: installs the panic hook and mounts [`chainlab::ui::App`].
+//! The web page's entry point: installs the panic hook and mounts [`chainlab::ui::App`],
+//! or the bench page ([`chainlab::bench_page::BenchPage`]) when the URL has `?bench`.
 //! Built for wasm32 by Trunk (see `www/index.html` and `Trunk.toml`).
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
     console_error_panic_hook::set_once();
-    leptos::mount::mount_to_body(chainlab::ui::App);
+    let search = web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .unwrap_or_default();
+    if search
+        .trim_start_matches('?')
+        .split('&')
+        .any(|p| p == "bench")
+    {
+        leptos::mount::mount_to_body(chainlab::bench_page::BenchPage);
+    } else {
+        leptos::mount::mount_to_body(chainlab::ui::App);
+    }
 }
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -1,0 +1,130 @@
+// What every browser script shares: a static server for dist/, playwright-core from
+// $CHAINLAB_TOOLS (default <repo>/.tools, see scripts/tools.sh), and headless Debian
+// Chromium with the flags this machine needs (no sandbox as root, no background
+// networking on the closed network).
+
+import { createServer } from 'node:http';
+import { readFile, stat } from 'node:fs/promises';
+import { createRequire } from 'node:module';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+export const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+const tools = process.env.CHAINLAB_TOOLS || path.join(repo, '.tools');
+const chromium = process.env.CHAINLAB_CHROMIUM || '/usr/bin/chromium';
+
+export class Failure extends Error {}
+
+export function check(condition, message) {
+  if (!condition) throw new Failure(message);
+}
+
+const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.css': 'text/css; charset=utf-8',
+  '.svg': 'image/svg+xml',
+  '.ico': 'image/x-icon',
+  '.png': 'image/png',
+  '.json': 'application/json',
+  '.txt': 'text/plain; charset=utf-8',
+};
+
+/** The dist directory named on the command line, checked to hold a built page. */
+export async function distFromArgs(usage) {
+  const distArg = process.argv[2];
+  check(distArg, `usage: ${usage}`);
+  const dist = path.resolve(distArg);
+  const distStat = await stat(dist).catch(() => null);
+  check(distStat && distStat.isDirectory(), `${dist} is not a directory: run trunk build --release first`);
+  await stat(path.join(dist, 'index.html')).catch(() => {
+    throw new Failure(`${dist}/index.html is missing: run trunk build --release first`);
+  });
+  return dist;
+}
+
+/** Serves `root` on 127.0.0.1 at a free port; resolves to { server, url }. */
+export function serve(root) {
+  const server = createServer(async (req, res) => {
+    try {
+      const url = new URL(req.url, 'http://localhost');
+      let rel = decodeURIComponent(url.pathname);
+      if (rel.endsWith('/')) rel += 'index.html';
+      const file = path.resolve(root, '.' + rel);
+      if (!file.startsWith(root + path.sep)) {
+        res.writeHead(403).end('forbidden');
+        return;
+      }
+      const body = await readFile(file);
+      const type = MIME[path.extname(file).toLowerCase()] || 'application/octet-stream';
+      res.writeHead(200, { 'content-type': type, 'cache-control': 'no-store' });
+      res.end(body);
+    } catch {
+      res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
+    }
+  });
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address();
+      resolve({ server, url: `http://127.0.0.1:${port}/` });
+    });
+  });
+}
+
+function loadPlaywright() {
+  const require = createRequire(path.join(tools, 'node_modules', 'noop.js'));
+  try {
+    return require('playwright-core');
+  } catch (e) {
+    throw new Failure(
+      `cannot load playwright-core from ${path.join(tools, 'node_modules')} ` +
+        `(set CHAINLAB_TOOLS or run scripts/tools.sh): ${e.message}`,
+    );
+  }
+}
+
+/**
+ * Launches headless Chromium in a fresh profile and calls `body(context)`; closes the
+ * browser and removes the profile afterwards, whatever happens.
+ */
+export async function withBrowser(body, options = {}) {
+  const { chromium: pw } = loadPlaywright();
+  const userDataDir = mkdtempSync(path.join(tmpdir(), 'chainlab-browser-'));
+  let context;
+  try {
+    context = await pw.launchPersistentContext(userDataDir, {
+      executablePath: chromium,
+      headless: true,
+      viewport: options.viewport || { width: 1280, height: 900 },
+      args: [
+        '--no-sandbox',
+        '--disable-gpu',
+        '--disable-quic',
+        '--no-first-run',
+        '--disable-background-networking',
+        '--disable-component-update',
+        '--disable-sync',
+      ],
+    });
+    return await body(context);
+  } finally {
+    if (context) await context.close().catch(() => {});
+    rmSync(userDataDir, { recursive: true, force: true });
+  }
+}
+
+/** Runs `main`, printing a Failure's message (or any error) and exiting 1 on failure. */
+export function run(main, name) {
+  main().then(
+    () => process.exit(0),
+    (e) => {
+      console.error(`${name}: FAILED: ${e instanceof Failure ? e.message : e.stack || e}`);
+      process.exit(1);
+    },
+  );
+}
