@@ -22,7 +22,11 @@
 //! - [`equivalent`], [`equivalent_to_form`]: are two expressions the same function?
 //! - [`time_derivative`]: d/dt with joint coordinates varying in time (`q ↦ q_dot`);
 //! - [`SymbolicChain`]: every matrix of a chain, r_1M, v_1M and a_1M;
-//! - [`render`] (also `Display`): a form as readable text that parses back to itself.
+//! - [`render`] (also `Display`): a form as readable text that parses back to itself;
+//! - [`PaperChain`]: the paper's expanded form, the naive matrix product as MATLAB's
+//!   `syms` prints it (the R-R reads exactly as Fig. 3);
+//! - LaTeX ([`latex_matrix`], ...), MathML for the page ([`mathml_matrix`], ...) and
+//!   MATLAB text to copy ([`matlab_matrix`], ...) of both forms.
 //!
 //! # Examples
 //! Eq. (18) of the paper, v_1M of the R-T-T, against two ways a student may write it:
@@ -50,8 +54,12 @@ mod evaluate;
 mod form;
 mod frequency;
 mod from_expr;
+mod latex;
+mod mathml;
+mod matlab;
 mod matrix;
 mod monomial;
+mod paper;
 mod random;
 mod rational;
 mod render;
@@ -68,8 +76,24 @@ pub use evaluate::evaluate;
 pub use form::{Form, Term, Trig, MAX_TERMS};
 pub use frequency::Frequency;
 pub use from_expr::{cos_sin, MAX_EXPONENT};
+pub use latex::{
+    latex_form, latex_matrix, latex_paper, latex_paper_matrix, latex_paper_vector, latex_vector,
+};
+pub use mathml::{
+    mathml_form, mathml_matrix, mathml_paper, mathml_paper_matrix, mathml_paper_vector,
+    mathml_vector,
+};
+pub use matlab::{
+    matlab_display_matrix, matlab_display_scalar, matlab_display_vector, matlab_matrix,
+    matlab_paper_matrix, matlab_paper_vector, matlab_vector, MATLAB_WIDTH,
+};
 pub use matrix::{Matrix4, Vector4};
 pub use monomial::Monomial;
+pub use paper::{
+    paper_elementary, render_paper, render_simplified, FactorOrder, MathStyle, Multiplication,
+    Naming, PaperChain, PaperExpr, PaperFactor, PaperMatrix, PaperTerm, PaperVector, Spacing,
+    TrigParentheses, MAX_PAPER_WEIGHT,
+};
 pub use rational::Rational;
 pub use render::{render, render_frequency, render_monomial, TrigGroup};
 pub use symbol::Symbol;

@@ -1,0 +1,390 @@
+//! Presentation MathML for the page: the same typesetting as [`super::latex_form`]
+//! (`<msub>` subscripts, `<mover accent="true">` dots, `<mfrac>` fractions, `<mtable>`
+//! matrices in brackets). Every text that comes from a name or a number is escaped, so
+//! the result can be inserted into a page as markup.
+
+use super::paper::{
+    anatomy, layout, scientific, Anatomy, Letter, MathStyle, Naming, PaperExpr, PaperFactor,
+    PaperMatrix, PaperTerm, PaperVector, Separator, Subscript, TermLayout,
+};
+use super::{Form, Matrix4, Vector4};
+use crate::expr::Function;
+
+/// The opening tag of every result.
+const MATH_OPEN: &str = "<math xmlns=\"http://www.w3.org/1998/Math/MathML\">";
+
+/// `text` with `& < > " '` escaped.
+fn escape_into(out: &mut String, text: &str) {
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            _ => out.push(c),
+        }
+    }
+}
+
+struct Writer<'a> {
+    naming: &'a Naming,
+    style: &'a MathStyle,
+    out: String,
+}
+
+impl Writer<'_> {
+    fn element(&mut self, tag: &str, text: &str) {
+        self.out.push('<');
+        self.out.push_str(tag);
+        self.out.push('>');
+        escape_into(&mut self.out, text);
+        self.out.push_str("</");
+        self.out.push_str(tag);
+        self.out.push('>');
+    }
+
+    fn operator(&mut self, op: &str) {
+        self.out.push_str("<mo>");
+        self.out.push_str(op);
+        self.out.push_str("</mo>");
+    }
+
+    fn letter(&mut self, letter: Letter<'_>) {
+        match letter {
+            Letter::Greek(_, c) => self.element("mi", c.encode_utf8(&mut [0; 4])),
+            Letter::Single(s) | Letter::Word(s) => self.element("mi", s),
+        }
+    }
+
+    /// The letter with its dots, without the subscript.
+    fn core(&mut self, a: &Anatomy<'_>) {
+        match a.dots {
+            0 => self.letter(a.letter),
+            1..=3 => {
+                self.out.push_str("<mover accent=\"true\">");
+                self.letter(a.letter);
+                self.operator(["\u{2D9}", "\u{A8}", "\u{20DB}"][a.dots - 1]);
+                self.out.push_str("</mover>");
+            }
+            n => {
+                self.out.push_str("<msup>");
+                self.letter(a.letter);
+                self.out.push_str("<mrow>");
+                self.operator("(");
+                self.element("mn", &n.to_string());
+                self.operator(")");
+                self.out.push_str("</mrow></msup>");
+            }
+        }
+    }
+
+    fn subscript(&mut self, s: &Subscript<'_>) {
+        match s {
+            Subscript::Digits(d) => self.element("mn", d),
+            Subscript::Name(inner) => self.anatomy(inner),
+        }
+    }
+
+    fn anatomy(&mut self, a: &Anatomy<'_>) {
+        match &a.subscript {
+            None => self.core(a),
+            Some(s) => {
+                self.out.push_str("<msub>");
+                self.core(a);
+                self.subscript(s);
+                self.out.push_str("</msub>");
+            }
+        }
+    }
+
+    fn number(&mut self, text: &str) {
+        match scientific(text) {
+            Some((mantissa, exponent)) => {
+                self.out.push_str("<mrow>");
+                self.element("mn", mantissa);
+                self.operator("\u{D7}");
+                self.out.push_str("<msup><mn>10</mn>");
+                match exponent.strip_prefix('-') {
+                    Some(e) => {
+                        self.out.push_str("<mrow>");
+                        self.operator("\u{2212}");
+                        self.element("mn", e);
+                        self.out.push_str("</mrow>");
+                    }
+                    None => self.element("mn", exponent),
+                }
+                self.out.push_str("</msup></mrow>");
+            }
+            None => self.element("mn", text),
+        }
+    }
+
+    /// The expression as one element.
+    fn expr(&mut self, e: &PaperExpr) {
+        match e.terms() {
+            [] => self.element("mn", "0"),
+            [t] if !t.is_negative() => self.term(t),
+            terms => {
+                self.out.push_str("<mrow>");
+                for (i, t) in terms.iter().enumerate() {
+                    match (i, t.is_negative()) {
+                        (0, false) => {}
+                        (_, true) => self.operator("\u{2212}"),
+                        (_, false) => self.operator("+"),
+                    }
+                    self.term(t);
+                }
+                self.out.push_str("</mrow>");
+            }
+        }
+    }
+
+    /// The unsigned term as one element.
+    fn term(&mut self, t: &PaperTerm) {
+        match layout(t) {
+            TermLayout::Product(factors) => self.product(factors),
+            TermLayout::Coefficient {
+                numerator,
+                denominator,
+                rest,
+            } => {
+                if !rest.is_empty() {
+                    self.out.push_str("<mrow>");
+                }
+                self.out.push_str("<mfrac>");
+                match numerator {
+                    Some(n) => self.factor(n, true),
+                    None => self.element("mn", "1"),
+                }
+                self.product(denominator);
+                self.out.push_str("</mfrac>");
+                if let Some(first) = rest.first() {
+                    self.separator(None, first);
+                    self.factors(rest);
+                    self.out.push_str("</mrow>");
+                }
+            }
+            TermLayout::Fraction {
+                numerator,
+                denominator,
+            } => {
+                self.out.push_str("<mfrac>");
+                self.product(numerator);
+                self.product(denominator);
+                self.out.push_str("</mfrac>");
+            }
+        }
+    }
+
+    fn separator(&mut self, prev: Option<&PaperFactor>, next: &PaperFactor) {
+        match self.style.separator(prev, next) {
+            Separator::Dot => self.operator("\u{22C5}"),
+            Separator::None | Separator::Juxtapose => self.operator("\u{2062}"),
+            Separator::Thin => {
+                self.operator("\u{2062}");
+                self.out.push_str("<mspace width=\"0.1667em\"/>");
+            }
+        }
+    }
+
+    /// The factors of a product as one element (`<mn>1</mn>` when there are none).
+    fn product(&mut self, factors: &[PaperFactor]) {
+        match factors {
+            [] => self.element("mn", "1"),
+            [f] => self.factor(f, self.style.bare_trig(factors)),
+            _ => {
+                self.out.push_str("<mrow>");
+                self.factors(factors);
+                self.out.push_str("</mrow>");
+            }
+        }
+    }
+
+    /// The factors with their separators, as siblings.
+    fn factors(&mut self, factors: &[PaperFactor]) {
+        let bare = self.style.bare_trig(factors);
+        for (i, f) in factors.iter().enumerate() {
+            if i > 0 {
+                self.separator(factors.get(i - 1), f);
+            }
+            self.factor(f, bare);
+        }
+    }
+
+    fn parenthesised(&mut self, e: &PaperExpr) {
+        self.out.push_str("<mrow>");
+        self.operator("(");
+        self.expr(e);
+        self.operator(")");
+        self.out.push_str("</mrow>");
+    }
+
+    /// One factor; `bare` when a trig call may go without parentheses
+    /// ([`MathStyle::bare_trig`] of its product).
+    fn factor(&mut self, f: &PaperFactor, bare: bool) {
+        match f {
+            PaperFactor::Symbol(name) => {
+                let shown = self.naming.display(name);
+                self.anatomy(&anatomy(&shown));
+            }
+            PaperFactor::Number(text) => self.number(text),
+            PaperFactor::Pi => self.element("mi", "\u{3C0}"),
+            PaperFactor::Call(Function::Sqrt, arg) => {
+                self.out.push_str("<msqrt>");
+                self.expr(arg);
+                self.out.push_str("</msqrt>");
+            }
+            PaperFactor::Call(function, arg) => {
+                self.out.push_str("<mrow>");
+                self.element("mi", function.name());
+                self.operator("\u{2061}");
+                if !bare {
+                    self.parenthesised(arg);
+                } else {
+                    self.expr(arg);
+                }
+                self.out.push_str("</mrow>");
+            }
+            PaperFactor::Group(e) => self.parenthesised(e),
+            PaperFactor::Power(base, exponent) => {
+                // A subscripted name takes its exponent beside the subscript.
+                if let PaperFactor::Symbol(name) = base.as_ref() {
+                    let shown = self.naming.display(name);
+                    let a = anatomy(&shown);
+                    if let Some(s) = &a.subscript {
+                        self.out.push_str("<msubsup>");
+                        self.core(&a);
+                        self.subscript(s);
+                        self.expr(exponent);
+                        self.out.push_str("</msubsup>");
+                        return;
+                    }
+                }
+                self.out.push_str("<msup>");
+                self.factor(base, false);
+                self.expr(exponent);
+                self.out.push_str("</msup>");
+            }
+        }
+    }
+}
+
+impl MathStyle {
+    fn mathml_body(&self, naming: &Naming, f: impl FnOnce(&mut Writer<'_>)) -> String {
+        let mut w = Writer {
+            naming,
+            style: self,
+            out: String::from(MATH_OPEN),
+        };
+        f(&mut w);
+        w.out.push_str("</math>");
+        w.out
+    }
+
+    fn table(w: &mut Writer<'_>, rows: &[&[PaperExpr]]) {
+        w.out.push_str("<mrow>");
+        w.operator("[");
+        w.out.push_str("<mtable>");
+        for row in rows {
+            w.out.push_str("<mtr>");
+            for e in *row {
+                w.out.push_str("<mtd>");
+                w.expr(e);
+                w.out.push_str("</mtd>");
+            }
+            w.out.push_str("</mtr>");
+        }
+        w.out.push_str("</mtable>");
+        w.operator("]");
+        w.out.push_str("</mrow>");
+    }
+
+    /// An expression as written (paper form, or a simplified form's layout) as a
+    /// `<math>` element.
+    #[must_use]
+    pub fn mathml_paper(&self, expr: &PaperExpr, naming: &Naming) -> String {
+        self.mathml_body(naming, |w| w.expr(expr))
+    }
+
+    /// A simplified form as a `<math>` element.
+    #[must_use]
+    pub fn mathml_form(&self, form: &Form, naming: &Naming) -> String {
+        self.mathml_paper(&PaperExpr::from_form(form), naming)
+    }
+
+    /// A paper-form matrix as a `<math>` element: an `<mtable>` in brackets.
+    #[must_use]
+    pub fn mathml_paper_matrix(&self, m: &PaperMatrix, naming: &Naming) -> String {
+        let rows: Vec<&[PaperExpr]> = m.rows().iter().map(|r| r.as_slice()).collect();
+        self.mathml_body(naming, |w| Self::table(w, &rows))
+    }
+
+    /// A simplified matrix as a `<math>` element: an `<mtable>` in brackets.
+    #[must_use]
+    pub fn mathml_matrix(&self, m: &Matrix4, naming: &Naming) -> String {
+        self.mathml_paper_matrix(&PaperMatrix::from_matrix(m), naming)
+    }
+
+    /// A paper-form vector as a `<math>` element: a one-column `<mtable>` in brackets.
+    #[must_use]
+    pub fn mathml_paper_vector(&self, v: &PaperVector, naming: &Naming) -> String {
+        let rows: Vec<&[PaperExpr]> = v.entries().iter().map(std::slice::from_ref).collect();
+        self.mathml_body(naming, |w| Self::table(w, &rows))
+    }
+
+    /// A simplified vector as a `<math>` element: a one-column `<mtable>` in brackets.
+    #[must_use]
+    pub fn mathml_vector(&self, v: &Vector4, naming: &Naming) -> String {
+        self.mathml_paper_vector(&PaperVector::from_vector(v), naming)
+    }
+}
+
+/// A simplified form as a `<math>` element (default [`MathStyle`]).
+///
+/// # Examples
+/// ```
+/// use chainlab::symbolic::{mathml_form, Naming, SymbolicChain};
+/// let chain = chainlab::model::load_builtin("rtt-paper")?;
+/// let s = SymbolicChain::new(&chain)?;
+/// let m = mathml_form(&s.v_1m().entries()[2], &Naming::names());
+/// assert_eq!(
+///     m,
+///     "<math xmlns=\"http://www.w3.org/1998/Math/MathML\"><msub><mover accent=\"true\"><mi>ξ</mi><mo>˙</mo></mover><mn>23</mn></msub></math>"
+/// );
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[must_use]
+pub fn mathml_form(form: &Form, naming: &Naming) -> String {
+    MathStyle::default().mathml_form(form, naming)
+}
+
+/// An expression as written (the paper's expanded form) as a `<math>` element.
+#[must_use]
+pub fn mathml_paper(expr: &PaperExpr, naming: &Naming) -> String {
+    MathStyle::default().mathml_paper(expr, naming)
+}
+
+/// A simplified matrix as a `<math>` element with an `<mtable>` in brackets.
+#[must_use]
+pub fn mathml_matrix(m: &Matrix4, naming: &Naming) -> String {
+    MathStyle::default().mathml_matrix(m, naming)
+}
+
+/// A paper-form matrix as a `<math>` element with an `<mtable>` in brackets.
+#[must_use]
+pub fn mathml_paper_matrix(m: &PaperMatrix, naming: &Naming) -> String {
+    MathStyle::default().mathml_paper_matrix(m, naming)
+}
+
+/// A simplified vector as a `<math>` element with a one-column `<mtable>`.
+#[must_use]
+pub fn mathml_vector(v: &Vector4, naming: &Naming) -> String {
+    MathStyle::default().mathml_vector(v, naming)
+}
+
+/// A paper-form vector as a `<math>` element with a one-column `<mtable>`.
+#[must_use]
+pub fn mathml_paper_vector(v: &PaperVector, naming: &Naming) -> String {
+    MathStyle::default().mathml_paper_vector(v, naming)
+}
