@@ -29,5 +29,6 @@ cargo test --target wasm32-unknown-unknown --test web --locked
 step "end-to-end: release page in headless Chromium"
 trunk build --release
 node tests/e2e/page.mjs dist
+node tests/e2e/figures.mjs dist
 
 step "all tests passed"

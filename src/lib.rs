@@ -8,7 +8,9 @@ pub mod bench_page;
 pub mod expr;
 pub mod kinematics;
 pub mod model;
+pub mod plot;
 pub mod report;
+pub mod scene;
 pub mod steps;
 pub mod symbolic;
 #[cfg(target_arch = "wasm32")]

@@ -516,3 +516,473 @@ fn times_are_read_strictly_and_checked_against_the_grid() {
     assert_eq!(clamp_text("5", (0.0, 0.01, 10.0)), None);
     assert_eq!(clamp_text("abc", (0.0, 0.01, 10.0)), None);
 }
+
+// ---- Figures (src/ui/plots.rs) ----
+
+impl Page {
+    fn checkbox(&self, figure: &str) -> HtmlInputElement {
+        self.find(&format!("[data-testid=\"show-{figure}\"]"))
+    }
+
+    async fn toggle(&self, figure: &str) {
+        let b = self.checkbox(figure);
+        b.set_checked(!b.checked());
+        dispatch(&b, "change");
+        tick().await;
+    }
+
+    fn canvases(&self) -> Vec<String> {
+        let list = self.root.query_selector_all("canvas[data-testid^=canvas-fig], canvas[data-testid=canvas-velocity], canvas[data-testid=canvas-acceleration]").unwrap();
+        (0..list.length())
+            .map(|i| {
+                list.item(i)
+                    .unwrap()
+                    .unchecked_into::<web_sys::Element>()
+                    .get_attribute("data-testid")
+                    .unwrap()
+            })
+            .collect()
+    }
+
+    /// Where the figure's charts were drawn: the canvas's `data-layout`.
+    fn layout(&self, figure: &str) -> serde_json::Value {
+        let canvas: web_sys::Element = self.find(&format!("#canvas-{figure}"));
+        let json = canvas
+            .get_attribute("data-layout")
+            .unwrap_or_else(|| panic!("{figure} has no layout: not drawn"));
+        serde_json::from_str(&json).unwrap()
+    }
+}
+
+/// Where a value falls in a chart's plot area (as plotters maps it), in pixels.
+fn expected_pixel(chart: &serde_json::Value, x: f64, y: f64) -> (f64, f64) {
+    let n = |v: &serde_json::Value| v.as_f64().unwrap();
+    let p = &chart["plot"];
+    let (l, t, r, b) = (n(&p[0]), n(&p[1]), n(&p[2]), n(&p[3]));
+    let (x0, x1) = (n(&chart["x_range"][0]), n(&chart["x_range"][1]));
+    let (y0, y1) = (n(&chart["y_range"][0]), n(&chart["y_range"][1]));
+    (
+        l + (x - x0) / (x1 - x0) * (r - l),
+        t + (y1 - y) / (y1 - y0) * (b - t),
+    )
+}
+
+fn marker(chart: &serde_json::Value) -> (f64, f64) {
+    let m = &chart["marker"];
+    (m[0].as_f64().unwrap(), m[1].as_f64().unwrap())
+}
+
+#[wasm_bindgen_test]
+async fn the_rr_arm_opens_with_fig4_and_the_rtt_arm_with_fig7() {
+    let page = Page::open().await;
+    assert!(page.checkbox("fig4").checked());
+    assert!(!page.checkbox("fig7").checked());
+    assert_eq!(page.canvases(), vec!["canvas-fig4"]);
+    let layout = page.layout("fig4");
+    let titles: Vec<&str> = layout["charts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["title"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        titles,
+        ["Trajectory y1M = y1M(x1M)", "x1M = x1M(t)", "y1M = y1M(t)"]
+    );
+    assert!(page
+        .text("trajectory-summary")
+        .starts_with("29001 samples from t = 1 s to 30 s"));
+
+    page.pick("rtt-paper").await;
+    tick().await;
+    assert!(page.checkbox("fig7").checked());
+    assert!(!page.checkbox("fig4").checked());
+    assert_eq!(page.canvases(), vec!["canvas-fig7"]);
+    let layout = page.layout("fig7");
+    assert_eq!(layout["charts"].as_array().unwrap().len(), 4);
+    assert_eq!(layout["charts"][0]["kind"], "space");
+}
+
+#[wasm_bindgen_test]
+async fn checkboxes_add_and_remove_figures_in_the_papers_order() {
+    let page = Page::open().await;
+    page.toggle("acceleration").await;
+    page.toggle("fig11").await;
+    page.toggle("velocity").await;
+    page.toggle("fig8").await;
+    page.toggle("fig7").await;
+    tick().await;
+    assert_eq!(
+        page.canvases(),
+        [
+            "canvas-fig4",
+            "canvas-fig7",
+            "canvas-fig8",
+            "canvas-fig11",
+            "canvas-velocity",
+            "canvas-acceleration"
+        ]
+    );
+    for figure in ["fig4", "fig7", "fig8", "fig11", "velocity", "acceleration"] {
+        let layout = page.layout(figure);
+        for chart in layout["charts"].as_array().unwrap() {
+            assert!(chart["points"].as_u64().unwrap() > 10, "{figure}: {chart}");
+            assert!(chart["marker"].is_array(), "{figure}: no marker in {chart}");
+        }
+    }
+    page.toggle("fig4").await;
+    page.toggle("velocity").await;
+    assert_eq!(
+        page.canvases(),
+        [
+            "canvas-fig7",
+            "canvas-fig8",
+            "canvas-fig11",
+            "canvas-acceleration"
+        ]
+    );
+}
+
+#[wasm_bindgen_test]
+async fn the_markers_follow_the_time_and_sit_at_the_core_values() {
+    let page = Page::open().await;
+    let chain = load_builtin("rr-paper").unwrap();
+    let before = page.layout("fig4");
+    page.type_time("10").await;
+    tick().await;
+    let k = chain.evaluate(10.0).unwrap();
+    let r = k.r_1m();
+    let layout = page.layout("fig4");
+    assert_ne!(before["charts"][1]["marker"], layout["charts"][1]["marker"]);
+    let charts = layout["charts"].as_array().unwrap();
+    for (chart, (x, y)) in charts.iter().zip([(r.x, r.y), (10.0, r.x), (10.0, r.y)]) {
+        let (ex, ey) = expected_pixel(chart, x, y);
+        let (mx, my) = marker(chart);
+        assert!(
+            (mx - ex).abs() <= 1.5 && (my - ey).abs() <= 1.5,
+            "{}: marker at ({mx}, {my}), expected ({ex:.1}, {ey:.1})",
+            chart["title"]
+        );
+    }
+    // The curves are those of the whole grid: the time only moves the markers.
+    for (a, b) in before["charts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(charts.iter())
+    {
+        assert_eq!(a["points"], b["points"]);
+        assert_eq!(a["y_range"], b["y_range"]);
+    }
+    // Invalid text keeps the last markers.
+    page.type_time("abc").await;
+    assert_eq!(page.layout("fig4")["charts"], layout["charts"]);
+}
+
+// ---- The player (src/ui/time_control.rs) and the 3D view (src/ui/scene.rs) ----
+
+async fn sleep(ms: i32) {
+    let promise = js_sys::Promise::new(&mut |resolve, _reject| {
+        web_sys::window()
+            .unwrap()
+            .set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, ms)
+            .unwrap();
+    });
+    wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
+}
+
+/// Waits, a tick at a time, until `done` holds (at most 10 s: a slow machine is given
+/// time, never a deadline).
+async fn until(what: &str, mut done: impl FnMut() -> bool) {
+    for _ in 0..1000 {
+        if done() {
+            return;
+        }
+        sleep(10).await;
+    }
+    panic!("waited 10 s for {what}");
+}
+
+impl Page {
+    fn time(&self) -> f64 {
+        self.field().value().parse().unwrap_or(f64::NAN)
+    }
+
+    async fn click(&self, testid: &str) {
+        self.find::<HtmlElement>(&format!("[data-testid=\"{testid}\"]"))
+            .click();
+        tick().await;
+    }
+
+    fn playing(&self) -> bool {
+        self.find::<HtmlElement>("[data-testid=\"play\"]")
+            .get_attribute("aria-pressed")
+            .as_deref()
+            == Some("true")
+    }
+
+    fn scene(&self) -> serde_json::Value {
+        let canvas: web_sys::Element = self.find("#scene");
+        serde_json::from_str(
+            &canvas
+                .get_attribute("data-scene")
+                .expect("the scene is not drawn"),
+        )
+        .unwrap()
+    }
+}
+
+#[wasm_bindgen_test]
+async fn play_moves_the_time_and_everything_follows_pause_stops_it() {
+    let page = Page::open().await;
+    page.pick("rtt-paper").await;
+    page.type_time("2").await;
+    let marker_before = page.layout("fig7")["charts"][1]["marker"].clone();
+    page.click("play").await;
+    assert!(page.playing());
+    until("the time to pass 2.2", || page.time() > 2.2).await;
+    page.click("play").await;
+    assert!(!page.playing());
+    let t = page.time();
+    assert!(t > 2.2 && t < 30.0, "{t}");
+    tick().await;
+    assert_eq!(page.text("results-t"), fixed(t));
+    page.assert_matches_core(&load_builtin("rtt-paper").unwrap(), t);
+    assert_ne!(page.layout("fig7")["charts"][1]["marker"], marker_before);
+    sleep(200).await;
+    assert_eq!(
+        page.field().value(),
+        t.to_string(),
+        "paused: the time stays"
+    );
+}
+
+#[wasm_bindgen_test]
+async fn steps_are_frames_on_the_grid_and_the_speed_scales_them() {
+    let page = Page::open().await;
+    page.type_time("2").await;
+    page.click("step-forward").await;
+    assert_eq!(page.field().value(), "2.033");
+    page.click("step-back").await;
+    page.click("step-back").await;
+    assert_eq!(page.field().value(), "1.967");
+    let speed: HtmlSelectElement = page.find("#speed");
+    speed.set_value("10");
+    dispatch(&speed, "change");
+    tick().await;
+    page.click("step-forward").await;
+    assert_eq!(page.field().value(), "2.3");
+    page.type_time("1").await;
+    page.click("step-back").await;
+    assert_eq!(page.field().value(), "1", "the start of the grid is a wall");
+}
+
+#[wasm_bindgen_test]
+async fn playing_to_the_end_stops_there_or_loops() {
+    let page = Page::open().await;
+    page.type_time("29.9").await;
+    let speed: HtmlSelectElement = page.find("#speed");
+    speed.set_value("2");
+    dispatch(&speed, "change");
+    page.click("play").await;
+    until("the player to stop at the end", || !page.playing()).await;
+    assert_eq!(page.field().value(), "30");
+    // Play at the end starts from the beginning.
+    page.click("play").await;
+    let t = page.time();
+    page.click("play").await;
+    assert!(t < 1.5, "{t}");
+
+    page.type_time("29.9").await;
+    let looping: HtmlInputElement = page.find("[data-testid=\"loop\"]");
+    looping.set_checked(true);
+    dispatch(&looping, "change");
+    tick().await;
+    page.click("play").await;
+    until("the time to loop round", || page.time() < 29.0).await;
+    assert!(page.playing(), "looping goes on");
+    page.click("play").await;
+}
+
+#[wasm_bindgen_test]
+async fn a_hidden_tab_stops_the_player() {
+    let page = Page::open().await;
+    page.click("play").await;
+    assert!(page.playing());
+    let document = document();
+    let hidden = js_sys::Object::new();
+    js_sys::Reflect::set(&hidden, &"value".into(), &true.into()).unwrap();
+    js_sys::Reflect::set(&hidden, &"configurable".into(), &true.into()).unwrap();
+    js_sys::Object::define_property(&document, &"hidden".into(), &hidden);
+    dispatch(&document, "visibilitychange");
+    tick().await;
+    let stopped = !page.playing();
+    js_sys::Reflect::delete_property(&document, &"hidden".into()).unwrap();
+    assert!(stopped, "still playing in a hidden tab");
+    let t = page.field().value();
+    sleep(100).await;
+    assert_eq!(page.field().value(), t);
+}
+
+#[wasm_bindgen_test]
+async fn another_model_stops_the_player() {
+    let page = Page::open().await;
+    page.click("play").await;
+    page.pick("rtt-paper").await;
+    assert!(!page.playing());
+    let t = page.field().value();
+    sleep(100).await;
+    assert_eq!(page.field().value(), t);
+}
+
+#[wasm_bindgen_test]
+async fn the_scene_draws_the_chain_and_turns_to_the_standard_views() {
+    let page = Page::open().await;
+    page.pick("rtt-paper").await;
+    page.type_time("10").await;
+    let chain = load_builtin("rtt-paper").unwrap();
+    let r = chain.evaluate(10.0).unwrap().r_1m();
+    let scene = page.scene();
+    assert_eq!(
+        scene["origins"].as_array().unwrap().len(),
+        4,
+        "base and members 2-4"
+    );
+    assert!(scene["trace"].as_u64().unwrap() > 50);
+    let view = |s: &serde_json::Value| [0, 1, 2].map(|i| s["view"][i].as_f64().unwrap());
+    let [yaw, pitch, zoom] = view(&scene);
+    assert!(
+        (yaw - (-127.5f64).to_radians()).abs() < 1e-9
+            && (pitch - 30f64.to_radians()).abs() < 1e-9
+            && zoom == 1.0
+    );
+    // In each standard view, M is drawn from the base along the components it shows.
+    let m_from_base = |s: &serde_json::Value| {
+        let p = |v: &serde_json::Value| (v[0].as_f64().unwrap(), v[1].as_f64().unwrap());
+        let (m, o) = (p(&s["m"]), p(&s["origins"][0]));
+        (m.0 - o.0, m.1 - o.1)
+    };
+    for (view_id, (a, b)) in [
+        ("top", (r.x, r.y)),
+        ("front", (r.x, r.z)),
+        ("side", (r.y, r.z)),
+    ] {
+        page.click(&format!("view-{view_id}")).await;
+        let (dx, dy) = m_from_base(&page.scene());
+        let scale = dx.hypot(dy) / a.hypot(b);
+        assert!(
+            (dx - scale * a).abs() < 0.5 && (dy + scale * b).abs() < 0.5,
+            "{view_id}: M is drawn at ({dx}, {dy}) from the base, r_1M has ({a}, {b})"
+        );
+    }
+    // Reset comes back to MATLAB's 3D view.
+    page.click("view-reset").await;
+    assert_eq!(view(&page.scene()), [yaw, pitch, zoom]);
+}
+
+#[wasm_bindgen_test]
+async fn dragging_orbits_and_the_wheel_zooms() {
+    let page = Page::open().await;
+    let canvas: HtmlElement = page.find("#scene");
+    let pointer = |kind: &str, x: i32, y: i32| {
+        let init = web_sys::PointerEventInit::new();
+        init.set_bubbles(true);
+        init.set_pointer_id(7);
+        init.set_client_x(x);
+        init.set_client_y(y);
+        init.set_is_primary(true);
+        let ev = web_sys::PointerEvent::new_with_event_init_dict(kind, &init).unwrap();
+        canvas.dispatch_event(&ev).unwrap();
+    };
+    let before = page.scene()["view"].clone();
+    pointer("pointerdown", 100, 100);
+    pointer("pointermove", 150, 120);
+    pointer("pointerup", 150, 120);
+    tick().await;
+    let after = page.scene()["view"].clone();
+    let yaw = |v: &serde_json::Value, i: usize| v[i].as_f64().unwrap();
+    let turned = (yaw(&before, 0) - 50.0 * 0.01).rem_euclid(std::f64::consts::TAU);
+    assert!((yaw(&after, 0) - turned).abs() < 1e-9, "{before} → {after}");
+    assert!((yaw(&after, 1) - (yaw(&before, 1) + 0.2)).abs() < 1e-9);
+    // A move without a pointer down does nothing.
+    pointer("pointermove", 300, 300);
+    tick().await;
+    assert_eq!(page.scene()["view"], after);
+
+    let init = web_sys::WheelEventInit::new();
+    init.set_delta_y(-200.0);
+    init.set_cancelable(true);
+    let wheel = web_sys::WheelEvent::new_with_event_init_dict("wheel", &init).unwrap();
+    canvas.dispatch_event(&wheel).unwrap();
+    tick().await;
+    assert!(wheel.default_prevented(), "the page does not scroll");
+    let zoom = yaw(&page.scene()["view"], 2);
+    assert!((zoom - 0.3f64.exp()).abs() < 1e-9, "{zoom}");
+}
+
+// ---- Joints by hand (src/ui/joint_sliders.rs) ----
+
+#[wasm_bindgen_test]
+async fn joint_sliders_pose_the_chain_by_hand_until_play() {
+    let page = Page::open().await;
+    page.pick("rtt-paper").await;
+    page.type_time("4").await;
+    let chain = load_builtin("rtt-paper").unwrap();
+    let slider = |i: usize| page.find::<HtmlInputElement>(&format!("#joint-{i}"));
+    assert!(slider(0).disabled(), "the sliders wait for the checkbox");
+    let by_hand: HtmlInputElement = page.find("[data-testid=\"by-hand\"]");
+    by_hand.set_checked(true);
+    dispatch(&by_hand, "change");
+    tick().await;
+    assert!(!slider(0).disabled());
+    // They start where the motion laws are at t = 4.
+    let q = chain.joint_positions(4.0);
+    let ranges = chainlab::scene::joint_ranges(&chain, 400);
+    for i in 0..3 {
+        // A range input rounds to its step.
+        let off = (slider(i).value_as_number() - q[i].value).abs();
+        assert!(off <= ranges[i].step(), "joint {i}: off by {off}");
+        assert_eq!(page.text(&format!("joint-value-{i}")), fixed(q[i].value));
+    }
+    for (i, value) in [(0, "1.5"), (2, "0.8")] {
+        let s = slider(i);
+        s.set_value(value);
+        dispatch(&s, "input");
+        tick().await;
+    }
+    // The range inputs round to their steps: the values set are what they hold.
+    let (phi, eta) = (slider(0).value_as_number(), slider(2).value_as_number());
+    assert!((phi - 1.5).abs() <= ranges[0].step() && (eta - 0.8).abs() <= ranges[2].step());
+    let joints = vec![
+        chainlab::kinematics::Jet::constant(phi),
+        chainlab::kinematics::Jet::constant(q[1].value),
+        chainlab::kinematics::Jet::constant(eta),
+    ];
+    let k = chain.evaluate_with_joints(4.0, joints).unwrap();
+    page.assert_vector("r_1M", k.r_1m());
+    page.assert_vector("v_1M", k.v_1m());
+    assert_eq!(page.text("q-0"), fixed(phi));
+    assert_eq!(page.text("qd-0"), "0.000000");
+    assert_eq!(page.text("v_1M-0"), "0.000000", "held still");
+    // eq. (17) with φ12, η34 set and ξ23 = 0.1·4: M at (d4 + η34)(cos φ12, sin φ12), b + ξ23
+    assert_close(page.number("r_1M-0"), (0.5 + eta) * phi.cos(), "x_1M");
+    assert_close(page.number("r_1M-2"), 0.3 + 0.4, "z_1M");
+    // The 3D view shows the pose; the figures hide their markers.
+    let scene = page.scene();
+    assert!(scene["m"].is_array());
+    let layout = page.layout("fig7");
+    assert!(layout["charts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|c| c["marker"].is_null()));
+
+    // Play returns to the motion laws.
+    page.click("play").await;
+    tick().await;
+    assert!(!by_hand.checked());
+    assert!(slider(0).disabled());
+    page.click("play").await;
+    let t = page.time();
+    page.assert_matches_core(&chain, t);
+}

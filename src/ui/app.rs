@@ -4,9 +4,13 @@ use leptos::prelude::*;
 
 use super::format::shortest;
 use super::time_input::{clamp_text, parse_time, TimeError};
-use super::{ChainOperations, ModelInfo, ModelPicker, Results, TimeControl};
-use crate::kinematics::{Kinematics, NotFiniteError};
+use super::{
+    ChainOperations, JointSliders, ModelInfo, ModelPicker, Plots, Results, Scene, TimeControl,
+};
+use crate::kinematics::{Jet, Kinematics, NotFiniteError};
 use crate::model::load_builtin;
+use crate::plot::{FigureSet, Instant, Sampled};
+use crate::scene::Pose;
 
 /// The model shown when the page opens: the paper's R-R manipulator.
 pub const DEFAULT_MODEL: &str = "rr-paper";
@@ -40,13 +44,66 @@ pub fn App() -> impl IntoView {
             }
         }
     });
+    // Joint values set by hand (`None`: the motion laws), the chain then held still.
+    let manual: RwSignal<Option<Vec<f64>>> = RwSignal::new(None);
     let kinematics: Memo<Option<Result<Kinematics, NotFiniteError>>> = Memo::new(move |_| {
         let t = t.get();
-        chain.with(|c| c.as_ref().ok().map(|c| c.evaluate(t)))
+        manual.with(|m| {
+            chain.with(|c| {
+                c.as_ref().ok().map(|c| match m {
+                    Some(q) => {
+                        c.evaluate_with_joints(t, q.iter().map(|&q| Jet::constant(q)).collect())
+                    }
+                    None => c.evaluate(t),
+                })
+            })
+        })
+    });
+
+    // The trajectory on the model's grid, for the figures: sampled into the same buffers
+    // each time the model changes, and only then (the time moves the markers only).
+    let sampled = Memo::new_owning(move |old: Option<Sampled>| {
+        let mut s = old.unwrap_or_default();
+        chain.with(|c| match c {
+            Ok(c) => s.resample(c),
+            Err(_) => s.clear(),
+        });
+        (s, true)
+    });
+    let at = Signal::derive(move || {
+        if manual.with(Option::is_some) {
+            return None;
+        }
+        kinematics.with(|k| match k {
+            Some(Ok(k)) => Some(Instant {
+                t: k.t,
+                point: k.end,
+            }),
+            _ => None,
+        })
+    });
+    let pose = Signal::derive(move || {
+        kinematics.with(|k| match k {
+            Some(Ok(k)) => Some(Pose::from_kinematics(k)),
+            _ => None,
+        })
+    });
+    let default_figures =
+        move || chain.with_untracked(|c| c.as_ref().map(FigureSet::defaults).unwrap_or_default());
+    let figures = RwSignal::new(default_figures());
+    let playing = RwSignal::new(false);
+    // Playing follows the motion laws again.
+    Effect::new(move |_| {
+        if playing.get() && manual.with_untracked(Option::is_some) {
+            manual.set(None);
+        }
     });
 
     let on_select = Callback::new(move |name: String| {
+        playing.set(false);
+        manual.set(None);
         model.set(name);
+        figures.set(default_figures());
         if let Some(b) = bounds.get_untracked() {
             if let Some(text) = clamp_text(&t_text.get_untracked(), b) {
                 t_text.set(text);
@@ -60,7 +117,10 @@ pub fn App() -> impl IntoView {
             view! {
                 <ModelInfo spec=chain.spec().clone()/>
                 <ChainOperations chain=chain.clone()/>
-                <TimeControl bounds=grid text=t_text status=t_input t=t/>
+                <TimeControl bounds=grid text=t_text status=t_input t=t playing=playing/>
+                <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>
+                <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
+                <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
                 <Results chain=chain t=t kinematics=kinematics/>
             }
             .into_any()

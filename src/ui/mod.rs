@@ -8,7 +8,13 @@
 //! - [`ModelPicker`] (`model_picker.rs`): the "Model" select over [`BUILTIN`](crate::model::BUILTIN);
 //! - [`ModelInfo`] (`model_info.rs`): title, description, parameters, joints and motion laws;
 //! - [`ChainOperations`] (`chain_operations.rs`): each T_i,i+1 as elementary matrices, and r_nM;
-//! - [`TimeControl`] (`time_control.rs`): the slider and the "t [s]" field, kept in sync;
+//! - [`TimeControl`] (`time_control.rs`): the slider and the "t [s]" field, kept in sync,
+//!   and the player (play, pause, step, speed, loop);
+//! - [`Plots`] and [`FigureView`] (`plots.rs`): the paper's figures on canvases, with
+//!   their SVG, PNG and CSV exports (the drawing itself is [`crate::plot`]);
+//! - [`JointSliders`] (`joint_sliders.rs`): the joint coordinates set by hand;
+//! - [`Scene`] (`scene.rs`): the chain in 3D on a canvas, with orbit, zoom and standard
+//!   views (the camera is [`crate::scene`]);
 //! - [`Results`] (`results.rs`): everything at the current time;
 //! - [`JointValues`] (`joint_values.rs`): q, q̇, q̈ of each joint;
 //! - [`Matrix`] (`matrix.rs`) and [`ColumnVector`] (`column_vector.rs`): numeric tables.
@@ -19,21 +25,28 @@
 mod app;
 mod chain_operations;
 mod column_vector;
+mod download;
 pub mod format;
+mod joint_sliders;
 mod joint_values;
 mod matrix;
 mod model_info;
 mod model_picker;
+mod plots;
 mod results;
+mod scene;
 mod time_control;
 pub mod time_input;
 
 pub use app::{App, DEFAULT_MODEL};
 pub use chain_operations::ChainOperations;
 pub use column_vector::ColumnVector;
+pub use joint_sliders::JointSliders;
 pub use joint_values::JointValues;
 pub use matrix::Matrix;
 pub use model_info::ModelInfo;
 pub use model_picker::ModelPicker;
+pub use plots::{FigureView, Plots};
 pub use results::Results;
+pub use scene::Scene;
 pub use time_control::TimeControl;

@@ -1,13 +1,111 @@
-//! The time control: a slider and a text field for t, kept in sync.
+//! The time control: a slider and a text field for t, kept in sync, and the player that
+//! moves t (play, pause, step a frame, speed, loop).
 
 use leptos::prelude::*;
 
 use super::format::{fixed, shortest};
 use super::time_input::TimeError;
+use crate::scene::playback::{self, SPEEDS};
+
+/// The signals the animation loop reads and writes (all `Copy`).
+#[derive(Clone, Copy)]
+struct Player {
+    bounds: (f64, f64, f64),
+    text: RwSignal<String>,
+    t: Signal<f64>,
+    playing: RwSignal<bool>,
+    speed: RwSignal<f64>,
+    looping: RwSignal<bool>,
+    /// Bumped at each start, so that an old loop still waiting for a frame ends.
+    run: StoredValue<u32>,
+}
+
+fn now_ms() -> Option<f64> {
+    window().performance().map(|p| p.now())
+}
+
+impl Player {
+    fn play(self) {
+        let Some(run) = self.run.try_update_value(|r| {
+            *r = r.wrapping_add(1);
+            *r
+        }) else {
+            return;
+        };
+        let start = playback::start(self.t.get_untracked(), self.bounds);
+        self.text.set(playback::time_text(start, self.bounds));
+        self.playing.set(true);
+        self.frame(run, start, now_ms());
+    }
+
+    fn pause(self) {
+        let _ = self.playing.try_set(false);
+    }
+
+    fn step(self, frames: i32) {
+        self.pause();
+        let (Some(t), Some(speed)) = (self.t.try_get_untracked(), self.speed.try_get_untracked())
+        else {
+            return;
+        };
+        let next = playback::step(t, frames, speed, self.bounds);
+        self.text.set(playback::time_text(next, self.bounds));
+    }
+
+    /// One animation frame of run `run`; `exact` is the time before snapping to the grid
+    /// (kept so that slow speeds are not rounded away), `last` the previous frame's clock.
+    fn frame(self, run: u32, exact: f64, last: Option<f64>) {
+        request_animation_frame(move || {
+            // Everything may be gone (another model, the page unmounted): then stop.
+            let (Some(true), Some(current)) =
+                (self.playing.try_get_untracked(), self.run.try_get_value())
+            else {
+                return;
+            };
+            if current != run {
+                return;
+            }
+            if document().hidden() {
+                self.pause();
+                return;
+            }
+            let (Some(shown), Some(speed), Some(looping)) = (
+                self.t.try_get_untracked(),
+                self.speed.try_get_untracked(),
+                self.looping.try_get_untracked(),
+            ) else {
+                return;
+            };
+            // A time typed or slid while playing is taken over.
+            let from = if (playback::snap(exact, self.bounds) - shown).abs() > 1e-9 {
+                shown
+            } else {
+                exact
+            };
+            let now = now_ms();
+            let elapsed = match (now, last) {
+                (Some(a), Some(b)) => (a - b) / 1000.0,
+                _ => 0.0,
+            };
+            let (next, going) = playback::advance(from, elapsed, speed, looping, self.bounds);
+            self.text.set(playback::time_text(next, self.bounds));
+            if going {
+                self.frame(run, next, now);
+            } else {
+                self.pause();
+            }
+        });
+    }
+}
 
 /// A range slider over the model's time grid and a field labelled "t [s]". Both write the
 /// same text; the slider follows the field while the field holds a valid time. Text that
 /// is not a valid time stays in the field, with a message beside it.
+///
+/// The player below writes the same text: "Play" moves t at the chosen speed (×0.1 to
+/// ×10 real time) until the end of the grid, or round again with "Loop"; "Pause" stops it,
+/// as does hiding the tab; the step buttons move one frame (1/30 s at the speed) back or
+/// forward.
 #[component]
 pub fn TimeControl(
     /// The model's time grid as `(t0, dt, t1)`, in seconds.
@@ -20,8 +118,42 @@ pub fn TimeControl(
     /// The time the results are shown for (the last valid one).
     #[prop(into)]
     t: Signal<f64>,
+    /// Whether the player is playing (the joint sliders wait while it is).
+    playing: RwSignal<bool>,
 ) -> impl IntoView {
     let (t0, dt, t1) = bounds;
+    let player = Player {
+        bounds,
+        text,
+        t,
+        playing,
+        speed: RwSignal::new(1.0),
+        looping: RwSignal::new(false),
+        run: StoredValue::new(0),
+    };
+    // A hidden tab stops the player (requestAnimationFrame stops anyway; this makes it
+    // show "Play" again rather than jump when the tab comes back).
+    let hidden = window_event_listener_untyped("visibilitychange", move |_| {
+        if document().hidden() {
+            player.pause();
+        }
+    });
+    on_cleanup(move || hidden.remove());
+    let speeds = SPEEDS
+        .into_iter()
+        .map(|s| {
+            view! {
+                <option value=shortest(s) prop:selected=move || player.speed.get() == s>
+                    {format!("×{}", shortest(s))}
+                </option>
+            }
+        })
+        .collect_view();
+    let on_speed = move |ev| {
+        if let Ok(s) = event_target_value(&ev).parse::<f64>() {
+            player.speed.set(s);
+        }
+    };
     let message = move || {
         status.with(|s| {
             s.as_ref()
@@ -64,6 +196,40 @@ pub fn TimeControl(
                 <span id="t-message" class="message" role="status" data-testid="t-message">
                     {message}
                 </span>
+            </p>
+            <p class="player">
+                <button
+                    type="button"
+                    data-testid="play"
+                    aria-pressed=move || if playing.get() { "true" } else { "false" }
+                    on:click=move |_| if playing.get_untracked() { player.pause() } else { player.play() }
+                >
+                    {move || if playing.get() { "❚❚ Pause" } else { "▶ Play" }}
+                </button>
+                " "
+                <button type="button" data-testid="step-back" title="One frame back" on:click=move |_| player.step(-1)>
+                    "◀ Step"
+                </button>
+                " "
+                <button type="button" data-testid="step-forward" title="One frame forward" on:click=move |_| player.step(1)>
+                    "Step ▶"
+                </button>
+                " "
+                <label for="speed">"Speed"</label>
+                " "
+                <select id="speed" data-testid="speed" on:change=on_speed>
+                    {speeds}
+                </select>
+                " "
+                <label class="loop">
+                    <input
+                        type="checkbox"
+                        data-testid="loop"
+                        prop:checked=move || player.looping.get()
+                        on:change=move |ev| player.looping.set(event_target_checked(&ev))
+                    />
+                    " Loop"
+                </label>
             </p>
             <p class="grid-note">
                 {format!(

@@ -1,0 +1,386 @@
+//! Fewer points, the same picture: a curve of 29,001 samples drawn into a few hundred
+//! pixel columns needs only the samples that change what is drawn.
+//!
+//! - [`min_max_per_column`] for a series against time (x increasing): in each pixel
+//!   column it keeps the sample with the smallest and the one with the largest value, in
+//!   their order, plus the first and last samples, so every extreme stays visible.
+//! - [`dedupe_pixels`] for a parametric curve (y against x, or a projected 3D curve): it
+//!   drops each point that falls in the same pixel as the last point kept.
+//!
+//! Samples that are not finite are skipped.
+
+/// The points of the series `(x(k), y(k))`, `k < n`, that a chart `columns` pixels wide
+/// over `x_range` needs: per pixel column the minimum and the maximum of y (in the order
+/// they occur), and the first and the last finite sample. Never more than 2 points per
+/// column plus the 2 endpoints. x is expected to increase with k (time); a sample outside
+/// `x_range` counts in the nearest column.
+///
+/// # Examples
+/// ```
+/// use chainlab::plot::min_max_per_column;
+/// let t: Vec<f64> = (0..=1000).map(|k| k as f64 / 1000.0).collect();
+/// let y: Vec<f64> = t.iter().map(|t| (20.0 * t).sin()).collect();
+/// let kept = min_max_per_column(t.len(), |k| t[k], |k| y[k], (0.0, 1.0), 100);
+/// assert!(kept.len() <= 2 * 100 + 2);
+/// ```
+#[must_use]
+pub fn min_max_per_column(
+    n: usize,
+    x: impl Fn(usize) -> f64,
+    y: impl Fn(usize) -> f64,
+    x_range: (f64, f64),
+    columns: u32,
+) -> Vec<(f64, f64)> {
+    let columns = Columns::new(x_range, columns);
+    let column_of = |x: f64| columns.of(x);
+
+    let mut kept: Vec<usize> = Vec::new();
+    let push = |kept: &mut Vec<usize>, k: usize| {
+        if kept.last() != Some(&k) {
+            kept.push(k);
+        }
+    };
+    // (column, index of the minimum, index of the maximum)
+    let mut current: Option<(u32, usize, usize)> = None;
+    let flush = |kept: &mut Vec<usize>, c: Option<(u32, usize, usize)>| {
+        if let Some((_, a, b)) = c {
+            push(kept, a.min(b));
+            push(kept, a.max(b));
+        }
+    };
+    let mut last = None;
+    for k in 0..n {
+        let (xk, yk) = (x(k), y(k));
+        if !(xk.is_finite() && yk.is_finite()) {
+            continue;
+        }
+        if last.is_none() {
+            push(&mut kept, k);
+        }
+        last = Some(k);
+        let col = column_of(xk);
+        match &mut current {
+            Some((c, min, max)) if *c == col => {
+                if yk < y(*min) {
+                    *min = k;
+                }
+                if yk > y(*max) {
+                    *max = k;
+                }
+            }
+            _ => {
+                flush(&mut kept, current);
+                current = Some((col, k, k));
+            }
+        }
+    }
+    flush(&mut kept, current);
+    if let Some(k) = last {
+        push(&mut kept, k);
+    }
+    kept.into_iter().map(|k| (x(k), y(k))).collect()
+}
+
+/// Pixel columns over an x range: which column a value falls in.
+#[derive(Debug, Clone, Copy)]
+struct Columns {
+    lo: f64,
+    scale: f64,
+    count: u32,
+}
+
+impl Columns {
+    fn new((lo, hi): (f64, f64), count: u32) -> Self {
+        let count = count.max(1);
+        let width = hi - lo;
+        let scale = if width.is_finite() && width > 0.0 {
+            f64::from(count) / width
+        } else {
+            0.0
+        };
+        Self { lo, scale, count }
+    }
+
+    /// The column of `x`: 0 for NaN or left of the range, the last for right of it.
+    fn of(self, x: f64) -> u32 {
+        let c = ((x - self.lo) * self.scale).floor();
+        if c.is_nan() || c < 0.0 {
+            0
+        } else if c >= f64::from(self.count) {
+            self.count - 1
+        } else {
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // ok: 0 ≤ c < count
+            let c = c as u32;
+            c
+        }
+    }
+}
+
+/// The points `point(k)`, `k < n`, without those that fall in the same pixel as the last
+/// point kept; the last point is always kept. `to_pixel` gives a point's pixel, or `None`
+/// for a point that cannot be drawn (it is skipped).
+///
+/// # Examples
+/// ```
+/// use chainlab::plot::dedupe_pixels;
+/// let xs = [0.0_f64, 0.1, 0.2, 1.0, 1.4, 2.0];
+/// let kept = dedupe_pixels(xs.len(), |k| xs[k], |x: &f64| Some((x.floor() as i32, 0)));
+/// assert_eq!(kept, vec![0.0, 1.0, 2.0]);
+/// ```
+#[must_use]
+pub fn dedupe_pixels<P: Copy>(
+    n: usize,
+    point: impl Fn(usize) -> P,
+    to_pixel: impl Fn(&P) -> Option<(i32, i32)>,
+) -> Vec<P> {
+    let mut kept = Vec::new();
+    let mut last_pixel = None;
+    let mut pending = None;
+    for k in 0..n {
+        let p = point(k);
+        let Some(pixel) = to_pixel(&p) else {
+            continue;
+        };
+        if last_pixel == Some(pixel) {
+            pending = Some(p);
+        } else {
+            kept.push(p);
+            last_pixel = Some(pixel);
+            pending = None;
+        }
+    }
+    if let Some(p) = pending {
+        kept.push(p);
+    }
+    kept
+}
+
+/// Like [`dedupe_pixels`] with a coarser test: a point is kept only when it is at least
+/// `min_distance` pixels from the last point kept (the last point is always kept). For
+/// curves whose pixels jitter by one, such as plotters' 3D projection, which rounds to
+/// whole pixels before it projects.
+#[must_use]
+pub fn thin_by_distance<P: Copy>(
+    n: usize,
+    point: impl Fn(usize) -> P,
+    to_pixel: impl Fn(&P) -> Option<(i32, i32)>,
+    min_distance: f64,
+) -> Vec<P> {
+    let mut kept = Vec::new();
+    let mut last: Option<(i32, i32)> = None;
+    let mut pending = None;
+    for k in 0..n {
+        let p = point(k);
+        let Some(pixel) = to_pixel(&p) else {
+            continue;
+        };
+        let near = last.is_some_and(|(x, y)| {
+            f64::from(pixel.0 - x).hypot(f64::from(pixel.1 - y)) < min_distance
+        });
+        if near {
+            pending = Some(p);
+        } else {
+            kept.push(p);
+            last = Some(pixel);
+            pending = None;
+        }
+    }
+    if let Some(p) = pending {
+        kept.push(p);
+    }
+    kept
+}
+
+/// The index of the sample nearest to `t` in the increasing times `times`, or `None` if
+/// there are none or `t` is not finite.
+#[must_use]
+pub fn nearest_sample(times: &[f64], t: f64) -> Option<usize> {
+    if times.is_empty() || !t.is_finite() {
+        return None;
+    }
+    let i = times.partition_point(|&s| s < t);
+    if i == 0 {
+        return Some(0);
+    }
+    if i == times.len() {
+        return Some(times.len() - 1);
+    }
+    Some(if times[i] - t < t - times[i - 1] {
+        i
+    } else {
+        i - 1
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn column(x: f64, range: (f64, f64), columns: u32) -> i64 {
+        i64::from(Columns::new(range, columns).of(x))
+    }
+
+    /// A noisy, fast signal: many samples per column, extremes everywhere.
+    fn signal(n: usize) -> (Vec<f64>, Vec<f64>) {
+        let t: Vec<f64> = (0..n).map(|k| 1.0 + k as f64 * 0.001).collect();
+        let y = t
+            .iter()
+            .enumerate()
+            .map(|(k, t)| {
+                (7.0 * t).sin() + 0.3 * (173.0 * t).sin() + if k % 997 == 0 { 2.0 } else { 0.0 }
+            })
+            .collect();
+        (t, y)
+    }
+
+    #[test]
+    fn keeps_the_min_and_max_of_every_column() {
+        let (t, y) = signal(29_001);
+        let range = (1.0, 30.0);
+        for columns in [1, 7, 100, 283, 1000] {
+            let kept = min_max_per_column(t.len(), |k| t[k], |k| y[k], range, columns);
+            for c in 0..i64::from(columns) {
+                let inside: Vec<usize> = (0..t.len())
+                    .filter(|&k| column(t[k], range, columns) == c)
+                    .collect();
+                if inside.is_empty() {
+                    continue;
+                }
+                let min = inside.iter().map(|&k| y[k]).fold(f64::INFINITY, f64::min);
+                let max = inside
+                    .iter()
+                    .map(|&k| y[k])
+                    .fold(f64::NEG_INFINITY, f64::max);
+                let here: Vec<f64> = kept
+                    .iter()
+                    .filter(|p| column(p.0, range, columns) == c)
+                    .map(|p| p.1)
+                    .collect();
+                assert!(
+                    here.contains(&min),
+                    "column {c} of {columns}: min {min} lost"
+                );
+                assert!(
+                    here.contains(&max),
+                    "column {c} of {columns}: max {max} lost"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn at_most_two_points_per_column_plus_the_endpoints() {
+        let (t, y) = signal(29_001);
+        let range = (1.0, 30.0);
+        for columns in [1, 2, 50, 283, 640, 5000] {
+            let kept = min_max_per_column(t.len(), |k| t[k], |k| y[k], range, columns);
+            assert!(
+                kept.len() <= 2 * columns as usize + 2,
+                "{columns}: {}",
+                kept.len()
+            );
+            let mut per_column = std::collections::HashMap::new();
+            for p in &kept[1..kept.len() - 1] {
+                *per_column.entry(column(p.0, range, columns)).or_insert(0) += 1;
+            }
+            // the first and the last point may add one to their columns
+            assert!(per_column.values().all(|&n| n <= 2), "{columns}");
+            assert_eq!(kept.first(), Some(&(t[0], y[0])));
+            assert_eq!(kept.last(), Some(&(t[t.len() - 1], y[y.len() - 1])));
+            assert!(kept.windows(2).all(|w| w[0].0 <= w[1].0), "order kept");
+        }
+    }
+
+    #[test]
+    fn fewer_samples_than_columns_are_all_kept() {
+        let t = [0.0, 1.0, 2.0, 3.0];
+        let y = [0.0, -1.0, 5.0, 2.0];
+        let kept = min_max_per_column(4, |k| t[k], |k| y[k], (0.0, 3.0), 600);
+        assert_eq!(kept, vec![(0.0, 0.0), (1.0, -1.0), (2.0, 5.0), (3.0, 2.0)]);
+    }
+
+    #[test]
+    fn bad_input_gives_no_panic() {
+        assert!(min_max_per_column(0, |_| 0.0, |_| 0.0, (0.0, 1.0), 10).is_empty());
+        let y = [f64::NAN, 1.0, f64::INFINITY, 2.0];
+        let kept = min_max_per_column(4, |k| k as f64, |k| y[k], (0.0, 3.0), 0);
+        assert_eq!(kept, vec![(1.0, 1.0), (3.0, 2.0)]);
+        let kept = min_max_per_column(4, |k| k as f64, |k| y[k], (f64::NAN, 3.0), 10);
+        assert_eq!(kept.len(), 2);
+        let kept = min_max_per_column(4, |k| k as f64, |k| y[k], (2.0, 2.0), 10);
+        assert_eq!(kept.len(), 2);
+    }
+
+    #[test]
+    fn dedupe_keeps_the_shape_of_a_circle() {
+        // The paper's R-R: a circle of radius 0.7 m traced several times, 29,001 samples.
+        let n = 29_001;
+        let point = |k: usize| {
+            let t = 1.0 + k as f64 * 0.001;
+            let a = 0.7 * t;
+            (0.7 * a.cos(), 0.7 * a.sin())
+        };
+        // 300 × 300 pixels over [-0.8, 0.8]²
+        let to_pixel = |p: &(f64, f64)| -> Option<(i32, i32)> {
+            #[allow(clippy::cast_possible_truncation)]
+            let px = ((p.0 + 0.8) / 1.6 * 300.0).floor() as i32;
+            #[allow(clippy::cast_possible_truncation)]
+            let py = ((0.8 - p.1) / 1.6 * 300.0).floor() as i32;
+            Some((px, py))
+        };
+        let kept = dedupe_pixels(n, point, to_pixel);
+        assert!(kept.len() < n / 5, "{} points kept", kept.len());
+        assert_eq!(kept[0], point(0));
+        assert_eq!(*kept.last().unwrap_or(&(0.0, 0.0)), point(n - 1));
+        // Every sample lies in the pixel of the last point kept before it (or is kept):
+        // the drawn polyline passes through every pixel the curve does.
+        let mut j = 0;
+        for k in 0..n {
+            let p = point(k);
+            if j + 1 < kept.len() && kept[j + 1] == p {
+                j += 1;
+            }
+            assert_eq!(to_pixel(&p), to_pixel(&kept[j]), "sample {k}");
+        }
+        // No two consecutive kept points share a pixel, except the final one.
+        assert!(kept[..kept.len() - 1]
+            .windows(2)
+            .all(|w| to_pixel(&w[0]) != to_pixel(&w[1])));
+    }
+
+    #[test]
+    fn dedupe_skips_points_that_cannot_be_drawn() {
+        let xs = [f64::NAN, 0.5, 0.6, f64::NAN, 3.0];
+        let kept = dedupe_pixels(
+            xs.len(),
+            |k| xs[k],
+            |x| {
+                #[allow(clippy::cast_possible_truncation)]
+                x.is_finite().then(|| (x.floor() as i32, 0))
+            },
+        );
+        assert_eq!(kept, vec![0.5, 3.0]);
+        assert!(dedupe_pixels(0, |_| 0.0, |_| Some((0, 0))).is_empty());
+    }
+
+    #[test]
+    fn thinning_by_distance_keeps_points_apart_and_the_ends() {
+        let xs: Vec<i32> = vec![0, 1, 0, 1, 2, 3, 2, 5, 6, 9];
+        let kept = thin_by_distance(xs.len(), |k| xs[k], |&x| Some((x, 0)), 2.5);
+        assert_eq!(kept, vec![0, 3, 6, 9]);
+        let one = thin_by_distance(1, |_| 4, |&x| Some((x, 0)), 2.5);
+        assert_eq!(one, vec![4]);
+    }
+
+    #[test]
+    fn nearest_sample_by_bisection() {
+        let t = [1.0, 1.5, 2.0, 2.5];
+        assert_eq!(nearest_sample(&t, 0.0), Some(0));
+        assert_eq!(nearest_sample(&t, 1.2), Some(0));
+        assert_eq!(nearest_sample(&t, 1.3), Some(1));
+        assert_eq!(nearest_sample(&t, 2.0), Some(2));
+        assert_eq!(nearest_sample(&t, 9.0), Some(3));
+        assert_eq!(nearest_sample(&t, f64::NAN), None);
+        assert_eq!(nearest_sample(&[], 1.0), None);
+    }
+}

@@ -1,0 +1,46 @@
+//! The paper's figures as plots: which charts each figure has ([`FigureSet`]), how a long
+//! series is thinned to what the pixels can show ([`min_max_per_column`],
+//! [`dedupe_pixels`]), and the drawing itself ([`draw_figure`]), written once for any
+//! plotters backend so that the page's canvas and the SVG export are the same picture.
+//!
+//! Plain Rust: no web dependency, tested natively (`draw_figure` into an SVG string).
+
+mod decimate;
+mod draw;
+mod figure;
+mod range;
+
+pub use decimate::{dedupe_pixels, min_max_per_column, nearest_sample, thin_by_distance};
+pub use draw::{draw_figure, svg_figure, ChartLayout, FigureLayout, Instant, PlotError};
+pub use figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector, TIME_LABEL};
+pub use range::{padded_range, time_range};
+
+use crate::kinematics::{Chain, NotFiniteError, Trajectory};
+
+/// A chain's trajectory on its default grid, as the figures draw it: the samples, and why
+/// sampling stopped early if it did (a result that is not a finite number).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Sampled {
+    /// The samples (up to the first bad one).
+    pub trajectory: Trajectory,
+    /// Why the samples end before the grid does.
+    pub error: Option<NotFiniteError>,
+}
+
+impl Sampled {
+    /// Samples `chain` on its default grid into the buffers already held (no new
+    /// allocation when the size is the same).
+    pub fn resample(&mut self, chain: &Chain) {
+        self.error = chain.sample_into(&chain.grid(), &mut self.trajectory).err();
+    }
+
+    /// No samples (the model cannot be loaded), keeping the buffers.
+    pub fn clear(&mut self) {
+        let t = &mut self.trajectory;
+        t.t.clear();
+        t.r.clear();
+        t.v.clear();
+        t.a.clear();
+        self.error = None;
+    }
+}

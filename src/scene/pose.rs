@@ -1,0 +1,114 @@
+//! Where every member's frame is at one instant: origins and axes from the partial
+//! products T_12, T_13, ..., T_1n.
+
+use glam::DVec3;
+
+use crate::kinematics::Kinematics;
+
+/// A member's frame in the base frame: its origin O_k and its unit axes x_k, y_k, z_k.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    /// The origin O_k, metres.
+    pub origin: DVec3,
+    /// The axes x_k, y_k, z_k (the rotation block's columns).
+    pub axes: [DVec3; 3],
+}
+
+impl Frame {
+    /// The base frame O_1, x_1, y_1, z_1.
+    pub const BASE: Self = Self {
+        origin: DVec3::ZERO,
+        axes: [DVec3::X, DVec3::Y, DVec3::Z],
+    };
+}
+
+/// The chain at one instant: the frame of each member 1..n (the base first) and M.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pose {
+    /// Frame k-1 is member k's: the base, then T_12, T_13, ..., T_1n applied to the base.
+    pub frames: Vec<Frame>,
+    /// The point M, r_1M.
+    pub point: DVec3,
+}
+
+impl Pose {
+    /// The pose at the instant `k` was evaluated at.
+    #[must_use]
+    pub fn from_kinematics(k: &Kinematics) -> Self {
+        let mut frames = Vec::with_capacity(k.partial.len() + 1);
+        frames.push(Frame::BASE);
+        for m in &k.partial {
+            let m = m.m;
+            frames.push(Frame {
+                origin: m.w_axis.truncate(),
+                axes: [
+                    m.x_axis.truncate(),
+                    m.y_axis.truncate(),
+                    m.z_axis.truncate(),
+                ],
+            });
+        }
+        Self {
+            frames,
+            point: k.end.r,
+        }
+    }
+
+    /// The links as segments: from each frame's origin to the next one's, then from the
+    /// last origin to M. Segments of zero length (two members turning about one origin)
+    /// are left out.
+    #[must_use]
+    pub fn links(&self) -> Vec<(DVec3, DVec3)> {
+        let ends: Vec<DVec3> = self
+            .frames
+            .iter()
+            .map(|f| f.origin)
+            .chain(std::iter::once(self.point))
+            .collect();
+        ends.windows(2)
+            .map(|w| (w[0], w[1]))
+            .filter(|(a, b)| (*b - *a).length() > 1e-12)
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::model::{load_builtin, BUILTIN};
+
+    #[test]
+    fn the_conventional_rr_has_its_elbow_at_l2() {
+        let chain = load_builtin("rr-conventional").unwrap();
+        let t = 2.0;
+        let pose = Pose::from_kinematics(&chain.evaluate(t).unwrap());
+        assert_eq!(pose.frames.len(), 3);
+        let phi2 = 0.35 * t;
+        let elbow = DVec3::new(0.4 * phi2.cos(), 0.4 * phi2.sin(), 0.0);
+        assert!(pose.frames[2].origin.abs_diff_eq(elbow, 1e-12));
+        let links = pose.links();
+        assert_eq!(links.len(), 2, "O1 = O2: the first link has no length");
+        assert!(links[1].1.abs_diff_eq(pose.point, 0.0));
+    }
+
+    #[test]
+    fn every_frame_is_orthonormal_and_right_handed_and_m_is_r_1m() {
+        for b in BUILTIN {
+            let chain = load_builtin(b.name).unwrap();
+            let (t0, _, t1) = chain.grid().bounds();
+            let k = chain.evaluate(0.5 * (t0 + t1)).unwrap();
+            let pose = Pose::from_kinematics(&k);
+            assert_eq!(pose.frames.len(), chain.members());
+            assert_eq!(pose.point, k.r_1m().truncate());
+            for f in &pose.frames {
+                let [x, y, z] = f.axes;
+                for a in f.axes {
+                    assert!((a.length() - 1.0).abs() < 1e-12, "{}", b.name);
+                }
+                assert!(x.dot(y).abs() < 1e-12 && y.dot(z).abs() < 1e-12 && z.dot(x).abs() < 1e-12);
+                assert!(x.cross(y).abs_diff_eq(z, 1e-12), "{}", b.name);
+            }
+        }
+    }
+}

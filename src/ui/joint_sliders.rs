@@ -1,0 +1,110 @@
+//! Setting the joint coordinates by hand: one slider per joint, while the player is not
+//! playing.
+
+use leptos::prelude::*;
+
+use super::format::{fixed, shortest};
+use crate::kinematics::{Chain, Unit};
+use crate::scene::joint_ranges;
+
+/// How many instants of the grid the sliders' ranges are read from.
+const RANGE_SAMPLES: usize = 400;
+
+/// A checkbox "Set the joints by hand" and, for each joint, a slider over the range its
+/// motion covers. While it is checked, `manual` holds the slider values (SI units) and the
+/// page shows the chain held still in that pose; unchecked, `manual` is `None` and the
+/// joints follow their motion laws. Playing unchecks it; the sliders are disabled while
+/// playing. Joint i's slider has `id="joint-i"`.
+#[component]
+pub fn JointSliders(
+    /// The chain (its joints, names and motion laws).
+    chain: Chain,
+    /// The current time (the sliders start from the joints' values there).
+    #[prop(into)]
+    t: Signal<f64>,
+    /// The joint values set by hand, or `None` to follow the motion laws.
+    manual: RwSignal<Option<Vec<f64>>>,
+    /// Whether the player is playing.
+    #[prop(into)]
+    playing: Signal<bool>,
+) -> impl IntoView {
+    let ranges = joint_ranges(&chain, RANGE_SAMPLES);
+    let at_time = {
+        let chain = chain.clone();
+        move || {
+            chain
+                .joint_positions(t.get_untracked())
+                .iter()
+                .zip(&ranges)
+                .map(|(q, r)| r.clamp(q.value))
+                .collect::<Vec<f64>>()
+        }
+    };
+    let on_mode = move |ev| {
+        manual.set(event_target_checked(&ev).then(&at_time));
+    };
+    let ranges = joint_ranges(&chain, RANGE_SAMPLES);
+    let rows = chain
+        .joints()
+        .iter()
+        .zip(ranges)
+        .enumerate()
+        .map(|(i, (j, r))| {
+            let id = format!("joint-{i}");
+            let si = if j.unit.is_angle() { Unit::Radian } else { Unit::Metre }.symbol();
+            let value = move || manual.with(|m| m.as_ref().and_then(|m| m.get(i).copied()));
+            let on_input = move |ev| {
+                if let Ok(q) = event_target_value(&ev).parse::<f64>() {
+                    manual.update(|m| {
+                        if let Some(v) = m.as_mut().and_then(|m| m.get_mut(i)) {
+                            *v = r.clamp(q);
+                        }
+                    });
+                }
+            };
+            view! {
+                <tr>
+                    <th scope="row"><label for=id.clone()><var>{j.name.clone()}</var>" ["{si}"]"</label></th>
+                    <td class="slider">
+                        <input
+                            type="range"
+                            id=id.clone()
+                            data-testid=id.clone()
+                            min=shortest(r.min)
+                            max=shortest(r.max)
+                            step=shortest(r.step())
+                            prop:value=move || value().map(shortest).unwrap_or_default()
+                            prop:disabled=move || playing.get() || value().is_none()
+                            on:input=on_input
+                        />
+                    </td>
+                    <td>
+                        <output data-testid=format!("joint-value-{i}")>
+                            {move || value().map_or_else(|| "—".to_string(), fixed)}
+                        </output>
+                    </td>
+                </tr>
+            }
+        })
+        .collect_view();
+    view! {
+        <section class="joint-sliders">
+            <h2>"Joints by hand"</h2>
+            <p>
+                <label class="by-hand">
+                    <input
+                        type="checkbox"
+                        data-testid="by-hand"
+                        prop:checked=move || manual.with(Option::is_some)
+                        prop:disabled=move || playing.get()
+                        on:change=on_mode
+                    />
+                    " Set the joint coordinates by hand (the chain held still: q̇ = q̈ = 0; the figures' markers are hidden)"
+                </label>
+            </p>
+            <table class="joint-slider-table">
+                <tbody>{rows}</tbody>
+            </table>
+        </section>
+    }
+}
