@@ -76,3 +76,17 @@ fn the_two_rr_arms_differ_where_the_lesson_says() {
     assert_close!(conventional.x, 0.4 * 0.35_f64.cos() + 0.3 * c, 1e-15);
     assert!((paper - conventional).length() > 0.01);
 }
+
+#[test]
+fn companions_exist_and_point_at_each_other() {
+    for b in chainlab::model::BUILTIN {
+        if let Some(c) = chainlab::model::companion(b.name) {
+            assert!(load_builtin(c.other).is_ok(), "{} -> {}", b.name, c.other);
+            assert_eq!(
+                chainlab::model::companion(c.other).map(|d| d.other),
+                Some(b.name)
+            );
+        }
+    }
+    assert!(chainlab::model::companion("rr-paper").is_some());
+}

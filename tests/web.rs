@@ -986,3 +986,60 @@ async fn joint_sliders_pose_the_chain_by_hand_until_play() {
     let t = page.time();
     page.assert_matches_core(&chain, t);
 }
+
+#[wasm_bindgen_test]
+async fn the_paper_rr_arm_is_shown_beside_the_conventional_one() {
+    let page = Page::open().await;
+    page.type_time("2").await;
+    // φ2 = φ3 = 0.7 at t = 2: the paper's arm is straight, the conventional one bent.
+    let (s, c) = 1.4_f64.sin_cos();
+    let paper = format!("[{}, {}, {}]", fixed(0.7 * c), fixed(0.7 * s), fixed(0.0));
+    let bent = (0.4 * 0.7_f64.cos() + 0.3 * c, 0.4 * 0.7_f64.sin() + 0.3 * s);
+    let conventional = format!("[{}, {}, {}]", fixed(bent.0), fixed(bent.1), fixed(0.0));
+    assert_eq!(page.text("companion-this"), paper);
+    assert_eq!(page.text("companion-other"), conventional);
+    page.click("companion-switch").await;
+    assert_eq!(page.select().value(), "rr-conventional");
+    assert_eq!(page.text("companion-this"), conventional);
+    assert_eq!(page.text("companion-other"), paper);
+    page.pick("rtt-paper").await;
+    assert!(!page.exists("[data-testid=\"companion-this\"]"));
+}
+
+#[wasm_bindgen_test]
+async fn every_step_is_shown_symbolically_as_the_paper_multiplies_out() {
+    let page = Page::open().await;
+    let t13 = |page: &Page| {
+        page.find::<HtmlElement>("[data-testid=\"sym-T_13\"]")
+            .inner_html()
+    };
+    let html = t13(&page);
+    assert!(html.starts_with("<math"), "{html}");
+    // Fig. 3's T13 is made of cos(q1)*cos(q2)-sin(q1)*sin(q2): with names, φ2 and φ3.
+    assert!(html.contains("cos") && html.contains("φ"), "{html}");
+    assert!(!html.contains(">q<"), "{html}");
+    let labels: HtmlInputElement = page.find("[data-testid=\"use-labels\"]");
+    labels.set_checked(true);
+    dispatch(&labels, "change");
+    tick().await;
+    let html = t13(&page);
+    assert!(html.contains(">q<") && !html.contains("φ"), "{html}");
+    assert_eq!(
+        page.text("matlab-T_13"),
+        "[cos(q1)*cos(q2)-sin(q1)*sin(q2), -cos(q1)*sin(q2)-sin(q1)*cos(q2), 0, \
+         cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2; sin(q1)*cos(q2)+cos(q1)*sin(q2), \
+         cos(q1)*cos(q2)-sin(q1)*sin(q2), 0, sin(q1)*cos(q2)*l2+cos(q1)*sin(q2)*l2; \
+         0, 0, 1, 0; 0, 0, 0, 1]"
+    );
+    // Simplified: the angle sum is folded, cos(q1 + q2).
+    let simplified: HtmlInputElement = page.find("[data-testid=\"rendering-simplified\"]");
+    simplified.set_checked(true);
+    dispatch(&simplified, "change");
+    tick().await;
+    assert_eq!(
+        page.text("matlab-T_13"),
+        "[cos(q1+q2), -sin(q1+q2), 0, l2*cos(q1+q2); sin(q1+q2), cos(q1+q2), 0, \
+         l2*sin(q1+q2); 0, 0, 1, 0; 0, 0, 0, 1]"
+    );
+    assert!(page.exists("[data-testid=\"sym-a_1M\"]"));
+}

@@ -69,3 +69,35 @@ pub fn load_builtin(name: &str) -> Result<Chain, ModelError> {
         }),
     }
 }
+
+/// A built-in model that teaches by comparison with another one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Companion {
+    /// The model to compare with.
+    pub other: &'static str,
+    /// What the comparison shows, in one paragraph.
+    pub lesson: &'static str,
+}
+
+/// The model `name` is best compared with, and why: the paper's R-R as written and the
+/// conventional R-R differ only in the order of the two matrices of T_23.
+///
+/// # Examples
+/// ```
+/// let c = chainlab::model::companion("rr-paper").unwrap();
+/// assert_eq!(c.other, "rr-conventional");
+/// ```
+#[must_use]
+pub fn companion(name: &str) -> Option<Companion> {
+    match name {
+        "rr-paper" => Some(Companion {
+            other: "rr-conventional",
+            lesson: "The paper's eq. (5) writes T_23 = T_Z6(φ3)·T_Z1(l2): member 3 is turned before it is carried along member 2. Multiplied out, r_1M = (l2 + l3)·[cos(φ2+φ3), sin(φ2+φ3), 0]: one straight link of length l2 + l3. The conventional arm, T_23 = T_Z1(l2)·T_Z6(φ3), has its elbow at the end of member 2. Only the order of two factors differs.",
+        }),
+        "rr-conventional" => Some(Companion {
+            other: "rr-paper",
+            lesson: "This is the two-link arm as usually drawn: T_23 = T_Z1(l2)·T_Z6(φ3) carries member 3 to the end of member 2, then turns it. The paper's eq. (5) has the same two matrices in the other order, T_Z6(φ3)·T_Z1(l2), which makes the arm one straight link of length l2 + l3.",
+        }),
+        _ => None,
+    }
+}

@@ -4,5 +4,5 @@
 mod builtin;
 mod file;
 
-pub use builtin::{builtin, builtin_names, load_builtin, Builtin, BUILTIN};
+pub use builtin::{builtin, builtin_names, companion, load_builtin, Builtin, Companion, BUILTIN};
 pub use file::{load, parse_spec, ModelError, FORMAT_VERSION};

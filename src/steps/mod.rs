@@ -3,7 +3,11 @@
 //! v_1M and a_1M. A student works through them on the page; a teacher's exercise picks
 //! and orders them; an answer file names them.
 
+mod symbolic;
+
 use std::fmt;
+
+pub use symbolic::{Rendering, Shown, SymbolicSteps};
 
 use crate::kinematics::{member_pair_label, transform_label, Chain};
 

@@ -5,7 +5,8 @@ use leptos::prelude::*;
 use super::format::shortest;
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
-    ChainOperations, JointSliders, ModelInfo, ModelPicker, Plots, Results, Scene, TimeControl,
+    ChainOperations, CompanionNote, JointSliders, ModelInfo, ModelPicker, Plots, Results, Scene,
+    SymbolicView, TimeControl,
 };
 use crate::kinematics::{Jet, Kinematics, NotFiniteError};
 use crate::model::load_builtin;
@@ -116,12 +117,14 @@ pub fn App() -> impl IntoView {
             let grid = chain.grid().bounds();
             view! {
                 <ModelInfo spec=chain.spec().clone()/>
+                <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select/>
                 <ChainOperations chain=chain.clone()/>
                 <TimeControl bounds=grid text=t_text status=t_input t=t playing=playing/>
                 <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>
                 <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
                 <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
-                <Results chain=chain t=t kinematics=kinematics/>
+                <Results chain=chain.clone() t=t kinematics=kinematics/>
+                <SymbolicView chain=chain/>
             }
             .into_any()
         }

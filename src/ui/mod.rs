@@ -8,6 +8,7 @@
 //! - [`ModelPicker`] (`model_picker.rs`): the "Model" select over [`BUILTIN`](crate::model::BUILTIN);
 //! - [`ModelInfo`] (`model_info.rs`): title, description, parameters, joints and motion laws;
 //! - [`ChainOperations`] (`chain_operations.rs`): each T_i,i+1 as elementary matrices, and r_nM;
+//! - [`CompanionNote`] (`companion.rs`): the lesson of the paper's R-R beside the conventional one;
 //! - [`TimeControl`] (`time_control.rs`): the slider and the "t [s]" field, kept in sync,
 //!   and the player (play, pause, step, speed, loop);
 //! - [`Plots`] and [`FigureView`] (`plots.rs`): the paper's figures on canvases, with
@@ -15,6 +16,7 @@
 //! - [`JointSliders`] (`joint_sliders.rs`): the joint coordinates set by hand;
 //! - [`Scene`] (`scene.rs`): the chain in 3D on a canvas, with orbit, zoom and standard
 //!   views (the camera is [`crate::scene`]);
+//! - [`SymbolicView`] (`symbolic_view.rs`): every step multiplied out symbolically (Fig. 3);
 //! - [`Results`] (`results.rs`): everything at the current time;
 //! - [`JointValues`] (`joint_values.rs`): q, q̇, q̈ of each joint;
 //! - [`Matrix`] (`matrix.rs`) and [`ColumnVector`] (`column_vector.rs`): numeric tables.
@@ -25,6 +27,7 @@
 mod app;
 mod chain_operations;
 mod column_vector;
+mod companion;
 mod download;
 pub mod format;
 mod joint_sliders;
@@ -35,12 +38,14 @@ mod model_picker;
 mod plots;
 mod results;
 mod scene;
+mod symbolic_view;
 mod time_control;
 pub mod time_input;
 
 pub use app::{App, DEFAULT_MODEL};
 pub use chain_operations::ChainOperations;
 pub use column_vector::ColumnVector;
+pub use companion::CompanionNote;
 pub use joint_sliders::JointSliders;
 pub use joint_values::JointValues;
 pub use matrix::Matrix;
@@ -49,4 +54,5 @@ pub use model_picker::ModelPicker;
 pub use plots::{FigureView, Plots};
 pub use results::Results;
 pub use scene::Scene;
+pub use symbolic_view::SymbolicView;
 pub use time_control::TimeControl;

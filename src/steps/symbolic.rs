@@ -1,0 +1,182 @@
+//! What the page shows of a step symbolically: the paper's expanded form or the
+//! simplified one, as MathML (to display), LaTeX and MATLAB text (to copy).
+
+use super::{Step, StepKind};
+use crate::kinematics::Chain;
+use crate::symbolic::{
+    latex_matrix, latex_paper_matrix, latex_paper_vector, latex_vector, mathml_matrix,
+    mathml_paper_matrix, mathml_paper_vector, mathml_vector, matlab_matrix, matlab_paper_matrix,
+    matlab_paper_vector, matlab_vector, Matrix4, Naming, PaperChain, PaperMatrix, PaperVector,
+    Spacing, SymbolicChain, SymbolicError, Vector4,
+};
+
+/// Which rendering of a symbolic result.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Rendering {
+    /// The naive product as the paper (and MATLAB's `syms`) writes it: Fig. 3.
+    #[default]
+    Expanded,
+    /// Angle sums folded and common factors pulled out: `(l2 + l3)*cos(phi2 + phi3)`.
+    Simplified,
+}
+
+/// One step, rendered.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Shown {
+    /// Presentation MathML (`<math>…</math>`), names escaped.
+    pub mathml: String,
+    /// LaTeX (`\begin{bmatrix}…`).
+    pub latex: String,
+    /// MATLAB text (`[a, b; c, d]`).
+    pub matlab: String,
+    /// The rendering used: v_1M and a_1M, and entries too large to expand, have only the
+    /// simplified one.
+    pub rendering: Rendering,
+}
+
+/// The symbolic results of every step of a chain, computed once.
+pub struct SymbolicSteps {
+    symbolic: SymbolicChain,
+    /// `None` when the expanded product is too large to show (the PUMA's T_17, say).
+    paper: Option<PaperChain>,
+}
+
+enum Found<'a> {
+    Matrix(&'a Matrix4, Option<&'a PaperMatrix>),
+    Vector(&'a Vector4, Option<&'a PaperVector>),
+}
+
+impl SymbolicSteps {
+    /// Multiplies the chain out symbolically, both ways.
+    ///
+    /// # Errors
+    /// A [`SymbolicError`] when the chain is outside the exact class (an argument like
+    /// `sqrt(q1)`) or too large.
+    pub fn new(chain: &Chain) -> Result<Self, SymbolicError> {
+        Ok(Self {
+            symbolic: SymbolicChain::new(chain)?,
+            paper: PaperChain::new(chain).ok(),
+        })
+    }
+
+    /// The exact symbolic chain.
+    #[must_use]
+    pub fn symbolic(&self) -> &SymbolicChain {
+        &self.symbolic
+    }
+
+    fn find(&self, step: &Step) -> Option<Found<'_>> {
+        let p = self.paper.as_ref();
+        let s = &self.symbolic;
+        Some(match step.kind {
+            StepKind::Elementary { transform, op } => Found::Matrix(
+                s.elementary().get(transform)?.get(op)?,
+                p.and_then(|p| p.elementary().get(transform)?.get(op)),
+            ),
+            StepKind::Transform(i) => Found::Matrix(
+                s.transforms().get(i)?,
+                p.and_then(|p| p.transforms().get(i)),
+            ),
+            StepKind::Partial(k) => {
+                Found::Matrix(s.partial().get(k)?, p.and_then(|p| p.partial().get(k)))
+            }
+            StepKind::Position => Found::Vector(s.r_1m(), p.map(PaperChain::r_1m)),
+            StepKind::Velocity => Found::Vector(s.v_1m(), None),
+            StepKind::Acceleration => Found::Vector(s.a_1m(), None),
+        })
+    }
+
+    /// `step` in `rendering` (or the simplified one where there is no expanded form).
+    /// `None` if the step is not one of this chain's.
+    #[must_use]
+    pub fn show(&self, step: &Step, rendering: Rendering, naming: &Naming) -> Option<Shown> {
+        let expanded = rendering == Rendering::Expanded;
+        Some(match self.find(step)? {
+            Found::Matrix(_, Some(paper)) if expanded => Shown {
+                mathml: mathml_paper_matrix(paper, naming),
+                latex: latex_paper_matrix(paper, naming),
+                matlab: matlab_paper_matrix(paper, naming, Spacing::Compact),
+                rendering: Rendering::Expanded,
+            },
+            Found::Vector(_, Some(paper)) if expanded => Shown {
+                mathml: mathml_paper_vector(paper, naming),
+                latex: latex_paper_vector(paper, naming),
+                matlab: matlab_paper_vector(paper, naming, Spacing::Compact),
+                rendering: Rendering::Expanded,
+            },
+            Found::Matrix(m, _) => Shown {
+                mathml: mathml_matrix(m, naming),
+                latex: latex_matrix(m, naming),
+                matlab: matlab_matrix(m, naming, Spacing::Compact),
+                rendering: Rendering::Simplified,
+            },
+            Found::Vector(v, _) => Shown {
+                mathml: mathml_vector(v, naming),
+                latex: latex_vector(v, naming),
+                matlab: matlab_vector(v, naming, Spacing::Compact),
+                rendering: Rendering::Simplified,
+            },
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{load_builtin, BUILTIN};
+    use crate::steps::{find, steps};
+
+    #[test]
+    fn the_paper_rr_t13_reads_as_fig_3() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let s = SymbolicSteps::new(&chain).unwrap();
+        let step = find(&chain, "T_13").unwrap();
+        let shown = s
+            .show(&step, Rendering::Expanded, &Naming::labels(&chain))
+            .unwrap();
+        assert_eq!(shown.rendering, Rendering::Expanded);
+        assert!(
+            shown.matlab.starts_with("[cos(q1)*cos(q2)-sin(q1)*sin(q2), -cos(q1)*sin(q2)-sin(q1)*cos(q2), 0, cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2;"),
+            "{}",
+            shown.matlab
+        );
+        let simplified = s
+            .show(&step, Rendering::Simplified, &Naming::names())
+            .unwrap();
+        assert!(
+            simplified.matlab.contains("cos(phi2 + phi3)")
+                || simplified.matlab.contains("cos(phi2+phi3)"),
+            "{}",
+            simplified.matlab
+        );
+        let v = s
+            .show(
+                &find(&chain, "v_1M").unwrap(),
+                Rendering::Expanded,
+                &Naming::names(),
+            )
+            .unwrap();
+        assert_eq!(v.rendering, Rendering::Simplified);
+    }
+
+    #[test]
+    fn every_step_of_every_model_shows() {
+        for b in BUILTIN {
+            let chain = load_builtin(b.name).unwrap();
+            let s = SymbolicSteps::new(&chain).unwrap();
+            for step in steps(&chain) {
+                for r in [Rendering::Expanded, Rendering::Simplified] {
+                    let shown = s.show(&step, r, &Naming::names()).unwrap();
+                    assert!(
+                        shown.mathml.starts_with("<math"),
+                        "{} {}",
+                        b.name,
+                        step.name
+                    );
+                    assert!(shown.latex.contains("bmatrix"));
+                    assert!(shown.matlab.starts_with('['));
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,95 @@
+//! The symbolic result of every step: the paper's expanded product (Fig. 3) or the
+//! simplified form, typeset, with LaTeX and MATLAB text to copy.
+
+use leptos::prelude::*;
+
+use crate::kinematics::Chain;
+use crate::steps::{steps, Rendering, SymbolicSteps};
+use crate::symbolic::Naming;
+
+/// Every step of `chain` multiplied out symbolically. The rendering and the names (the
+/// joints' own, or their labels q1, q2 as in Fig. 3) are the student's choice.
+#[component]
+pub fn SymbolicView(
+    /// The chain to multiply out.
+    chain: Chain,
+) -> impl IntoView {
+    let rendering = RwSignal::new(Rendering::Expanded);
+    let labels = RwSignal::new(false);
+    let computed = SymbolicSteps::new(&chain);
+    let body = match computed {
+        Err(e) => view! {
+            <p class="error" role="alert">{format!("No symbolic form: {e}")}</p>
+        }
+        .into_any(),
+        Ok(sym) => {
+            let all = steps(&chain);
+            let names = Naming::names();
+            let labelled = Naming::labels(&chain);
+            let items = move || {
+                let naming = if labels.get() { &labelled } else { &names };
+                all.iter()
+                    .filter_map(|step| {
+                        let shown = sym.show(step, rendering.get(), naming)?;
+                        let note = (rendering.get() == Rendering::Expanded
+                            && shown.rendering == Rendering::Simplified)
+                            .then_some(" (simplified: there is no expanded product for this step)");
+                        let id = format!("sym-{}", step.name);
+                        let matlab_id = format!("matlab-{}", step.name);
+                        Some(view! {
+                            <details class="symbolic-step" open=step.name == "T_13" || step.name == "r_1M">
+                                <summary>{step.title.clone()} {note}</summary>
+                                <div class="math" data-testid=id inner_html=shown.mathml></div>
+                                <details class="copy">
+                                    <summary>"LaTeX and MATLAB"</summary>
+                                    <pre>{shown.latex}</pre>
+                                    <pre data-testid=matlab_id>{shown.matlab}</pre>
+                                </details>
+                            </details>
+                        })
+                    })
+                    .collect_view()
+            };
+            view! { <div class="symbolic-steps">{items}</div> }.into_any()
+        }
+    };
+    view! {
+        <section class="symbolic">
+            <h2>"Symbolic"</h2>
+            <p class="controls">
+                <label>
+                    <input
+                        type="radio"
+                        name="rendering"
+                        data-testid="rendering-expanded"
+                        prop:checked=move || rendering.get() == Rendering::Expanded
+                        on:change=move |_| rendering.set(Rendering::Expanded)
+                    />
+                    " expanded, as the paper multiplies out (Fig. 3)"
+                </label>
+                " "
+                <label>
+                    <input
+                        type="radio"
+                        name="rendering"
+                        data-testid="rendering-simplified"
+                        prop:checked=move || rendering.get() == Rendering::Simplified
+                        on:change=move |_| rendering.set(Rendering::Simplified)
+                    />
+                    " simplified"
+                </label>
+                " "
+                <label>
+                    <input
+                        type="checkbox"
+                        data-testid="use-labels"
+                        prop:checked=move || labels.get()
+                        on:change=move |ev| labels.set(event_target_checked(&ev))
+                    />
+                    " joints as q1, q2, … (the paper's MATLAB names)"
+                </label>
+            </p>
+            {body}
+        </section>
+    }
+}
