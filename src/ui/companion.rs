@@ -36,7 +36,7 @@ pub fn CompanionNote(
     let name = model.clone();
     let other_name = c.other;
     view! {
-        <aside class="companion" aria-label="Compare with another model">
+        <aside class="companion" aria-label="Comparison of two arms">
             <h2>"Compare: " {name.clone()} " and " {other_name}</h2>
             <p>{c.lesson}</p>
             <p>

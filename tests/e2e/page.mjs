@@ -9,19 +9,16 @@
 // Screenshots go to tests/e2e/artifacts/. playwright-core is taken from
 // $CHAINLAB_TOOLS/node_modules (default: <repo>/.tools, see scripts/tools.sh).
 
-import { createServer } from 'node:http';
-import { readFile, mkdir, stat } from 'node:fs/promises';
-import { createRequire } from 'node:module';
+import { mkdir, stat } from 'node:fs/promises';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
+import { Failure, check, chromium, loadPlaywright, serve } from './support.mjs';
+
 const here = path.dirname(fileURLToPath(import.meta.url));
-const repo = path.resolve(here, '..', '..');
-const tools = process.env.CHAINLAB_TOOLS || path.join(repo, '.tools');
 const artifacts = path.join(here, 'artifacts');
-const chromium = process.env.CHAINLAB_CHROMIUM || '/usr/bin/chromium';
 
 // The paper's R-T-T data (eqs. 15-18 and Fig. 6): d4 = 0.5 m, b = 0.3 m,
 // phi12 = 0.35 t, xi23 = eta34 = 0.1 t.
@@ -51,65 +48,6 @@ function v1m(t) {
     etaDot * Math.sin(phi) + (D4 + eta) * phiDot * Math.cos(phi),
     xiDot,
   ];
-}
-
-class Failure extends Error {}
-function check(condition, message) {
-  if (!condition) throw new Failure(message);
-}
-
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.css': 'text/css; charset=utf-8',
-  '.svg': 'image/svg+xml',
-  '.ico': 'image/x-icon',
-  '.png': 'image/png',
-  '.json': 'application/json',
-  '.txt': 'text/plain; charset=utf-8',
-};
-
-/** Serves `root` on 127.0.0.1 at a free port; resolves to { server, url }. */
-function serve(root) {
-  const server = createServer(async (req, res) => {
-    try {
-      const url = new URL(req.url, 'http://localhost');
-      let rel = decodeURIComponent(url.pathname);
-      if (rel.endsWith('/')) rel += 'index.html';
-      const file = path.resolve(root, '.' + rel);
-      if (!file.startsWith(root + path.sep)) {
-        res.writeHead(403).end('forbidden');
-        return;
-      }
-      const body = await readFile(file);
-      const type = MIME[path.extname(file).toLowerCase()] || 'application/octet-stream';
-      res.writeHead(200, { 'content-type': type, 'cache-control': 'no-store' });
-      res.end(body);
-    } catch {
-      res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
-    }
-  });
-  return new Promise((resolve, reject) => {
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      resolve({ server, url: `http://127.0.0.1:${port}/` });
-    });
-  });
-}
-
-function loadPlaywright() {
-  const require = createRequire(path.join(tools, 'node_modules', 'noop.js'));
-  try {
-    return require('playwright-core');
-  } catch (e) {
-    throw new Failure(
-      `cannot load playwright-core from ${path.join(tools, 'node_modules')} ` +
-        `(set CHAINLAB_TOOLS or run scripts/tools.sh): ${e.message}`,
-    );
-  }
 }
 
 async function main() {

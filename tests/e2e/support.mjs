@@ -13,7 +13,8 @@ import { fileURLToPath } from 'node:url';
 
 export const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const tools = process.env.CHAINLAB_TOOLS || path.join(repo, '.tools');
-const chromium = process.env.CHAINLAB_CHROMIUM || '/usr/bin/chromium';
+/** Debian's Chromium (or $CHAINLAB_CHROMIUM). */
+export const chromium = process.env.CHAINLAB_CHROMIUM || '/usr/bin/chromium';
 
 export class Failure extends Error {}
 
@@ -76,7 +77,8 @@ export function serve(root) {
   });
 }
 
-function loadPlaywright() {
+/** playwright-core, from $CHAINLAB_TOOLS/node_modules. */
+export function loadPlaywright() {
   const require = createRequire(path.join(tools, 'node_modules', 'noop.js'));
   try {
     return require('playwright-core');
