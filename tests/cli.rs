@@ -393,7 +393,7 @@ fn usage_errors_exit_2() {
 #[test]
 fn help_and_version_work() {
     let help = ok(&["--help"]);
-    for word in ["models", "show", "trajectory"] {
+    for word in ["models", "show", "trajectory", "check"] {
         assert!(help.contains(word), "{help}");
     }
     let show = ok(&["show", "--help"]);
@@ -403,4 +403,188 @@ fn help_and_version_work() {
         assert!(trajectory.contains(option), "{trajectory}");
     }
     assert!(ok(&["--version"]).starts_with("chainlab "));
+    let check = ok(&["check", "--help"]);
+    assert!(
+        check.contains("--format") && check.contains("ANSWERS.toml"),
+        "{check}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// chainlab check
+// ---------------------------------------------------------------------------------------
+
+/// An example answer file shipped in tests/answers/.
+fn answers(name: &str) -> String {
+    format!("{}/tests/answers/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Runs chainlab and asserts it exited with `code`, nothing on stderr; returns stdout.
+fn exits(args: &[&str], code: i32) -> String {
+    let o = chainlab(args);
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {}", stderr(&o));
+    assert!(o.stderr.is_empty(), "{args:?}: {}", stderr(&o));
+    stdout(&o)
+}
+
+#[test]
+fn check_accepts_fig3_of_the_paper() {
+    let file = answers("rr-paper-fig3.toml");
+    let text = ok(&["check", "rr-paper", &file]);
+    assert!(text.starts_with(
+        "Answers of Fig. 3 of the paper for rr-paper, with joint labels q1 = phi2, q2 = phi3\n"
+    ));
+    assert!(!text.contains('✗') && !text.contains('?'), "{text}");
+    assert_eq!(text.matches('✓').count(), 95, "{text}");
+    assert!(
+        text.contains("\nT_13 = T_12·T_23 (line 38): correct\n  ✓ row 1, column 1: correct\n"),
+        "{text}"
+    );
+    assert!(
+        text.ends_with("Summary: 11 of 11 answers correct; 95 of 95 entries correct\n"),
+        "{text}"
+    );
+    let json: Value =
+        serde_json::from_str(&ok(&["check", "rr-paper", &file, "--format", "json"])).unwrap();
+    assert_eq!(json["correct"], true);
+    assert_eq!(json["model"], "rr-paper");
+    assert_eq!(json["labels"], true);
+    assert_eq!(json["summary"]["entries"]["correct"], 95);
+    let names: Vec<&str> = json["answers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|a| a["step"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "T_12", "T_23[1]", "T_23[2]", "T_23", "T_13", "r_1M", "r_1M", "r_1M", "r_1M", "v_1M",
+            "a_1M"
+        ]
+    );
+}
+
+#[test]
+fn check_diagnoses_typical_mistakes() {
+    let file = answers("rr-paper-mistakes.toml");
+    let text = exits(&["check", "rr-paper", &file], 1);
+    for expected in [
+        "T_12 = T_Z6(phi2) (line 10): 2 of 16 entries wrong\n",
+        "  ✗ row 1, column 2: the sign of this entry is reversed; this entry and the entry in row 2, column 1 are swapped; the angle q1 has the wrong direction: this is the entry for −q1\n      sin(q1)\n",
+        "  ✗ the rotation block is transposed: this is the inverse rotation\n",
+        "  ✗ this is T_Z1(l2)·T_Z6(q2): the order of the product is reversed\n",
+        "  ✗ row 1, column 4: missing: -l2*sin(q1)*sin(q2)\n      cos(q1)*cos(q2)*l2\n",
+        "  ✗ row 2, column 1: degrees used: write 90 degrees as pi/2\n",
+        "  ✗ row 2: the sign of this entry is reversed",
+        "  ✗ row 1: missing: -(l2 + l3)*q2_dot*sin(q1 + q2)\n",
+        "  ? row 2: cannot read this entry: column 11: missing ')'\n",
+        "  ✗ this is the entry in row 2; sin and cos are swapped in this entry\n",
+        "'l4' is not a symbol of this chain",
+        "Summary: 1 of 9 answers correct; 52 of 63 entries correct, 10 wrong, 1 unreadable\n",
+    ] {
+        assert!(text.contains(expected), "missing {expected:?} in\n{text}");
+    }
+    // The caret points at the unclosed parenthesis.
+    assert!(text.contains("      (l2 + l3)*((q1_ddot + q2_ddot)*cos(q1 + q2) - (q1_dot + q2_dot)^2*sin(q1 + q2)\n                ^\n"), "{text}");
+    let o = chainlab(&["check", "rr-paper", &file, "--format", "json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let json: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(json["correct"], false);
+    assert_eq!(json["summary"]["entries"]["wrong"], 10);
+    let t13 = json["answers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["key"] == "T_13")
+        .unwrap();
+    assert_eq!(t13["status"], "wrong");
+    assert_eq!(t13["line"], 17);
+    let e14 = &t13["entries"][3];
+    assert_eq!(
+        (e14["row"].as_u64(), e14["column"].as_u64()),
+        (Some(1), Some(4))
+    );
+    assert_eq!(e14["verdict"], "wrong");
+    assert_eq!(e14["decided_by"], "exact");
+    assert_eq!(e14["diagnoses"][0]["kind"], "missing");
+    assert_eq!(
+        e14["diagnoses"][0]["message"],
+        "missing: -l2*sin(q1)*sin(q2)"
+    );
+    let a = json["answers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["key"] == "a_1M")
+        .unwrap();
+    assert_eq!(a["entries"][1]["verdict"], "unreadable");
+    assert_eq!(a["entries"][1]["error"]["column"], 11);
+    let t12 = &json["answers"][0];
+    assert_eq!(t12["diagnoses"][1]["kind"], "rotation-transposed");
+}
+
+#[test]
+fn check_input_errors_exit_2() {
+    let dir = Scratch::new("check");
+    let write = |name: &str, text: &str| {
+        let path = dir.file(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let unknown = write("unknown.toml", "chainlab-answers = 1\n[answers]\nT_12 = \"[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]\"\nT_14 = \"1\"\n");
+    let err = fails(&["check", "rr-paper", &unknown], 2);
+    assert!(
+        err.starts_with(&format!(
+            "chainlab: {unknown}: line 4, column 1 (answers.T_14): unknown step 'T_14'"
+        )),
+        "{err}"
+    );
+    let shape = write(
+        "shape.toml",
+        "chainlab-answers = 1\n[answers]\nT_12 = \"[1 0 0; 0 1 0; 0 0 1]\"\n",
+    );
+    let err = fails(&["check", "rr-paper", &shape], 2);
+    assert!(
+        err.contains("line 3, column 8 (answers.T_12): T_12: expected a 4×4 matrix, found 3 rows of 3 entries"),
+        "{err}"
+    );
+    let version = write("version.toml", "chainlab-answers = 7\n[answers]\nx1M = 0\n");
+    let err = fails(&["check", "rr-paper", &version], 2);
+    assert!(err.contains("format version 7"), "{err}");
+    let toml = write("broken.toml", "chainlab-answers = 1\n[answers]\nx1M = \n");
+    let err = fails(&["check", "rr-paper", &toml], 2);
+    assert!(err.contains("line 3"), "{err}");
+    let err = fails(
+        &[
+            "check",
+            "rr-paper",
+            dir.file("missing.toml").to_str().unwrap(),
+        ],
+        2,
+    );
+    assert!(err.contains("missing.toml: cannot read the file"), "{err}");
+    let err = fails(&["check", "no-such-arm", &answers("rr-paper-fig3.toml")], 2);
+    assert!(err.contains("no-such-arm"), "{err}");
+    // The answers of one chain against another: the steps do not match.
+    let err = fails(&["check", "rtt-paper", &answers("rr-paper-fig3.toml")], 2);
+    assert!(err.contains("unknown step 'T_23[1]'"), "{err}");
+    fails(&["check", "rr-paper"], 2);
+    fails(&["check", "rr-paper", &unknown, "--format", "xml"], 2);
+}
+
+#[test]
+fn check_grades_a_folder_of_submissions() {
+    // The loop of docs/cli.md: every file graded, the exit code kept per student.
+    let dir = Scratch::new("grading");
+    std::fs::copy(answers("rr-paper-fig3.toml"), dir.file("anna.toml")).unwrap();
+    std::fs::copy(answers("rr-paper-mistakes.toml"), dir.file("ben.toml")).unwrap();
+    std::fs::write(dir.file("carl.toml"), "not toml at all [").unwrap();
+    let mut codes = Vec::new();
+    for name in ["anna", "ben", "carl"] {
+        let path = dir.file(&format!("{name}.toml"));
+        let o = chainlab(&["check", "rr-paper", path.to_str().unwrap()]);
+        codes.push(o.status.code());
+    }
+    assert_eq!(codes, [Some(0), Some(1), Some(2)]);
 }

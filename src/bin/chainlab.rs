@@ -1,10 +1,11 @@
 //! `chainlab`: the command-line tool for teachers. It lists the built-in models, prints
-//! every matrix of a chain at given times (the answer key of an exercise) and writes
-//! sampled trajectories as CSV. See `docs/cli.md`.
+//! every matrix of a chain at given times (the answer key of an exercise), writes
+//! sampled trajectories as CSV and checks students' answer files. See `docs/cli.md`.
 //!
 //! Results go to stdout, errors to stderr as `chainlab: <message>`. Exit codes: 0 on
 //! success, 2 for usage errors and unreadable or invalid input, 1 when a result is not a
-//! finite number or the output cannot be written.
+//! finite number or the output cannot be written, and for `check` when an answer is
+//! wrong or unreadable.
 //!
 //! clap is a native-only dependency: on wasm32 this binary is an empty `main`.
 
@@ -20,12 +21,15 @@ mod cli {
     use chainlab::kinematics::{Chain, TimeGrid};
     use chainlab::model::{self, BUILTIN};
     use chainlab::report::{self, Report};
+    use chainlab::symbolic::check::AnswerFile;
+    use chainlab::symbolic::{CheckOptions, SymbolicChain};
     use clap::{Args, Parser, Subcommand, ValueEnum};
 
     /// Kinematics of open kinematic chains by Brát's matrix method (Hroncová 2018).
     ///
-    /// Prints every matrix of a chain at chosen times, for answer keys, and samples the
-    /// point M on a time grid as CSV. All values are in SI units (m, rad, s).
+    /// Prints every matrix of a chain at chosen times, for answer keys, samples the
+    /// point M on a time grid as CSV, and checks students' answer files against the
+    /// exact matrices. All values are in SI units (m, rad, s).
     #[derive(Debug, Parser)]
     #[command(name = "chainlab", version)]
     struct Cli {
@@ -49,6 +53,13 @@ mod cli {
         /// One row per time: t, then q, q̇, q̈ of each joint, then r_1M, v_1M, a_1M (x, y,
         /// z), in full precision.
         Trajectory(TrajectoryArgs),
+        /// Check a student's answers (a TOML answer file) against the exact matrices.
+        ///
+        /// Every entry of every answer is marked correct, wrong (with what is certainly
+        /// wrong: a reversed sign, a missing term, the product in the reversed order, …)
+        /// or unreadable. Exit code 0 when all are correct, 1 when some are not, 2 when
+        /// the input cannot be read. The file format is in docs/answers-format.md.
+        Check(CheckArgs),
     }
 
     /// Which model to read.
@@ -98,6 +109,28 @@ mod cli {
         /// Write the CSV to this file instead of stdout.
         #[arg(short, long, value_name = "FILE")]
         output: Option<PathBuf>,
+    }
+
+    /// The arguments of `check`.
+    #[derive(Debug, Args)]
+    struct CheckArgs {
+        #[command(flatten)]
+        model: ModelArg,
+        /// The student's answer file (TOML, see docs/answers-format.md).
+        #[arg(value_name = "ANSWERS.toml")]
+        answers: PathBuf,
+        /// How to print the verdicts.
+        #[arg(long, value_enum, default_value_t = CheckFormat::Text)]
+        format: CheckFormat,
+    }
+
+    /// How `check` prints.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum CheckFormat {
+        /// One block per answer, every entry marked ✓, ✗ or ?.
+        Text,
+        /// The same data as JSON, for programs.
+        Json,
     }
 
     /// Why a command failed; decides the exit code.
@@ -247,6 +280,37 @@ mod cli {
         }
     }
 
+    /// Checks an answer file; `Ok(true)` when every entry of every answer is correct.
+    fn check(args: &CheckArgs) -> Result<bool, Failure> {
+        let chain = load_model(&args.model)?;
+        let symbolic = SymbolicChain::new(&chain).map_err(|e| {
+            Failure::Input(format!(
+                "{}: the exact matrices cannot be computed, so answers cannot be checked: {e}",
+                args.model.model
+            ))
+        })?;
+        let shown = args.answers.display();
+        let text = fs::read_to_string(&args.answers)
+            .map_err(|e| Failure::Input(format!("{shown}: cannot read the file: {e}")))?;
+        let file = AnswerFile::parse(&text, &chain)
+            .map_err(|e| Failure::Input(format!("{shown}: {e}")))?;
+        let result = file.check(&chain, &symbolic, &CheckOptions::default());
+        let model = chain.spec().name.as_str();
+        let out = match args.format {
+            CheckFormat::Text => result.to_text(model),
+            CheckFormat::Json => {
+                let mut json =
+                    serde_json::to_string_pretty(&result.to_json(model)).map_err(|e| {
+                        Failure::Output(format!("cannot write the verdicts as JSON: {e}"))
+                    })?;
+                json.push('\n');
+                json
+            }
+        };
+        write_stdout(out.as_bytes())?;
+        Ok(result.all_correct())
+    }
+
     /// Writes to stderr, ignoring a failure (there is nowhere left to report it).
     fn report_error(text: &str) {
         let _ = io::stderr().lock().write_all(text.as_bytes());
@@ -271,12 +335,15 @@ mod cli {
             }
         };
         let result = match &cli.command {
-            Command::Models => models(),
-            Command::Show(args) => show(args),
-            Command::Trajectory(args) => trajectory(args),
+            Command::Models => models().map(|()| true),
+            Command::Show(args) => show(args).map(|()| true),
+            Command::Trajectory(args) => trajectory(args).map(|()| true),
+            Command::Check(args) => check(args),
         };
         match result {
-            Ok(()) => ExitCode::SUCCESS,
+            Ok(true) => ExitCode::SUCCESS,
+            // Some answer is wrong or unreadable: the report says which.
+            Ok(false) => ExitCode::from(1),
             Err(failure) => {
                 report_error(&format!("chainlab: {}\n", failure.message()));
                 ExitCode::from(failure.code())

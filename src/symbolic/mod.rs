@@ -47,6 +47,7 @@
 //! ```
 
 mod chain;
+pub mod check;
 mod derivative;
 mod equivalence;
 mod error;

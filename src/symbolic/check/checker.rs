@@ -1,0 +1,745 @@
+//! The checker: a student's answer to a step against the step's exact reference, entry
+//! by entry, with certain diagnoses of what is wrong.
+
+use std::collections::BTreeSet;
+use std::fmt;
+
+use super::alternatives::{self, Alternative, Mistake, Value};
+use super::answer::{Answer, Position};
+use super::degrees;
+use super::diagnosis::{Diagnosis, StepDiagnosis};
+use super::naming::Naming;
+use super::rotation;
+use super::substitute::rename_form;
+use super::verdict::{EntryCheck, EntryVerdict, StepCheck};
+use crate::expr::{parse, Expr, ParseError};
+use crate::kinematics::Chain;
+use crate::steps::{self, Shape, Step, StepKind};
+use crate::symbolic::{
+    equivalent_to_form, render, CheckOptions, DecidedBy, Equivalence, Form, Matrix4, Symbol,
+    SymbolicChain, SymbolicError, TimeDependence, Vector4,
+};
+
+/// How a [`Checker`] reads and compares answers.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct CheckerOptions {
+    /// The answers use the joints' labels (`q1`, `q2`) instead of their names (`phi2`,
+    /// `phi3`); names stay accepted.
+    pub labels: bool,
+    /// The numeric check for entries outside the exact class (`sqrt`, `tan`, division
+    /// by a symbol, …).
+    pub numeric: CheckOptions,
+}
+
+/// The exact reference of a step: a matrix or a vector of the symbolic chain.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Reference<'a> {
+    /// A 4×4 matrix (T_12, T_23[2], T_13, …).
+    Matrix(&'a Matrix4),
+    /// A 4-vector (r_1M, v_1M, a_1M).
+    Vector(&'a Vector4),
+}
+
+impl<'a> Reference<'a> {
+    /// The entry at `position`.
+    #[must_use]
+    pub fn get(&self, position: Position) -> Option<&'a Form> {
+        match (*self, position) {
+            (Self::Matrix(m), Position::Matrix(r, c)) => m.get(r, c),
+            (Self::Vector(v), Position::Vector(r)) => v.entries().get(r),
+            _ => None,
+        }
+    }
+
+    /// A matrix or a vector.
+    #[must_use]
+    pub fn shape(&self) -> Shape {
+        match self {
+            Self::Matrix(_) => Shape::Matrix,
+            Self::Vector(_) => Shape::Vector,
+        }
+    }
+
+    fn to_value(self) -> Value {
+        match self {
+            Self::Matrix(m) => Value::Matrix(Box::new(m.clone())),
+            Self::Vector(v) => Value::Vector(v.clone()),
+        }
+    }
+}
+
+/// Why an answer cannot be checked at all (the caller's mistake, not the student's).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CheckError {
+    /// The step is not a step of this chain.
+    UnknownStep {
+        /// Its name.
+        name: String,
+    },
+    /// The answer is a matrix where the step asks for a vector, or the other way.
+    Shape {
+        /// The step.
+        step: String,
+        /// What it asks for.
+        expected: Shape,
+        /// What was given.
+        found: Shape,
+    },
+    /// A scalar answer's position is outside the step's matrix or vector.
+    Position {
+        /// The step.
+        step: String,
+        /// The position.
+        position: Position,
+    },
+}
+
+fn shape_name(shape: Shape) -> &'static str {
+    match shape {
+        Shape::Matrix => "a 4×4 matrix",
+        Shape::Vector => "a vector of 4 entries",
+    }
+}
+
+impl fmt::Display for CheckError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::UnknownStep { name } => write!(f, "'{name}' is not a step of this chain"),
+            Self::Shape {
+                step,
+                expected,
+                found,
+            } => write!(
+                f,
+                "{step} is {}, not {}",
+                shape_name(*expected),
+                shape_name(*found)
+            ),
+            Self::Position { step, position } => {
+                write!(f, "{step} has no entry at {position}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for CheckError {}
+
+/// A readable entry: the expression in the chain's names and its canonical form, or why
+/// it has none (then the numeric check decides).
+pub(super) struct Read {
+    pub(super) expr: Expr,
+    pub(super) form: Result<Form, SymbolicError>,
+}
+
+impl Read {
+    pub(super) fn new(expr: Expr) -> Self {
+        let form = Form::from_expr(&expr);
+        Self { expr, form }
+    }
+}
+
+/// MATLAB's element-wise operators `.*`, `./`, `.^` read as `*`, `/`, `^` (the same for
+/// scalars). Columns are kept: each is replaced by a space and the operator.
+fn elementwise_operators(text: &str) -> std::borrow::Cow<'_, str> {
+    if !text.contains(".*") && !text.contains("./") && !text.contains(".^") {
+        return text.into();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    for (i, &c) in chars.iter().enumerate() {
+        let next = chars.get(i + 1).copied();
+        if c == '.' && matches!(next, Some('*' | '/' | '^')) {
+            out.push(' ');
+        } else {
+            out.push(c);
+        }
+    }
+    out.into()
+}
+
+/// Checks students' answers against one chain's exact matrices.
+///
+/// Built once per chain (and naming); [`check`](Self::check) then takes any step's answer.
+/// Its costs: parsing and the canonical form of each entry, and, only when an entry is
+/// wrong, the wrong references of the step (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct Checker<'a> {
+    chain: &'a Chain,
+    symbolic: &'a SymbolicChain,
+    options: CheckerOptions,
+    pub(super) naming: Naming,
+    /// The labels, for the hint when answers use labels without saying so.
+    labels: Naming,
+    /// Parameters and joints.
+    known: BTreeSet<String>,
+    joints: BTreeSet<String>,
+}
+
+impl<'a> Checker<'a> {
+    /// A checker for `chain`, whose symbolic matrices are `symbolic`
+    /// (`SymbolicChain::new(chain)`).
+    #[must_use]
+    pub fn new(chain: &'a Chain, symbolic: &'a SymbolicChain, options: CheckerOptions) -> Self {
+        let labels = Naming::labels(chain);
+        let naming = if options.labels {
+            labels.clone()
+        } else {
+            Naming::names()
+        };
+        let joints: BTreeSet<String> = chain.joints().iter().map(|j| j.name.clone()).collect();
+        let mut known: BTreeSet<String> = chain
+            .spec()
+            .parameters
+            .iter()
+            .map(|p| p.name.clone())
+            .collect();
+        known.extend(joints.iter().cloned());
+        Self {
+            chain,
+            symbolic,
+            options,
+            naming,
+            labels,
+            known,
+            joints,
+        }
+    }
+
+    /// The chain.
+    #[must_use]
+    pub fn chain(&self) -> &'a Chain {
+        self.chain
+    }
+
+    /// The options.
+    #[must_use]
+    pub fn options(&self) -> &CheckerOptions {
+        &self.options
+    }
+
+    /// How the student's symbols map to the chain's.
+    #[must_use]
+    pub fn naming(&self) -> &Naming {
+        &self.naming
+    }
+
+    /// The step called `name` (as [`steps::steps`] names them: `T_12`, `T_23[2]`, `r_1M`).
+    #[must_use]
+    pub fn step(&self, name: &str) -> Option<Step> {
+        steps::find(self.chain, name)
+    }
+
+    /// The exact reference of `step`.
+    ///
+    /// # Errors
+    /// [`CheckError::UnknownStep`] when the step's indices are not this chain's.
+    pub fn reference(&self, step: &Step) -> Result<Reference<'a>, CheckError> {
+        let s = self.symbolic;
+        let found = match step.kind {
+            StepKind::Elementary { transform, op } => s
+                .elementary()
+                .get(transform)
+                .and_then(|ops| ops.get(op))
+                .map(Reference::Matrix),
+            StepKind::Transform(i) => s.transforms().get(i).map(Reference::Matrix),
+            StepKind::Partial(k) => s.partial().get(k).map(Reference::Matrix),
+            StepKind::Position => Some(Reference::Vector(s.r_1m())),
+            StepKind::Velocity => Some(Reference::Vector(s.v_1m())),
+            StepKind::Acceleration => Some(Reference::Vector(s.a_1m())),
+        };
+        found.ok_or_else(|| CheckError::UnknownStep {
+            name: step.name.clone(),
+        })
+    }
+
+    /// Checks `answer` to `step`: every entry's verdict and, for a whole matrix or
+    /// vector, the findings about it as a whole.
+    ///
+    /// # Errors
+    /// A [`CheckError`] when the step is not this chain's or the answer has the wrong
+    /// shape for it; a student's mistake is never an error, it is a verdict.
+    pub fn check(&self, step: &Step, answer: &Answer) -> Result<StepCheck, CheckError> {
+        let reference = self.reference(step)?;
+        let shape = step.shape();
+        if answer.shape() != shape {
+            return Err(CheckError::Shape {
+                step: step.name.clone(),
+                expected: shape,
+                found: answer.shape(),
+            });
+        }
+        let given = answer.entries();
+        let mut refs = Vec::with_capacity(given.len());
+        for &(position, _) in &given {
+            refs.push(reference.get(position).ok_or(CheckError::Position {
+                step: step.name.clone(),
+                position,
+            })?);
+        }
+        let reads: Vec<Result<Read, ParseError>> =
+            given.iter().map(|(_, text)| self.read(text)).collect();
+        let mut verdicts: Vec<EntryVerdict> = reads
+            .iter()
+            .zip(&refs)
+            .map(|(read, r)| match read {
+                Err(error) => EntryVerdict::Unreadable {
+                    error: error.clone(),
+                },
+                Ok(read) => match self.decide(read, r) {
+                    (Equivalence::Equivalent, decided_by) => EntryVerdict::Correct { decided_by },
+                    (Equivalence::Different, decided_by) => EntryVerdict::Wrong {
+                        decided_by,
+                        diagnoses: Vec::new(),
+                    },
+                    (Equivalence::Unknown, DecidedBy::Undecided { finite_points }) => {
+                        EntryVerdict::Undecided { finite_points }
+                    }
+                    (Equivalence::Unknown, _) => EntryVerdict::Undecided { finite_points: 0 },
+                },
+            })
+            .collect();
+
+        let mut diagnoses = Vec::new();
+        if verdicts.iter().any(EntryVerdict::is_wrong) {
+            let value = reference.to_value();
+            let alts = alternatives::build(self.chain, self.symbolic, step, &value, &self.naming);
+            let context = Context {
+                reference: &value,
+                answer,
+                given: &given,
+                reads: &reads,
+                alts: &alts,
+            };
+            let (hits, supported) = self.explained(&context, &refs, &verdicts);
+            for (i, verdict) in verdicts.iter_mut().enumerate() {
+                if let (EntryVerdict::Wrong { diagnoses, .. }, Ok(read)) = (verdict, &reads[i]) {
+                    let explained: Vec<bool> = hits[i]
+                        .iter()
+                        .zip(&supported)
+                        .map(|(h, s)| *h && *s)
+                        .collect();
+                    *diagnoses = self.diagnose(given[i].0, read, refs[i], &context, &explained);
+                }
+            }
+            if !matches!(answer, Answer::Scalar { .. }) {
+                diagnoses = self.whole(&context, &verdicts, &supported);
+            }
+        }
+        let entries = given
+            .iter()
+            .zip(verdicts)
+            .map(|(&(position, text), verdict)| EntryCheck {
+                position,
+                text: text.to_string(),
+                verdict,
+            })
+            .collect();
+        Ok(StepCheck {
+            step: step.clone(),
+            entries,
+            diagnoses,
+        })
+    }
+
+    /// Which wrong reference each entry equals (`hits[entry][alternative]`), and which
+    /// wrong references explain the answer (`supported`, see [`supported_mistakes`]).
+    ///
+    /// A mistake of method must explain the whole answer, so each wrong reference is
+    /// first computed at the first wrong entry only, and built whole only if the
+    /// student's entry there is its entry.
+    fn explained(
+        &self,
+        cx: &Context<'_>,
+        refs: &[&Form],
+        verdicts: &[EntryVerdict],
+    ) -> (Vec<Vec<bool>>, Vec<bool>) {
+        let (given, reads, alts, value) = (cx.given, cx.reads, cx.alts, cx.reference);
+        let first = verdicts
+            .iter()
+            .position(EntryVerdict::is_wrong)
+            .unwrap_or(0);
+        let probes: Vec<Option<Form>> = alts
+            .iter()
+            .map(|a| {
+                let read = reads.get(first)?.as_ref().ok()?;
+                let r = *refs.get(first)?;
+                let c = a.entry(given.get(first)?.0, value)?;
+                (c != *r && self.matches(read, &c)).then_some(c)
+            })
+            .collect();
+        let hits: Vec<Vec<bool>> = if matches!(cx.answer, Answer::Scalar { .. }) {
+            vec![probes.iter().map(Option::is_some).collect()]
+        } else {
+            let whole: Vec<Option<Value>> = alts
+                .iter()
+                .zip(&probes)
+                .map(|(a, probe)| probe.as_ref().and_then(|_| a.value(value)))
+                .collect();
+            verdicts
+                .iter()
+                .enumerate()
+                .map(|(i, verdict)| {
+                    let (p, r) = (given[i].0, refs[i]);
+                    whole
+                        .iter()
+                        .map(|w| {
+                            let Some(c) = w.as_ref().and_then(|w| w.get(p)) else {
+                                return false;
+                            };
+                            match (verdict, &reads[i]) {
+                                (EntryVerdict::Correct { .. }, _) => c == r,
+                                (EntryVerdict::Wrong { .. }, Ok(read)) => {
+                                    c != r && self.matches(read, c)
+                                }
+                                _ => false,
+                            }
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        let supported = supported_mistakes(cx.answer, alts, &hits, &probes);
+        (hits, supported)
+    }
+
+    /// Parses an entry (empty is unreadable) and renames the student's symbols.
+    fn read(&self, text: &str) -> Result<Read, ParseError> {
+        if text.trim().is_empty() {
+            return Err(ParseError {
+                column: 1,
+                message: "the entry is empty: write 0 for an entry that is zero".into(),
+            });
+        }
+        let expr = parse(&elementwise_operators(text))?;
+        Ok(Read::new(self.naming.to_chain(&expr)))
+    }
+
+    /// Exactly when the entry has a canonical form, else numerically.
+    fn decide(&self, read: &Read, target: &Form) -> (Equivalence, DecidedBy) {
+        match &read.form {
+            Ok(f) if f == target => (Equivalence::Equivalent, DecidedBy::Exact),
+            Ok(_) => (Equivalence::Different, DecidedBy::Exact),
+            Err(_) => {
+                let v = equivalent_to_form(&read.expr, target, &self.options.numeric);
+                (v.equivalence, v.decided_by)
+            }
+        }
+    }
+
+    pub(super) fn matches(&self, read: &Read, target: &Form) -> bool {
+        self.decide(read, target).0 == Equivalence::Equivalent
+    }
+
+    /// A form as text in the student's names.
+    pub(super) fn render_for_student(&self, form: &Form) -> Option<String> {
+        if self.naming.is_identity() {
+            return Some(render(form));
+        }
+        let renamed = rename_form(form, &|s| match self.naming.student_name(s.name()) {
+            Some(n) => Symbol::new(&n),
+            None => s,
+        })
+        .ok()?;
+        Some(render(&renamed))
+    }
+
+    /// `text` (in the student's names) if it reads back exactly as `expected`: the guard
+    /// that makes every named term certain.
+    pub(super) fn verified(&self, text: String, expected: &Form) -> Option<String> {
+        let e = parse(&text).ok()?;
+        let f = Form::from_expr(&self.naming.to_chain(&e)).ok()?;
+        (f == *expected).then_some(text)
+    }
+
+    fn is_known(&self, name: &str) -> bool {
+        name == "t"
+            || self.known.contains(name)
+            || self
+                .joints
+                .contains(TimeDependence::split_derivative(name).0)
+    }
+
+    /// Everything certain about a wrong entry `read` at `p`, whose reference is `r`.
+    fn diagnose(
+        &self,
+        p: Position,
+        read: &Read,
+        r: &Form,
+        cx: &Context<'_>,
+        alt_hits: &[bool],
+    ) -> Vec<Diagnosis> {
+        let mut out: Vec<Diagnosis> = Vec::new();
+        let push = |out: &mut Vec<Diagnosis>, d: Diagnosis| {
+            if !out.contains(&d) {
+                out.push(d);
+            }
+        };
+
+        let mut seen = BTreeSet::new();
+        for (name, _) in read.expr.symbols() {
+            if self.is_known(name) || !seen.insert(name.to_string()) {
+                continue;
+            }
+            let label_of = if self.options.labels {
+                None
+            } else {
+                self.labels.chain_name(name)
+            };
+            let known = self.known.iter().map(|k| self.naming.display(k)).collect();
+            push(
+                &mut out,
+                Diagnosis::UnknownSymbol {
+                    name: name.to_string(),
+                    label_of,
+                    known,
+                },
+            );
+        }
+
+        if let Some((fixed, conversions)) = degrees::in_radians(&read.expr) {
+            if self.matches(&Read::new(fixed), r) {
+                push(&mut out, Diagnosis::Degrees { conversions });
+            }
+        }
+
+        if !r.is_zero() && self.matches(read, &r.negated()) {
+            push(&mut out, Diagnosis::SignReversed);
+        }
+
+        self.swaps(p, read, r, cx, &mut out);
+
+        for (alt, _) in cx.alts.iter().zip(alt_hits).filter(|(_, &hit)| hit) {
+            let d = match &alt.mistake {
+                Mistake::ReversedOrder(product) => Diagnosis::ReversedOrder {
+                    product: product.clone(),
+                },
+                Mistake::AngleReversed(angles) => Diagnosis::AngleReversed {
+                    angles: angles.clone(),
+                },
+                Mistake::FactorMissing(product, missing) => Diagnosis::FactorMissing {
+                    product: product.clone(),
+                    missing: missing.clone(),
+                },
+            };
+            push(&mut out, d);
+        }
+
+        let mut terms = Vec::new();
+        match &read.form {
+            Ok(s) => {
+                self.exact_terms(s, r, &mut terms);
+                self.factors(s, r, &mut terms);
+            }
+            Err(_) => self.numeric_terms(read, r, &mut terms),
+        }
+        for d in terms {
+            push(&mut out, d);
+        }
+
+        if let Some(swapped) = degrees::sin_cos_swapped(&read.expr) {
+            if self.matches(&Read::new(swapped), r) {
+                push(&mut out, Diagnosis::SinCosSwapped);
+            }
+        }
+        out
+    }
+
+    /// The entry is another position's reference entry (not a constant: a 0 or a 1
+    /// would match everywhere), swapped with it when the student's entry there is this
+    /// one's.
+    fn swaps(
+        &self,
+        p: Position,
+        read: &Read,
+        r: &Form,
+        cx: &Context<'_>,
+        out: &mut Vec<Diagnosis>,
+    ) {
+        let mut hits = Vec::new();
+        for q in Position::all(p_shape(p)) {
+            let Some(rq) = cx.reference.get(q) else {
+                continue;
+            };
+            if q == p || rq == r || rq.as_constant().is_some() {
+                continue;
+            }
+            if self.matches(read, rq) {
+                hits.push(q);
+            }
+        }
+        let mut mutual = false;
+        for &q in &hits {
+            if cx.read_at(q).is_some_and(|other| self.matches(other, r)) {
+                out.push(Diagnosis::Swapped { other: q });
+                mutual = true;
+            }
+        }
+        if let ([q], false) = (hits.as_slice(), mutual) {
+            out.push(Diagnosis::BelongsAt { other: *q });
+        }
+    }
+
+    /// Findings about the whole answer.
+    fn whole(
+        &self,
+        cx: &Context<'_>,
+        verdicts: &[EntryVerdict],
+        supported: &[bool],
+    ) -> Vec<StepDiagnosis> {
+        let mut out = Vec::new();
+        let shape = match cx.reference {
+            Value::Matrix(_) => Shape::Matrix,
+            Value::Vector(_) => Shape::Vector,
+        };
+        for (alt, _) in cx.alts.iter().zip(supported).filter(|(_, &s)| s) {
+            out.push(match &alt.mistake {
+                Mistake::ReversedOrder(product) => StepDiagnosis::ReversedOrder {
+                    product: product.clone(),
+                },
+                Mistake::AngleReversed(angles) => StepDiagnosis::AngleReversed {
+                    angles: angles.clone(),
+                    shape,
+                },
+                Mistake::FactorMissing(product, missing) => StepDiagnosis::FactorMissing {
+                    product: product.clone(),
+                    missing: missing.clone(),
+                },
+            });
+        }
+        let verdict_at = |p: Position| {
+            cx.given
+                .iter()
+                .position(|(q, _)| *q == p)
+                .and_then(|i| verdicts.get(i))
+        };
+        match cx.reference {
+            Value::Matrix(m) => {
+                let block: Vec<Position> = (0..9).map(|i| Position::Matrix(i / 3, i % 3)).collect();
+                let block_wrong = block
+                    .iter()
+                    .any(|&p| verdict_at(p).is_some_and(EntryVerdict::is_wrong));
+                if block_wrong {
+                    let symmetric = block.iter().all(|&p| {
+                        let (i, j) = (p.row(), p.column().unwrap_or(0));
+                        m.get(i, j) == m.get(j, i)
+                    });
+                    let transposed = !symmetric
+                        && block.iter().all(|&p| {
+                            let (i, j) = (p.row(), p.column().unwrap_or(0));
+                            let (Some(rij), Some(rji)) = (m.get(i, j), m.get(j, i)) else {
+                                return false;
+                            };
+                            match (verdict_at(p), cx.read_at(p)) {
+                                (Some(EntryVerdict::Correct { .. }), _) => rij == rji,
+                                (Some(EntryVerdict::Wrong { .. }), Some(read)) => {
+                                    self.matches(read, rji)
+                                }
+                                _ => false,
+                            }
+                        });
+                    if transposed {
+                        out.push(StepDiagnosis::RotationTransposed);
+                    }
+                    let forms: Option<Vec<&Form>> = block
+                        .iter()
+                        .map(|&p| cx.read_at(p).and_then(|r| r.form.as_ref().ok()))
+                        .collect();
+                    if let Some(f) = forms.filter(|f| f.len() == 9) {
+                        let rows: [[&Form; 3]; 3] =
+                            std::array::from_fn(|i| std::array::from_fn(|j| f[3 * i + j]));
+                        if let Some(d) = rotation::problem(&rows) {
+                            out.push(d);
+                        }
+                    }
+                }
+                let homogeneous = (0..4).all(|c| {
+                    let expected = if c == 3 { Form::one() } else { Form::zero() };
+                    m.get(3, c) == Some(&expected)
+                });
+                if homogeneous
+                    && (0..4).any(|c| {
+                        verdict_at(Position::Matrix(3, c)).is_some_and(EntryVerdict::is_wrong)
+                    })
+                {
+                    out.push(StepDiagnosis::LastRow);
+                }
+            }
+            Value::Vector(v) => {
+                let w = v.entries()[3].as_constant();
+                let expected = match w {
+                    Some(c) if c.is_one() => Some(1),
+                    Some(c) if c.is_zero() => Some(0),
+                    _ => None,
+                };
+                if let (Some(expected), Some(true)) = (
+                    expected,
+                    verdict_at(Position::Vector(3)).map(EntryVerdict::is_wrong),
+                ) {
+                    out.push(StepDiagnosis::LastEntry { expected });
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Which wrong references explain the answer, so that matching one is a diagnosis: for
+/// a whole matrix or vector, one the answer is entirely (every entry readable and equal
+/// to it: a single coincidence, a `0` or an `l2`, proves nothing); for one entry, a
+/// reference whose entry there is not a constant, and of the angle reversals only one
+/// (two would contradict each other). `probes` holds each reference's entry where it
+/// matched the first wrong entry.
+fn supported_mistakes(
+    answer: &Answer,
+    alts: &[Alternative<'_>],
+    hits: &[Vec<bool>],
+    probes: &[Option<Form>],
+) -> Vec<bool> {
+    let is_angle = |a: &Alternative<'_>| matches!(a.mistake, Mistake::AngleReversed(_));
+    if matches!(answer, Answer::Scalar { .. }) {
+        let hit: Vec<bool> = probes
+            .iter()
+            .map(|p| p.as_ref().is_some_and(|c| c.as_constant().is_none()))
+            .collect();
+        let angle_hits = alts
+            .iter()
+            .zip(&hit)
+            .filter(|(a, &h)| h && is_angle(a))
+            .count();
+        return alts
+            .iter()
+            .zip(hit)
+            .map(|(a, h)| h && (angle_hits == 1 || !is_angle(a)))
+            .collect();
+    }
+    (0..alts.len())
+        .map(|a| hits.iter().all(|row| row.get(a).copied().unwrap_or(false)))
+        .collect()
+}
+
+fn p_shape(p: Position) -> Shape {
+    match p {
+        Position::Vector(_) => Shape::Vector,
+        Position::Matrix(..) => Shape::Matrix,
+    }
+}
+
+/// What the diagnosis of one entry may look at.
+struct Context<'c> {
+    reference: &'c Value,
+    answer: &'c Answer,
+    given: &'c [(Position, &'c str)],
+    reads: &'c [Result<Read, ParseError>],
+    alts: &'c [Alternative<'c>],
+}
+
+impl Context<'_> {
+    /// The student's readable entry at `p`, if the answer has one there.
+    fn read_at(&self, p: Position) -> Option<&Read> {
+        if matches!(self.answer, Answer::Scalar { .. }) {
+            return None;
+        }
+        let i = self.given.iter().position(|(q, _)| *q == p)?;
+        self.reads.get(i).and_then(|r| r.as_ref().ok())
+    }
+}

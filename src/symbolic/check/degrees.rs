@@ -1,0 +1,179 @@
+//! Degrees where radians were meant: a sine or cosine whose argument adds a number such
+//! as 90, 180, 45, 30, 60, 270 or −90 (`cos(q1 + 90)`). The fix replaces each by its
+//! radian value (`cos(q1 + 90*pi/180)`); if that is correct, the student used degrees.
+
+use super::diagnosis::DegreeConversion;
+use crate::expr::{BinaryOp, Expr, Function};
+
+/// Whether `value` looks like an angle in degrees: a multiple of 15 from 15 to 360.
+fn degree_like(value: f64) -> bool {
+    let a = value.abs();
+    a.fract() == 0.0 && (15.0..=360.0).contains(&a) && a % 15.0 == 0.0
+}
+
+/// `n` degrees in radians, in the input syntax: `pi/2`, `pi`, `3*pi/2`.
+fn radians(n: i64) -> String {
+    let (mut p, mut q) = (n.abs(), 180i64);
+    let (mut a, mut b) = (p, q);
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    if a > 1 {
+        p /= a;
+        q /= a;
+    }
+    let sign = if n < 0 { "-" } else { "" };
+    match (p, q) {
+        (1, 1) => format!("{sign}pi"),
+        (p, 1) => format!("{sign}{p}*pi"),
+        (1, q) => format!("{sign}pi/{q}"),
+        (p, q) => format!("{sign}{p}*pi/{q}"),
+    }
+}
+
+/// The expression with every degree-like number that is added inside a sine, cosine or
+/// tangent replaced by its radian value, and the conversions made; `None` when there is
+/// none.
+pub(crate) fn in_radians(expr: &Expr) -> Option<(Expr, Vec<DegreeConversion>)> {
+    let mut conversions = Vec::new();
+    let fixed = walk(expr, false, &mut conversions);
+    (!conversions.is_empty()).then_some((fixed, conversions))
+}
+
+/// `additive`: whether `e` is a summand of a trig argument (so a number there is an
+/// angle offset, not a factor).
+fn walk(e: &Expr, additive: bool, out: &mut Vec<DegreeConversion>) -> Expr {
+    match e {
+        Expr::Number {
+            value,
+            text,
+            column,
+        } if additive && degree_like(*value) => {
+            // |value| ≤ 360, an integer: the conversion is exact.
+            #[allow(clippy::cast_possible_truncation)]
+            let n = *value as i64;
+            let conversion = DegreeConversion {
+                degrees: text.clone(),
+                radians: radians(n),
+            };
+            if !out.contains(&conversion) {
+                out.push(conversion);
+            }
+            let number = |value: f64, text: String| Expr::Number {
+                value,
+                text,
+                column: *column,
+            };
+            Expr::Binary(
+                BinaryOp::Div,
+                Box::new(Expr::Binary(
+                    BinaryOp::Mul,
+                    Box::new(e.clone()),
+                    Box::new(Expr::Pi { column: *column }),
+                )),
+                Box::new(number(180.0, "180".into())),
+            )
+        }
+        Expr::Number { .. } | Expr::Pi { .. } | Expr::Symbol { .. } => e.clone(),
+        Expr::Neg { arg, column } => Expr::Neg {
+            arg: Box::new(walk(arg, additive, out)),
+            column: *column,
+        },
+        Expr::Call {
+            function,
+            arg,
+            column,
+        } => {
+            let trig = matches!(function, Function::Sin | Function::Cos | Function::Tan);
+            Expr::Call {
+                function: *function,
+                arg: Box::new(walk(arg, trig, out)),
+                column: *column,
+            }
+        }
+        Expr::Binary(op, a, b) => {
+            let keep = additive && matches!(op, BinaryOp::Add | BinaryOp::Sub);
+            Expr::Binary(
+                *op,
+                Box::new(walk(a, keep, out)),
+                Box::new(walk(b, keep, out)),
+            )
+        }
+    }
+}
+
+/// The expression with every `sin` made `cos` and every `cos` made `sin`; `None` when it
+/// has neither.
+pub(crate) fn sin_cos_swapped(expr: &Expr) -> Option<Expr> {
+    let mut any = false;
+    let out = swap(expr, &mut any);
+    any.then_some(out)
+}
+
+fn swap(e: &Expr, any: &mut bool) -> Expr {
+    match e {
+        Expr::Number { .. } | Expr::Pi { .. } | Expr::Symbol { .. } => e.clone(),
+        Expr::Neg { arg, column } => Expr::Neg {
+            arg: Box::new(swap(arg, any)),
+            column: *column,
+        },
+        Expr::Call {
+            function,
+            arg,
+            column,
+        } => {
+            let function = match function {
+                Function::Sin => {
+                    *any = true;
+                    Function::Cos
+                }
+                Function::Cos => {
+                    *any = true;
+                    Function::Sin
+                }
+                other => *other,
+            };
+            Expr::Call {
+                function,
+                arg: Box::new(swap(arg, any)),
+                column: *column,
+            }
+        }
+        Expr::Binary(op, a, b) => Expr::Binary(*op, Box::new(swap(a, any)), Box::new(swap(b, any))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::parse;
+
+    #[test]
+    fn only_offsets_inside_trig_are_degrees() {
+        let (e, c) = in_radians(&parse("cos(q1 + 90) - 2*sin(-90 - q2)").unwrap()).unwrap();
+        assert_eq!(
+            e.to_string(),
+            "cos(q1 + 90*pi/180) - 2*sin(-(90*pi/180) - q2)"
+        );
+        assert_eq!(
+            c,
+            [DegreeConversion {
+                degrees: "90".into(),
+                radians: "pi/2".into()
+            }]
+        );
+        assert!(in_radians(&parse("90*cos(q1) + cos(90*q1)").unwrap()).is_none());
+        assert!(in_radians(&parse("cos(q1 + 7)").unwrap()).is_none());
+        assert_eq!(radians(270), "3*pi/2");
+        assert_eq!(radians(-180), "-pi");
+        assert_eq!(radians(45), "pi/4");
+        assert_eq!(radians(360), "2*pi");
+        assert_eq!(
+            sin_cos_swapped(&parse("-sin(q1)*cos(q2)").unwrap())
+                .unwrap()
+                .to_string(),
+            "-cos(q1)*sin(q2)"
+        );
+        assert!(sin_cos_swapped(&parse("l2").unwrap()).is_none());
+    }
+}

@@ -1,0 +1,287 @@
+//! A checked answer file as text for people (one block per answer, every entry marked
+//! ✓ correct, ✗ wrong, ? unreadable or undecided) and as JSON for programs (the same
+//! data).
+
+use serde_json::{json, Value};
+
+use super::answer::Position;
+use super::file::{AnswerCheck, FileCheck, Outcome, ANSWERS_FORMAT_VERSION};
+use super::verdict::{Counts, EntryCheck, EntryVerdict, StepCheck};
+use crate::symbolic::DecidedBy;
+
+fn mark(v: &EntryVerdict) -> char {
+    match v {
+        EntryVerdict::Correct { .. } => '✓',
+        EntryVerdict::Wrong { .. } => '✗',
+        EntryVerdict::Unreadable { .. } | EntryVerdict::Undecided { .. } => '?',
+    }
+}
+
+fn verdict_name(v: &EntryVerdict) -> &'static str {
+    match v {
+        EntryVerdict::Correct { .. } => "correct",
+        EntryVerdict::Wrong { .. } => "wrong",
+        EntryVerdict::Unreadable { .. } => "unreadable",
+        EntryVerdict::Undecided { .. } => "undecided",
+    }
+}
+
+fn plural(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
+/// `correct`, `wrong`, or `2 of 16 entries wrong, 1 unreadable`.
+fn status(c: Counts) -> String {
+    let total = c.total();
+    if c.correct == total {
+        return "correct".into();
+    }
+    let parts: Vec<String> = [
+        (c.wrong, "wrong"),
+        (c.unreadable, "unreadable"),
+        (c.undecided, "undecided"),
+    ]
+    .iter()
+    .filter(|(n, _)| *n > 0)
+    .map(|(n, what)| format!("{n} {what}"))
+    .collect();
+    if total == 1 {
+        // One entry: `wrong`, not `1 wrong`.
+        return parts
+            .first()
+            .map_or_else(String::new, |p| p.trim_start_matches("1 ").to_string());
+    }
+    let mut out = String::new();
+    for (i, p) in parts.iter().enumerate() {
+        if i == 0 {
+            // `2 wrong` → `2 of 16 entries wrong`
+            let (n, what) = p.split_once(' ').unwrap_or((p, ""));
+            out.push_str(&format!("{n} of {total} entries {what}"));
+        } else {
+            out.push_str(", ");
+            out.push_str(p);
+        }
+    }
+    out
+}
+
+/// What an answer is about: `T_13 = T_12·T_23`, `x1M (row 1 of r_1M)`.
+fn heading(a: &AnswerCheck) -> String {
+    match a.position {
+        Some(p) => format!("{} ({p} of {})", a.key, a.step.name),
+        None if a.step.title.starts_with(&a.step.name) => a.step.title.clone(),
+        None => format!("{}: {}", a.step.name, a.step.title),
+    }
+}
+
+fn entry_lines(out: &mut String, e: &EntryCheck, scalar: bool) {
+    let message = e.verdict.message();
+    if scalar {
+        out.push_str(&format!("  {} {message}\n", mark(&e.verdict)));
+    } else {
+        out.push_str(&format!(
+            "  {} {}: {message}\n",
+            mark(&e.verdict),
+            e.position
+        ));
+    }
+    if e.verdict.is_correct() {
+        return;
+    }
+    out.push_str(&format!("      {}\n", e.text));
+    if let EntryVerdict::Unreadable { error } = &e.verdict {
+        if !e.text.contains('\n') && error.column >= 1 {
+            out.push_str(&format!("      {}^\n", " ".repeat(error.column - 1)));
+        }
+    }
+}
+
+fn step_lines(out: &mut String, c: &StepCheck, scalar: bool) {
+    for e in &c.entries {
+        entry_lines(out, e, scalar);
+    }
+    for d in &c.diagnoses {
+        out.push_str(&format!("  ✗ {d}\n"));
+    }
+}
+
+fn decided_json(d: &DecidedBy) -> (Value, Value) {
+    match d {
+        DecidedBy::Exact => (json!("exact"), Value::Null),
+        DecidedBy::Numeric { points } => (json!("numeric"), json!(points)),
+        DecidedBy::Undecided { finite_points } => (json!("undecided"), json!(finite_points)),
+    }
+}
+
+fn position_json(p: Position) -> (Value, Value) {
+    (
+        json!(p.row() + 1),
+        p.column().map_or(Value::Null, |c| json!(c + 1)),
+    )
+}
+
+fn entry_json(e: &EntryCheck) -> Value {
+    let (row, column) = position_json(e.position);
+    let mut v = json!({
+        "row": row,
+        "column": column,
+        "text": e.text,
+        "verdict": verdict_name(&e.verdict),
+        "message": e.verdict.message(),
+    });
+    match &e.verdict {
+        EntryVerdict::Correct { decided_by } | EntryVerdict::Wrong { decided_by, .. } => {
+            let (how, points) = decided_json(decided_by);
+            v["decided_by"] = how;
+            v["points"] = points;
+        }
+        EntryVerdict::Unreadable { error } => {
+            v["error"] = json!({ "column": error.column, "message": error.message });
+        }
+        EntryVerdict::Undecided { finite_points } => {
+            v["finite_points"] = json!(finite_points);
+        }
+    }
+    v["diagnoses"] = Value::Array(
+        e.verdict
+            .diagnoses()
+            .iter()
+            .map(|d| json!({ "kind": d.kind(), "message": d.to_string() }))
+            .collect(),
+    );
+    v
+}
+
+fn counts_json(c: Counts) -> Value {
+    json!({
+        "entries": c.total(),
+        "correct": c.correct,
+        "wrong": c.wrong,
+        "unreadable": c.unreadable,
+        "undecided": c.undecided,
+    })
+}
+
+impl FileCheck {
+    /// The report as text: a heading, one block per answer (its step, its line in the
+    /// file, every entry marked ✓, ✗ or ? with its row and column and the message, the
+    /// student's text under every entry that is not correct), findings about a whole
+    /// matrix, and a summary line.
+    #[must_use]
+    pub fn to_text(&self, model: &str) -> String {
+        let mut out = String::new();
+        match &self.student {
+            Some(s) => out.push_str(&format!("Answers of {s} for {model}")),
+            None => out.push_str(&format!("Answers for {model}")),
+        }
+        if !self.naming.is_empty() {
+            let pairs: Vec<String> = self
+                .naming
+                .iter()
+                .map(|(l, n)| format!("{l} = {n}"))
+                .collect();
+            out.push_str(&format!(", with joint labels {}", pairs.join(", ")));
+        }
+        out.push('\n');
+        for a in &self.answers {
+            out.push('\n');
+            let counts = a.counts();
+            match &a.outcome {
+                Outcome::Checked(c) => {
+                    out.push_str(&format!(
+                        "{} (line {}): {}\n",
+                        heading(a),
+                        a.line,
+                        status(counts)
+                    ));
+                    step_lines(&mut out, c, a.position.is_some());
+                }
+                Outcome::Unreadable(e) => {
+                    out.push_str(&format!("{} (line {}): unreadable\n", heading(a), a.line));
+                    out.push_str(&format!("  ? cannot split the text into entries: {e}\n"));
+                }
+            }
+        }
+        let total = self.counts();
+        let correct_answers = self.answers.iter().filter(|a| a.is_correct()).count();
+        let mut summary = format!(
+            "\nSummary: {correct_answers} of {} correct; {} of {} correct",
+            plural(self.answers.len(), "answer", "answers"),
+            total.correct,
+            plural(total.total(), "entry", "entries"),
+        );
+        for (n, what) in [
+            (total.wrong, "wrong"),
+            (total.unreadable, "unreadable"),
+            (total.undecided, "undecided"),
+        ] {
+            if n > 0 {
+                summary.push_str(&format!(", {n} {what}"));
+            }
+        }
+        out.push_str(&summary);
+        out.push('\n');
+        out
+    }
+
+    /// The report as JSON: the same data as [`to_text`](Self::to_text), for programs
+    /// (the layout is in `docs/answers-format.md`).
+    #[must_use]
+    pub fn to_json(&self, model: &str) -> Value {
+        let answers: Vec<Value> = self
+            .answers
+            .iter()
+            .map(|a| {
+                let (row, column) = a.position.map_or((Value::Null, Value::Null), position_json);
+                let status = if a.is_correct() {
+                    "correct"
+                } else if a.counts().wrong > 0 {
+                    "wrong"
+                } else {
+                    "unreadable"
+                };
+                let mut v = json!({
+                    "key": a.key,
+                    "line": a.line,
+                    "step": a.step.name,
+                    "title": a.step.title,
+                    "row": row,
+                    "column": column,
+                    "status": status,
+                    "counts": counts_json(a.counts()),
+                });
+                match &a.outcome {
+                    Outcome::Checked(c) => {
+                        v["entries"] = Value::Array(c.entries.iter().map(entry_json).collect());
+                        v["diagnoses"] = Value::Array(
+                            c.diagnoses
+                                .iter()
+                                .map(|d| json!({ "kind": d.kind(), "message": d.to_string() }))
+                                .collect(),
+                        );
+                    }
+                    Outcome::Unreadable(e) => {
+                        v["error"] = json!({ "column": e.column, "message": e.message });
+                        v["entries"] = json!([]);
+                        v["diagnoses"] = json!([]);
+                    }
+                }
+                v
+            })
+            .collect();
+        json!({
+            "chainlab-answers": ANSWERS_FORMAT_VERSION,
+            "model": model,
+            "student": self.student,
+            "labels": self.labels,
+            "naming": self.naming.iter().map(|(l, n)| json!({ "label": l, "name": n })).collect::<Vec<_>>(),
+            "correct": self.all_correct(),
+            "summary": {
+                "answers": self.answers.len(),
+                "answers_correct": self.answers.iter().filter(|a| a.is_correct()).count(),
+                "entries": counts_json(self.counts()),
+            },
+            "answers": answers,
+        })
+    }
+}

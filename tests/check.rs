@@ -1,0 +1,1172 @@
+#![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! The answer checker: correct answers written in many equivalent ways are accepted (the
+//! paper's Fig. 3 text with q1/q2 labels, eqs. 16–19 as printed, the PUMA 560's T_12),
+//! each diagnosis is produced by a constructed wrong answer, every diagnosis that is made
+//! is independently true, and no input panics.
+
+use chainlab::expr::parse;
+use chainlab::kinematics::Chain;
+use chainlab::model::load_builtin;
+use chainlab::steps::{find, steps, Shape, Step};
+use chainlab::symbolic::check::*;
+use chainlab::symbolic::{equivalent_to_form, CheckOptions, DecidedBy, Form, SymbolicChain};
+use proptest::prelude::*;
+
+// ---------------------------------------------------------------------------------------
+// Helpers
+// ---------------------------------------------------------------------------------------
+
+/// A model and its symbolic chain, leaked so checkers can borrow them for the test.
+fn model(name: &str) -> &'static (Chain, SymbolicChain) {
+    let chain = load_builtin(name).unwrap();
+    let symbolic = SymbolicChain::new(&chain).unwrap();
+    Box::leak(Box::new((chain, symbolic)))
+}
+
+fn checker(name: &str, labels: bool) -> Checker<'static> {
+    let (chain, symbolic) = model(name);
+    Checker::new(
+        chain,
+        symbolic,
+        CheckerOptions {
+            labels,
+            ..CheckerOptions::default()
+        },
+    )
+}
+
+fn step(c: &Checker<'_>, name: &str) -> Step {
+    c.step(name).unwrap_or_else(|| panic!("no step {name}"))
+}
+
+fn matrix(text: &str) -> Answer {
+    Answer::from_text(text, Shape::Matrix).unwrap_or_else(|e| panic!("{text}: {e}"))
+}
+
+fn vector(text: &str) -> Answer {
+    Answer::from_text(text, Shape::Vector).unwrap_or_else(|e| panic!("{text}: {e}"))
+}
+
+fn run(c: &Checker<'_>, name: &str, answer: &Answer) -> StepCheck {
+    c.check(&step(c, name), answer).unwrap()
+}
+
+/// Every entry is correct, decided exactly.
+#[track_caller]
+fn all_exact(c: &Checker<'_>, name: &str, answer: &Answer) {
+    let r = run(c, name, answer);
+    for e in &r.entries {
+        assert!(
+            matches!(
+                e.verdict,
+                EntryVerdict::Correct {
+                    decided_by: DecidedBy::Exact
+                }
+            ),
+            "{name} {}: {} → {}",
+            e.position,
+            e.text,
+            e.verdict.message()
+        );
+    }
+    assert!(r.diagnoses.is_empty(), "{name}: {:?}", r.diagnoses);
+}
+
+/// The verdict of one entry given alone.
+fn entry(c: &Checker<'_>, name: &str, position: Position, text: &str) -> EntryVerdict {
+    run(c, name, &Answer::scalar(position, text))
+        .entries
+        .remove(0)
+        .verdict
+}
+
+#[track_caller]
+fn accepted(c: &Checker<'_>, name: &str, position: Position, text: &str) {
+    let v = entry(c, name, position, text);
+    assert!(
+        v.is_correct(),
+        "{name} {position}: {text} → {}",
+        v.message()
+    );
+}
+
+/// The diagnoses of a wrong entry given alone.
+#[track_caller]
+fn wrong(c: &Checker<'_>, name: &str, position: Position, text: &str) -> Vec<Diagnosis> {
+    match entry(c, name, position, text) {
+        EntryVerdict::Wrong { diagnoses, .. } => diagnoses,
+        other => panic!("{name} {position}: {text} should be wrong: {other:?}"),
+    }
+}
+
+fn messages(d: &[Diagnosis]) -> Vec<String> {
+    d.iter().map(ToString::to_string).collect()
+}
+
+const fn m(r: usize, c: usize) -> Position {
+    Position::Matrix(r - 1, c - 1)
+}
+
+const fn v(r: usize) -> Position {
+    Position::Vector(r - 1)
+}
+
+// The paper's printed formulas.
+const FIG3_T13: &str = "T13 =
+[ cos(q1)*cos(q2)-sin(q1)*sin(q2), -cos(q1)*sin(q2)-sin(q1)*cos(q2), 0,
+cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2]
+[ sin(q1)*cos(q2)+cos(q1)*sin(q2), cos(q1)*cos(q2)-sin(q1)*sin(q2), 0,
+sin(q1)*cos(q2)*l2+cos(q1)*sin(q2)*l2]
+[ 0, 0, 1, 0]
+[ 0, 0, 0, 1]";
+const FIG3_X1M: &str = "(cos(q1)*cos(q2)-sin(q1)*sin(q2))*l3+cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2";
+const FIG3_Y1M: &str = "(sin(q1)*cos(q2)+cos(q1)*sin(q2))*l3+sin(q1)*cos(q2)*l2+cos(q1)*sin(q2)*l2";
+const EQ17: [&str; 4] = [
+    "d4*cos(phi12) + eta34*cos(phi12)",
+    "d4*sin(phi12) + eta34*sin(phi12)",
+    "b + xi23",
+    "1",
+];
+const EQ18: [&str; 4] = [
+    "eta34_dot*cos(phi12) - (d4 + eta34)*phi12_dot*sin(phi12)",
+    "eta34_dot*sin(phi12) + (d4 + eta34)*phi12_dot*cos(phi12)",
+    "xi23_dot",
+    "0",
+];
+const EQ19: [&str; 4] = [
+    "eta34_ddot*cos(phi12) - eta34_dot*phi12_dot*sin(phi12) - (phi12_ddot*(d4 + eta34) + phi12_dot*eta34_dot)*sin(phi12) - phi12_dot^2*(d4 + eta34)*cos(phi12)",
+    "eta34_ddot*sin(phi12) + eta34_dot*phi12_dot*cos(phi12) + (phi12_ddot*(d4 + eta34) + phi12_dot*eta34_dot)*cos(phi12) - phi12_dot^2*(d4 + eta34)*sin(phi12)",
+    "xi23_ddot",
+    "0",
+];
+
+// ---------------------------------------------------------------------------------------
+// Correct answers, written in many ways, are accepted
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn rr_paper_fig3_text_with_labels_is_accepted() {
+    let c = checker("rr-paper", true);
+    all_exact(
+        &c,
+        "T_12",
+        &matrix("T12=[cos(q1) -sin(q1) 0 0;sin(q1) cos(q1) 0 0;0 0 1 0;0 0 0 1]"),
+    );
+    all_exact(
+        &c,
+        "T_23[1]",
+        &matrix("T23r =\n[ cos(q2), -sin(q2), 0, 0]\n[ sin(q2), cos(q2), 0, 0]\n[ 0, 0, 1, 0]\n[ 0, 0, 0, 1]"),
+    );
+    all_exact(
+        &c,
+        "T_23[2]",
+        &matrix("T23t=[1 0 0 l2;0 1 0 0;0 0 1 0;0 0 0 1]"),
+    );
+    all_exact(
+        &c,
+        "T_23",
+        &matrix("[ cos(q2), -sin(q2), 0, cos(q2)*l2]\n[ sin(q2), cos(q2), 0, sin(q2)*l2]\n[ 0, 0, 1, 0]\n[ 0, 0, 0, 1]"),
+    );
+    all_exact(&c, "T_13", &matrix(FIG3_T13));
+    all_exact(
+        &c,
+        "r_1M",
+        &vector(&format!("r1M =\n{FIG3_X1M}\n{FIG3_Y1M}\n0\n1")),
+    );
+    accepted(&c, "r_1M", v(1), FIG3_X1M);
+    accepted(&c, "r_1M", v(2), FIG3_Y1M);
+    accepted(&c, "r_1M", v(3), "0");
+}
+
+#[test]
+fn rr_paper_equivalent_writings_are_accepted() {
+    for labels in [false, true] {
+        let c = checker("rr-paper", labels);
+        let (a, b) = if labels {
+            ("q1", "q2")
+        } else {
+            ("phi2", "phi3")
+        };
+        let w = |t: &str| t.replace("A", a).replace("B", b);
+        for text in [
+            "(l2+l3)*cos(A+B)",
+            "l2*cos(A + B) + l3*cos(A + B)",
+            "(cos(A)*cos(B) - sin(A)*sin(B))*(l2 + l3)",
+            "cos(B + A)*l3 + l2*cos(A+B)",
+            "(l2 + l3)*sin(A + B + pi/2)",
+            "(l2 + l3)*cos(-A - B)",
+            "l2*cos(A).*cos(B) - l2*sin(A).*sin(B) + l3*cos(A + B)",
+            "((l2 + l3)*cos(A + B))*(sin(A)^2 + cos(A)^2)",
+            "0.5*(2*l2 + 2*l3)*cos(A + B)",
+        ] {
+            accepted(&c, "r_1M", v(1), &w(text));
+        }
+        for text in [
+            "(l2+l3)*sin(A+B)",
+            "sin(A)*cos(B)*(l2 + l3) + cos(A)*sin(B)*(l3 + l2)",
+            "-(l2 + l3)*cos(A + B + pi/2)",
+        ] {
+            accepted(&c, "r_1M", v(2), &w(text));
+        }
+        // The folded T_13, pasted in MATLAB syntax with and without commas.
+        all_exact(
+            &c,
+            "T_13",
+            &matrix(&w("[cos(A+B) -sin(A+B) 0 l2*cos(A+B); sin(A+B) cos(A+B) 0 l2*sin(A+B); 0 0 1 0; 0 0 0 1]")),
+        );
+        all_exact(
+            &c,
+            "T_13",
+            &matrix(&w("[cos(A + B), -sin(A + B), 0, l2*cos(A + B)\nsin(A + B), cos(A + B), 0, l2*sin(A + B)\n0, 0, 1, 0\n0, 0, 0, 1]")),
+        );
+        all_exact(
+            &c,
+            "v_1M",
+            &vector(&w(
+                "[-(l2 + l3)*(A_dot + B_dot)*sin(A + B) (l2 + l3)*(A_dot + B_dot)*cos(A + B) 0 0]'",
+            )),
+        );
+        all_exact(
+            &c,
+            "a_1M",
+            &Answer::vector([
+                w("-(l2 + l3)*(A_ddot + B_ddot)*sin(A + B) - (l2 + l3)*(A_dot + B_dot)^2*cos(A + B)"),
+                w("(l2 + l3)*(A_ddot + B_ddot)*cos(A + B) - (l2 + l3)*(A_dot + B_dot)^2*sin(A + B)"),
+                "0".into(),
+                "0".into(),
+            ]),
+        );
+    }
+    // With labels, the chain's names are still accepted, even mixed with labels.
+    let c = checker("rr-paper", true);
+    accepted(&c, "r_1M", v(1), "(l2 + l3)*cos(phi2 + q2)");
+}
+
+#[test]
+fn rtt_paper_eqs_16_to_19_as_printed_are_accepted() {
+    let c = checker("rtt-paper", false);
+    // Eq. (16): the product T_12·T_23·T_34 before r_4M.
+    all_exact(
+        &c,
+        "T_14",
+        &matrix("[cos(phi12) -sin(phi12) 0 eta34*cos(phi12); sin(phi12) cos(phi12) 0 eta34*sin(phi12); 0 0 1 xi23; 0 0 0 1]"),
+    );
+    all_exact(&c, "r_1M", &Answer::vector(EQ17));
+    all_exact(&c, "v_1M", &Answer::vector(EQ18));
+    all_exact(&c, "a_1M", &Answer::vector(EQ19));
+    // The same with the generalised coordinates q1 = phi12, q2 = xi23, q3 = eta34.
+    let c = checker("rtt-paper", true);
+    let q = |t: &str| {
+        t.replace("phi12", "q1")
+            .replace("xi23", "q2")
+            .replace("eta34", "q3")
+    };
+    all_exact(&c, "r_1M", &Answer::vector(EQ17.map(q)));
+    all_exact(&c, "v_1M", &Answer::vector(EQ18.map(q)));
+    all_exact(&c, "a_1M", &Answer::vector(EQ19.map(q)));
+}
+
+#[test]
+fn puma560_t12_is_accepted_as_dh_writes_it() {
+    let c = checker("puma560", false);
+    // T_12 = T_Z6(q1)·T_Z3(0)·T_Z1(0)·T_Z4(pi/2): the standard DH matrix with α = π/2.
+    all_exact(
+        &c,
+        "T_12",
+        &matrix("[cos(q1) -sin(q1)*cos(pi/2) sin(q1)*sin(pi/2) 0*cos(q1); sin(q1) cos(q1)*cos(pi/2) -cos(q1)*sin(pi/2) 0*sin(q1); 0 sin(pi/2) cos(pi/2) 0; 0 0 0 1]"),
+    );
+    all_exact(
+        &c,
+        "T_12",
+        &matrix("[cos(q1) 0 sin(q1) 0; sin(q1) 0 -cos(q1) 0; 0 1 0 0; 0 0 0 1]"),
+    );
+    all_exact(
+        &c,
+        "T_12[4]",
+        &matrix("[1 0 0 0; 0 cos(pi/2) -sin(pi/2) 0; 0 sin(pi/2) cos(pi/2) 0; 0 0 0 1]"),
+    );
+    all_exact(
+        &c,
+        "T_23",
+        &matrix("[cos(q2) -sin(q2) 0 0.4318*cos(q2); sin(q2) cos(q2) 0 0.4318*sin(q2); 0 0 1 0; 0 0 0 1]"),
+    );
+}
+
+#[test]
+fn entries_outside_the_exact_class_are_decided_numerically() {
+    let c = checker("rr-paper", false);
+    match entry(&c, "T_23", m(1, 4), "sqrt(l2^2)*cos(phi3)") {
+        EntryVerdict::Correct {
+            decided_by: DecidedBy::Numeric { points },
+        } => assert!(points >= 8),
+        other => panic!("{other:?}"),
+    }
+    accepted(&c, "T_23", m(2, 4), "tan(phi3)*cos(phi3)*l2");
+    // |cos| is not cos: rejected at a point.
+    let v = entry(&c, "T_23", m(1, 1), "sqrt(cos(phi3)^2)");
+    assert!(
+        matches!(
+            v,
+            EntryVerdict::Wrong {
+                decided_by: DecidedBy::Numeric { .. },
+                ..
+            }
+        ),
+        "{v:?}"
+    );
+    // Nowhere finite: neither right nor wrong.
+    assert!(matches!(
+        entry(&c, "T_23", m(1, 4), "sqrt(-l2 - 1)"),
+        EntryVerdict::Undecided { .. }
+    ));
+}
+
+// ---------------------------------------------------------------------------------------
+// Each diagnosis, from a constructed wrong answer
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn the_sign_is_reversed() {
+    let c = checker("rr-paper", true);
+    let d = wrong(&c, "T_23", m(1, 2), "sin(q2)");
+    assert!(d.contains(&Diagnosis::SignReversed), "{d:?}");
+    assert_eq!(d[0].to_string(), "the sign of this entry is reversed");
+    // A sign is never claimed for a correct zero or between unrelated entries.
+    let d = wrong(&c, "T_23", m(1, 4), "l2*sin(q2)");
+    assert!(!d.contains(&Diagnosis::SignReversed));
+}
+
+#[test]
+fn a_term_is_missing() {
+    let c = checker("rr-paper", true);
+    // Canonical: one of the two terms of (l2 + l3)·cos(q1 + q2).
+    let d = wrong(&c, "r_1M", v(1), "l3*cos(q1 + q2)");
+    assert_eq!(messages(&d), ["missing: l2*cos(q1 + q2)"]);
+    // As printed in Fig. 3: a product of single angles left out.
+    let d = wrong(
+        &c,
+        "r_1M",
+        v(1),
+        "(cos(q1)*cos(q2)-sin(q1)*sin(q2))*l3+cos(q1)*cos(q2)*l2",
+    );
+    assert_eq!(messages(&d), ["missing: -l2*sin(q1)*sin(q2)"]);
+    // Two terms.
+    let d = wrong(&c, "r_1M", v(1), "cos(q1)*cos(q2)*(l2 + l3)");
+    assert_eq!(
+        messages(&d),
+        ["missing: -l2*sin(q1)*sin(q2) - l3*sin(q1)*sin(q2)"]
+    );
+    // Eq. (19) has η̇·φ̇·sin φ twice; the student wrote it once.
+    let c = checker("rtt-paper", false);
+    let d = wrong(
+        &c,
+        "a_1M",
+        v(1),
+        "eta34_ddot*cos(phi12) - eta34_dot*phi12_dot*sin(phi12) - phi12_ddot*(d4 + eta34)*sin(phi12) - phi12_dot^2*(d4 + eta34)*cos(phi12)",
+    );
+    assert_eq!(messages(&d), ["missing: -eta34_dot*phi12_dot*sin(phi12)"]);
+}
+
+#[test]
+fn a_term_is_extra() {
+    let c = checker("rr-paper", true);
+    let d = wrong(&c, "r_1M", v(1), "(l2+l3)*cos(q1+q2) + l2*cos(q1)");
+    assert_eq!(messages(&d), ["extra: l2*cos(q1)"]);
+    let d = wrong(&c, "T_13", m(1, 3), "l3");
+    assert!(
+        d.contains(&Diagnosis::Extra { terms: "l3".into() }),
+        "{d:?}"
+    );
+}
+
+#[test]
+fn the_sign_of_a_term_is_reversed() {
+    let c = checker("rtt-paper", false);
+    let d = wrong(
+        &c,
+        "v_1M",
+        v(1),
+        "eta34_dot*cos(phi12) + (d4 + eta34)*phi12_dot*sin(phi12)",
+    );
+    assert_eq!(
+        messages(&d),
+        ["the sign of the term -(d4 + eta34)*phi12_dot*sin(phi12) is reversed"]
+    );
+    let c = checker("rr-paper", true);
+    let d = wrong(&c, "T_13", m(1, 1), "cos(q1)*cos(q2)+sin(q1)*sin(q2)");
+    assert!(
+        messages(&d).contains(&"the sign of the term -sin(q1)*sin(q2) is reversed".into()),
+        "{d:?}"
+    );
+}
+
+#[test]
+fn a_factor_is_missing_or_extra() {
+    let c = checker("rr-paper", true);
+    let d = wrong(&c, "T_23", m(1, 4), "cos(q2)");
+    assert_eq!(messages(&d), ["a factor is missing: l2"]);
+    let d = wrong(&c, "T_23", m(2, 4), "l2*l3*sin(q2)");
+    assert_eq!(messages(&d), ["an extra factor: l3"]);
+}
+
+#[test]
+fn two_entries_are_swapped() {
+    let c = checker("rr-paper", true);
+    let r = run(
+        &c,
+        "r_1M",
+        &Answer::vector(["(l2+l3)*sin(q1+q2)", "(l2+l3)*cos(q1+q2)", "0", "1"]),
+    );
+    assert_eq!(
+        r.entries[0].verdict.diagnoses()[0],
+        Diagnosis::Swapped { other: v(2) }
+    );
+    assert_eq!(
+        r.entries[1].verdict.diagnoses()[0].to_string(),
+        "this entry and the entry in row 1 are swapped"
+    );
+    // Alone, an entry can only be said to belong elsewhere.
+    let d = wrong(&c, "T_13", m(1, 1), "sin(q1 + q2)");
+    assert!(
+        d.contains(&Diagnosis::BelongsAt { other: m(2, 1) }),
+        "{d:?}"
+    );
+    // A 0 or a 1 belongs to many entries: never said.
+    let d = wrong(&c, "T_13", m(1, 1), "0");
+    assert!(d
+        .iter()
+        .all(|d| !matches!(d, Diagnosis::BelongsAt { .. } | Diagnosis::Swapped { .. })));
+}
+
+#[test]
+fn the_rotation_block_is_transposed() {
+    let c = checker("rr-paper", true);
+    let r = run(
+        &c,
+        "T_13",
+        &matrix("[cos(q1+q2) sin(q1+q2) 0 l2*cos(q1+q2); -sin(q1+q2) cos(q1+q2) 0 l2*sin(q1+q2); 0 0 1 0; 0 0 0 1]"),
+    );
+    assert!(r.diagnoses.contains(&StepDiagnosis::RotationTransposed));
+    assert!(messages_of(&r.diagnoses)
+        .contains(&"the rotation block is transposed: this is the inverse rotation".into()));
+    assert_eq!(r.counts().wrong, 2);
+    assert_eq!(
+        r.entry(m(1, 2)).unwrap().verdict.diagnoses()[1],
+        Diagnosis::Swapped { other: m(2, 1) }
+    );
+}
+
+fn messages_of(d: &[StepDiagnosis]) -> Vec<String> {
+    d.iter().map(ToString::to_string).collect()
+}
+
+#[test]
+fn the_product_is_in_the_reversed_order() {
+    let c = checker("rr-paper", true);
+    // T_13 = T_12·T_23 taken as T_23·T_12.
+    let r = run(
+        &c,
+        "T_13",
+        &matrix("[cos(q1+q2) -sin(q1+q2) 0 l2*cos(q2); sin(q1+q2) cos(q1+q2) 0 l2*sin(q2); 0 0 1 0; 0 0 0 1]"),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["this is T_23·T_12: the order of the product is reversed"]
+    );
+    assert_eq!(
+        messages(r.entry(m(1, 4)).unwrap().verdict.diagnoses()),
+        ["this is T_23·T_12: the order of the product is reversed"]
+    );
+    // T_23 = T_Z6(phi3)·T_Z1(l2) taken as T_Z1(l2)·T_Z6(phi3).
+    let r = run(
+        &c,
+        "T_23",
+        &matrix("[cos(q2) -sin(q2) 0 l2; sin(q2) cos(q2) 0 0; 0 0 1 0; 0 0 0 1]"),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["this is T_Z1(l2)·T_Z6(q2): the order of the product is reversed"]
+    );
+    // r_1M = T_23·T_12·r_3M.
+    let r = run(
+        &c,
+        "r_1M",
+        &Answer::vector([
+            "l2*cos(q2) + l3*cos(q1 + q2)",
+            "l2*sin(q2) + l3*sin(q1 + q2)",
+            "0",
+            "1",
+        ]),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["this is T_23·T_12·r_3M: the order of the product is reversed"]
+    );
+    // The R-T-T's T_14 reversed: T_34·T_23·T_12 (and, equally, T_34·T_13).
+    let c = checker("rtt-paper", false);
+    let r = run(
+        &c,
+        "T_14",
+        &matrix("[cos(phi12) -sin(phi12) 0 eta34; sin(phi12) cos(phi12) 0 0; 0 0 1 xi23; 0 0 0 1]"),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        [
+            "this is T_34·T_23·T_12: the order of the product is reversed",
+            "this is T_34·T_13: the order of the product is reversed"
+        ]
+    );
+    // One coincidental entry is not evidence: T_23 with the rotation simply forgotten
+    // has the reversed product's l2, but no reversed-order claim is made for it.
+    let c = checker("rr-paper", true);
+    let r = run(&c, "T_23", &matrix("[1 0 0 l2; 0 1 0 0; 0 0 1 0; 0 0 0 1]"));
+    assert!(r
+        .entries
+        .iter()
+        .flat_map(|e| e.verdict.diagnoses())
+        .all(|d| !matches!(d, Diagnosis::ReversedOrder { .. })));
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["this is T_Z1(l2): T_Z6(q2) is missing from the product"]
+    );
+}
+
+#[test]
+fn a_factor_of_the_product_is_missing() {
+    let c = checker("rr-paper", true);
+    let r = run(
+        &c,
+        "r_1M",
+        &Answer::vector(["l3*cos(q1)", "l3*sin(q1)", "0", "1"]),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["this is T_12·r_3M: T_23 is missing from the product"]
+    );
+}
+
+#[test]
+fn the_angle_has_the_wrong_direction() {
+    let c = checker("rr-paper", true);
+    // One angle: φ2 → −φ2 in the whole matrix.
+    let r = run(
+        &c,
+        "T_13",
+        &matrix("[cos(q2-q1) -sin(q2-q1) 0 l2*cos(q2-q1); sin(q2-q1) cos(q2-q1) 0 l2*sin(q2-q1); 0 0 1 0; 0 0 0 1]"),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["the angle q1 has the wrong direction: this is the matrix for −q1"]
+    );
+    assert_eq!(
+        messages(r.entry(m(2, 4)).unwrap().verdict.diagnoses()),
+        [
+            "the angle q1 has the wrong direction: this is the entry for −q1",
+            // l2·sin(q2 − q1) = l2·(sin q2 cos q1 − cos q2 sin q1): also true.
+            "the sign of the term l2*sin(q1)*cos(q2) is reversed"
+        ]
+    );
+    // Without labels the message names the chain's angle.
+    let c = checker("rr-paper", false);
+    let d = wrong(&c, "T_13", m(2, 4), "l2*sin(phi3 - phi2)");
+    assert!(messages(&d)
+        .contains(&"the angle phi2 has the wrong direction: this is the entry for −phi2".into()));
+    // cos(phi3 − phi2) is the entry for −phi2 and also for −phi3: no angle is blamed.
+    let d = wrong(&c, "T_13", m(1, 4), "l2*cos(phi3 - phi2)");
+    assert!(
+        d.iter()
+            .all(|d| !matches!(d, Diagnosis::AngleReversed { .. })),
+        "{d:?}"
+    );
+    // Velocities: the rates change sign with the angle.
+    let c = checker("rtt-paper", false);
+    let r = run(
+        &c,
+        "v_1M",
+        &Answer::vector([
+            "eta34_dot*cos(phi12) - (d4 + eta34)*phi12_dot*sin(phi12)",
+            "-eta34_dot*sin(phi12) - (d4 + eta34)*phi12_dot*cos(phi12)",
+            "xi23_dot",
+            "0",
+        ]),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["the angle phi12 has the wrong direction: this is the vector for −phi12"]
+    );
+}
+
+#[test]
+fn degrees_were_used_for_radians() {
+    let c = checker("puma560", false);
+    let r = run(
+        &c,
+        "T_12",
+        &matrix("[cos(q1) -sin(q1)*cos(90) sin(q1)*sin(90) 0; sin(q1) cos(q1)*cos(90) -cos(q1)*sin(90) 0; 0 sin(90) cos(90) 0; 0 0 0 1]"),
+    );
+    assert_eq!(r.counts().wrong, 6);
+    for e in r.entries.iter().filter(|e| e.verdict.is_wrong()) {
+        assert_eq!(
+            messages(e.verdict.diagnoses()),
+            ["degrees used: write 90 degrees as pi/2"],
+            "{}",
+            e.text
+        );
+    }
+    let c = checker("rr-paper", true);
+    let d = wrong(&c, "T_13", m(2, 1), "cos(q1 + q2 - 90)");
+    assert_eq!(messages(&d), ["degrees used: write 90 degrees as pi/2"]);
+    let d = wrong(&c, "T_13", m(1, 1), "-cos(q1 + q2 + 180)");
+    assert_eq!(messages(&d), ["degrees used: write 180 degrees as pi"]);
+    // A degree-like number that is not the fix: no degree claim.
+    let d = wrong(&c, "r_1M", v(1), "(l2+l3)*cos(q1+q2+90)");
+    assert!(d.is_empty(), "{d:?}");
+}
+
+#[test]
+fn sin_and_cos_are_swapped() {
+    let c = checker("rr-paper", true);
+    let d = wrong(&c, "r_1M", v(2), "(l2+l3)*cos(q1+q2)");
+    assert!(d.contains(&Diagnosis::SinCosSwapped), "{d:?}");
+    let d = wrong(&c, "T_23", m(2, 4), "cos(q2)*l2");
+    assert!(d.contains(&Diagnosis::SinCosSwapped), "{d:?}");
+}
+
+#[test]
+fn the_rotation_block_is_not_a_rotation() {
+    let c = checker("rr-paper", true);
+    let r = run(
+        &c,
+        "T_12",
+        &matrix("[cos(q1) sin(q1) 0 0; sin(q1) -cos(q1) 0 0; 0 0 1 0; 0 0 0 1]"),
+    );
+    assert!(
+        r.diagnoses.contains(&StepDiagnosis::Reflection),
+        "{:?}",
+        r.diagnoses
+    );
+    let r = run(
+        &c,
+        "T_12",
+        &matrix("[cos(q1) -sin(q1) 0 0; sin(q1) sin(q1) 0 0; 0 0 1 0; 0 0 0 1]"),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["the rotation block is not a rotation: its columns are not orthonormal (RᵀR is not the identity)"]
+    );
+}
+
+#[test]
+fn the_last_row_and_the_last_entry() {
+    let c = checker("rr-paper", true);
+    let r = run(
+        &c,
+        "T_12",
+        &matrix("[cos(q1) -sin(q1) 0 0; sin(q1) cos(q1) 0 0; 0 0 1 0; 0 0 1 1]"),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["the last row of a transformation matrix is [0 0 0 1]"]
+    );
+    let r = run(
+        &c,
+        "r_1M",
+        &Answer::vector(["(l2+l3)*cos(q1+q2)", "(l2+l3)*sin(q1+q2)", "0", "0"]),
+    );
+    assert_eq!(
+        messages_of(&r.diagnoses),
+        ["the last entry of a position vector is 1"]
+    );
+    // "missing: 1" would say nothing the verdict does not.
+    assert!(r.entries[3].verdict.diagnoses().is_empty());
+}
+
+#[test]
+fn unknown_symbols_are_named() {
+    let c = checker("rr-paper", false);
+    let d = wrong(&c, "T_12", m(1, 1), "cos(q1)");
+    assert_eq!(
+        messages(&d),
+        ["'q1' is not a symbol of this chain: it is the label of the joint phi2, so write phi2 or answer with labels"]
+    );
+    let d = wrong(&c, "T_23", m(1, 4), "l4*cos(phi3)");
+    assert_eq!(
+        d[0].to_string(),
+        "'l4' is not a symbol of this chain (it has l2, l3, phi2 and phi3, and rates such as q_dot and q_ddot)"
+    );
+}
+
+#[test]
+fn nothing_certain_means_only_not_correct() {
+    let c = checker("rr-paper", true);
+    let v = entry(&c, "r_1M", v(1), "l2*cos(q1) + l3*sin(q2)");
+    assert_eq!(v.diagnoses(), &[]);
+    assert_eq!(v.message(), "this entry is not correct");
+}
+
+// ---------------------------------------------------------------------------------------
+// Unreadable entries and garbage
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn unreadable_entries_keep_the_text_and_say_where() {
+    let c = checker("rr-paper", true);
+    let r = run(
+        &c,
+        "r_1M",
+        &Answer::vector(["(l2+l3)*cos(q1+q2", "   ", "0", "2q1"]),
+    );
+    let e = &r.entries[0];
+    assert_eq!(e.text, "(l2+l3)*cos(q1+q2");
+    match &e.verdict {
+        EntryVerdict::Unreadable { error } => {
+            assert_eq!((error.column, error.message.as_str()), (12, "missing ')'"));
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(
+        r.entries[1].verdict.message(),
+        "cannot read this entry: column 1: the entry is empty: write 0 for an entry that is zero"
+    );
+    assert_eq!(r.entries[1].text, "   ");
+    assert!(matches!(
+        r.entries[3].verdict,
+        EntryVerdict::Unreadable { .. }
+    ));
+    assert_eq!(r.counts().unreadable, 3);
+    assert!(!r.is_correct());
+}
+
+#[test]
+fn wrong_shapes_are_errors_of_the_caller() {
+    let c = checker("rr-paper", true);
+    let err = c
+        .check(
+            &step(&c, "r_1M"),
+            &matrix("[1 0 0 0;0 1 0 0;0 0 1 0;0 0 0 1]"),
+        )
+        .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "r_1M is a vector of 4 entries, not a 4×4 matrix"
+    );
+    assert!(Answer::from_text("[1 2; 3 4]", Shape::Matrix).is_err());
+}
+
+/// Checks `text` at every entry of rr-paper's T_13 and as a pasted matrix; asserts the
+/// verdicts agree with the exact and numeric checks.
+fn exercise(text: &str) {
+    let (chain, symbolic) = model_cached();
+    for labels in [false, true] {
+        let c = Checker::new(
+            chain,
+            symbolic,
+            CheckerOptions {
+                labels,
+                ..CheckerOptions::default()
+            },
+        );
+        let t13 = find(chain, "T_13").unwrap();
+        let reference = &symbolic.partial()[1];
+        for p in Position::all(Shape::Matrix) {
+            let r = c.check(&t13, &Answer::scalar(p, text)).unwrap();
+            let e = &r.entries[0];
+            assert_eq!(e.text, text);
+            let expected = reference.get(p.row(), p.column().unwrap()).unwrap();
+            agrees(&c, text, expected, &e.verdict);
+        }
+        if let Ok(answer) = Answer::from_text(text, Shape::Matrix) {
+            let _ = c.check(&t13, &answer).unwrap();
+        }
+    }
+}
+
+/// Correct ⇒ the exact or numeric check says so too; wrong ⇒ it says different.
+fn agrees(c: &Checker<'_>, text: &str, expected: &Form, verdict: &EntryVerdict) {
+    let Ok(e) = parse(
+        &text
+            .replace(".*", " *")
+            .replace("./", " /")
+            .replace(".^", " ^"),
+    ) else {
+        assert!(
+            matches!(verdict, EntryVerdict::Unreadable { .. }),
+            "{text}: {verdict:?}"
+        );
+        return;
+    };
+    let e = c.naming().to_chain(&e);
+    match verdict {
+        EntryVerdict::Correct {
+            decided_by: DecidedBy::Exact,
+        } => assert_eq!(&Form::from_expr(&e).unwrap(), expected, "{text}"),
+        EntryVerdict::Correct { .. } => {
+            assert!(equivalent_to_form(&e, expected, &CheckOptions::default()).is_equivalent())
+        }
+        EntryVerdict::Wrong { .. } => {
+            assert!(equivalent_to_form(&e, expected, &CheckOptions::default()).is_different())
+        }
+        EntryVerdict::Undecided { .. } => {}
+        EntryVerdict::Unreadable { .. } => assert!(text.trim().is_empty(), "{text}"),
+    }
+}
+
+fn model_cached() -> &'static (Chain, SymbolicChain) {
+    static MODEL: std::sync::OnceLock<&'static (Chain, SymbolicChain)> = std::sync::OnceLock::new();
+    MODEL.get_or_init(|| model("rr-paper"))
+}
+
+#[test]
+fn odd_inputs_never_panic() {
+    for text in [
+        "",
+        " ",
+        "[",
+        "]",
+        "[[1]]",
+        "((((",
+        "cos(",
+        "q1^99999999999",
+        "(q1+q2)^1000",
+        "cos(q1)^1000*sin(q2)^1000",
+        "1/0",
+        "0/0*q1",
+        "1e308*1e308",
+        "cos(1e300*q1)",
+        "cos(q1 + 90)^2 + sin(q1+90)^2",
+        "sin(90)*cos(180)*tan(270)",
+        "q1_dddddot",
+        "φ2",
+        "-----------------q1",
+        "T12 = [a b; c d]",
+        "0.000000000000000000000000000000000000000001",
+        "99999999999999999999999999999999999999999*q1",
+        "q1.*q2./l2.^2",
+    ] {
+        exercise(text);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn random_text_never_panics(text in "\\PC{0,30}") {
+        exercise(&text);
+    }
+
+    #[test]
+    fn formula_like_text_never_panics(
+        text in "(l2|l3|q1|q2|phi2|phi3|q1_dot|[0-9]|90|180|\\.|pi|[-+*/^,; ]|\\(|\\)|\\[|\\]|cos\\(|sin\\(|tan\\(|sqrt\\(){0,25}"
+    ) {
+        exercise(&text);
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Every diagnosis made is true
+// ---------------------------------------------------------------------------------------
+
+fn form_of(c: &Checker<'_>, text: &str) -> Option<Form> {
+    let e = parse(text).ok()?;
+    Form::from_expr(&c.naming().to_chain(&e)).ok()
+}
+
+/// Checks a diagnosis of the entry `text` (reference `r`) independently, by arithmetic
+/// on canonical forms. Diagnoses about other entries or wrong references are checked by
+/// the dedicated tests above.
+fn true_diagnosis(c: &Checker<'_>, text: &str, r: &Form, d: &Diagnosis) -> bool {
+    let Some(s) = form_of(c, text) else {
+        return true; // outside the exact class: the numeric tests cover these
+    };
+    let sum = |t: &str| form_of(c, t);
+    match d {
+        Diagnosis::SignReversed => s == r.negated(),
+        Diagnosis::Missing { terms } => {
+            sum(terms).is_some_and(|t| s.checked_add(&t).unwrap() == *r)
+        }
+        Diagnosis::Extra { terms } => sum(terms).is_some_and(|t| s.checked_sub(&t).unwrap() == *r),
+        Diagnosis::TermSignReversed { terms } => sum(terms).is_some_and(|t| {
+            s.checked_add(&t.scaled(chainlab::symbolic::Rational::from_i64(2)).unwrap())
+                .unwrap()
+                == *r
+        }),
+        Diagnosis::MissingFactor { factor } => {
+            sum(factor).is_some_and(|x| s.checked_mul(&x).unwrap() == *r)
+        }
+        Diagnosis::ExtraFactor { factor } => {
+            sum(factor).is_some_and(|x| r.checked_mul(&x).unwrap() == s)
+        }
+        Diagnosis::SinCosSwapped => {
+            let swapped = text
+                .replace("sin", "\u{1}")
+                .replace("cos", "sin")
+                .replace('\u{1}', "cos");
+            form_of(c, &swapped).is_some_and(|f| f == *r)
+        }
+        _ => true,
+    }
+}
+
+/// Wrong answers built from the reference: a term dropped, a sign flipped, a factor
+/// added, a random term added.
+fn mutants() -> impl Strategy<Value = (usize, usize, u32)> {
+    (0..16usize, 0..6usize, 0..1000u32)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn every_diagnosis_is_true((entry_index, mutation, seed) in mutants()) {
+        let c = checker("rr-paper", true);
+        let (_, symbolic) = model_cached();
+        let p = Position::Matrix(entry_index / 4, entry_index % 4);
+        let r = symbolic.partial()[1].get(p.row(), p.column().unwrap()).unwrap();
+        let shown = {
+            let f = rename_form(r, &|s| match s.name() {
+                "phi2" => chainlab::symbolic::Symbol::new("q1"),
+                "phi3" => chainlab::symbolic::Symbol::new("q2"),
+                _ => s,
+            }).unwrap();
+            f.to_string()
+        };
+        let extras = ["l2*cos(q1)", "l3", "sin(q2)", "l2*l3*cos(q1 - q2)", "2", "q1"];
+        let extra = extras[seed as usize % extras.len()];
+        let text = match mutation {
+            0 => format!("-({shown})"),
+            1 => format!("{shown} + {extra}"),
+            2 => format!("({shown})*{extra}"),
+            3 => format!("({shown})*cos(q1)*cos(q1) + ({shown})*sin(q1)^2 - {extra}"),
+            4 => format!("cos(q1)*cos(q2)*l2 + {extra}"),
+            _ => extra.to_string(),
+        };
+        let v = entry(&c, "T_13", p, &text);
+        agrees(&c, &text, r, &v);
+        for d in v.diagnoses() {
+            prop_assert!(true_diagnosis(&c, &text, r, d), "{text}: {d}");
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Answer files
+// ---------------------------------------------------------------------------------------
+
+fn parse_file(text: &str) -> Result<AnswerFile, AnswerFileError> {
+    AnswerFile::parse(text, &model_cached().0)
+}
+
+#[test]
+fn answer_file_errors_name_line_and_key() {
+    let err = |text: &str| parse_file(text).unwrap_err();
+    let e = err("chainlab-answers = 1\n[answers]\nT_12 = \"1\"\nT_99 = \"1\"\n");
+    assert_eq!((e.line, e.key.as_str()), (3, "answers.T_12"));
+    assert!(e.message.contains("a 4×4 matrix"), "{e}");
+    let e = err("chainlab-answers = 1\n[answers]\nT_99 = \"1\"\n");
+    assert_eq!((e.line, e.key.as_str()), (3, "answers.T_99"));
+    assert!(
+        e.message
+            .starts_with("unknown step 'T_99': the steps of rr-paper are T_12, T_23[1]"),
+        "{e}"
+    );
+    let e = err("chainlab-answers = 1\n[answers]\nr_1M = [1, 2, 3]\n");
+    assert_eq!(e.line, 3);
+    assert!(e.message.contains("3 entries"), "{e}");
+    let e =
+        err("chainlab-answers = 1\n[answers]\nT_12 = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]\n");
+    assert!(e.message.contains("3 rows"), "{e}");
+    let e = err("chainlab-answers = 1\n[answers]\nr_1M = [1, 2, true, 4]\n");
+    assert!(e.message.contains("not a boolean"), "{e}");
+    let e = err("chainlab-answers = 1\n[answers]\n\"T_13(5,1)\" = \"1\"\n");
+    assert_eq!(e.key, "answers.T_13(5,1)");
+    let e = err("chainlab-answers = 2\n[answers]\nx1M = 1\n");
+    assert_eq!(
+        e.to_string(),
+        "line 1, column 20 (chainlab-answers): this file is format version 2, this Chainlab reads version 1"
+    );
+    let e = err("[answers]\nx1M = 1\n");
+    assert!(e.message.starts_with("not an answer file"), "{e}");
+    let e = err("chainlab-answers = 1\nstudent = \"A\"\n");
+    assert!(e.message.contains("no answers"), "{e}");
+    let e = err("chainlab-answers = 1\ngrade = 5\n[answers]\nx1M = 1\n");
+    assert_eq!((e.line, e.key.as_str()), (2, "grade"));
+    let e = err("chainlab-answers = 1\nlabels = \"yes\"\n[answers]\nx1M = 1\n");
+    assert!(e.message.contains("true or false"), "{e}");
+    let e = err("chainlab-answers = 1\n[answers\n");
+    assert_eq!(e.line, 2);
+}
+
+#[test]
+fn answer_files_read_every_kind_of_answer() {
+    let f = parse_file(
+        r#"chainlab-answers = 1
+student = "A. Student"
+labels = true
+[answers]
+r_1M = "[(l2+l3)*cos(q1+q2); (l2+l3)*sin(q1+q2); 0; 1]"
+T_12 = [["cos(q1)", "-sin(q1)", 0, 0], ["sin(q1)", "cos(q1)", 0, 0], [0, 0, 1, 0], [0, 0, 0, 0x1]]
+"T_13(1,4)" = "l2*cos(q1 + q2)"
+"T_23[2]" = "[1 0 0 l2; 0 1 0 0; 0 0 1 0; 0 0 0 1.0]"
+z1M = 0
+"a_1M(4)" = 0.0
+v_1M = "[-(l2+l3)*(q1_dot+q2_dot)*sin(q1+q2) (l2+l3)*(q1_dot+q2_dot)*cos(q1+q2) 0 0"
+"#,
+    )
+    .unwrap();
+    assert_eq!(f.student.as_deref(), Some("A. Student"));
+    // In the paper's order.
+    let keys: Vec<&str> = f.answers.iter().map(|a| a.key.as_str()).collect();
+    assert_eq!(
+        keys,
+        [
+            "T_12",
+            "T_23[2]",
+            "T_13(1,4)",
+            "r_1M",
+            "z1M",
+            "v_1M",
+            "a_1M(4)"
+        ]
+    );
+    let (chain, symbolic) = model_cached();
+    let result = f.check(chain, symbolic, &CheckOptions::default());
+    let statuses: Vec<bool> = result.answers.iter().map(AnswerCheck::is_correct).collect();
+    assert_eq!(statuses, [true, true, true, true, true, false, true]);
+    // The unclosed bracket of v_1M is an unreadable answer, not a file error.
+    assert!(matches!(result.answers[5].outcome, Outcome::Unreadable(_)));
+    assert!(!result.all_correct());
+    let text = result.to_text("rr-paper");
+    assert!(text.starts_with(
+        "Answers of A. Student for rr-paper, with joint labels q1 = phi2, q2 = phi3\n"
+    ));
+    assert!(text.contains("v_1M = dr_1M/dt, the velocity of M (line 11): unreadable\n  ? cannot split the text into entries: column 1: missing ']'\n"), "{text}");
+    assert!(
+        text.ends_with("Summary: 6 of 7 answers correct; 39 of 40 entries correct, 1 unreadable\n"),
+        "{text}"
+    );
+    let json = result.to_json("rr-paper");
+    assert_eq!(json["summary"]["answers_correct"], 6);
+    assert_eq!(json["answers"][2]["row"], 1);
+    assert_eq!(json["answers"][2]["column"], 4);
+    assert_eq!(json["answers"][5]["status"], "unreadable");
+}
+
+#[test]
+fn the_example_of_the_format_document_is_all_correct() {
+    let doc = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/answers-format.md"
+    ))
+    .unwrap();
+    let start = doc.find("```toml\n").unwrap() + "```toml\n".len();
+    let example = &doc[start..start + doc[start..].find("```").unwrap()];
+    let f = parse_file(example).unwrap();
+    assert_eq!(f.student.as_deref(), Some("Jana Nováková"));
+    let (chain, symbolic) = model_cached();
+    let result = f.check(chain, symbolic, &CheckOptions::default());
+    assert!(result.all_correct(), "{}", result.to_text("rr-paper"));
+    assert_eq!(result.answers.len(), 10);
+}
+
+#[test]
+fn labels_and_names_map_both_ways() {
+    let (chain, _) = model_cached();
+    let n = Naming::labels(chain);
+    assert_eq!(n.chain_name("q2_ddot").as_deref(), Some("phi3_ddot"));
+    assert_eq!(n.student_name("phi2").as_deref(), Some("q1"));
+    assert_eq!(n.display("l2"), "l2");
+    assert!(Naming::names().is_identity());
+    let pairs: Vec<(&str, &str)> = n.pairs().collect();
+    assert_eq!(pairs, [("q1", "phi2"), ("q2", "phi3")]);
+}
+
+#[test]
+fn every_step_of_every_builtin_accepts_its_own_rendering() {
+    for name in chainlab::model::builtin_names() {
+        let (chain, symbolic) = model(name);
+        let c = Checker::new(chain, symbolic, CheckerOptions::default());
+        for s in steps(chain) {
+            let reference = c.reference(&s).unwrap();
+            let texts: Vec<String> = Position::all(s.shape())
+                .into_iter()
+                .map(|p| reference.get(p).unwrap().to_string())
+                .collect();
+            let answer = match s.shape() {
+                Shape::Matrix => Answer::from_rows(
+                    texts.chunks(4).map(<[String]>::to_vec).collect(),
+                    Shape::Matrix,
+                ),
+                Shape::Vector => Answer::from_rows(vec![texts], Shape::Vector),
+            }
+            .unwrap();
+            let r = c.check(&s, &answer).unwrap();
+            assert!(r.is_correct(), "{name} {}", s.name);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Speed (a measurement, not a test that can fail on a slow machine)
+// ---------------------------------------------------------------------------------------
+
+/// `cargo test --release --test check -- --ignored --nocapture timing`
+#[test]
+#[ignore = "a measurement: run it with --release --ignored --nocapture"]
+fn timing() {
+    let t13_reversed = "[cos(q1+q2) -sin(q1+q2) 0 l2*cos(q2); sin(q1+q2) cos(q1+q2) 0 l2*sin(q2); 0 0 1 0; 0 0 0 1]";
+    let cases: [(&str, bool, &str, &str, String); 4] = [
+        ("rr-paper", true, "T_13", "Fig. 3, correct", FIG3_T13.into()),
+        ("rr-paper", true, "T_13", "reversed order", t13_reversed.into()),
+        (
+            "puma560",
+            false,
+            "T_12",
+            "correct",
+            "[cos(q1) 0 sin(q1) 0; sin(q1) 0 -cos(q1) 0; 0 1 0 0; 0 0 0 1]".into(),
+        ),
+        (
+            "puma560",
+            false,
+            "T_12",
+            "degrees in 6 entries",
+            "[cos(q1) -sin(q1)*cos(90) sin(q1)*sin(90) 0; sin(q1) cos(q1)*cos(90) -cos(q1)*sin(90) 0; 0 sin(90) cos(90) 0; 0 0 0 1]".into(),
+        ),
+    ];
+    let mut cases = cases.to_vec();
+    // The worst case: the whole PUMA 560, T_17, with one wrong entry (every wrong
+    // reference of a six-transform product is built).
+    let (chain, symbolic) = model("puma560");
+    let c = Checker::new(chain, symbolic, CheckerOptions::default());
+    let t17 = c.reference(&step(&c, "T_17")).unwrap();
+    let mut rows: Vec<Vec<String>> = (0..4)
+        .map(|r| {
+            (0..4)
+                .map(|k| t17.get(m(r + 1, k + 1)).unwrap().to_string())
+                .collect()
+        })
+        .collect();
+    rows[0][3] = format!("-({})", rows[0][3]);
+    let text = rows
+        .iter()
+        .map(|r| r.join(", "))
+        .collect::<Vec<_>>()
+        .join("\n");
+    cases.push(("puma560", false, "T_17", "one sign wrong", text));
+    for (name, labels, s, what, text) in cases {
+        let c = checker(name, labels);
+        let st = step(&c, s);
+        let answer = matrix(&text);
+        let n = if s == "T_17" { 5 } else { 200 };
+        let start = std::time::Instant::now();
+        for _ in 0..n {
+            std::hint::black_box(c.check(&st, &answer).unwrap());
+        }
+        let per = start.elapsed() / n;
+        println!(
+            "{name} {s} ({what}, {} characters): {per:?} per check",
+            text.len()
+        );
+    }
+}
