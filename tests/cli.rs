@@ -588,3 +588,75 @@ fn check_grades_a_folder_of_submissions() {
     }
     assert_eq!(codes, [Some(0), Some(1), Some(2)]);
 }
+
+/// Fig. 3 of the paper, as MATLAB echoes T13 and r1M (with chainlab's step names).
+#[test]
+fn symbolic_prints_fig_3_for_the_paper_rr_arm() {
+    let out = ok(&[
+        "symbolic", "rr-paper", "--labels", "--step", "T_13", "--step", "r_1M",
+    ]);
+    assert_eq!(
+        out,
+        "T_13 =\n\
+         [ cos(q1)*cos(q2)-sin(q1)*sin(q2), -cos(q1)*sin(q2)-sin(q1)*cos(q2), 0,\n\
+         cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2]\n\
+         [ sin(q1)*cos(q2)+cos(q1)*sin(q2), cos(q1)*cos(q2)-sin(q1)*sin(q2), 0,\n\
+         sin(q1)*cos(q2)*l2+cos(q1)*sin(q2)*l2]\n\
+         [ 0, 0, 1, 0]\n\
+         [ 0, 0, 0, 1]\n\
+         \n\
+         r_1M =\n\
+         (cos(q1)*cos(q2)-sin(q1)*sin(q2))*l3+cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2\n\
+         (sin(q1)*cos(q2)+cos(q1)*sin(q2))*l3+sin(q1)*cos(q2)*l2+cos(q1)*sin(q2)*l2\n\
+         0\n\
+         1\n\
+         \n"
+    );
+}
+
+#[test]
+fn symbolic_simplified_gives_eq_18_and_every_format_works() {
+    let out = ok(&[
+        "symbolic",
+        "rtt-paper",
+        "--form",
+        "simplified",
+        "--step",
+        "v_1M",
+    ]);
+    assert!(
+        out.contains("eta34_dot*cos(phi12) - (d4 + eta34)*phi12_dot*sin(phi12)"),
+        "{out}"
+    );
+    let latex = ok(&["symbolic", "rtt-paper", "--as", "latex", "--step", "T_14"]);
+    assert!(
+        latex.contains("\\begin{bmatrix}") && latex.contains("\\eta_{34}"),
+        "{latex}"
+    );
+    let mathml = ok(&["symbolic", "rtt-paper", "--as", "mathml", "--step", "r_1M"]);
+    assert!(
+        mathml.contains("<math") && mathml.contains("</math>"),
+        "{mathml}"
+    );
+    let matlab = ok(&["symbolic", "rr-paper", "--as", "matlab", "--step", "T_12"]);
+    assert!(
+        matlab.contains(
+            "[cos(phi2), -sin(phi2), 0, 0; sin(phi2), cos(phi2), 0, 0; 0, 0, 1, 0; 0, 0, 0, 1]"
+        ),
+        "{matlab}"
+    );
+    // every step of every built-in model prints
+    for b in chainlab::model::BUILTIN {
+        let all = ok(&["symbolic", b.name]);
+        assert!(all.contains("a_1M ="), "{}", b.name);
+    }
+}
+
+#[test]
+fn symbolic_names_an_unknown_step_and_lists_the_steps() {
+    let err = fails(&["symbolic", "rtt-paper", "--step", "T_99"], 2);
+    assert!(
+        err.contains("no step 'T_99'") && err.contains("T_14"),
+        "{err}"
+    );
+}

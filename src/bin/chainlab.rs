@@ -60,6 +60,13 @@ mod cli {
         /// or unreadable. Exit code 0 when all are correct, 1 when some are not, 2 when
         /// the input cannot be read. The file format is in docs/answers-format.md.
         Check(CheckArgs),
+        /// Print every step of the method multiplied out symbolically.
+        ///
+        /// The steps in the paper's order (each elementary matrix, T_i,i+1, the partial
+        /// products, r_1M, v_1M, a_1M), in the paper's expanded product (the R-R reads as
+        /// Fig. 3 with --labels) or simplified, as MATLAB echoes them, or as LaTeX, MATLAB
+        /// text to paste, or MathML.
+        Symbolic(SymbolicArgs),
     }
 
     /// Which model to read.
@@ -122,6 +129,47 @@ mod cli {
         /// How to print the verdicts.
         #[arg(long, value_enum, default_value_t = CheckFormat::Text)]
         format: CheckFormat,
+    }
+
+    /// The arguments of `symbolic`.
+    #[derive(Debug, Args)]
+    struct SymbolicArgs {
+        #[command(flatten)]
+        model: ModelArg,
+        /// Only this step (`T_13`, `T_23[2]`, `r_1M`, ...); repeat for several [default: all].
+        #[arg(long = "step", value_name = "STEP")]
+        steps: Vec<String>,
+        /// The paper's expanded product or the simplified form.
+        #[arg(long, value_enum, default_value_t = SymbolicForm::Expanded)]
+        form: SymbolicForm,
+        /// How to write it.
+        #[arg(long = "as", value_enum, default_value_t = SymbolicOutput::Text)]
+        output: SymbolicOutput,
+        /// Write the joints with their labels (q1, q2, ... as the paper's MATLAB scripts).
+        #[arg(long)]
+        labels: bool,
+    }
+
+    /// Which symbolic form `symbolic` prints.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum SymbolicForm {
+        /// The naive product, as the paper and MATLAB's syms multiply out (Fig. 3).
+        Expanded,
+        /// Angle sums folded, common factors pulled out.
+        Simplified,
+    }
+
+    /// How `symbolic` writes each step.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum SymbolicOutput {
+        /// As MATLAB echoes a symbolic matrix: `T_13 =` and one row per line.
+        Text,
+        /// LaTeX (bmatrix).
+        Latex,
+        /// MATLAB text to paste: `[a, b; c, d]`.
+        Matlab,
+        /// Presentation MathML.
+        Mathml,
     }
 
     /// How `check` prints.
@@ -312,6 +360,59 @@ mod cli {
     }
 
     /// Writes to stderr, ignoring a failure (there is nowhere left to report it).
+    fn symbolic(args: &SymbolicArgs) -> Result<(), Failure> {
+        use chainlab::steps::{find, steps, Rendering, SymbolicSteps};
+        use chainlab::symbolic::Naming;
+        let chain = load_model(&args.model)?;
+        let chosen = if args.steps.is_empty() {
+            steps(&chain)
+        } else {
+            let mut chosen = Vec::new();
+            for name in &args.steps {
+                let Some(step) = find(&chain, name) else {
+                    let all: Vec<String> = steps(&chain).into_iter().map(|s| s.name).collect();
+                    return Err(Failure::Input(format!(
+                        "{} has no step '{name}' (its steps: {})",
+                        args.model.model,
+                        all.join(", ")
+                    )));
+                };
+                chosen.push(step);
+            }
+            chosen
+        };
+        let sym = SymbolicSteps::new(&chain)
+            .map_err(|e| Failure::Evaluation(format!("{}: {e}", args.model.model)))?;
+        let naming = if args.labels {
+            Naming::labels(&chain)
+        } else {
+            Naming::names()
+        };
+        let rendering = match args.form {
+            SymbolicForm::Expanded => Rendering::Expanded,
+            SymbolicForm::Simplified => Rendering::Simplified,
+        };
+        let mut out = String::new();
+        for step in &chosen {
+            let text = match args.output {
+                SymbolicOutput::Text => sym.display(step, rendering, &naming),
+                other => sym.show(step, rendering, &naming).map(|s| {
+                    let body = match other {
+                        SymbolicOutput::Latex => s.latex,
+                        SymbolicOutput::Mathml => s.mathml,
+                        _ => s.matlab,
+                    };
+                    format!("% {}\n{body}\n", step.title)
+                }),
+            };
+            if let Some(text) = text {
+                out.push_str(&text);
+                out.push('\n');
+            }
+        }
+        write_stdout(out.as_bytes())
+    }
+
     fn report_error(text: &str) {
         let _ = io::stderr().lock().write_all(text.as_bytes());
     }
@@ -339,6 +440,7 @@ mod cli {
             Command::Show(args) => show(args).map(|()| true),
             Command::Trajectory(args) => trajectory(args).map(|()| true),
             Command::Check(args) => check(args),
+            Command::Symbolic(args) => symbolic(args).map(|()| true),
         };
         match result {
             Ok(true) => ExitCode::SUCCESS,

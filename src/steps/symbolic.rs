@@ -5,9 +5,10 @@ use super::{Step, StepKind};
 use crate::kinematics::Chain;
 use crate::symbolic::{
     latex_matrix, latex_paper_matrix, latex_paper_vector, latex_vector, mathml_matrix,
-    mathml_paper_matrix, mathml_paper_vector, mathml_vector, matlab_matrix, matlab_paper_matrix,
-    matlab_paper_vector, matlab_vector, Matrix4, Naming, PaperChain, PaperMatrix, PaperVector,
-    Spacing, SymbolicChain, SymbolicError, Vector4,
+    mathml_paper_matrix, mathml_paper_vector, mathml_vector, matlab_display_matrix,
+    matlab_display_vector, matlab_matrix, matlab_paper_matrix, matlab_paper_vector, matlab_vector,
+    Matrix4, Naming, PaperChain, PaperMatrix, PaperVector, Spacing, SymbolicChain, SymbolicError,
+    Vector4,
 };
 
 /// Which rendering of a symbolic result.
@@ -120,6 +121,30 @@ impl SymbolicSteps {
     }
 }
 
+impl SymbolicSteps {
+    /// `step` printed as MATLAB's `syms` echoes it (Fig. 3): `T_13 =` and one bracketed
+    /// row per line, in `rendering` (or the simplified one where there is no expanded form).
+    #[must_use]
+    pub fn display(&self, step: &Step, rendering: Rendering, naming: &Naming) -> Option<String> {
+        let expanded = rendering == Rendering::Expanded;
+        let name = step.name.as_str();
+        Some(match self.find(step)? {
+            Found::Matrix(_, Some(paper)) if expanded => {
+                matlab_display_matrix(name, paper, naming, Spacing::Compact)
+            }
+            Found::Vector(_, Some(paper)) if expanded => {
+                matlab_display_vector(name, paper, naming, Spacing::Compact)
+            }
+            Found::Matrix(m, _) => {
+                matlab_display_matrix(name, &PaperMatrix::from_matrix(m), naming, Spacing::Spaced)
+            }
+            Found::Vector(v, _) => {
+                matlab_display_vector(name, &PaperVector::from_vector(v), naming, Spacing::Spaced)
+            }
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -157,6 +182,25 @@ mod tests {
             )
             .unwrap();
         assert_eq!(v.rendering, Rendering::Simplified);
+    }
+
+    #[test]
+    fn the_paper_rr_r1m_is_echoed_as_fig_3() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let s = SymbolicSteps::new(&chain).unwrap();
+        let r = find(&chain, "r_1M").unwrap();
+        let text = s
+            .display(&r, Rendering::Expanded, &Naming::labels(&chain))
+            .unwrap();
+        assert_eq!(
+            text,
+            "r_1M =\n(cos(q1)*cos(q2)-sin(q1)*sin(q2))*l3+cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2\n\
+             (sin(q1)*cos(q2)+cos(q1)*sin(q2))*l3+sin(q1)*cos(q2)*l2+cos(q1)*sin(q2)*l2\n0\n1\n"
+        );
+        let text = s
+            .display(&r, Rendering::Simplified, &Naming::names())
+            .unwrap();
+        assert!(text.contains("(l2 + l3)*cos(phi2 + phi3)"), "{text}");
     }
 
     #[test]
