@@ -1108,3 +1108,47 @@ fn every_step_of_every_builtin_accepts_its_own_rendering() {
 }
 
 // Speed is measured by `cargo bench --bench check` (benches/check.rs, BENCHMARKS.md).
+
+#[test]
+fn the_textbook_shorthand_is_accepted_when_the_exercise_allows_it() {
+    let (chain, symbolic) = model("rr-paper");
+    let with = Checker::new(
+        chain,
+        symbolic,
+        CheckerOptions {
+            shorthand: true,
+            ..CheckerOptions::default()
+        },
+    );
+    // eq. (7)'s T_13 in the textbook's c1 = cos(q1), s12 = sin(q1 + q2)
+    all_exact(
+        &with,
+        "T_13",
+        &matrix("[c12 -s12 0 l2*c12; s12 c12 0 l2*s12; 0 0 1 0; 0 0 0 1]"),
+    );
+    all_exact(
+        &with,
+        "T_13",
+        &matrix("[c1*c2-s1*s2 -c1*s2-s1*c2 0 c1*c2*l2-s1*s2*l2; s1*c2+c1*s2 c1*c2-s1*s2 0 s1*c2*l2+c1*s2*l2; 0 0 1 0; 0 0 0 1]"),
+    );
+    accepted(&with, "r_1M", Position::Vector(0), "(l2 + l3)*c12");
+    // the conventional arm's x is not the paper's
+    wrong(&with, "r_1M", Position::Vector(0), "l2*c1 + l3*c12");
+    // without the option, c12 is an unknown symbol: never silently accepted
+    let without = checker("rr-paper", false);
+    assert!(!entry(&without, "r_1M", Position::Vector(0), "(l2 + l3)*c12").is_correct());
+    // a parameter named like shorthand stays a parameter: rrtr-basket has `c`, and s34 is a joint
+    let (basket, basket_symbolic) = model("rrtr-basket");
+    let b = Checker::new(
+        basket,
+        basket_symbolic,
+        CheckerOptions {
+            shorthand: true,
+            ..CheckerOptions::default()
+        },
+    );
+    let r = b.reference(&step(&b, "T_34")).unwrap();
+    let t = r.get(Position::Matrix(0, 3)).unwrap().to_string();
+    accepted(&b, "T_34", Position::Matrix(0, 3), &t);
+    accepted(&b, "T_34", Position::Matrix(0, 3), "l3 + s34");
+}

@@ -29,6 +29,9 @@ pub struct CheckerOptions {
     /// The numeric check for entries outside the exact class (`sqrt`, `tan`, division
     /// by a symbol, …).
     pub numeric: CheckOptions,
+    /// The textbook shorthand is accepted: `c1` for cos(q1), `s12` for sin(q1 + q2)
+    /// (see [`expand_shorthand`](super::expand_shorthand)).
+    pub shorthand: bool,
 }
 
 /// The exact reference of a step: a matrix or a vector of the symbolic chain.
@@ -410,8 +413,13 @@ impl<'a> Checker<'a> {
                 message: "the entry is empty: write 0 for an entry that is zero".into(),
             });
         }
-        let expr = parse(&elementwise_operators(text))?;
-        Ok(Read::new(self.naming.to_chain(&expr)))
+        let expr = self.naming.to_chain(&parse(&elementwise_operators(text))?);
+        if self.options.shorthand {
+            let joints: Vec<String> = self.chain.joints().iter().map(|j| j.name.clone()).collect();
+            let expanded = super::expand_shorthand(&expr, &joints, &|n| self.is_known(n));
+            return Ok(Read::new(expanded));
+        }
+        Ok(Read::new(expr))
     }
 
     /// Exactly when the entry has a canonical form, else numerically.

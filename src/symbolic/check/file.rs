@@ -71,6 +71,8 @@ pub struct AnswerFile {
     pub student: Option<String>,
     /// Whether the answers use the joints' labels (`q1`) for their names.
     pub labels: bool,
+    /// Whether the answers use the textbook shorthand (`c1`, `s12`).
+    pub shorthand: bool,
     /// The answers, in the paper's order of the steps (then by entry).
     pub answers: Vec<FileAnswer>,
 }
@@ -215,6 +217,7 @@ impl AnswerFile {
         let mut version: Option<&Spanned<DeValue<'_>>> = None;
         let mut student = None;
         let mut labels = false;
+        let mut shorthand = false;
         let mut table: Option<(&Spanned<DeValue<'_>>, Range<usize>)> = None;
         for (key, value) in root.get_ref() {
             let name: &str = key.get_ref();
@@ -240,12 +243,22 @@ impl AnswerFile {
                         ))
                     }
                 },
+                "shorthand" => match value.get_ref() {
+                    DeValue::Boolean(b) => shorthand = *b,
+                    other => {
+                        return Err(src.error(
+                            value.span(),
+                            name,
+                            format!("shorthand is true or false, not {}", type_name(other)),
+                        ))
+                    }
+                },
                 "answers" => table = Some((value, key.span())),
                 _ => {
                     return Err(src.error(
                         key.span(),
                         name,
-                        "unknown key: an answer file has chainlab-answers, student, labels and [answers]",
+                        "unknown key: an answer file has chainlab-answers, student, labels, shorthand and [answers]",
                     ))
                 }
             }
@@ -314,6 +327,7 @@ impl AnswerFile {
         Ok(Self {
             student,
             labels,
+            shorthand,
             answers: out,
         })
     }
@@ -333,6 +347,7 @@ impl AnswerFile {
             CheckerOptions {
                 labels: self.labels,
                 numeric: numeric.clone(),
+                shorthand: self.shorthand,
             },
         );
         let answers = self

@@ -67,6 +67,7 @@ mod file;
 mod naming;
 mod report;
 mod rotation;
+mod shorthand;
 mod substitute;
 mod terms;
 mod verdict;
@@ -79,5 +80,6 @@ pub use file::{
     ANSWERS_FORMAT_VERSION,
 };
 pub use naming::{rename_symbols, Naming};
+pub use shorthand::expand_shorthand;
 pub use substitute::rename_form;
 pub use verdict::{Counts, EntryCheck, EntryVerdict, StepCheck};
