@@ -660,3 +660,27 @@ fn symbolic_names_an_unknown_step_and_lists_the_steps() {
         "{err}"
     );
 }
+
+/// With the laws and values put in, the R-T-T's r_1M is the paper's Fig. 6 script:
+/// x1M = d4.*cos(omega21.*t) + (v34.*t).*cos(omega21.*t), z1M = b + v.*t.
+#[test]
+fn symbolic_with_laws_gives_the_papers_functions_of_time() {
+    let out = ok(&[
+        "symbolic",
+        "rtt-paper",
+        "--laws",
+        "--values",
+        "--step",
+        "r_1M",
+    ]);
+    assert_eq!(
+        out,
+        "r_1M(t) =\n(1/2 + 0.1*t)*cos(7*t/20)\n(1/2 + 0.1*t)*sin(7*t/20)\n0.3 + 0.1*t\n1\n\n"
+    );
+    let out = ok(&["symbolic", "rr-paper", "--laws", "--step", "v_1M"]);
+    assert!(
+        out.contains("-0.7*(l2 + l3)*sin(7*t/10)") || out.contains("sin(7*t/10)"),
+        "{out}"
+    );
+    fails(&["symbolic", "rr-paper", "--values"], 2);
+}

@@ -925,3 +925,66 @@ proptest! {
         prop_assert!(equivalent_to_form(&expr(&same), &f, &CheckOptions::default()).is_equivalent());
     }
 }
+
+/// With every law and value put in, r, v and a are functions of t alone that agree with
+/// the numeric core at every time, for every built-in model (exact forms where the laws
+/// keep the class, the substituted expression where they do not: harmonic laws).
+#[test]
+fn results_with_the_laws_substituted_are_functions_of_time() {
+    use chainlab::symbolic::{evaluate, in_time};
+    let mut checked = 0;
+    for b in chainlab::model::BUILTIN {
+        let chain = load_builtin(b.name).unwrap();
+        let s = SymbolicChain::new(&chain).unwrap();
+        let (t0, _, t1) = chain.grid().bounds();
+        for (which, v) in [("r", s.r_1m()), ("v", s.v_1m()), ("a", s.a_1m())] {
+            for (i, entry) in v.entries().iter().enumerate().take(3) {
+                let Ok(f) = in_time(entry, &chain, true) else {
+                    continue; // too long to read back (the PUMA's a_1M): nothing to check
+                };
+                checked += 1;
+                for k in 0..5 {
+                    let t = t0 + (t1 - t0) * f64::from(k) / 4.0;
+                    let k_num = chain.evaluate(t).unwrap();
+                    let expected = match which {
+                        "r" => k_num.r_1m()[i],
+                        "v" => k_num.v_1m()[i],
+                        _ => k_num.a_1m()[i],
+                    };
+                    let got = match &f.form {
+                        Some(form) => form.evaluate(|s| (s.name() == "t").then_some(t)).unwrap(),
+                        None => {
+                            let e = chainlab::expr::parse(&f.text).unwrap();
+                            evaluate(&e, &|n| (n == "t").then_some(t)).unwrap()
+                        }
+                    };
+                    assert!(
+                        (got - expected).abs() <= 1e-9 * (1.0 + expected.abs()),
+                        "{} {which}[{i}] at t = {t}: {got} vs {expected} ({})",
+                        b.name,
+                        f.text
+                    );
+                }
+            }
+        }
+    }
+    assert!(
+        checked >= 55,
+        "only {checked} of 63 entries could be substituted"
+    );
+}
+
+#[test]
+fn linear_laws_keep_the_exact_class_and_harmonic_ones_say_so() {
+    use chainlab::symbolic::in_time;
+    let rtt = load_builtin("rtt-paper").unwrap();
+    let s = SymbolicChain::new(&rtt).unwrap();
+    let z = in_time(&s.r_1m().entries()[2], &rtt, false).unwrap();
+    assert_eq!(z.text, "b + 0.1*t");
+    assert!(z.form.is_some());
+    let basket = load_builtin("rrtr-basket").unwrap();
+    let s = SymbolicChain::new(&basket).unwrap();
+    let x = in_time(&s.r_1m().entries()[0], &basket, false).unwrap();
+    assert!(x.form.is_none(), "{}", x.text);
+    assert!(x.text.contains("sin(0.3*t"), "{}", x.text);
+}

@@ -148,6 +148,12 @@ mod cli {
         /// Write the joints with their labels (q1, q2, ... as the paper's MATLAB scripts).
         #[arg(long)]
         labels: bool,
+        /// Put the motion laws in: print r_1M, v_1M and a_1M as functions of t.
+        #[arg(long)]
+        laws: bool,
+        /// With --laws, put the parameters' values in too (as the paper's scripts do).
+        #[arg(long, requires = "laws")]
+        values: bool,
     }
 
     /// Which symbolic form `symbolic` prints.
@@ -393,6 +399,26 @@ mod cli {
             SymbolicForm::Simplified => Rendering::Simplified,
         };
         let mut out = String::new();
+        if args.laws {
+            use chainlab::steps::StepKind;
+            for step in &chosen {
+                let v = match step.kind {
+                    StepKind::Position => sym.symbolic().r_1m(),
+                    StepKind::Velocity => sym.symbolic().v_1m(),
+                    StepKind::Acceleration => sym.symbolic().a_1m(),
+                    _ => continue,
+                };
+                out.push_str(&format!("{}(t) =\n", step.name));
+                for entry in v.entries() {
+                    let line = chainlab::symbolic::in_time(entry, &chain, args.values)
+                        .map_or_else(|e| format!("({e})"), |f| f.text);
+                    out.push_str(&line);
+                    out.push('\n');
+                }
+                out.push('\n');
+            }
+            return write_stdout(out.as_bytes());
+        }
         for step in &chosen {
             let text = match args.output {
                 SymbolicOutput::Text => sym.display(step, rendering, &naming),

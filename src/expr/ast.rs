@@ -129,6 +129,34 @@ impl Expr {
         }
     }
 
+    /// The expression with every symbol for which `with` gives an expression replaced by
+    /// it (parenthesisation follows from the tree).
+    #[must_use]
+    pub fn substitute(&self, with: &dyn Fn(&str) -> Option<Expr>) -> Expr {
+        match self {
+            Self::Symbol { name, .. } => with(name).unwrap_or_else(|| self.clone()),
+            Self::Number { .. } | Self::Pi { .. } => self.clone(),
+            Self::Neg { arg, column } => Self::Neg {
+                arg: Box::new(arg.substitute(with)),
+                column: *column,
+            },
+            Self::Call {
+                function,
+                arg,
+                column,
+            } => Self::Call {
+                function: *function,
+                arg: Box::new(arg.substitute(with)),
+                column: *column,
+            },
+            Self::Binary(op, a, b) => Self::Binary(
+                *op,
+                Box::new(a.substitute(with)),
+                Box::new(b.substitute(with)),
+            ),
+        }
+    }
+
     /// Every symbol the expression mentions, with its column, in order of appearance.
     #[must_use]
     pub fn symbols(&self) -> Vec<(&str, usize)> {

@@ -23,6 +23,7 @@
 //! - [`time_derivative`]: d/dt with joint coordinates varying in time (`q ↦ q_dot`);
 //! - [`SymbolicChain`]: every matrix of a chain, r_1M, v_1M and a_1M;
 //! - [`render`] (also `Display`): a form as readable text that parses back to itself;
+//! - [`in_time`]: a result with the motion laws substituted, a function of t;
 //! - [`PaperChain`]: the paper's expanded form, the naive matrix product as MATLAB's
 //!   `syms` prints it (the R-R reads exactly as Fig. 3);
 //! - LaTeX ([`latex_matrix`], ...), MathML for the page ([`mathml_matrix`], ...) and
@@ -56,6 +57,7 @@ mod form;
 mod frequency;
 mod from_expr;
 mod latex;
+mod laws;
 mod mathml;
 mod matlab;
 mod matrix;
@@ -80,6 +82,7 @@ pub use from_expr::{cos_sin, MAX_EXPONENT};
 pub use latex::{
     latex_form, latex_matrix, latex_paper, latex_paper_matrix, latex_paper_vector, latex_vector,
 };
+pub use laws::{in_time, InTime};
 pub use mathml::{
     mathml_form, mathml_matrix, mathml_paper, mathml_paper_matrix, mathml_paper_vector,
     mathml_vector,
