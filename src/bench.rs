@@ -18,6 +18,16 @@ pub struct Case {
 }
 
 impl Case {
+    /// A case that times `run`.
+    #[must_use]
+    pub fn new(name: impl Into<String>, goal_ms: Option<f64>, run: Box<dyn FnMut()>) -> Self {
+        Self {
+            name: name.into(),
+            goal_ms,
+            run,
+        }
+    }
+
     /// Runs the work once.
     pub fn run(&mut self) {
         (self.run)();

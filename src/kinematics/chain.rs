@@ -38,6 +38,9 @@ pub struct Joint {
     pub unit: Unit,
     /// Its motion law, in SI units.
     pub motion: MotionLaw,
+    /// The range `(min, max)` it can reach, in SI units, if given: what the workspace
+    /// (the effector handling space) is sampled over. The motion law is not held to it.
+    pub range: Option<(f64, f64)>,
 }
 
 /// How one transform T_i,i+1 is written.
@@ -331,9 +334,9 @@ impl Applied {
 ///         Parameter { name: "b".into(), value: 0.3, unit: Unit::Metre },
 ///     ],
 ///     joints: vec![
-///         Joint { name: "phi12".into(), label: None, unit: Unit::Radian, motion: MotionLaw::Linear { q0: 0.0, omega: 0.35 } },
-///         Joint { name: "xi23".into(), label: None, unit: Unit::Metre, motion: MotionLaw::Linear { q0: 0.0, omega: 0.1 } },
-///         Joint { name: "eta34".into(), label: None, unit: Unit::Metre, motion: MotionLaw::Linear { q0: 0.0, omega: 0.1 } },
+///         Joint { name: "phi12".into(), label: None, unit: Unit::Radian, motion: MotionLaw::Linear { q0: 0.0, omega: 0.35 }, range: None },
+///         Joint { name: "xi23".into(), label: None, unit: Unit::Metre, motion: MotionLaw::Linear { q0: 0.0, omega: 0.1 }, range: Some((0.0, 3.0)) },
+///         Joint { name: "eta34".into(), label: None, unit: Unit::Metre, motion: MotionLaw::Linear { q0: 0.0, omega: 0.1 }, range: Some((0.0, 3.0)) },
 ///     ],
 ///     transforms: vec![
 ///         TransformSpec::Operations(vec!["T_Z6(phi12)".into()]),
@@ -413,7 +416,8 @@ impl Chain {
         for (i, j) in spec.joints.iter().enumerate() {
             let place = Place::Joint(i);
             check_name(&j.name, &place)?;
-            if j.motion.coefficients().iter().any(|c| !c.is_finite()) {
+            let range_finite = j.range.is_none_or(|(a, b)| a.is_finite() && b.is_finite());
+            if !range_finite || j.motion.coefficients().iter().any(|c| !c.is_finite()) {
                 return Err(ChainError::NotFinite { place });
             }
             if names.insert(j.name.clone(), Binding::Joint(i)).is_some() {

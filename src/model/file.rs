@@ -108,6 +108,8 @@ struct JointEntry {
     #[serde(default)]
     unit: Option<Spanned<String>>,
     motion: Spanned<MotionEntry>,
+    #[serde(default)]
+    range: Option<Spanned<Vec<Spanned<f64>>>>,
 }
 
 #[derive(Deserialize)]
@@ -229,6 +231,41 @@ fn unit(
     })
 }
 
+/// `range = [min, max]` of joint `i`, in its unit `u`: two finite numbers, min < max,
+/// returned in SI units.
+fn joint_range(
+    src: &Source<'_>,
+    r: &Spanned<Vec<Spanned<f64>>>,
+    i: usize,
+    u: Unit,
+) -> Result<(f64, f64), ModelError> {
+    let field = format!("joints[{i}].range");
+    let [min, max] = r.get_ref().as_slice() else {
+        return Err(src.error(
+            r.span(),
+            field,
+            format!(
+                "a range is [min, max], two numbers in the joint's unit; this has {}",
+                r.get_ref().len()
+            ),
+        ));
+    };
+    for v in [min, max] {
+        if !v.get_ref().is_finite() {
+            return Err(src.error(v.span(), field, "the range must be finite numbers"));
+        }
+    }
+    let (a, b) = (*min.get_ref(), *max.get_ref());
+    if a >= b {
+        return Err(src.error(
+            r.span(),
+            field,
+            format!("the range's min {a} must be less than its max {b}"),
+        ));
+    }
+    Ok((u.to_si(a), u.to_si(b)))
+}
+
 /// Reads a chain file into a [`ChainSpec`] without compiling its expressions, with the
 /// spans needed to place later errors.
 ///
@@ -334,12 +371,17 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
                 phase,
             },
         };
+        let range = match &entry.range {
+            None => None,
+            Some(r) => Some(joint_range(&src, r, i, u)?),
+        };
         spans.joints.push(j.span());
         joints.push(Joint {
             name: entry.name.clone(),
             label: entry.label.clone(),
             unit: u,
             motion,
+            range,
         });
     }
 
@@ -566,5 +608,52 @@ mod tests {
         let k = chain.evaluate(0.0).unwrap();
         assert!((k.r_1m().y - 0.3).abs() < 1e-15);
         assert!((k.v_1m().x + 0.3 * std::f64::consts::PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn joint_ranges_are_read_in_the_joints_unit_and_checked() {
+        const ONE: &str = "chainlab = 1\nname = \"x\"\npoint = [1, 0, 0]\n";
+        let joint = |range: &str| {
+            format!(
+                "{ONE}[[joints]]\nname = \"q\"\nunit = \"deg\"\nmotion = {{ law = \"constant\", q0 = 0 }}\n{range}\n[[transforms]]\nops = [\"T_Z6(q)\"]\n"
+            )
+        };
+        let chain = load(&joint("range = [-90, 180]")).unwrap();
+        let (a, b) = chain.joints()[0].range.unwrap();
+        assert!((a + std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        assert!((b - std::f64::consts::PI).abs() < 1e-15);
+        let chain = load(&joint("")).unwrap();
+        assert_eq!(chain.joints()[0].range, None);
+        let mm = load(&format!(
+            "{ONE}[[joints]]\nname = \"s\"\nunit = \"mm\"\nrange = [0, 250]\nmotion = {{ law = \"constant\", q0 = 0 }}\n[[transforms]]\nops = [\"T_Z1(s)\"]\n"
+        ))
+        .unwrap();
+        assert_eq!(mm.joints()[0].range, Some((0.0, 0.25)));
+        for (range, message) in [
+            ("range = [1, 1]", "min 1 must be less than its max 1"),
+            ("range = [2, -1]", "must be less than its max"),
+            ("range = [0, inf]", "finite"),
+            ("range = [nan, 1]", "finite"),
+            ("range = [1]", "two numbers"),
+            ("range = [0, 1, 2]", "this has 3"),
+        ] {
+            let e = load(&joint(range)).unwrap_err();
+            assert_eq!(e.field, "joints[0].range", "{range}");
+            assert_eq!(e.line, 8, "{range}");
+            assert!(e.message.contains(message), "{range}: {}", e.message);
+        }
+        let e = load(&joint("range = [0, \"pi\"]")).unwrap_err();
+        assert_eq!(e.line, 8, "{e}");
+    }
+
+    #[test]
+    fn every_builtin_joint_has_a_range() {
+        for b in crate::model::BUILTIN {
+            let chain = load(b.source).unwrap();
+            for j in chain.joints() {
+                let (a, c) = j.range.unwrap_or_else(|| panic!("{} {}", b.name, j.name));
+                assert!(a < c, "{} {}", b.name, j.name);
+            }
+        }
     }
 }

@@ -191,6 +191,47 @@ pub fn thin_by_distance<P: Copy>(
     kept
 }
 
+/// The points whose pixel no earlier point has, in their order: for a cloud of points
+/// in no particular order (a workspace), one point per pixel of the rectangle `rect`
+/// (left, top, right, bottom; right and bottom exclusive). Points outside it, or whose
+/// `to_pixel` is `None`, are skipped. Never more points than the rectangle has pixels.
+///
+/// # Examples
+/// ```
+/// use chainlab::plot::unique_pixels;
+/// let cloud = [(0.2, 0.2), (5.5, 1.0), (0.7, 0.9), (20.0, 0.0)];
+/// let kept = unique_pixels(cloud, |p: &(f64, f64)| Some((p.0 as i32, p.1 as i32)), [0, 0, 10, 10]);
+/// assert_eq!(kept, vec![(0.2, 0.2), (5.5, 1.0)]);
+/// ```
+#[must_use]
+pub fn unique_pixels<P: Copy>(
+    points: impl IntoIterator<Item = P>,
+    to_pixel: impl Fn(&P) -> Option<(i32, i32)>,
+    [left, top, right, bottom]: [i32; 4],
+) -> Vec<P> {
+    let width = usize::try_from(right - left).unwrap_or(0);
+    let height = usize::try_from(bottom - top).unwrap_or(0);
+    let mut seen = vec![false; width * height];
+    let mut kept = Vec::new();
+    for p in points {
+        let Some((x, y)) = to_pixel(&p) else {
+            continue;
+        };
+        let (Ok(x), Ok(y)) = (usize::try_from(x - left), usize::try_from(y - top)) else {
+            continue;
+        };
+        if x >= width || y >= height {
+            continue;
+        }
+        let cell = &mut seen[y * width + x];
+        if !*cell {
+            *cell = true;
+            kept.push(p);
+        }
+    }
+    kept
+}
+
 /// The index of the sample nearest to `t` in the increasing times `times`, or `None` if
 /// there are none or `t` is not finite.
 #[must_use]

@@ -22,8 +22,8 @@ const FONT: &str = "sans-serif";
 /// Radius of the marker at the current time, in pixels.
 const MARKER_RADIUS: i32 = 5;
 /// The 3D view of the trajectory: rotation about the vertical and elevation, radians.
-const SPACE_YAW: f64 = 0.65;
-const SPACE_PITCH: f64 = 0.35;
+pub(super) const SPACE_YAW: f64 = 0.65;
+pub(super) const SPACE_PITCH: f64 = 0.35;
 /// The 3D curve keeps points at least this many pixels apart.
 const SPACE_STEP: f64 = 3.0;
 
@@ -104,18 +104,18 @@ impl fmt::Display for PlotError {
 
 impl std::error::Error for PlotError {}
 
-fn failed<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
+pub(super) fn failed<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
     PlotError::Drawing(e.to_string())
 }
 
-fn colour(c: Rgb) -> RGBColor {
+pub(super) fn colour(c: Rgb) -> RGBColor {
     RGBColor(c.0, c.1, c.2)
 }
 
 /// The colour of all text: dark grey, so that no text is taken for a black curve.
-const TEXT: RGBColor = RGBColor(51, 51, 51);
+pub(super) const TEXT: RGBColor = RGBColor(51, 51, 51);
 
-fn text_style(size: u32) -> TextStyle<'static> {
+pub(super) fn text_style(size: u32) -> TextStyle<'static> {
     TextStyle::from((FONT, size).into_font()).color(&TEXT)
 }
 
@@ -131,6 +131,29 @@ pub fn draw_figure<DB: DrawingBackend>(
     trajectory: &Trajectory,
     at: Option<&Instant>,
 ) -> Result<FigureLayout, PlotError> {
+    draw_figure_thinned(root, set, trajectory, at, Thinning::PerPixel)
+}
+
+/// Whether a curve is thinned to its pixels before it is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Thinning {
+    /// Only the samples that change the picture (what the page does).
+    PerPixel,
+    /// Every sample (to compare, in the benchmarks).
+    None,
+}
+
+/// [`draw_figure`] with the thinning chosen.
+///
+/// # Errors
+/// As [`draw_figure`].
+pub fn draw_figure_thinned<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    set: FigureSet,
+    trajectory: &Trajectory,
+    at: Option<&Instant>,
+    thinning: Thinning,
+) -> Result<FigureLayout, PlotError> {
     root.fill(&WHITE).map_err(failed)?;
     if trajectory.is_empty() {
         root.present().map_err(failed)?;
@@ -141,9 +164,9 @@ pub fn draw_figure<DB: DrawingBackend>(
     let specs = set.charts();
     for (spec, area) in specs.iter().zip(root.split_evenly(set.grid())) {
         let layout = match spec.kind {
-            ChartKind::Time(q) => draw_time(&area, spec, q, trajectory, at),
-            ChartKind::Plane { x, y } => draw_plane(&area, spec, (x, y), trajectory, at),
-            ChartKind::Space => draw_space(&area, spec, trajectory, at),
+            ChartKind::Time(q) => draw_time(&area, spec, q, trajectory, at, thinning),
+            ChartKind::Plane { x, y } => draw_plane(&area, spec, (x, y), trajectory, at, thinning),
+            ChartKind::Space => draw_space(&area, spec, trajectory, at, thinning),
         }?;
         charts.push(layout);
     }
@@ -182,7 +205,9 @@ pub fn svg_figure(
 }
 
 /// The plotting area's rectangle in backend pixels.
-fn plot_rect<DB: DrawingBackend, CT: CoordTranslate>(area: &DrawingArea<DB, CT>) -> [i32; 4] {
+pub(super) fn plot_rect<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+) -> [i32; 4] {
     let (left, top) = area.get_base_pixel();
     let (w, h) = area.dim_in_pixel();
     let (w, h) = (i32::try_from(w).unwrap_or(0), i32::try_from(h).unwrap_or(0));
@@ -199,6 +224,7 @@ fn draw_time<DB: DrawingBackend>(
     q: Quantity,
     trajectory: &Trajectory,
     at: Option<&Instant>,
+    thinning: Thinning,
 ) -> Result<ChartLayout, PlotError> {
     let n = trajectory.len();
     let xr = time_range(&trajectory.t);
@@ -223,7 +249,14 @@ fn draw_time<DB: DrawingBackend>(
         .draw()
         .map_err(failed)?;
     let (columns, _) = chart.plotting_area().dim_in_pixel();
-    let points = min_max_per_column(n, |k| trajectory.t[k], |k| q.at(trajectory, k), xr, columns);
+    let points = match thinning {
+        Thinning::PerPixel => {
+            min_max_per_column(n, |k| trajectory.t[k], |k| q.at(trajectory, k), xr, columns)
+        }
+        Thinning::None => (0..n)
+            .map(|k| (trajectory.t[k], q.at(trajectory, k)))
+            .collect(),
+    };
     let drawn = points.len();
     chart
         .draw_series(LineSeries::new(points, colour(spec.colour).stroke_width(2)))
@@ -266,6 +299,7 @@ fn draw_plane<DB: DrawingBackend>(
     (qx, qy): (Quantity, Quantity),
     trajectory: &Trajectory,
     at: Option<&Instant>,
+    thinning: Thinning,
 ) -> Result<ChartLayout, PlotError> {
     let n = trajectory.len();
     let xr = padded_range((0..n).map(|k| qx.at(trajectory, k)));
@@ -289,11 +323,13 @@ fn draw_plane<DB: DrawingBackend>(
         .axis_style(TEXT)
         .draw()
         .map_err(failed)?;
-    let points = dedupe_pixels(
-        n,
-        |k| (qx.at(trajectory, k), qy.at(trajectory, k)),
-        |p| (p.0.is_finite() && p.1.is_finite()).then(|| chart.backend_coord(p)),
-    );
+    let point = |k| (qx.at(trajectory, k), qy.at(trajectory, k));
+    let points = match thinning {
+        Thinning::PerPixel => dedupe_pixels(n, point, |p| {
+            (p.0.is_finite() && p.1.is_finite()).then(|| chart.backend_coord(p))
+        }),
+        Thinning::None => (0..n).map(point).collect(),
+    };
     let drawn = points.len();
     chart
         .draw_series(LineSeries::new(points, colour(spec.colour).stroke_width(2)))
@@ -326,7 +362,7 @@ fn draw_plane<DB: DrawingBackend>(
 }
 
 /// plotters' 3D charts have y up: (x, y, z) of the paper is drawn at (x, z, y).
-fn up_z(r: DVec3) -> (f64, f64, f64) {
+pub(super) fn up_z(r: DVec3) -> (f64, f64, f64) {
     (r.x, r.z, r.y)
 }
 
@@ -335,6 +371,7 @@ fn draw_space<DB: DrawingBackend>(
     spec: &ChartSpec,
     trajectory: &Trajectory,
     at: Option<&Instant>,
+    thinning: Thinning,
 ) -> Result<ChartLayout, PlotError> {
     let r = &trajectory.r;
     let [xr, yr, zr] = [Part::X, Part::Y, Part::Z]
@@ -365,12 +402,15 @@ fn draw_space<DB: DrawingBackend>(
     let coord = chart.as_coord_spec();
     // Plotters rounds to whole pixels in 3D before projecting: points closer than
     // SPACE_STEP pixels are dropped so that the rounding does not show as jitter.
-    let points = thin_by_distance(
-        r.len(),
-        |k| up_z(r[k]),
-        |p| (p.0.is_finite() && p.1.is_finite() && p.2.is_finite()).then(|| coord.translate(p)),
-        SPACE_STEP,
-    );
+    let points = match thinning {
+        Thinning::PerPixel => thin_by_distance(
+            r.len(),
+            |k| up_z(r[k]),
+            |p| (p.0.is_finite() && p.1.is_finite() && p.2.is_finite()).then(|| coord.translate(p)),
+            SPACE_STEP,
+        ),
+        Thinning::None => r.iter().map(|v| up_z(*v)).collect(),
+    };
     let drawn = points.len();
     chart
         .draw_series(LineSeries::new(points, colour(spec.colour).stroke_width(2)))
@@ -404,7 +444,7 @@ fn draw_space<DB: DrawingBackend>(
 
 /// The axis titles of a 3D chart: x1M and y1M beside the bottom edge nearest the viewer
 /// along their axes, z1M above the leftmost vertical edge.
-fn draw_space_labels<DB: DrawingBackend, X, Y, Z>(
+pub(super) fn draw_space_labels<DB: DrawingBackend, X, Y, Z>(
     chart: &ChartContext<'_, DB, Cartesian3d<X, Y, Z>>,
     area: &DrawingArea<DB, Shift>,
     (xr, yr, zr): ((f64, f64), (f64, f64), (f64, f64)),

@@ -9,13 +9,20 @@ mod decimate;
 mod draw;
 mod figure;
 mod range;
+mod workspace;
 
-pub use decimate::{dedupe_pixels, min_max_per_column, nearest_sample, thin_by_distance};
-pub use draw::{draw_figure, svg_figure, ChartLayout, FigureLayout, Instant, PlotError};
+pub use decimate::{
+    dedupe_pixels, min_max_per_column, nearest_sample, thin_by_distance, unique_pixels,
+};
+pub use draw::{
+    draw_figure, draw_figure_thinned, svg_figure, ChartLayout, FigureLayout, Instant, PlotError,
+    Thinning,
+};
 pub use figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector, TIME_LABEL};
 pub use range::{padded_range, time_range};
+pub use workspace::{draw_workspace, svg_workspace, WORKSPACE_SIZE};
 
-use crate::kinematics::{Chain, NotFiniteError, Trajectory};
+use crate::kinematics::{Chain, NotFiniteError, TimeGrid, Trajectory};
 
 /// A chain's trajectory on its default grid, as the figures draw it: the samples, and why
 /// sampling stopped early if it did (a result that is not a finite number).
@@ -31,7 +38,12 @@ impl Sampled {
     /// Samples `chain` on its default grid into the buffers already held (no new
     /// allocation when the size is the same).
     pub fn resample(&mut self, chain: &Chain) {
-        self.error = chain.sample_into(&chain.grid(), &mut self.trajectory).err();
+        self.resample_on(chain, &chain.grid());
+    }
+
+    /// Samples `chain` on `grid` (the one the student typed) into the buffers already held.
+    pub fn resample_on(&mut self, chain: &Chain, grid: &TimeGrid) {
+        self.error = chain.sample_into(grid, &mut self.trajectory).err();
     }
 
     /// No samples (the model cannot be loaded), keeping the buffers.

@@ -5,13 +5,13 @@ use leptos::prelude::*;
 use super::format::shortest;
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
-    ChainOperations, CompanionNote, JointSliders, ModelInfo, ModelPicker, Plots, Results, Scene,
-    SymbolicView, TimeControl,
+    ChainOperations, CompanionNote, GridControl, JointSliders, ModelInfo, ModelPicker, Plots,
+    Results, Scene, SymbolicView, TimeControl, WorkspaceView,
 };
-use crate::kinematics::{Jet, Kinematics, NotFiniteError};
+use crate::kinematics::{Jet, Kinematics, NotFiniteError, TimeGrid};
 use crate::model::load_builtin;
 use crate::plot::{FigureSet, Instant, Sampled};
-use crate::scene::Pose;
+use crate::scene::{parse_grid, Pose};
 
 /// The model shown when the page opens: the paper's R-R manipulator.
 pub const DEFAULT_MODEL: &str = "rr-paper";
@@ -22,7 +22,26 @@ pub const DEFAULT_MODEL: &str = "rr-paper";
 pub fn App() -> impl IntoView {
     let model = RwSignal::new(DEFAULT_MODEL.to_string());
     let chain = Memo::new(move |_| load_builtin(&model.get()));
-    let bounds = Memo::new(move |_| chain.with(|c| c.as_ref().ok().map(|c| c.grid().bounds())));
+    // The model's own grid, and the one typed into the t0, dt, t1 fields (the last valid
+    // one while the typed texts are not a grid).
+    let model_bounds =
+        Memo::new(move |_| chain.with(|c| c.as_ref().ok().map(|c| c.grid().bounds())));
+    let grid_texts: [RwSignal<String>; 3] = std::array::from_fn(|k| {
+        let b = model_bounds.get_untracked().unwrap_or((0.0, 0.01, 10.0));
+        RwSignal::new(shortest([b.0, b.1, b.2][k]))
+    });
+    let grid_input = Memo::new(move |_| {
+        let [a, d, b] = grid_texts.map(|t| t.get());
+        parse_grid(&a, &d, &b)
+    });
+    let grid: Memo<Option<TimeGrid>> = Memo::new(move |previous: Option<&Option<TimeGrid>>| {
+        let fallback = || chain.with(|c| c.as_ref().ok().map(|c| c.grid()));
+        match grid_input.get() {
+            Ok(g) => Some(g),
+            Err(_) => previous.copied().flatten().or_else(fallback),
+        }
+    });
+    let bounds = Memo::new(move |_| grid.get().map(|g| g.bounds()));
 
     let start = bounds.get_untracked().map_or(0.0, |(t0, _, _)| t0);
     let t_text = RwSignal::new(shortest(start));
@@ -65,9 +84,9 @@ pub fn App() -> impl IntoView {
     // each time the model changes, and only then (the time moves the markers only).
     let sampled = Memo::new_owning(move |old: Option<Sampled>| {
         let mut s = old.unwrap_or_default();
-        chain.with(|c| match c {
-            Ok(c) => s.resample(c),
-            Err(_) => s.clear(),
+        chain.with(|c| match (c, grid.get()) {
+            (Ok(c), Some(g)) => s.resample_on(c, &g),
+            _ => s.clear(),
         });
         (s, true)
     });
@@ -105,6 +124,11 @@ pub fn App() -> impl IntoView {
         manual.set(None);
         model.set(name);
         figures.set(default_figures());
+        if let Some((t0, dt, t1)) = model_bounds.get_untracked() {
+            for (text, v) in grid_texts.into_iter().zip([t0, dt, t1]) {
+                text.set(shortest(v));
+            }
+        }
         if let Some(b) = bounds.get_untracked() {
             if let Some(text) = clamp_text(&t_text.get_untracked(), b) {
                 t_text.set(text);
@@ -112,22 +136,36 @@ pub fn App() -> impl IntoView {
         }
     });
 
-    let body = move || match chain.get() {
-        Ok(chain) => {
-            let grid = chain.grid().bounds();
-            view! {
-                <ModelInfo spec=chain.spec().clone()/>
-                <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select/>
-                <ChainOperations chain=chain.clone()/>
-                <TimeControl bounds=grid text=t_text status=t_input t=t playing=playing/>
-                <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>
-                <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
-                <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
-                <Results chain=chain.clone() t=t kinematics=kinematics/>
-                <SymbolicView chain=chain/>
+    // A time outside a newly typed grid moves to its nearest end.
+    Effect::new(move |_| {
+        if let Some(b) = bounds.get() {
+            if let Some(text) = clamp_text(&t_text.get_untracked(), b) {
+                t_text.set(text);
             }
-            .into_any()
         }
+    });
+    let bounds_or_model = Signal::derive(move || {
+        bounds
+            .get()
+            .or_else(|| model_bounds.get())
+            .unwrap_or((0.0, 0.01, 10.0))
+    });
+
+    let body = move || match chain.get() {
+        Ok(chain) => view! {
+            <ModelInfo spec=chain.spec().clone()/>
+            <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select/>
+            <ChainOperations chain=chain.clone()/>
+            <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
+            <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>
+            <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>
+            <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
+            <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
+            <WorkspaceView chain=chain.clone()/>
+            <Results chain=chain.clone() t=t kinematics=kinematics/>
+            <SymbolicView chain=chain/>
+        }
+        .into_any(),
         Err(e) => view! {
             <p class="error" role="alert">{format!("The model cannot be loaded: {e}")}</p>
         }

@@ -11,8 +11,11 @@
 //! - [`CompanionNote`] (`companion.rs`): the lesson of the paper's R-R beside the conventional one;
 //! - [`TimeControl`] (`time_control.rs`): the slider and the "t [s]" field, kept in sync,
 //!   and the player (play, pause, step, speed, loop);
+//! - [`GridControl`] (`grid_control.rs`): the time grid t0 : dt : t1 the figures are sampled on;
 //! - [`Plots`] and [`FigureView`] (`plots.rs`): the paper's figures on canvases, with
 //!   their SVG, PNG and CSV exports (the drawing itself is [`crate::plot`]);
+//! - [`WorkspaceView`] (`workspace.rs`): the workspace M reaches, computed in chunks with
+//!   progress and Cancel (the computing is [`crate::scene::Workspace`]);
 //! - [`JointSliders`] (`joint_sliders.rs`): the joint coordinates set by hand;
 //! - [`Scene`] (`scene.rs`): the chain in 3D on a canvas, with orbit, zoom and standard
 //!   views (the camera is [`crate::scene`]);
@@ -30,6 +33,7 @@ mod column_vector;
 mod companion;
 mod download;
 pub mod format;
+mod grid_control;
 mod joint_sliders;
 mod joint_values;
 mod matrix;
@@ -41,11 +45,13 @@ mod scene;
 mod symbolic_view;
 mod time_control;
 pub mod time_input;
+mod workspace;
 
 pub use app::{App, DEFAULT_MODEL};
 pub use chain_operations::ChainOperations;
 pub use column_vector::ColumnVector;
 pub use companion::CompanionNote;
+pub use grid_control::GridControl;
 pub use joint_sliders::JointSliders;
 pub use joint_values::JointValues;
 pub use matrix::Matrix;
@@ -53,6 +59,7 @@ pub use model_info::ModelInfo;
 pub use model_picker::ModelPicker;
 pub use plots::{FigureView, Plots};
 pub use results::Results;
-pub use scene::Scene;
+pub use scene::{draw_scene, Scene, SCENE_SIZE};
 pub use symbolic_view::SymbolicView;
 pub use time_control::TimeControl;
+pub use workspace::WorkspaceView;

@@ -246,6 +246,28 @@ fn trace(projection: &Projection, trajectory: &Trajectory, from: usize, to: usiz
     )
 }
 
+/// Draws the 3D view of a chain at `pose` onto `ctx` (a canvas of the scene's size) as
+/// the page does, seen by `camera`: for the bench page, which times a frame.
+pub fn draw_scene(
+    ctx: &CanvasRenderingContext2d,
+    camera: &Camera,
+    bounds: &Bounds,
+    trajectory: &Trajectory,
+    pose: Option<&Pose>,
+    t: f64,
+    names: &[String],
+) {
+    let projection = Projection::new(
+        camera,
+        (f64::from(WIDTH), f64::from(HEIGHT)),
+        bounds.radius(),
+    );
+    let _ = draw(ctx, &projection, bounds, trajectory, pose, t, names);
+}
+
+/// The scene canvas's size in pixels (width, height).
+pub const SCENE_SIZE: (u32, u32) = (WIDTH, HEIGHT);
+
 /// Draws the scene and says where M and the origins went.
 fn draw(
     ctx: &CanvasRenderingContext2d,

@@ -10,7 +10,7 @@ use crate::scene::playback::{self, SPEEDS};
 /// The signals the animation loop reads and writes (all `Copy`).
 #[derive(Clone, Copy)]
 struct Player {
-    bounds: (f64, f64, f64),
+    bounds: Signal<(f64, f64, f64)>,
     text: RwSignal<String>,
     t: Signal<f64>,
     playing: RwSignal<bool>,
@@ -32,8 +32,9 @@ impl Player {
         }) else {
             return;
         };
-        let start = playback::start(self.t.get_untracked(), self.bounds);
-        self.text.set(playback::time_text(start, self.bounds));
+        let bounds = self.bounds.get_untracked();
+        let start = playback::start(self.t.get_untracked(), bounds);
+        self.text.set(playback::time_text(start, bounds));
         self.playing.set(true);
         self.frame(run, start, now_ms());
     }
@@ -44,12 +45,15 @@ impl Player {
 
     fn step(self, frames: i32) {
         self.pause();
-        let (Some(t), Some(speed)) = (self.t.try_get_untracked(), self.speed.try_get_untracked())
-        else {
+        let (Some(t), Some(speed), Some(bounds)) = (
+            self.t.try_get_untracked(),
+            self.speed.try_get_untracked(),
+            self.bounds.try_get_untracked(),
+        ) else {
             return;
         };
-        let next = playback::step(t, frames, speed, self.bounds);
-        self.text.set(playback::time_text(next, self.bounds));
+        let next = playback::step(t, frames, speed, bounds);
+        self.text.set(playback::time_text(next, bounds));
     }
 
     /// One animation frame of run `run`; `exact` is the time before snapping to the grid
@@ -69,15 +73,16 @@ impl Player {
                 self.pause();
                 return;
             }
-            let (Some(shown), Some(speed), Some(looping)) = (
+            let (Some(shown), Some(speed), Some(looping), Some(bounds)) = (
                 self.t.try_get_untracked(),
                 self.speed.try_get_untracked(),
                 self.looping.try_get_untracked(),
+                self.bounds.try_get_untracked(),
             ) else {
                 return;
             };
             // A time typed or slid while playing is taken over.
-            let from = if (playback::snap(exact, self.bounds) - shown).abs() > 1e-9 {
+            let from = if (playback::snap(exact, bounds) - shown).abs() > 1e-9 {
                 shown
             } else {
                 exact
@@ -87,8 +92,8 @@ impl Player {
                 (Some(a), Some(b)) => (a - b) / 1000.0,
                 _ => 0.0,
             };
-            let (next, going) = playback::advance(from, elapsed, speed, looping, self.bounds);
-            self.text.set(playback::time_text(next, self.bounds));
+            let (next, going) = playback::advance(from, elapsed, speed, looping, bounds);
+            self.text.set(playback::time_text(next, bounds));
             if going {
                 self.frame(run, next, now);
             } else {
@@ -108,8 +113,9 @@ impl Player {
 /// forward.
 #[component]
 pub fn TimeControl(
-    /// The model's time grid as `(t0, dt, t1)`, in seconds.
-    bounds: (f64, f64, f64),
+    /// The time grid as `(t0, dt, t1)`, in seconds (the model's, or the one typed).
+    #[prop(into)]
+    bounds: Signal<(f64, f64, f64)>,
     /// The text in the field: the one source of the time, written by both controls.
     text: RwSignal<String>,
     /// The text, read as a time in the grid, or why it is not one.
@@ -121,7 +127,6 @@ pub fn TimeControl(
     /// Whether the player is playing (the joint sliders wait while it is).
     playing: RwSignal<bool>,
 ) -> impl IntoView {
-    let (t0, dt, t1) = bounds;
     let player = Player {
         bounds,
         text,
@@ -171,9 +176,9 @@ pub fn TimeControl(
                 <input
                     id="t-range"
                     type="range"
-                    min=shortest(t0)
-                    max=shortest(t1)
-                    step=shortest(dt)
+                    min=move || shortest(bounds.get().0)
+                    max=move || shortest(bounds.get().2)
+                    step=move || shortest(bounds.get().1)
                     prop:value=move || shortest(t.get())
                     on:input=move |ev| text.set(event_target_value(&ev))
                 />
@@ -232,12 +237,15 @@ pub fn TimeControl(
                 </label>
             </p>
             <p class="grid-note">
-                {format!(
-                    "The model's time grid: t = {} : {} : {} s. Results are shown for t = ",
-                    shortest(t0),
-                    shortest(dt),
-                    shortest(t1),
-                )}
+                {move || {
+                    let (t0, dt, t1) = bounds.get();
+                    format!(
+                        "The time grid: t = {} : {} : {} s. Results are shown for t = ",
+                        shortest(t0),
+                        shortest(dt),
+                        shortest(t1),
+                    )
+                }}
                 <output data-testid="t-shown">{move || fixed(t.get())}</output>
                 " s."
             </p>

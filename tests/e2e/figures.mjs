@@ -11,7 +11,9 @@
 // - the SVG export parses (DOMParser: <svg> with a path or polyline), the PNG export is a
 //   PNG, the CSV export of rr-paper has a header and 29,001 rows;
 // - playing for a second moves the time, and the tab being hidden stops it;
-// - the 3D view draws the chain and turns with the standard views.
+// - the 3D view draws the chain and turns with the standard views;
+// - an invalid time grid shows its message beside the field and keeps the trajectory;
+// - the workspace figure draws pixels in its 3D chart and its three projections.
 // Any console error or page error fails the test. Screenshots of every figure and of the
 // 3D view go to tests/e2e/artifacts/. playwright-core is taken from
 // $CHAINLAB_TOOLS/node_modules (default: <repo>/.tools, see scripts/tools.sh).
@@ -212,7 +214,7 @@ async function main() {
     check((await select.inputValue()) === 'rr-paper', 'the default model is not rr-paper');
     check(await checked('fig4'), 'Fig. 4 is not shown for rr-paper');
     check(!(await checked('fig7')), 'Fig. 7 is shown for rr-paper');
-    check((await page.locator('canvas[id^=canvas-]').count()) === 1, 'more than one figure shown by default');
+    check((await page.locator('canvas[id^=canvas-]:not(#canvas-workspace)').count()) === 1, 'more than one figure shown by default');
     await checkCurves('rr-paper', 'fig4');
 
     await setTime(10);
@@ -390,6 +392,42 @@ async function main() {
     console.log(`joints by hand: φ12 = ${phi}, ξ23 = ${xi}, η34 = ${eta} put M at r_1M = [${r}] (eq. 17)`);
     await page.getByTestId('by-hand').uncheck();
     await page.screenshot({ path: path.join(artifacts, 'figures-page.png'), fullPage: true });
+
+    // ---- The time grid: an invalid grid keeps the text and says why, beside the field ----
+    const summaryBefore = await page.getByTestId('trajectory-summary').textContent();
+    const dtField = page.locator('#grid-dt');
+    for (const [text, message] of [
+      ['0', 'the time step dt must be positive'],
+      ['0.000000001', 'at most 10000000 are allowed'],
+    ]) {
+      await dtField.fill(text);
+      await page.waitForFunction(
+        (want) => document.querySelector('[data-testid="grid-dt-message"]')?.textContent.includes(want),
+        message,
+        { timeout: 5000 },
+      );
+      check((await dtField.inputValue()) === text, `the grid field dt does not keep "${text}"`);
+      check(
+        (await page.getByTestId('trajectory-summary').textContent()) === summaryBefore,
+        `an invalid grid (dt = ${text}) changed the trajectory`,
+      );
+    }
+    await page.getByTestId('grid-reset').click();
+    console.log('time grid: dt = 0 and a grid of 10^9 samples are refused beside the field; the figures keep their trajectory');
+
+    // ---- The workspace (the paper's "effector handling space") ----
+    await page.getByTestId('workspace-compute').click();
+    await page.waitForFunction(
+      () => document.querySelector('[data-testid="workspace-status"]')?.textContent.startsWith('Done'),
+      null,
+      { timeout: 60000 },
+    );
+    const workspace = await checkCurves('rtt-paper', 'workspace');
+    check(workspace.length === 4 && workspace[0].kind === 'space', 'the workspace figure does not have its 3D chart and 3 projections');
+    const wsPng = await download('png-workspace');
+    check(wsPng.name === 'rtt-paper-workspace.png' && wsPng.body.subarray(1, 4).toString('latin1') === 'PNG', 'the workspace PNG export');
+    const wsSvg = await download('svg-workspace');
+    check(wsSvg.body.toString('utf8').includes('Workspace of point M'), 'the workspace SVG export lacks its title');
 
     noProblems('during the test');
     console.log('e2e figures: all checks passed');

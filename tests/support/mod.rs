@@ -125,6 +125,7 @@ pub fn joint(name: &str, label: &str, unit: Unit, motion: MotionLaw) -> Joint {
         label: Some(label.into()),
         unit,
         motion,
+        range: None,
     }
 }
 

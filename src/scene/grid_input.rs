@@ -1,0 +1,154 @@
+//! Reading the time grid `t0 : dt : t1` a student types into three fields, and saying
+//! which field is wrong when it is not a grid.
+
+use std::fmt;
+
+use crate::kinematics::{GridError, TimeGrid};
+
+/// One of the three fields of the time grid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum GridField {
+    /// The start time t0.
+    T0,
+    /// The step dt.
+    Dt,
+    /// The end time t1.
+    T1,
+}
+
+impl GridField {
+    /// All three, in the order they are shown.
+    pub const ALL: [Self; 3] = [Self::T0, Self::Dt, Self::T1];
+
+    /// `t0`, `dt` or `t1` (also the suffix of the field's id).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::T0 => "t0",
+            Self::Dt => "dt",
+            Self::T1 => "t1",
+        }
+    }
+
+    /// The field a [`GridError`] is about: the one named, dt for a step that is not
+    /// positive or that makes too many samples, t1 for an end before the start.
+    #[must_use]
+    pub fn of(error: &GridError) -> Self {
+        match error {
+            GridError::NotFinite { field } => match *field {
+                "t0" => Self::T0,
+                "t1" => Self::T1,
+                _ => Self::Dt,
+            },
+            GridError::StepNotPositive { .. } | GridError::TooManySamples { .. } => Self::Dt,
+            GridError::EndBeforeStart { .. } => Self::T1,
+        }
+    }
+}
+
+/// Why the typed grid cannot be used, and in which field. The texts stay as typed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridInputError {
+    /// The field that is wrong.
+    pub field: GridField,
+    /// What is wrong, in words (for a grid that is not one: the [`GridError`]'s message).
+    pub message: String,
+}
+
+impl fmt::Display for GridInputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field.name(), self.message)
+    }
+}
+
+impl std::error::Error for GridInputError {}
+
+/// Reads one number of seconds: spaces around it are ignored, a decimal comma is accepted.
+fn number(text: &str, field: GridField) -> Result<f64, GridInputError> {
+    let trimmed = text.trim();
+    let bad = |message: String| Err(GridInputError { field, message });
+    if trimmed.is_empty() {
+        return bad(format!("enter {} in seconds", field.name()));
+    }
+    let normalised = if trimmed.contains('.') {
+        trimmed.to_string()
+    } else {
+        trimmed.replacen(',', ".", 1)
+    };
+    match normalised.parse::<f64>() {
+        Ok(v) => Ok(v),
+        Err(_) => bad(format!("'{text}' is not a number of seconds")),
+    }
+}
+
+/// The grid `t0 : dt : t1` from the three texts, validated by [`TimeGrid::new`].
+///
+/// # Errors
+/// A [`GridInputError`] naming the first field that is not a number, or the field the
+/// [`GridError`] is about, with its message.
+///
+/// # Examples
+/// ```
+/// use chainlab::scene::{parse_grid, GridField};
+/// assert_eq!(parse_grid("1", "0,001", "30")?.len(), 29_001);
+/// let e = parse_grid("0", "1e-9", "1").unwrap_err();
+/// assert_eq!(e.field, GridField::Dt);
+/// assert!(e.message.contains("at most 10000000"));
+/// # Ok::<(), chainlab::scene::GridInputError>(())
+/// ```
+pub fn parse_grid(t0: &str, dt: &str, t1: &str) -> Result<TimeGrid, GridInputError> {
+    let a = number(t0, GridField::T0)?;
+    let d = number(dt, GridField::Dt)?;
+    let b = number(t1, GridField::T1)?;
+    TimeGrid::new(a, d, b).map_err(|e| GridInputError {
+        field: GridField::of(&e),
+        message: e.to_string(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn a_valid_grid_is_read_like_matlab() {
+        let g = parse_grid(" 1 ", "0.001", "30").unwrap();
+        assert_eq!(g.len(), 29_001);
+        assert_eq!(g.bounds(), (1.0, 0.001, 30.0));
+        assert_eq!(parse_grid("0", "0,5", "2").unwrap().len(), 5);
+    }
+
+    #[test]
+    fn each_error_names_the_field_that_is_wrong() {
+        let field = |a, b, c| parse_grid(a, b, c).unwrap_err().field;
+        assert_eq!(field("5", "0.1", "1"), GridField::T1);
+        assert_eq!(field("0", "0", "1"), GridField::Dt);
+        assert_eq!(field("0", "-1", "1"), GridField::Dt);
+        assert_eq!(field("0", "1e-9", "1"), GridField::Dt);
+        assert_eq!(field("abc", "0.1", "1"), GridField::T0);
+        assert_eq!(field("0", "0.1", ""), GridField::T1);
+        assert_eq!(field("inf", "0.1", "1"), GridField::T0);
+        assert_eq!(field("0", "0.1", "NaN"), GridField::T1);
+        let e = parse_grid("5", "0.1", "1").unwrap_err();
+        assert_eq!(
+            e.message,
+            GridError::EndBeforeStart { t0: 5.0, t1: 1.0 }.to_string()
+        );
+        let e = parse_grid("0", "x", "1").unwrap_err();
+        assert_eq!(e.message, "'x' is not a number of seconds");
+        assert_eq!(e.to_string(), "dt: 'x' is not a number of seconds");
+    }
+
+    #[test]
+    fn a_billion_samples_is_refused_without_being_made() {
+        let e = parse_grid("0", "0.000000001", "1").unwrap_err();
+        assert_eq!(e.field, GridField::Dt);
+        assert!(e.message.contains("at most 10000000"), "{}", e.message);
+        assert!(
+            e.message.starts_with("the grid would have 1000000"),
+            "{}",
+            e.message
+        );
+    }
+}
