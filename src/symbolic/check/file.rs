@@ -136,15 +136,7 @@ struct Source<'a> {
 
 impl Source<'_> {
     fn position(&self, offset: usize) -> (usize, usize) {
-        let offset = offset.min(self.text.len());
-        let before = self.text.get(..offset).unwrap_or("");
-        let line = before.matches('\n').count() + 1;
-        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-        let column = self
-            .text
-            .get(line_start..offset)
-            .map_or(1, |s| s.chars().count() + 1);
-        (line, column)
+        crate::model::line_column(self.text, offset)
     }
 
     fn line(&self, span: &Range<usize>) -> usize {
