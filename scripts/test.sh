@@ -30,5 +30,6 @@ step "end-to-end: release page in headless Chromium"
 trunk build --release
 node tests/e2e/page.mjs dist
 node tests/e2e/figures.mjs dist
+node tests/e2e/workbench.mjs dist
 
 step "all tests passed"

@@ -15,3 +15,4 @@ pub mod steps;
 pub mod symbolic;
 #[cfg(target_arch = "wasm32")]
 pub mod ui;
+pub mod workbench;

@@ -6,7 +6,7 @@ use super::format::shortest;
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
     ChainOperations, CompanionNote, GridControl, JointSliders, ModelInfo, ModelPicker, Plots,
-    Results, Scene, SymbolicView, TimeControl, WorkspaceView,
+    Results, Scene, SymbolicView, TimeControl, Workbench, WorkspaceView,
 };
 use crate::kinematics::{Jet, Kinematics, NotFiniteError, TimeGrid};
 use crate::model::load_builtin;
@@ -163,6 +163,7 @@ pub fn App() -> impl IntoView {
             <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
             <WorkspaceView chain=chain.clone()/>
             <Results chain=chain.clone() t=t kinematics=kinematics/>
+            <Workbench chain=chain.clone()/>
             <SymbolicView chain=chain/>
         }
         .into_any(),

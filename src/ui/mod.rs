@@ -19,6 +19,7 @@
 //! - [`JointSliders`] (`joint_sliders.rs`): the joint coordinates set by hand;
 //! - [`Scene`] (`scene.rs`): the chain in 3D on a canvas, with orbit, zoom and standard
 //!   views (the camera is [`crate::scene`]);
+//! - [`Workbench`] (`workbench/`): the student's step-by-step exercise, checked per entry;
 //! - [`SymbolicView`] (`symbolic_view.rs`): every step multiplied out symbolically (Fig. 3);
 //! - [`Results`] (`results.rs`): everything at the current time;
 //! - [`JointValues`] (`joint_values.rs`): q, q̇, q̈ of each joint;
@@ -45,6 +46,7 @@ mod scene;
 mod symbolic_view;
 mod time_control;
 pub mod time_input;
+mod workbench;
 mod workspace;
 
 pub use app::{App, DEFAULT_MODEL};
@@ -62,4 +64,5 @@ pub use results::Results;
 pub use scene::{draw_scene, Scene, SCENE_SIZE};
 pub use symbolic_view::SymbolicView;
 pub use time_control::TimeControl;
+pub use workbench::{Workbench, STORAGE_KEY as WORKBENCH_STORAGE_KEY};
 pub use workspace::WorkspaceView;

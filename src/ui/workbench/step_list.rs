@@ -1,0 +1,65 @@
+//! The steps of the model in the paper's order, each with its status, and the progress.
+
+use leptos::prelude::*;
+
+use super::Bench;
+use crate::workbench::{Progress, StepStatus};
+
+/// The list of steps: click (or Enter on) one to work on it.
+#[component]
+pub(super) fn StepList(
+    /// The workbench's state.
+    bench: Bench,
+) -> impl IntoView {
+    let names: Vec<String> = bench
+        .exercise
+        .with_value(|ex| ex.steps().iter().map(|s| s.name.clone()).collect());
+    let status = move |name: &str| {
+        let model = bench.model.get_value();
+        bench.work.with(|w| {
+            bench
+                .checks
+                .with(|c| StepStatus::of(w.model(&model).and_then(|m| m.step(name)), c.get(name)))
+        })
+    };
+    let all = names.clone();
+    let progress = Memo::new(move |_| Progress::of(all.iter().map(|n| status(n))));
+    let items = names
+        .into_iter()
+        .map(|name| {
+            let go = name.clone();
+            let here = name.clone();
+            let shown = name.clone();
+            let s = Memo::new(move |_| status(&shown));
+            view! {
+                <li>
+                    <button
+                        type="button"
+                        class=move || format!("wb-step-link wb-status-{}", s.get().word().replace(' ', "-"))
+                        data-testid=format!("wb-go-{name}")
+                        data-status=move || s.get().word()
+                        aria-current=move || (bench.current.get() == here).then_some("step")
+                        on:click=move |_| bench.current.set(go.clone())
+                    >
+                        <span class="wb-icon" aria-hidden="true">{move || s.get().icon()}</span>
+                        " " {name.clone()}
+                        <span class="visually-hidden">{move || format!(", {}", s.get().word())}</span>
+                    </button>
+                </li>
+            }
+        })
+        .collect_view();
+    view! {
+        <nav class="wb-steps" aria-label="Steps">
+            <p class="wb-progress" data-testid="wb-progress" aria-live="polite">
+                {move || progress.get().to_string()}
+            </p>
+            <progress
+                max=move || progress.get().total
+                value=move || progress.get().correct
+                aria-hidden="true"
+            ></progress>
+            <ol>{items}</ol>
+        </nav>
+    }
+}

@@ -1,0 +1,242 @@
+//! One chain's exercise: its steps, the check of a step's cells and the solutions to
+//! reveal. A thin adapter over [`Checker`] and [`SymbolicSteps`]: the checker takes an
+//! [`Answer`], the page has a list of cell texts.
+
+use std::collections::BTreeMap;
+
+use super::work::ModelWork;
+use crate::kinematics::Chain;
+use crate::steps::{steps, Rendering, Shape, Shown, Step, SymbolicSteps};
+use crate::symbolic::check::{Answer, CheckError, Checker, CheckerOptions, StepCheck};
+use crate::symbolic::{Naming, SymbolicError};
+
+/// How many cells an answer of `shape` has: 16 for a 4×4 matrix, 4 for a vector.
+#[must_use]
+pub fn cell_count(shape: Shape) -> usize {
+    match shape {
+        Shape::Matrix => 16,
+        Shape::Vector => 4,
+    }
+}
+
+/// Which form a revealed solution is written in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SolutionForm {
+    /// Angle sums folded, common factors out: `l2*cos(q1+q2)`.
+    #[default]
+    Simplified,
+    /// The naive product as the paper writes it (Fig. 3); the simplified form where the
+    /// step has none (v_1M, a_1M).
+    Paper,
+}
+
+/// The steps of one chain, checked against its exact symbolic matrices.
+pub struct Exercise {
+    chain: Chain,
+    steps: Vec<Step>,
+    symbolic: SymbolicSteps,
+}
+
+impl Exercise {
+    /// The exercise of `chain`: multiplies it out symbolically once.
+    ///
+    /// # Errors
+    /// A [`SymbolicError`] when the chain is outside the exact class or too large.
+    pub fn new(chain: Chain) -> Result<Self, SymbolicError> {
+        let symbolic = SymbolicSteps::new(&chain)?;
+        Ok(Self {
+            steps: steps(&chain),
+            chain,
+            symbolic,
+        })
+    }
+
+    /// The chain.
+    #[must_use]
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// Every step, in the paper's order.
+    #[must_use]
+    pub fn steps(&self) -> &[Step] {
+        &self.steps
+    }
+
+    /// The step called `name`.
+    #[must_use]
+    pub fn step(&self, name: &str) -> Option<Step> {
+        self.steps.iter().find(|s| s.name == name).cloned()
+    }
+
+    fn naming(&self, labels: bool) -> Naming {
+        if labels {
+            Naming::labels(&self.chain)
+        } else {
+            Naming::names()
+        }
+    }
+
+    /// Checks the cells of `step` (row by row; missing cells are empty), written with
+    /// the joints' labels when `labels`.
+    ///
+    /// # Errors
+    /// A [`CheckError`] when the step is not this chain's (never for a student's text).
+    pub fn check(
+        &self,
+        step: &Step,
+        cells: &[String],
+        labels: bool,
+    ) -> Result<StepCheck, CheckError> {
+        let text = |i: usize| cells.get(i).cloned().unwrap_or_default();
+        let answer = match step.shape() {
+            Shape::Matrix => Answer::matrix(std::array::from_fn(|r| {
+                std::array::from_fn(|c| text(r * 4 + c))
+            })),
+            Shape::Vector => Answer::vector(std::array::from_fn(text)),
+        };
+        let options = CheckerOptions {
+            labels,
+            ..CheckerOptions::default()
+        };
+        Checker::new(&self.chain, self.symbolic.symbolic(), options).check(step, &answer)
+    }
+
+    /// The solution of `step`, one text per cell, in `form`, with the joints' labels
+    /// when `labels`. `None` if the step is not this chain's.
+    #[must_use]
+    pub fn solution(&self, step: &Step, form: SolutionForm, labels: bool) -> Option<Vec<String>> {
+        let rendering = match form {
+            SolutionForm::Simplified => Rendering::Simplified,
+            SolutionForm::Paper => Rendering::Expanded,
+        };
+        let shown = self.symbolic.show(step, rendering, &self.naming(labels))?;
+        // The MATLAB text is the matrix the page shows: read back into its entries.
+        let answer = Answer::from_text(&shown.matlab, step.shape()).ok()?;
+        Some(
+            answer
+                .entries()
+                .into_iter()
+                .map(|(_, t)| t.trim().to_string())
+                .collect(),
+        )
+    }
+
+    /// The checks of every step of `work` whose cells are all filled (as on opening the
+    /// page again, or after switching to or from labels), by step name.
+    #[must_use]
+    pub fn check_filled(
+        &self,
+        work: Option<&ModelWork>,
+        labels: bool,
+    ) -> BTreeMap<String, StepCheck> {
+        let mut out = BTreeMap::new();
+        let Some(work) = work else {
+            return out;
+        };
+        for step in &self.steps {
+            let Some(w) = work.step(&step.name) else {
+                continue;
+            };
+            let cells = w.texts(cell_count(step.shape()));
+            if cells.iter().any(|c| c.trim().is_empty()) {
+                continue;
+            }
+            if let Ok(check) = self.check(step, &cells, labels) {
+                out.insert(step.name.clone(), check);
+            }
+        }
+        out
+    }
+
+    /// `step` typeset (MathML, LaTeX, MATLAB), in the paper's form where it has one.
+    #[must_use]
+    pub fn show(&self, step: &Step, labels: bool) -> Option<Shown> {
+        self.symbolic
+            .show(step, Rendering::Expanded, &self.naming(labels))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::load_builtin;
+    use crate::symbolic::check::{Diagnosis, StepDiagnosis};
+
+    fn cells(texts: &[&str]) -> Vec<String> {
+        texts.iter().map(|t| (*t).to_string()).collect()
+    }
+
+    #[test]
+    fn every_revealed_solution_checks_correct() {
+        for model in crate::model::BUILTIN.iter().map(|b| b.name) {
+            let ex = Exercise::new(load_builtin(model).unwrap()).unwrap();
+            for step in ex.steps() {
+                for form in [SolutionForm::Simplified, SolutionForm::Paper] {
+                    for labels in [false, true] {
+                        let s = ex.solution(step, form, labels).unwrap();
+                        assert_eq!(s.len(), cell_count(step.shape()), "{model} {}", step.name);
+                        let check = ex.check(step, &s, labels).unwrap();
+                        assert!(
+                            check.is_correct(),
+                            "{model} {} {form:?} {labels}: {s:?}",
+                            step.name
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_paper_t13_with_labels_and_its_mistakes() {
+        let ex = Exercise::new(load_builtin("rr-paper").unwrap()).unwrap();
+        let t13 = ex.step("T_13").unwrap();
+        let paper = ex.solution(&t13, SolutionForm::Paper, true).unwrap();
+        assert_eq!(paper[0], "cos(q1)*cos(q2)-sin(q1)*sin(q2)");
+        let mut flipped = paper.clone();
+        flipped[4] = format!("-({})", flipped[4]);
+        let check = ex.check(&t13, &flipped, true).unwrap();
+        for (i, e) in check.entries.iter().enumerate() {
+            assert_eq!(e.verdict.is_correct(), i != 4, "entry {i}");
+        }
+        assert!(check.entries[4]
+            .verdict
+            .diagnoses()
+            .contains(&Diagnosis::SignReversed));
+        let reversed = cells(&[
+            "cos(q1+q2)",
+            "-sin(q1+q2)",
+            "0",
+            "l2*cos(q2)",
+            "sin(q1+q2)",
+            "cos(q1+q2)",
+            "0",
+            "l2*sin(q2)",
+            "0",
+            "0",
+            "1",
+            "0",
+            "0",
+            "0",
+            "0",
+            "1",
+        ]);
+        let check = ex.check(&t13, &reversed, true).unwrap();
+        assert!(check.diagnoses.contains(&StepDiagnosis::ReversedOrder {
+            product: "T_23·T_12".into()
+        }));
+        // Only fully typed steps are checked again.
+        let mut work = ModelWork::default();
+        for (i, t) in reversed.iter().enumerate() {
+            work.step_mut("T_13").set_cell(i, t.clone());
+        }
+        work.step_mut("T_12").set_cell(0, "cos(q1)");
+        let again = ex.check_filled(Some(&work), true);
+        assert_eq!(again.keys().collect::<Vec<_>>(), ["T_13"]);
+        assert!(ex.check_filled(None, true).is_empty());
+        // Missing cells are empty: unreadable, never a panic.
+        let check = ex.check(&t13, &[], false).unwrap();
+        assert_eq!(check.counts().unreadable, 16);
+    }
+}

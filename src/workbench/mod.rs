@@ -1,0 +1,46 @@
+//! The student's workbench: the steps of the matrix method done by hand, checked entry by
+//! entry, and the work kept between visits.
+//!
+//! Plain domain types, no UI: the page ([`crate::ui`]'s `Workbench`) is a thin layer over
+//! them and stores [`Work::to_json`] in the browser's `localStorage`.
+//!
+//! - [`work`]: what the student typed, per model and per step ([`Work`], [`ModelWork`],
+//!   [`StepWork`]), as versioned JSON;
+//! - [`exercise`]: one chain's steps, their checks and their solutions ([`Exercise`], a
+//!   thin adapter over [`Checker`](crate::symbolic::check::Checker) and
+//!   [`SymbolicSteps`](crate::steps::SymbolicSteps));
+//! - [`feedback`]: one sentence per checked entry ([`CellFeedback`]);
+//! - [`progress`]: how far the student is ([`Progress`], [`StepStatus`]);
+//! - [`navigation`]: which cell an arrow key moves to ([`Move`]);
+//! - [`paste`]: what pasting a whole matrix into a cell does ([`Paste`]).
+//!
+//! # Examples
+//! T_12 of the paper's R-R arm, eq. (4), typed with the joints' labels:
+//! ```
+//! use chainlab::workbench::{Exercise, StepWork};
+//! let chain = chainlab::model::load_builtin("rr-paper")?;
+//! let exercise = Exercise::new(chain)?;
+//! let step = exercise.step("T_12").ok_or("no T_12")?;
+//! let mut work = StepWork::default();
+//! let typed = ["cos(q1)", "-sin(q1)", "0", "0", "sin(q1)", "cos(q1)", "0", "0",
+//!              "0", "0", "1", "0", "0", "0", "0", "1"];
+//! for (i, text) in typed.into_iter().enumerate() {
+//!     work.set_cell(i, text);
+//! }
+//! assert!(exercise.check(&step, &work.cells, true)?.is_correct());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+pub mod exercise;
+pub mod feedback;
+pub mod navigation;
+pub mod paste;
+pub mod progress;
+pub mod work;
+
+pub use exercise::{cell_count, Exercise, SolutionForm};
+pub use feedback::{CellFeedback, Verdict};
+pub use navigation::{arrow_move, Direction, Move};
+pub use paste::Paste;
+pub use progress::{Progress, StepStatus};
+pub use work::{ModelWork, Restored, StepWork, Work, WorkError, WORK_FORMAT_VERSION};

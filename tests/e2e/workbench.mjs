@@ -1,0 +1,228 @@
+// End-to-end test of the student's workbench, in real (headless) Chromium.
+//
+//   trunk build --release && node tests/e2e/workbench.mjs dist
+//
+// A student works through the paper's R-R arm (rr-paper) by hand, eqs. (4)-(7): T_12,
+// the two matrices of T_23, T_23, T_13 (Fig. 3) and r_1M, TYPING every cell (Tab from
+// cell to cell, Enter on the last one checks the step) with the joints' labels q1, q2
+// as in the paper's MATLAB. Every step must be accepted (16 or 4 ✓), and each typed text
+// must read back exactly as typed (and text typed in the middle of a cell lands there:
+// the caret never jumps). One sign flipped in T_13 is diagnosed on that cell only. The
+// page is then RELOADED:
+// the texts, the checks and the progress are still there. Finally "Start over" (confirmed)
+// clears this model's work, and a reload shows it cleared. Any console error or page
+// error fails the test. Screenshots go to tests/e2e/artifacts/workbench-*.png.
+
+import { mkdir } from 'node:fs/promises';
+import path from 'node:path';
+
+import { check, distFromArgs, repo, run, serve, withBrowser } from './support.mjs';
+
+const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
+
+const ROT = (q) => [`cos(${q})`, `-sin(${q})`, '0', '0', `sin(${q})`, `cos(${q})`, '0', '0'];
+const LAST_ROWS = ['0', '0', '1', '0', '0', '0', '0', '1'];
+
+/** Eqs. (4)-(7), as the student types them (the paper's MATLAB names, Fig. 2a). */
+const STEPS = [
+  // eq. (4): T_12 = T_Z6(q1)
+  ['T_12', [...ROT('q1'), ...LAST_ROWS]],
+  // eq. (5): T_23 = T_Z6(q2)·T_Z1(l2), its two matrices and their product
+  ['T_23[1]', [...ROT('q2'), ...LAST_ROWS]],
+  ['T_23[2]', ['1', '0', '0', 'l2', '0', '1', '0', '0', ...LAST_ROWS]],
+  [
+    'T_23',
+    ['cos(q2)', '-sin(q2)', '0', 'cos(q2)*l2', 'sin(q2)', 'cos(q2)', '0', 'sin(q2)*l2', ...LAST_ROWS],
+  ],
+  // eq. (7) and Fig. 3: T_13 = T_12·T_23
+  [
+    'T_13',
+    [
+      'cos(q1)*cos(q2)-sin(q1)*sin(q2)',
+      '-cos(q1)*sin(q2)-sin(q1)*cos(q2)',
+      '0',
+      'cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2',
+      'sin(q1)*cos(q2)+cos(q1)*sin(q2)',
+      'cos(q1)*cos(q2)-sin(q1)*sin(q2)',
+      '0',
+      'sin(q1)*cos(q2)*l2+cos(q1)*sin(q2)*l2',
+      ...LAST_ROWS,
+    ],
+  ],
+  // eq. (7)/(8): r_1M = T_13·r_3M
+  [
+    'r_1M',
+    [
+      '(cos(q1)*cos(q2)-sin(q1)*sin(q2))*l3+cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2',
+      '(sin(q1)*cos(q2)+cos(q1)*sin(q2))*l3+sin(q1)*cos(q2)*l2+cos(q1)*sin(q2)*l2',
+      '0',
+      '1',
+    ],
+  ],
+];
+
+/** The aria-label of cell i of a step. */
+function cellLabel(step, count, i) {
+  return count === 16
+    ? `${step} row ${Math.floor(i / 4) + 1} column ${(i % 4) + 1}`
+    : `${step} row ${i + 1}`;
+}
+
+async function text(page, testid) {
+  return ((await page.getByTestId(testid).textContent()) || '').trim();
+}
+
+async function waitForText(page, testid, want, what) {
+  try {
+    await page.waitForFunction(
+      ([id, w]) => document.querySelector(`[data-testid="${id}"]`)?.textContent.trim().includes(w),
+      [testid, want],
+      { timeout: 10000 },
+    );
+  } catch {
+    check(false, `${what}: [data-testid=${testid}] shows "${await text(page, testid).catch(() => '?')}", not "${want}"`);
+  }
+}
+
+async function openStep(page, name) {
+  await page.getByTestId(`wb-go-${name}`).click();
+  await page.waitForFunction(
+    (n) => document.querySelector(`[data-testid="wb-go-${CSS.escape(n)}"]`)?.getAttribute('aria-current') === 'step',
+    name,
+    { timeout: 5000 },
+  );
+}
+
+async function assertCells(page, name, cells, what) {
+  for (let i = 0; i < cells.length; i++) {
+    const value = await page.getByLabel(cellLabel(name, cells.length, i), { exact: true }).inputValue();
+    check(value === cells[i], `${what}: ${name} cell ${i + 1} holds "${value}", not "${cells[i]}"`);
+  }
+}
+
+async function assertAccepted(page, name, count) {
+  await waitForText(page, 'wb-summary', `Correct: all ${count} entries`, `${name} is not accepted`);
+  for (let i = 0; i < count; i++) {
+    const mark = await text(page, `wb-mark-${i}`);
+    check(mark === '✓', `${name} cell ${i + 1} is marked "${mark}", not ✓`);
+  }
+  const status = await page.getByTestId(`wb-go-${name}`).getAttribute('data-status');
+  check(status === 'correct', `${name} is "${status}" in the list of steps, not "correct"`);
+  check((await page.getByTestId('wb-result').count()) === 1, `${name}: no symbolic result beside the grid`);
+}
+
+async function main() {
+  const dist = await distFromArgs('node tests/e2e/workbench.mjs <dist directory>');
+  await mkdir(artifacts, { recursive: true });
+  const { server, url } = await serve(dist);
+  try {
+    await withBrowser(async (context) => {
+      const page = context.pages()[0] || (await context.newPage());
+      const problems = [];
+      page.on('console', (msg) => {
+        if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+      });
+      page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+      page.on('response', (res) => {
+        if (res.status() >= 400) problems.push(`HTTP ${res.status()} for ${res.url()}`);
+      });
+      const noProblems = (when) => check(problems.length === 0, `${when}:\n  ${problems.join('\n  ')}`);
+
+      await page.goto(url, { waitUntil: 'load' });
+      await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+      await waitForText(page, 'wb-progress', '0 of 8 steps correct', 'a fresh page');
+      // The paper's MATLAB names.
+      await page.getByTestId('wb-labels').check();
+
+      // The caret never jumps: type "c(q1)", go back 4 characters, type "os" in the middle.
+      await openStep(page, 'T_12');
+      const firstCell = page.getByLabel('T_12 row 1 column 1', { exact: true });
+      await firstCell.click();
+      await page.keyboard.type('c(q1)');
+      for (let k = 0; k < 4; k++) await page.keyboard.press('ArrowLeft');
+      await page.keyboard.type('os');
+      const edited = await firstCell.inputValue();
+      check(edited === 'cos(q1)', `typing in the middle of a cell gives "${edited}", not "cos(q1)": the caret jumped`);
+      await firstCell.fill('');
+      console.log('typing in the middle of a cell: the caret stays where it is');
+
+      for (const [name, cells] of STEPS) {
+        await openStep(page, name);
+        await page.getByLabel(cellLabel(name, cells.length, 0), { exact: true }).click();
+        for (let i = 0; i < cells.length; i++) {
+          await page.keyboard.type(cells[i]);
+          await page.keyboard.press(i + 1 < cells.length ? 'Tab' : 'Enter');
+        }
+        await assertCells(page, name, cells, 'as typed');
+        await assertAccepted(page, name, cells.length);
+        console.log(`${name}: typed ${cells.length} cells, every one ✓`);
+      }
+      await waitForText(page, 'wb-progress', '6 of 8 steps correct', 'after eqs. (4)-(7)');
+      await page.getByTestId('wb-step').screenshot({ path: path.join(artifacts, 'workbench-1-r1m-accepted.png') });
+
+      // One sign flipped in T_13: the diagnosis is on that cell only, in one sentence.
+      const t13 = STEPS.find(([n]) => n === 'T_13')[1];
+      await openStep(page, 'T_13');
+      const cell = page.getByLabel('T_13 row 2 column 1', { exact: true });
+      await cell.fill('-sin(q1)*cos(q2)-cos(q1)*sin(q2)');
+      await cell.press('Enter');
+      await waitForText(page, 'wb-summary', '15 of 16 entries correct', 'T_13 with one sign flipped');
+      await waitForText(page, 'wb-message-4', 'The sign of this entry is reversed', 'the flipped cell');
+      const flippedMessage = await text(page, 'wb-message-4');
+      check((await text(page, 'wb-mark-4')) === '✗', 'the flipped cell is not marked ✗');
+      for (let i = 0; i < 16; i++) {
+        if (i === 4) continue;
+        check((await text(page, `wb-mark-${i}`)) === '✓', `T_13 cell ${i + 1} is not ✓ beside the flipped one`);
+      }
+      await page.getByTestId('wb-step').screenshot({ path: path.join(artifacts, 'workbench-0-sign-diagnosis.png') });
+      await cell.fill(t13[4]);
+      await cell.press('Enter');
+      await assertAccepted(page, 'T_13', 16);
+      await openStep(page, 'r_1M');
+      console.log(`T_13 with one sign flipped: "${flippedMessage}" on that cell only`);
+      await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'workbench-2-progress.png') });
+      const stored = await page.evaluate(() => localStorage.getItem('chainlab.workbench'));
+      check(stored && JSON.parse(stored).version === 1, `the stored work has no version 1: ${stored}`);
+      noProblems('while typing eqs. (4)-(7)');
+
+      // A reload loses nothing.
+      await page.reload({ waitUntil: 'load' });
+      await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+      await waitForText(page, 'wb-progress', '6 of 8 steps correct', 'after the reload');
+      check(await page.getByTestId('wb-labels').isChecked(), 'the labels option is lost on reload');
+      const [lastName, lastCells] = STEPS[STEPS.length - 1];
+      await assertCells(page, lastName, lastCells, 'after the reload (the step last worked on)');
+      await assertAccepted(page, lastName, lastCells.length);
+      for (const [name, cells] of STEPS) {
+        await openStep(page, name);
+        await assertCells(page, name, cells, 'after the reload');
+        await assertAccepted(page, name, cells.length);
+      }
+      console.log('reload: every typed cell and every ✓ is still there');
+      await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'workbench-3-after-reload.png') });
+
+      // Start over asks first, then clears this model's work, for good.
+      let asked = '';
+      page.once('dialog', (dialog) => {
+        asked = dialog.message();
+        dialog.accept();
+      });
+      await page.getByTestId('wb-start-over').click();
+      await waitForText(page, 'wb-progress', '0 of 8 steps correct', 'after Start over');
+      check(asked.startsWith('Start over'), `Start over did not ask first (asked "${asked}")`);
+      await page.reload({ waitUntil: 'load' });
+      await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+      await waitForText(page, 'wb-progress', '0 of 8 steps correct', 'a reload after Start over');
+      const first = await page.getByLabel('T_12 row 1 column 1', { exact: true }).inputValue();
+      check(first === '', `after Start over T_12 still holds "${first}"`);
+      console.log('start over: asked first, cleared, still cleared after a reload');
+
+      noProblems('during the test');
+      console.log('workbench e2e: all checks passed');
+    });
+  } finally {
+    server.close();
+  }
+}
+
+run(main, 'workbench e2e');
