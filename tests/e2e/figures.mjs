@@ -19,12 +19,10 @@
 // $CHAINLAB_TOOLS/node_modules (default: <repo>/.tools, see scripts/tools.sh).
 
 import { mkdir, readFile, stat } from 'node:fs/promises';
-import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { Failure, check, chromium, loadPlaywright, serve } from './support.mjs';
+import { Failure, check, serve, withBrowser } from './support.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -124,317 +122,299 @@ async function main() {
   });
   await mkdir(artifacts, { recursive: true });
 
-  const { chromium: pw } = loadPlaywright();
   const { server, url } = await serve(dist);
-  const userDataDir = mkdtempSync(path.join(tmpdir(), 'chainlab-e2e-'));
   const problems = [];
-  let context;
   try {
-    context = await pw.launchPersistentContext(userDataDir, {
-      executablePath: chromium,
-      headless: true,
-      acceptDownloads: true,
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-quic',
-        '--no-first-run',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-      ],
-      viewport: { width: 1280, height: 900 },
-    });
-    const page = context.pages()[0] || (await context.newPage());
-    page.on('console', (msg) => {
-      if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-    });
-    page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-    page.on('requestfailed', (req) => {
-      // Downloads of blob: and data: URLs are not page requests that can fail.
-      if (!/^(blob|data):/.test(req.url())) problems.push(`request failed: ${req.url()} (${req.failure()?.errorText})`);
-    });
-    page.on('response', (res) => {
-      if (res.status() >= 400) problems.push(`HTTP ${res.status()} for ${res.url()}`);
-    });
-    const noProblems = (when) => check(problems.length === 0, `${when}:\n  ${problems.join('\n  ')}`);
+    await withBrowser(async (context) => {
+      const page = context.pages()[0] || (await context.newPage());
+      page.on('console', (msg) => {
+        if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+      });
+      page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+      page.on('requestfailed', (req) => {
+        // Downloads of blob: and data: URLs are not page requests that can fail.
+        if (!/^(blob|data):/.test(req.url())) problems.push(`request failed: ${req.url()} (${req.failure()?.errorText})`);
+      });
+      page.on('response', (res) => {
+        if (res.status() >= 400) problems.push(`HTTP ${res.status()} for ${res.url()}`);
+      });
+      const noProblems = (when) => check(problems.length === 0, `${when}:\n  ${problems.join('\n  ')}`);
 
-    await page.goto(url, { waitUntil: 'load' });
-    const select = page.getByLabel('Model');
-    await select.waitFor({ timeout: 20000 });
-    const field = page.getByLabel('t [s]', { exact: true });
+      await page.goto(url, { waitUntil: 'load' });
+      const select = page.getByLabel('Model');
+      await select.waitFor({ timeout: 20000 });
+      const field = page.getByLabel('t [s]', { exact: true });
 
-    /** Sets t by typing and waits until the results show it. */
-    const setTime = async (t) => {
-      await field.fill(String(t));
+      /** Sets t by typing and waits until the results show it. */
+      const setTime = async (t) => {
+        await field.fill(String(t));
+        await page.waitForFunction(
+          (want) => Number(document.querySelector('[data-testid="results-t"]')?.textContent) === want,
+          t,
+          { timeout: 5000 },
+        );
+      };
+      const shownR = async () => {
+        const out = [];
+        for (let i = 0; i < 3; i++) out.push(Number((await page.getByTestId(`r_1M-${i}`).textContent()).trim()));
+        return out;
+      };
+      const checked = (figure) => page.getByTestId(`show-${figure}`).isChecked();
+
+      /** Every chart of `figure` shows its curve; screenshot of the canvas. */
+      const checkCurves = async (model, figure) => {
+        await layout(page, figure);
+        const charts = await readCharts(page, figure);
+        for (const c of charts) {
+          check(
+            c.curve >= MIN_CURVE_PIXELS,
+            `${model} ${figure} "${c.title}": only ${c.curve} pixels of the curve colour ${c.colour} in the plot area`,
+          );
+        }
+        await page.getByTestId(`canvas-${figure}`).screenshot({ path: path.join(artifacts, `figure-${model}-${figure}.png`) });
+        console.log(`${model} ${figure}: ${charts.map((c) => `"${c.title}" ${c.curve} px`).join(', ')}`);
+        return charts;
+      };
+
+      /** Each marker's red centre is where the shown values map in its chart. */
+      const checkMarkers = (model, charts, values) => {
+        charts.forEach((c, i) => {
+          if (!values[i]) return;
+          const [ex, ey] = mapped(c.chart, ...values[i]);
+          check(c.marker, `${model} "${c.title}": no red marker near ${c.chart.marker}`);
+          const off = Math.hypot(c.marker.x - ex, c.marker.y - ey);
+          check(
+            off <= MARKER_TOL,
+            `${model} "${c.title}": the marker is at (${c.marker.x.toFixed(1)}, ${c.marker.y.toFixed(1)}), ` +
+              `the shown values (${values[i].map((v) => v.toFixed(6))}) map to (${ex.toFixed(1)}, ${ey.toFixed(1)})`,
+          );
+        });
+      };
+
+      // ---- rr-paper: Fig. 4 by default ----
+      check((await select.inputValue()) === 'rr-paper', 'the default model is not rr-paper');
+      check(await checked('fig4'), 'Fig. 4 is not shown for rr-paper');
+      check(!(await checked('fig7')), 'Fig. 7 is shown for rr-paper');
+      check((await page.locator('canvas[id^=canvas-]:not(#canvas-workspace)').count()) === 1, 'more than one figure shown by default');
+      await checkCurves('rr-paper', 'fig4');
+
+      await setTime(10);
+      let r = await shownR();
+      rrPaper(10).forEach((v, i) => check(Math.abs(r[i] - v) <= TOL, `rr-paper r_1M[${i}] = ${r[i]}, eq. (8) gives ${v}`));
+      let charts = await readCharts(page, 'fig4');
+      checkMarkers('rr-paper', charts, [[r[0], r[1]], [10, r[0]], [10, r[1]]]);
+      console.log(`rr-paper t = 10: r_1M = [${r}], markers where they belong`);
+
+      // Exports.
+      const download = async (testid) => {
+        const [d] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }), page.getByTestId(testid).click()]);
+        const file = await d.path();
+        return { name: d.suggestedFilename(), body: await readFile(file) };
+      };
+      const svg = await download('svg-fig4');
+      check(svg.name === 'rr-paper-fig4.svg', `the SVG is saved as ${svg.name}`);
+      const parsed = await page.evaluate((text) => {
+        const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+        return {
+          root: doc.documentElement.nodeName,
+          error: doc.getElementsByTagName('parsererror').length,
+          lines: doc.querySelectorAll('path, polyline').length,
+          text: doc.documentElement.textContent,
+        };
+      }, svg.body.toString('utf8'));
+      check(parsed.root === 'svg' && parsed.error === 0, `the SVG does not parse: root ${parsed.root}, ${parsed.error} errors`);
+      check(parsed.lines >= 3, `the SVG has ${parsed.lines} paths/polylines`);
+      check(parsed.text.includes('Trajectory y1M = y1M(x1M)') && parsed.text.includes('t [s]'), 'the SVG lacks the titles or labels');
+      const png = await download('png-fig4');
+      check(png.name === 'rr-paper-fig4.png', `the PNG is saved as ${png.name}`);
+      check(png.body.subarray(1, 4).toString('latin1') === 'PNG', 'the PNG export is not a PNG');
+      const csv = await download('save-csv');
+      check(csv.name === 'rr-paper-trajectory.csv', `the CSV is saved as ${csv.name}`);
+      const rows = csv.body.toString('utf8').trimEnd().split('\n');
+      check(rows.length === 29002, `the CSV has ${rows.length} lines, not a header + 29,001 rows`);
+      check(rows[0].startsWith('t,'), `the CSV header is "${rows[0]}"`);
+      check(Number(rows[1].split(',')[0]) === 1 && Number(rows[29001].split(',')[0]) === 30, 'the CSV does not run from t = 1 to 30');
+      console.log(`exports: ${svg.name} (${parsed.lines} paths), ${png.name}, ${csv.name} (${rows.length - 1} rows)`);
+
+      // Every figure of rr-paper.
+      for (const f of FIGURES.filter((f) => f !== 'fig4')) await page.getByTestId(`show-${f}`).check();
+      for (const f of FIGURES) await checkCurves('rr-paper', f);
+
+      // ---- rtt-paper: Fig. 7 by default ----
+      await select.selectOption('rtt-paper');
+      await page.waitForFunction(
+        () => document.querySelector('[data-testid="model-title"]')?.textContent.includes('R-T-T'),
+        null,
+        { timeout: 5000 },
+      );
+      check(await checked('fig7'), 'Fig. 7 is not shown for rtt-paper');
+      check(!(await checked('fig4')), 'Fig. 4 is still shown for rtt-paper');
+      await setTime(10);
+      r = await shownR();
+      rttPaper(10).forEach((v, i) => check(Math.abs(r[i] - v) <= TOL, `rtt-paper r_1M[${i}] = ${r[i]}, eq. (17) gives ${v}`));
+      charts = await checkCurves('rtt-paper', 'fig7');
+      check(charts[0].kind === 'space' && charts[0].marker, 'the 3D trajectory has no marker');
+      checkMarkers('rtt-paper', charts, [null, [10, r[0]], [10, r[1]], [10, r[2]]]);
+      for (const f of FIGURES.filter((f) => f !== 'fig7')) await page.getByTestId(`show-${f}`).check();
+      for (const f of FIGURES) await checkCurves('rtt-paper', f);
+      charts = await readCharts(page, 'fig8');
+      checkMarkers('rtt-paper', charts, [[r[0], r[1]], [r[0], r[2]], [r[1], r[2]]]);
+      console.log(`rtt-paper t = 10: r_1M = [${r}], markers where they belong`);
+      for (const f of FIGURES.filter((f) => f !== 'fig7')) await page.getByTestId(`show-${f}`).uncheck();
+
+      // ---- The player: a second of play moves t, and everything follows ----
+      const play = page.getByTestId('play');
+      const isPlaying = async () => (await play.getAttribute('aria-pressed')) === 'true';
+      const markerBefore = (await layout(page, 'fig7')).charts[1].marker;
+      await play.click();
+      check(await isPlaying(), 'Play does not play');
+      await page.waitForTimeout(1000);
+      await play.click();
+      check(!(await isPlaying()), 'Pause does not pause');
+      const tPlayed = Number(await field.inputValue());
+      check(tPlayed > 10.2 && tPlayed < 30, `after a second of play t is ${tPlayed}, not past 10.2`);
       await page.waitForFunction(
         (want) => Number(document.querySelector('[data-testid="results-t"]')?.textContent) === want,
-        t,
+        tPlayed,
         { timeout: 5000 },
       );
-    };
-    const shownR = async () => {
-      const out = [];
-      for (let i = 0; i < 3; i++) out.push(Number((await page.getByTestId(`r_1M-${i}`).textContent()).trim()));
-      return out;
-    };
-    const checked = (figure) => page.getByTestId(`show-${figure}`).isChecked();
+      r = await shownR();
+      rttPaper(tPlayed).forEach((v, i) => check(Math.abs(r[i] - v) <= TOL, `after play: r_1M[${i}] = ${r[i]}, eq. (17) gives ${v}`));
+      charts = await readCharts(page, 'fig7');
+      check(JSON.stringify(charts[1].chart.marker) !== JSON.stringify(markerBefore), 'the marker did not move while playing');
+      checkMarkers('rtt-paper after play', charts, [null, [tPlayed, r[0]], [tPlayed, r[1]], [tPlayed, r[2]]]);
+      await page.waitForTimeout(300);
+      check(Number(await field.inputValue()) === tPlayed, 'the time moves while paused');
+      console.log(`player: a second of play took t from 10 to ${tPlayed}; r_1M and the markers follow`);
 
-    /** Every chart of `figure` shows its curve; screenshot of the canvas. */
-    const checkCurves = async (model, figure) => {
-      await layout(page, figure);
-      const charts = await readCharts(page, figure);
-      for (const c of charts) {
-        check(
-          c.curve >= MIN_CURVE_PIXELS,
-          `${model} ${figure} "${c.title}": only ${c.curve} pixels of the curve colour ${c.colour} in the plot area`,
-        );
-      }
-      await page.getByTestId(`canvas-${figure}`).screenshot({ path: path.join(artifacts, `figure-${model}-${figure}.png`) });
-      console.log(`${model} ${figure}: ${charts.map((c) => `"${c.title}" ${c.curve} px`).join(', ')}`);
-      return charts;
-    };
-
-    /** Each marker's red centre is where the shown values map in its chart. */
-    const checkMarkers = (model, charts, values) => {
-      charts.forEach((c, i) => {
-        if (!values[i]) return;
-        const [ex, ey] = mapped(c.chart, ...values[i]);
-        check(c.marker, `${model} "${c.title}": no red marker near ${c.chart.marker}`);
-        const off = Math.hypot(c.marker.x - ex, c.marker.y - ey);
-        check(
-          off <= MARKER_TOL,
-          `${model} "${c.title}": the marker is at (${c.marker.x.toFixed(1)}, ${c.marker.y.toFixed(1)}), ` +
-            `the shown values (${values[i].map((v) => v.toFixed(6))}) map to (${ex.toFixed(1)}, ${ey.toFixed(1)})`,
-        );
+      // A hidden tab stops the player.
+      await play.click();
+      await page.evaluate(() => {
+        Object.defineProperty(document, 'hidden', { value: true, configurable: true });
+        document.dispatchEvent(new Event('visibilitychange', { bubbles: true }));
       });
-    };
+      await page.waitForFunction(() => document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'false', null, {
+        timeout: 5000,
+      });
+      await page.evaluate(() => delete document.hidden);
+      console.log('player: hiding the tab pauses it');
 
-    // ---- rr-paper: Fig. 4 by default ----
-    check((await select.inputValue()) === 'rr-paper', 'the default model is not rr-paper');
-    check(await checked('fig4'), 'Fig. 4 is not shown for rr-paper');
-    check(!(await checked('fig7')), 'Fig. 7 is shown for rr-paper');
-    check((await page.locator('canvas[id^=canvas-]:not(#canvas-workspace)').count()) === 1, 'more than one figure shown by default');
-    await checkCurves('rr-paper', 'fig4');
-
-    await setTime(10);
-    let r = await shownR();
-    rrPaper(10).forEach((v, i) => check(Math.abs(r[i] - v) <= TOL, `rr-paper r_1M[${i}] = ${r[i]}, eq. (8) gives ${v}`));
-    let charts = await readCharts(page, 'fig4');
-    checkMarkers('rr-paper', charts, [[r[0], r[1]], [10, r[0]], [10, r[1]]]);
-    console.log(`rr-paper t = 10: r_1M = [${r}], markers where they belong`);
-
-    // Exports.
-    const download = async (testid) => {
-      const [d] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }), page.getByTestId(testid).click()]);
-      const file = await d.path();
-      return { name: d.suggestedFilename(), body: await readFile(file) };
-    };
-    const svg = await download('svg-fig4');
-    check(svg.name === 'rr-paper-fig4.svg', `the SVG is saved as ${svg.name}`);
-    const parsed = await page.evaluate((text) => {
-      const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
-      return {
-        root: doc.documentElement.nodeName,
-        error: doc.getElementsByTagName('parsererror').length,
-        lines: doc.querySelectorAll('path, polyline').length,
-        text: doc.documentElement.textContent,
-      };
-    }, svg.body.toString('utf8'));
-    check(parsed.root === 'svg' && parsed.error === 0, `the SVG does not parse: root ${parsed.root}, ${parsed.error} errors`);
-    check(parsed.lines >= 3, `the SVG has ${parsed.lines} paths/polylines`);
-    check(parsed.text.includes('Trajectory y1M = y1M(x1M)') && parsed.text.includes('t [s]'), 'the SVG lacks the titles or labels');
-    const png = await download('png-fig4');
-    check(png.name === 'rr-paper-fig4.png', `the PNG is saved as ${png.name}`);
-    check(png.body.subarray(1, 4).toString('latin1') === 'PNG', 'the PNG export is not a PNG');
-    const csv = await download('save-csv');
-    check(csv.name === 'rr-paper-trajectory.csv', `the CSV is saved as ${csv.name}`);
-    const rows = csv.body.toString('utf8').trimEnd().split('\n');
-    check(rows.length === 29002, `the CSV has ${rows.length} lines, not a header + 29,001 rows`);
-    check(rows[0].startsWith('t,'), `the CSV header is "${rows[0]}"`);
-    check(Number(rows[1].split(',')[0]) === 1 && Number(rows[29001].split(',')[0]) === 30, 'the CSV does not run from t = 1 to 30');
-    console.log(`exports: ${svg.name} (${parsed.lines} paths), ${png.name}, ${csv.name} (${rows.length - 1} rows)`);
-
-    // Every figure of rr-paper.
-    for (const f of FIGURES.filter((f) => f !== 'fig4')) await page.getByTestId(`show-${f}`).check();
-    for (const f of FIGURES) await checkCurves('rr-paper', f);
-
-    // ---- rtt-paper: Fig. 7 by default ----
-    await select.selectOption('rtt-paper');
-    await page.waitForFunction(
-      () => document.querySelector('[data-testid="model-title"]')?.textContent.includes('R-T-T'),
-      null,
-      { timeout: 5000 },
-    );
-    check(await checked('fig7'), 'Fig. 7 is not shown for rtt-paper');
-    check(!(await checked('fig4')), 'Fig. 4 is still shown for rtt-paper');
-    await setTime(10);
-    r = await shownR();
-    rttPaper(10).forEach((v, i) => check(Math.abs(r[i] - v) <= TOL, `rtt-paper r_1M[${i}] = ${r[i]}, eq. (17) gives ${v}`));
-    charts = await checkCurves('rtt-paper', 'fig7');
-    check(charts[0].kind === 'space' && charts[0].marker, 'the 3D trajectory has no marker');
-    checkMarkers('rtt-paper', charts, [null, [10, r[0]], [10, r[1]], [10, r[2]]]);
-    for (const f of FIGURES.filter((f) => f !== 'fig7')) await page.getByTestId(`show-${f}`).check();
-    for (const f of FIGURES) await checkCurves('rtt-paper', f);
-    charts = await readCharts(page, 'fig8');
-    checkMarkers('rtt-paper', charts, [[r[0], r[1]], [r[0], r[2]], [r[1], r[2]]]);
-    console.log(`rtt-paper t = 10: r_1M = [${r}], markers where they belong`);
-    for (const f of FIGURES.filter((f) => f !== 'fig7')) await page.getByTestId(`show-${f}`).uncheck();
-
-    // ---- The player: a second of play moves t, and everything follows ----
-    const play = page.getByTestId('play');
-    const isPlaying = async () => (await play.getAttribute('aria-pressed')) === 'true';
-    const markerBefore = (await layout(page, 'fig7')).charts[1].marker;
-    await play.click();
-    check(await isPlaying(), 'Play does not play');
-    await page.waitForTimeout(1000);
-    await play.click();
-    check(!(await isPlaying()), 'Pause does not pause');
-    const tPlayed = Number(await field.inputValue());
-    check(tPlayed > 10.2 && tPlayed < 30, `after a second of play t is ${tPlayed}, not past 10.2`);
-    await page.waitForFunction(
-      (want) => Number(document.querySelector('[data-testid="results-t"]')?.textContent) === want,
-      tPlayed,
-      { timeout: 5000 },
-    );
-    r = await shownR();
-    rttPaper(tPlayed).forEach((v, i) => check(Math.abs(r[i] - v) <= TOL, `after play: r_1M[${i}] = ${r[i]}, eq. (17) gives ${v}`));
-    charts = await readCharts(page, 'fig7');
-    check(JSON.stringify(charts[1].chart.marker) !== JSON.stringify(markerBefore), 'the marker did not move while playing');
-    checkMarkers('rtt-paper after play', charts, [null, [tPlayed, r[0]], [tPlayed, r[1]], [tPlayed, r[2]]]);
-    await page.waitForTimeout(300);
-    check(Number(await field.inputValue()) === tPlayed, 'the time moves while paused');
-    console.log(`player: a second of play took t from 10 to ${tPlayed}; r_1M and the markers follow`);
-
-    // A hidden tab stops the player.
-    await play.click();
-    await page.evaluate(() => {
-      Object.defineProperty(document, 'hidden', { value: true, configurable: true });
-      document.dispatchEvent(new Event('visibilitychange', { bubbles: true }));
-    });
-    await page.waitForFunction(() => document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'false', null, {
-      timeout: 5000,
-    });
-    await page.evaluate(() => delete document.hidden);
-    console.log('player: hiding the tab pauses it');
-
-    // ---- The 3D view ----
-    const scene = page.getByTestId('scene');
-    const sceneState = async () => JSON.parse(await scene.getAttribute('data-scene'));
-    const colours = async () =>
-      page.evaluate(() => {
-        const c = document.querySelector('#scene');
-        const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-        const near = (i, [r, g, b]) => Math.hypot(d[i] - r, d[i + 1] - g, d[i + 2] - b) <= 40;
-        const counts = { x: 0, y: 0, z: 0, link: 0, trace: 0 };
-        for (let i = 0; i < d.length; i += 4) {
-          if (near(i, [214, 39, 40])) counts.x++;
-          else if (near(i, [44, 160, 44])) counts.y++;
-          else if (near(i, [31, 95, 214])) counts.z++;
-          else if (near(i, [31, 78, 121])) counts.link++;
-          else if (near(i, [255, 127, 14])) counts.trace++;
+      // ---- The 3D view ----
+      const scene = page.getByTestId('scene');
+      const sceneState = async () => JSON.parse(await scene.getAttribute('data-scene'));
+      const colours = async () =>
+        page.evaluate(() => {
+          const c = document.querySelector('#scene');
+          const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+          const near = (i, [r, g, b]) => Math.hypot(d[i] - r, d[i + 1] - g, d[i + 2] - b) <= 40;
+          const counts = { x: 0, y: 0, z: 0, link: 0, trace: 0 };
+          for (let i = 0; i < d.length; i += 4) {
+            if (near(i, [214, 39, 40])) counts.x++;
+            else if (near(i, [44, 160, 44])) counts.y++;
+            else if (near(i, [31, 95, 214])) counts.z++;
+            else if (near(i, [31, 78, 121])) counts.link++;
+            else if (near(i, [255, 127, 14])) counts.trace++;
+          }
+          return counts;
+        });
+      await setTime(10);
+      r = await shownR();
+      for (const view of ['3d', 'top', 'front', 'side']) {
+        await page.getByTestId(`view-${view}`).click();
+        const state = await sceneState();
+        const counts = await colours();
+        for (const [what, n] of Object.entries(counts)) {
+          check(n >= 20, `3D view ${view}: only ${n} pixels of ${what}`);
         }
-        return counts;
-      });
-    await setTime(10);
-    r = await shownR();
-    for (const view of ['3d', 'top', 'front', 'side']) {
-      await page.getByTestId(`view-${view}`).click();
-      const state = await sceneState();
-      const counts = await colours();
-      for (const [what, n] of Object.entries(counts)) {
-        check(n >= 20, `3D view ${view}: only ${n} pixels of ${what}`);
+        const [mx, my] = state.m;
+        const [ox, oy] = state.origins[0];
+        const [a, b] = { '3d': [null, null], top: [r[0], r[1]], front: [r[0], r[2]], side: [r[1], r[2]] }[view];
+        if (a !== null) {
+          const scale = Math.hypot(mx - ox, my - oy) / Math.hypot(a, b);
+          check(
+            Math.abs(mx - ox - scale * a) < 1 && Math.abs(my - oy + scale * b) < 1,
+            `${view} view: M is drawn at (${mx - ox}, ${my - oy}) from the base; r_1M shows (${a}, ${b})`,
+          );
+        }
+        await scene.screenshot({ path: path.join(artifacts, `scene-rtt-paper-${view}.png`) });
+        console.log(`3D view ${view}: ${JSON.stringify(counts)}`);
       }
-      const [mx, my] = state.m;
-      const [ox, oy] = state.origins[0];
-      const [a, b] = { '3d': [null, null], top: [r[0], r[1]], front: [r[0], r[2]], side: [r[1], r[2]] }[view];
-      if (a !== null) {
-        const scale = Math.hypot(mx - ox, my - oy) / Math.hypot(a, b);
+      // Dragging turns the view.
+      await page.getByTestId('view-reset').click();
+      const before = (await sceneState()).view;
+      const box = await scene.boundingBox();
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 + 30, { steps: 5 });
+      await page.mouse.up();
+      const after = (await sceneState()).view;
+      check(after[0] !== before[0] && after[1] !== before[1], `dragging did not turn the view: ${before} → ${after}`);
+      await scene.screenshot({ path: path.join(artifacts, 'scene-rtt-paper-dragged.png') });
+      console.log(`3D view: dragging turned (yaw, pitch) from (${before[0].toFixed(2)}, ${before[1].toFixed(2)}) to (${after[0].toFixed(2)}, ${after[1].toFixed(2)})`);
+      // Joints by hand: the pose follows the slider, the markers go.
+      await page.getByTestId('by-hand').check();
+      const mBefore = (await sceneState()).m;
+      await page.locator('#joint-0').fill('2');
+      // (a range input rounds to its step: within 0.02 of 2)
+      await page.waitForFunction(() => Math.abs(Number(document.querySelector('[data-testid="q-0"]')?.textContent) - 2) < 0.02, null, {
+        timeout: 5000,
+      });
+      const mAfter = (await sceneState()).m;
+      check(Math.hypot(mAfter[0] - mBefore[0], mAfter[1] - mBefore[1]) > 3, 'moving the φ12 slider did not move M in the 3D view');
+      r = await shownR();
+      const value = async (i) => Number((await page.getByTestId(`joint-value-${i}`).textContent()).trim());
+      // φ12 exactly as the slider holds it; ξ23 and η34 untouched: their values at t = 10.
+      const [phi, xi, eta] = [Number(await page.locator('#joint-0').inputValue()), await value(1), await value(2)];
+      check(xi === 1 && eta === 1, `the untouched joints show ${xi}, ${eta}, not their values at t = 10`);
+      const expected = [(0.5 + eta) * Math.cos(phi), (0.5 + eta) * Math.sin(phi), 0.3 + xi];
+      expected.forEach((v, i) => check(Math.abs(r[i] - v) <= TOL, `by hand: r_1M[${i}] = ${r[i]}, eq. (17) gives ${v}`));
+      check((await layout(page, 'fig7')).charts.every((c) => c.marker === null), 'markers are shown for a pose set by hand');
+      await scene.screenshot({ path: path.join(artifacts, 'scene-rtt-paper-by-hand.png') });
+      console.log(`joints by hand: φ12 = ${phi}, ξ23 = ${xi}, η34 = ${eta} put M at r_1M = [${r}] (eq. 17)`);
+      await page.getByTestId('by-hand').uncheck();
+      await page.screenshot({ path: path.join(artifacts, 'figures-page.png'), fullPage: true });
+
+      // ---- The time grid: an invalid grid keeps the text and says why, beside the field ----
+      const summaryBefore = await page.getByTestId('trajectory-summary').textContent();
+      const dtField = page.locator('#grid-dt');
+      for (const [text, message] of [
+        ['0', 'the time step dt must be positive'],
+        ['0.000000001', 'at most 10000000 are allowed'],
+      ]) {
+        await dtField.fill(text);
+        await page.waitForFunction(
+          (want) => document.querySelector('[data-testid="grid-dt-message"]')?.textContent.includes(want),
+          message,
+          { timeout: 5000 },
+        );
+        check((await dtField.inputValue()) === text, `the grid field dt does not keep "${text}"`);
         check(
-          Math.abs(mx - ox - scale * a) < 1 && Math.abs(my - oy + scale * b) < 1,
-          `${view} view: M is drawn at (${mx - ox}, ${my - oy}) from the base; r_1M shows (${a}, ${b})`,
+          (await page.getByTestId('trajectory-summary').textContent()) === summaryBefore,
+          `an invalid grid (dt = ${text}) changed the trajectory`,
         );
       }
-      await scene.screenshot({ path: path.join(artifacts, `scene-rtt-paper-${view}.png`) });
-      console.log(`3D view ${view}: ${JSON.stringify(counts)}`);
-    }
-    // Dragging turns the view.
-    await page.getByTestId('view-reset').click();
-    const before = (await sceneState()).view;
-    const box = await scene.boundingBox();
-    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-    await page.mouse.down();
-    await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 + 30, { steps: 5 });
-    await page.mouse.up();
-    const after = (await sceneState()).view;
-    check(after[0] !== before[0] && after[1] !== before[1], `dragging did not turn the view: ${before} → ${after}`);
-    await scene.screenshot({ path: path.join(artifacts, 'scene-rtt-paper-dragged.png') });
-    console.log(`3D view: dragging turned (yaw, pitch) from (${before[0].toFixed(2)}, ${before[1].toFixed(2)}) to (${after[0].toFixed(2)}, ${after[1].toFixed(2)})`);
-    // Joints by hand: the pose follows the slider, the markers go.
-    await page.getByTestId('by-hand').check();
-    const mBefore = (await sceneState()).m;
-    await page.locator('#joint-0').fill('2');
-    // (a range input rounds to its step: within 0.02 of 2)
-    await page.waitForFunction(() => Math.abs(Number(document.querySelector('[data-testid="q-0"]')?.textContent) - 2) < 0.02, null, {
-      timeout: 5000,
-    });
-    const mAfter = (await sceneState()).m;
-    check(Math.hypot(mAfter[0] - mBefore[0], mAfter[1] - mBefore[1]) > 3, 'moving the φ12 slider did not move M in the 3D view');
-    r = await shownR();
-    const value = async (i) => Number((await page.getByTestId(`joint-value-${i}`).textContent()).trim());
-    // φ12 exactly as the slider holds it; ξ23 and η34 untouched: their values at t = 10.
-    const [phi, xi, eta] = [Number(await page.locator('#joint-0').inputValue()), await value(1), await value(2)];
-    check(xi === 1 && eta === 1, `the untouched joints show ${xi}, ${eta}, not their values at t = 10`);
-    const expected = [(0.5 + eta) * Math.cos(phi), (0.5 + eta) * Math.sin(phi), 0.3 + xi];
-    expected.forEach((v, i) => check(Math.abs(r[i] - v) <= TOL, `by hand: r_1M[${i}] = ${r[i]}, eq. (17) gives ${v}`));
-    check((await layout(page, 'fig7')).charts.every((c) => c.marker === null), 'markers are shown for a pose set by hand');
-    await scene.screenshot({ path: path.join(artifacts, 'scene-rtt-paper-by-hand.png') });
-    console.log(`joints by hand: φ12 = ${phi}, ξ23 = ${xi}, η34 = ${eta} put M at r_1M = [${r}] (eq. 17)`);
-    await page.getByTestId('by-hand').uncheck();
-    await page.screenshot({ path: path.join(artifacts, 'figures-page.png'), fullPage: true });
+      await page.getByTestId('grid-reset').click();
+      console.log('time grid: dt = 0 and a grid of 10^9 samples are refused beside the field; the figures keep their trajectory');
 
-    // ---- The time grid: an invalid grid keeps the text and says why, beside the field ----
-    const summaryBefore = await page.getByTestId('trajectory-summary').textContent();
-    const dtField = page.locator('#grid-dt');
-    for (const [text, message] of [
-      ['0', 'the time step dt must be positive'],
-      ['0.000000001', 'at most 10000000 are allowed'],
-    ]) {
-      await dtField.fill(text);
+      // ---- The workspace (the paper's "effector handling space") ----
+      await page.getByTestId('workspace-compute').click();
       await page.waitForFunction(
-        (want) => document.querySelector('[data-testid="grid-dt-message"]')?.textContent.includes(want),
-        message,
-        { timeout: 5000 },
+        () => document.querySelector('[data-testid="workspace-status"]')?.textContent.startsWith('Done'),
+        null,
+        { timeout: 60000 },
       );
-      check((await dtField.inputValue()) === text, `the grid field dt does not keep "${text}"`);
-      check(
-        (await page.getByTestId('trajectory-summary').textContent()) === summaryBefore,
-        `an invalid grid (dt = ${text}) changed the trajectory`,
-      );
-    }
-    await page.getByTestId('grid-reset').click();
-    console.log('time grid: dt = 0 and a grid of 10^9 samples are refused beside the field; the figures keep their trajectory');
+      const workspace = await checkCurves('rtt-paper', 'workspace');
+      check(workspace.length === 4 && workspace[0].kind === 'space', 'the workspace figure does not have its 3D chart and 3 projections');
+      const wsPng = await download('png-workspace');
+      check(wsPng.name === 'rtt-paper-workspace.png' && wsPng.body.subarray(1, 4).toString('latin1') === 'PNG', 'the workspace PNG export');
+      const wsSvg = await download('svg-workspace');
+      check(wsSvg.body.toString('utf8').includes('Workspace of point M'), 'the workspace SVG export lacks its title');
 
-    // ---- The workspace (the paper's "effector handling space") ----
-    await page.getByTestId('workspace-compute').click();
-    await page.waitForFunction(
-      () => document.querySelector('[data-testid="workspace-status"]')?.textContent.startsWith('Done'),
-      null,
-      { timeout: 60000 },
-    );
-    const workspace = await checkCurves('rtt-paper', 'workspace');
-    check(workspace.length === 4 && workspace[0].kind === 'space', 'the workspace figure does not have its 3D chart and 3 projections');
-    const wsPng = await download('png-workspace');
-    check(wsPng.name === 'rtt-paper-workspace.png' && wsPng.body.subarray(1, 4).toString('latin1') === 'PNG', 'the workspace PNG export');
-    const wsSvg = await download('svg-workspace');
-    check(wsSvg.body.toString('utf8').includes('Workspace of point M'), 'the workspace SVG export lacks its title');
-
-    noProblems('during the test');
-    console.log('e2e figures: all checks passed');
+      noProblems('during the test');
+      console.log('e2e figures: all checks passed');
+    }, { launch: { acceptDownloads: true } });
   } finally {
-    if (context) await context.close().catch(() => {});
     server.close();
-    rmSync(userDataDir, { recursive: true, force: true });
   }
 }
 

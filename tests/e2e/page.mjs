@@ -10,12 +10,10 @@
 // $CHAINLAB_TOOLS/node_modules (default: <repo>/.tools, see scripts/tools.sh).
 
 import { mkdir, stat } from 'node:fs/promises';
-import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { Failure, check, chromium, loadPlaywright, serve } from './support.mjs';
+import { Failure, check, serve, withBrowser } from './support.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -61,125 +59,108 @@ async function main() {
   });
   await mkdir(artifacts, { recursive: true });
 
-  const { chromium: pw } = loadPlaywright();
   const { server, url } = await serve(dist);
-  const userDataDir = mkdtempSync(path.join(tmpdir(), 'chainlab-e2e-'));
   const problems = [];
-  let context;
   try {
-    context = await pw.launchPersistentContext(userDataDir, {
-      executablePath: chromium,
-      headless: true,
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-quic',
-        '--no-first-run',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-      ],
-      viewport: { width: 1280, height: 900 },
-    });
-    const page = context.pages()[0] || (await context.newPage());
-    page.on('console', (msg) => {
-      if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-    });
-    page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-    page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} (${req.failure()?.errorText})`));
-    page.on('response', (res) => {
-      if (res.status() >= 400) problems.push(`HTTP ${res.status()} for ${res.url()}`);
-    });
-    const noProblems = (when) => check(problems.length === 0, `${when}:\n  ${problems.join('\n  ')}`);
+    await withBrowser(async (context) => {
+      const page = context.pages()[0] || (await context.newPage());
+      page.on('console', (msg) => {
+        if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+      });
+      page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+      page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} (${req.failure()?.errorText})`));
+      page.on('response', (res) => {
+        if (res.status() >= 400) problems.push(`HTTP ${res.status()} for ${res.url()}`);
+      });
+      const noProblems = (when) => check(problems.length === 0, `${when}:\n  ${problems.join('\n  ')}`);
 
-    await page.goto(url, { waitUntil: 'load' });
-    check((await page.title()) === 'Chainlab', `the title is "${await page.title()}", not "Chainlab"`);
-    const select = page.getByLabel('Model');
-    await select.waitFor({ timeout: 20000 });
-    check((await select.inputValue()) === 'rr-paper', 'the default model is not rr-paper');
-    await page.screenshot({ path: path.join(artifacts, '01-default.png'), fullPage: true });
-    noProblems('after loading the page');
+      await page.goto(url, { waitUntil: 'load' });
+      check((await page.title()) === 'Chainlab', `the title is "${await page.title()}", not "Chainlab"`);
+      const select = page.getByLabel('Model');
+      await select.waitFor({ timeout: 20000 });
+      check((await select.inputValue()) === 'rr-paper', 'the default model is not rr-paper');
+      await page.screenshot({ path: path.join(artifacts, '01-default.png'), fullPage: true });
+      noProblems('after loading the page');
 
-    await select.selectOption('rtt-paper');
-    const title = page.getByTestId('model-title');
-    await page.waitForFunction(
-      () => document.querySelector('[data-testid="model-title"]')?.textContent.includes('R-T-T'),
-      null,
-      { timeout: 5000 },
-    );
-    console.log(`model: ${await title.textContent()}`);
-    for (const label of ['T_12', 'T_23', 'T_34', 'T_13', 'T_14']) {
-      check((await page.locator(`table.matrix caption`, { hasText: label }).count()) === 1, `no matrix captioned ${label}`);
-    }
-
-    const field = page.getByLabel('t [s]', { exact: true });
-    const slider = page.locator('#t-range');
-    const read = async (name) => {
-      const out = [];
-      for (let i = 0; i < 3; i++) {
-        const text = (await page.getByTestId(`${name}-${i}`).textContent()).trim();
-        check(/^-?\d+\.\d{6}$/.test(text), `${name}-${i} shows "${text}", not a number with ${DECIMALS} decimals`);
-        check(text !== '-0.000000', `${name}-${i} shows -0.000000`);
-        out.push(Number(text));
-      }
-      return out;
-    };
-    const compare = (name, shown, expected, t) => {
-      for (let i = 0; i < 3; i++) {
-        const err = Math.abs(shown[i] - expected[i]);
-        check(
-          err <= TOL,
-          `at t = ${t}: ${name}[${i}] shows ${shown[i]}, the paper's formula gives ${expected[i].toFixed(9)} (off by ${err.toExponential(2)})`,
-        );
-      }
-    };
-
-    for (const t of [2.5, 17]) {
-      await field.fill(String(t));
+      await select.selectOption('rtt-paper');
+      const title = page.getByTestId('model-title');
       await page.waitForFunction(
-        (want) => Number(document.querySelector('[data-testid="results-t"]')?.textContent) === want,
-        t,
+        () => document.querySelector('[data-testid="model-title"]')?.textContent.includes('R-T-T'),
+        null,
         { timeout: 5000 },
       );
-      check((await field.inputValue()) === String(t), `the field shows "${await field.inputValue()}" after typing ${t}`);
-      check(Number(await slider.inputValue()) === t, `the slider is at ${await slider.inputValue()}, not ${t}`);
-      check((await page.getByTestId('t-message').textContent()).trim() === '', 'a message is shown for a valid time');
-      const r = await read('r_1M');
-      const v = await read('v_1M');
-      compare('r_1M (eq. 17)', r, r1m(t), t);
-      compare('v_1M (eq. 18)', v, v1m(t), t);
-      console.log(`t = ${t}: r_1M = [${r.join(', ')}], v_1M = [${v.join(', ')}]: match eqs. (17), (18)`);
-      await page.screenshot({ path: path.join(artifacts, `02-rtt-t${t}.png`), fullPage: true });
-    }
+      console.log(`model: ${await title.textContent()}`);
+      for (const label of ['T_12', 'T_23', 'T_34', 'T_13', 'T_14']) {
+        check((await page.locator(`table.matrix caption`, { hasText: label }).count()) === 1, `no matrix captioned ${label}`);
+      }
 
-    // The slider drives the field.
-    await slider.fill('3');
-    await page.waitForFunction(() => document.querySelector('#t')?.value === '3', null, { timeout: 5000 });
-    compare('r_1M (eq. 17) after the slider', await read('r_1M'), r1m(3), 3);
+      const field = page.getByLabel('t [s]', { exact: true });
+      const slider = page.locator('#t-range');
+      const read = async (name) => {
+        const out = [];
+        for (let i = 0; i < 3; i++) {
+          const text = (await page.getByTestId(`${name}-${i}`).textContent()).trim();
+          check(/^-?\d+\.\d{6}$/.test(text), `${name}-${i} shows "${text}", not a number with ${DECIMALS} decimals`);
+          check(text !== '-0.000000', `${name}-${i} shows -0.000000`);
+          out.push(Number(text));
+        }
+        return out;
+      };
+      const compare = (name, shown, expected, t) => {
+        for (let i = 0; i < 3; i++) {
+          const err = Math.abs(shown[i] - expected[i]);
+          check(
+            err <= TOL,
+            `at t = ${t}: ${name}[${i}] shows ${shown[i]}, the paper's formula gives ${expected[i].toFixed(9)} (off by ${err.toExponential(2)})`,
+          );
+        }
+      };
 
-    // Invalid text: a message next to the field, the text kept, the last results kept.
-    await field.fill('abc');
-    const message = page.getByTestId('t-message');
-    await page.waitForFunction(
-      () => document.querySelector('[data-testid="t-message"]')?.textContent.trim().length > 0,
-      null,
-      { timeout: 5000 },
-    );
-    const messageText = (await message.textContent()).trim();
-    check(messageText.includes('abc') && messageText.includes('not a number'), `unexpected message: "${messageText}"`);
-    await page.waitForTimeout(200);
-    check((await field.inputValue()) === 'abc', `the field now shows "${await field.inputValue()}", not the typed "abc"`);
-    check((await field.getAttribute('aria-invalid')) === 'true', 'the field is not marked aria-invalid');
-    compare('r_1M (eq. 17) while the text is invalid', await read('r_1M'), r1m(3), 3);
-    console.log(`invalid time: message "${messageText}", text kept`);
-    await page.screenshot({ path: path.join(artifacts, '03-invalid-time.png'), fullPage: true });
+      for (const t of [2.5, 17]) {
+        await field.fill(String(t));
+        await page.waitForFunction(
+          (want) => Number(document.querySelector('[data-testid="results-t"]')?.textContent) === want,
+          t,
+          { timeout: 5000 },
+        );
+        check((await field.inputValue()) === String(t), `the field shows "${await field.inputValue()}" after typing ${t}`);
+        check(Number(await slider.inputValue()) === t, `the slider is at ${await slider.inputValue()}, not ${t}`);
+        check((await page.getByTestId('t-message').textContent()).trim() === '', 'a message is shown for a valid time');
+        const r = await read('r_1M');
+        const v = await read('v_1M');
+        compare('r_1M (eq. 17)', r, r1m(t), t);
+        compare('v_1M (eq. 18)', v, v1m(t), t);
+        console.log(`t = ${t}: r_1M = [${r.join(', ')}], v_1M = [${v.join(', ')}]: match eqs. (17), (18)`);
+        await page.screenshot({ path: path.join(artifacts, `02-rtt-t${t}.png`), fullPage: true });
+      }
 
-    noProblems('during the test');
-    console.log('e2e: all checks passed');
+      // The slider drives the field.
+      await slider.fill('3');
+      await page.waitForFunction(() => document.querySelector('#t')?.value === '3', null, { timeout: 5000 });
+      compare('r_1M (eq. 17) after the slider', await read('r_1M'), r1m(3), 3);
+
+      // Invalid text: a message next to the field, the text kept, the last results kept.
+      await field.fill('abc');
+      const message = page.getByTestId('t-message');
+      await page.waitForFunction(
+        () => document.querySelector('[data-testid="t-message"]')?.textContent.trim().length > 0,
+        null,
+        { timeout: 5000 },
+      );
+      const messageText = (await message.textContent()).trim();
+      check(messageText.includes('abc') && messageText.includes('not a number'), `unexpected message: "${messageText}"`);
+      await page.waitForTimeout(200);
+      check((await field.inputValue()) === 'abc', `the field now shows "${await field.inputValue()}", not the typed "abc"`);
+      check((await field.getAttribute('aria-invalid')) === 'true', 'the field is not marked aria-invalid');
+      compare('r_1M (eq. 17) while the text is invalid', await read('r_1M'), r1m(3), 3);
+      console.log(`invalid time: message "${messageText}", text kept`);
+      await page.screenshot({ path: path.join(artifacts, '03-invalid-time.png'), fullPage: true });
+
+      noProblems('during the test');
+      console.log('e2e: all checks passed');
+    });
   } finally {
-    if (context) await context.close().catch(() => {});
     server.close();
-    rmSync(userDataDir, { recursive: true, force: true });
   }
 }
 

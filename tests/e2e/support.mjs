@@ -92,7 +92,8 @@ export function loadPlaywright() {
 
 /**
  * Launches headless Chromium in a fresh profile and calls `body(context)`; closes the
- * browser and removes the profile afterwards, whatever happens.
+ * browser and removes the profile afterwards, whatever happens. `options.launch` adds
+ * Playwright launch options (e.g. `{ acceptDownloads: true }`).
  */
 export async function withBrowser(body, options = {}) {
   const { chromium: pw } = loadPlaywright();
@@ -103,6 +104,7 @@ export async function withBrowser(body, options = {}) {
       executablePath: chromium,
       headless: true,
       viewport: options.viewport || { width: 1280, height: 900 },
+      ...(options.launch || {}),
       args: [
         '--no-sandbox',
         '--disable-gpu',
