@@ -241,6 +241,8 @@ fn draw_time<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc(spec.x_label())
         .y_desc(spec.y_label())
+        // Major grid lines only, as MATLAB's `grid on` (and a tenth of the strokes).
+        .max_light_lines(1)
         .x_labels(7)
         .y_labels(6)
         .label_style(text_style(11))
@@ -316,6 +318,7 @@ fn draw_plane<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc(spec.x_label())
         .y_desc(spec.y_label())
+        .max_light_lines(1)
         .x_labels(6)
         .y_labels(6)
         .label_style(text_style(11))
