@@ -5,6 +5,7 @@
 pub mod bench;
 #[cfg(target_arch = "wasm32")]
 pub mod bench_page;
+pub mod exercise;
 pub mod expr;
 pub mod kinematics;
 pub mod model;

@@ -1,0 +1,721 @@
+//! Reading exercise files (TOML, `chainlab-exercise = 1`). Every error names the field,
+//! the line and the column; see `docs/exercise-format.md`.
+//!
+//! An exercise file may come from anyone (a share link, a download), so it is untrusted:
+//! its texts are kept as plain text, never interpreted, and every size is bounded.
+
+use std::ops::Range;
+
+use indexmap::IndexMap;
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::error::ExerciseError;
+use super::statement::{Language, Statement};
+use crate::kinematics::{Chain, ChainError, MotionLaw, Place, Unit};
+use crate::model::{builtin, builtin_names, line_column, load as load_chain};
+use crate::steps::{steps as chain_steps, Step};
+use crate::symbolic::check::CheckerOptions;
+
+/// The version of the exercise format this build reads (`chainlab-exercise = 1`).
+pub const EXERCISE_FORMAT_VERSION: i64 = 1;
+/// The largest exercise file, in bytes (256 KiB); also the most a share link may hold.
+pub const MAX_FILE_BYTES: usize = 256 * 1024;
+/// The longest title, in characters.
+pub const MAX_TITLE_CHARS: usize = 200;
+/// The longest statement, in characters (each language's text on its own).
+pub const MAX_STATEMENT_CHARS: usize = 20_000;
+/// The most steps an exercise may ask.
+pub const MAX_STEPS: usize = 200;
+/// The most hints in an exercise, all steps together.
+pub const MAX_HINTS: usize = 200;
+/// The longest hint, in characters.
+pub const MAX_HINT_CHARS: usize = 2_000;
+/// The most transforms T_i,i+1 in an exercise's chain (its steps grow with their square).
+pub const MAX_TRANSFORMS: usize = 50;
+/// The most elementary matrices in an exercise's chain, all transforms together.
+pub const MAX_OPERATIONS: usize = 400;
+
+/// Where an exercise's chain comes from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ChainSource {
+    /// A built-in model, `model = "rr-paper"`.
+    Builtin(String),
+    /// A complete chain file in the exercise, `chain = """ … """`.
+    Inline,
+}
+
+/// An exercise file, read and checked: the chain (with the exercise's overrides applied),
+/// the steps asked in order, the hints and what the checker accepts.
+#[derive(Debug, Clone)]
+pub struct ExerciseFile {
+    title: String,
+    statement: Statement,
+    source: ChainSource,
+    chain: Chain,
+    steps: Vec<Step>,
+    hints: IndexMap<String, Vec<String>>,
+    reveal: bool,
+    shorthand: bool,
+    labels: bool,
+}
+
+impl ExerciseFile {
+    /// The title.
+    #[must_use]
+    pub fn title(&self) -> &str {
+        &self.title
+    }
+
+    /// What the exercise asks, as plain text.
+    #[must_use]
+    pub fn statement(&self) -> &Statement {
+        &self.statement
+    }
+
+    /// Where the chain comes from.
+    #[must_use]
+    pub fn source(&self) -> &ChainSource {
+        &self.source
+    }
+
+    /// The chain, with the exercise's `[parameters]` and `[motion]` applied.
+    #[must_use]
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// The steps asked, in the order asked (every step of the chain, in the paper's
+    /// order, when the file has no `steps`).
+    #[must_use]
+    pub fn steps(&self) -> &[Step] {
+        &self.steps
+    }
+
+    /// The hints for the step called `step`, in order (none if it has no hints).
+    #[must_use]
+    pub fn hints(&self, step: &str) -> &[String] {
+        self.hints.get(step).map_or(&[], Vec::as_slice)
+    }
+
+    /// Every step's hints, by step name, in the file's order.
+    #[must_use]
+    pub fn all_hints(&self) -> &IndexMap<String, Vec<String>> {
+        &self.hints
+    }
+
+    /// Whether the student may have a step's solution revealed (`reveal`, default true).
+    #[must_use]
+    pub fn reveal(&self) -> bool {
+        self.reveal
+    }
+
+    /// Whether the textbook shorthand `c1`, `s12` is accepted (`shorthand`, default false).
+    #[must_use]
+    pub fn shorthand(&self) -> bool {
+        self.shorthand
+    }
+
+    /// Whether answers are written with the joints' labels `q1`, `q2` (`labels`,
+    /// default false; names stay accepted).
+    #[must_use]
+    pub fn labels(&self) -> bool {
+        self.labels
+    }
+
+    /// The checker's options for this exercise: its `labels` and `shorthand`, the
+    /// default numeric check.
+    #[must_use]
+    pub fn checker_options(&self) -> CheckerOptions {
+        CheckerOptions {
+            labels: self.labels,
+            shorthand: self.shorthand,
+            ..CheckerOptions::default()
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    #[serde(rename = "chainlab-exercise")]
+    version: Spanned<i64>,
+    title: Spanned<String>,
+    statement: Spanned<toml::Value>,
+    #[serde(default)]
+    model: Option<Spanned<String>>,
+    #[serde(default)]
+    chain: Option<Spanned<String>>,
+    #[serde(default)]
+    parameters: IndexMap<String, Spanned<ParameterValue>>,
+    #[serde(default)]
+    motion: IndexMap<String, Spanned<MotionEntry>>,
+    #[serde(default)]
+    steps: Option<Spanned<Vec<Spanned<String>>>>,
+    #[serde(default)]
+    hints: IndexMap<String, Spanned<Vec<Spanned<String>>>>,
+    #[serde(default)]
+    reveal: Option<bool>,
+    #[serde(default)]
+    shorthand: bool,
+    #[serde(default)]
+    labels: bool,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum ParameterValue {
+    Plain(f64),
+    WithUnit(ParameterWithUnit),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ParameterWithUnit {
+    value: f64,
+    #[serde(default)]
+    unit: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(tag = "law", rename_all = "lowercase", deny_unknown_fields)]
+enum MotionEntry {
+    Constant {
+        q0: f64,
+    },
+    Linear {
+        #[serde(default)]
+        q0: f64,
+        omega: f64,
+    },
+    Quadratic {
+        #[serde(default)]
+        q0: f64,
+        #[serde(default)]
+        omega: f64,
+        epsilon: f64,
+    },
+    Harmonic {
+        #[serde(default)]
+        centre: f64,
+        amplitude: f64,
+        frequency: f64,
+        #[serde(default)]
+        phase: f64,
+    },
+}
+
+impl MotionEntry {
+    /// The law in SI units, for a joint whose values are in `unit`; `None` if a number
+    /// is not finite.
+    fn to_law(&self, unit: Unit) -> Option<MotionLaw> {
+        let c = |x: f64| unit.to_si(x);
+        let law = match *self {
+            Self::Constant { q0 } => MotionLaw::Constant { q0: c(q0) },
+            Self::Linear { q0, omega } => MotionLaw::Linear {
+                q0: c(q0),
+                omega: c(omega),
+            },
+            Self::Quadratic { q0, omega, epsilon } => MotionLaw::Quadratic {
+                q0: c(q0),
+                omega: c(omega),
+                epsilon: c(epsilon),
+            },
+            Self::Harmonic {
+                centre,
+                amplitude,
+                frequency,
+                phase,
+            } => MotionLaw::Harmonic {
+                centre: c(centre),
+                amplitude: c(amplitude),
+                frequency,
+                phase,
+            },
+        };
+        let numbers = match law {
+            MotionLaw::Constant { q0 } => vec![q0],
+            MotionLaw::Linear { q0, omega } => vec![q0, omega],
+            MotionLaw::Quadratic { q0, omega, epsilon } => vec![q0, omega, epsilon],
+            MotionLaw::Harmonic {
+                centre,
+                amplitude,
+                frequency,
+                phase,
+            } => vec![centre, amplitude, frequency, phase],
+        };
+        numbers.iter().all(|x| x.is_finite()).then_some(law)
+    }
+}
+
+/// The exercise file's text, for placing errors.
+struct Source<'a> {
+    text: &'a str,
+}
+
+impl Source<'_> {
+    fn error(
+        &self,
+        span: Range<usize>,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) -> ExerciseError {
+        let (line, column) = line_column(self.text, span.start);
+        ExerciseError {
+            line,
+            column,
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+/// Checks that `text` is plain text of at most `max` characters: no control characters
+/// but line breaks and tabs, not empty.
+fn plain_text(
+    src: &Source<'_>,
+    span: Range<usize>,
+    field: &str,
+    text: &str,
+    what: &str,
+    max: usize,
+) -> Result<(), ExerciseError> {
+    let length = text.chars().count();
+    if length > max {
+        return Err(src.error(
+            span,
+            field,
+            format!("{what} is {length} characters long; at most {max} are allowed"),
+        ));
+    }
+    if text.trim().is_empty() {
+        return Err(src.error(span, field, format!("{what} is empty")));
+    }
+    if let Some(c) = text
+        .chars()
+        .find(|c| c.is_control() && !matches!(c, '\n' | '\r' | '\t'))
+    {
+        return Err(src.error(
+            span,
+            field,
+            format!(
+                "{what} contains the control character U+{:04X}; it must be plain text",
+                u32::from(c)
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn names(list: &[String]) -> String {
+    if list.is_empty() {
+        "none".into()
+    } else {
+        list.join(", ")
+    }
+}
+
+/// Reads and checks an exercise file.
+///
+/// # Errors
+/// An [`ExerciseError`] with the line, column and field of the first problem. An error
+/// inside an inline `chain = """ … """` is placed on the exercise file's line.
+///
+/// # Examples
+/// ```
+/// let text = "chainlab-exercise = 1\ntitle = \"R-R\"\nstatement = \"Find r_1M.\"\nmodel = \"rr-paper\"\nsteps = [\"T_12\", \"r_1M\"]\n";
+/// let exercise = chainlab::exercise::load(text)?;
+/// assert_eq!(exercise.steps().len(), 2);
+/// let err = chainlab::exercise::load(&text.replace("r_1M\"]", "r_9M\"]")).unwrap_err();
+/// assert_eq!((err.line, err.field.as_str()), (5, "steps[1]"));
+/// # Ok::<(), chainlab::exercise::ExerciseError>(())
+/// ```
+pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
+    if text.len() > MAX_FILE_BYTES {
+        return Err(ExerciseError::whole_file(format!(
+            "the exercise file is {} bytes; at most {MAX_FILE_BYTES} bytes (256 KiB) are allowed",
+            text.len()
+        )));
+    }
+    let src = Source { text };
+    let file: File = toml::from_str(text).map_err(|e| {
+        let span = e.span().unwrap_or(0..0);
+        src.error(span, "", e.message().trim().to_string())
+    })?;
+    if *file.version.get_ref() != EXERCISE_FORMAT_VERSION {
+        return Err(src.error(
+            file.version.span(),
+            "chainlab-exercise",
+            format!(
+                "this exercise is format version {}, this Chainlab reads version {EXERCISE_FORMAT_VERSION}",
+                file.version.get_ref()
+            ),
+        ));
+    }
+    plain_text(
+        &src,
+        file.title.span(),
+        "title",
+        file.title.get_ref(),
+        "the title",
+        MAX_TITLE_CHARS,
+    )?;
+    let statement = statement(&src, &file.statement)?;
+    let (source, chain, chain_span, chain_field) = chain(&src, &file)?;
+    let transforms = chain.transforms().len();
+    let operations: usize = chain.transforms().iter().map(|t| t.operations.len()).sum();
+    if transforms > MAX_TRANSFORMS || operations > MAX_OPERATIONS {
+        return Err(src.error(
+            chain_span,
+            chain_field,
+            format!(
+                "the chain has {transforms} transforms of {operations} elementary matrices; an exercise's chain may have at most {MAX_TRANSFORMS} transforms and {MAX_OPERATIONS} matrices"
+            ),
+        ));
+    }
+    let chain = overrides(&src, &file, &chain, chain_span, chain_field)?;
+    let steps = asked_steps(&src, &file, &chain)?;
+    let hints = hints(&src, &file, &chain, &steps)?;
+    Ok(ExerciseFile {
+        title: file.title.into_inner(),
+        statement,
+        source,
+        chain,
+        steps,
+        hints,
+        reveal: file.reveal.unwrap_or(true),
+        shorthand: file.shorthand,
+        labels: file.labels,
+    })
+}
+
+fn statement(src: &Source<'_>, entry: &Spanned<toml::Value>) -> Result<Statement, ExerciseError> {
+    const SHAPE: &str = "give the statement as a string, or as a table of languages: en = \"…\", sk = \"…\", uk = \"…\"";
+    let span = entry.span();
+    match entry.get_ref() {
+        toml::Value::String(text) => {
+            plain_text(
+                src,
+                span,
+                "statement",
+                text,
+                "the statement",
+                MAX_STATEMENT_CHARS,
+            )?;
+            Ok(Statement::Plain(text.clone()))
+        }
+        toml::Value::Table(texts) => {
+            if texts.is_empty() {
+                return Err(src.error(
+                    span,
+                    "statement",
+                    format!("the statement has no text: {SHAPE}"),
+                ));
+            }
+            let mut out = Vec::new();
+            for (code, value) in texts {
+                let field = format!("statement.{code}");
+                let Some(language) = Language::from_code(code) else {
+                    return Err(src.error(
+                        span,
+                        field,
+                        format!("unknown language '{code}': use en, sk or uk"),
+                    ));
+                };
+                let toml::Value::String(text) = value else {
+                    return Err(src.error(
+                        span,
+                        field,
+                        format!(
+                            "the statement in '{code}' must be a string, not {}",
+                            value.type_str()
+                        ),
+                    ));
+                };
+                plain_text(
+                    src,
+                    span.clone(),
+                    &field,
+                    text,
+                    &format!("the statement in '{code}'"),
+                    MAX_STATEMENT_CHARS,
+                )?;
+                out.push((language, text.clone()));
+            }
+            Ok(Statement::Translated(out))
+        }
+        other => Err(src.error(
+            span,
+            "statement",
+            format!("the statement is {}: {SHAPE}", other.type_str()),
+        )),
+    }
+}
+
+type Loaded = (ChainSource, Chain, Range<usize>, &'static str);
+
+fn chain(src: &Source<'_>, file: &File) -> Result<Loaded, ExerciseError> {
+    match (&file.model, &file.chain) {
+        (Some(model), None) => {
+            let name = model.get_ref();
+            let Some(b) = builtin(name) else {
+                return Err(src.error(
+                    model.span(),
+                    "model",
+                    format!(
+                        "there is no built-in model '{name}' (there are: {})",
+                        builtin_names().join(", ")
+                    ),
+                ));
+            };
+            let chain = load_chain(b.source).map_err(|e| {
+                src.error(
+                    model.span(),
+                    "model",
+                    format!("the built-in model '{name}' does not load: {e}"),
+                )
+            })?;
+            Ok((ChainSource::Builtin(name.clone()), chain, model.span(), "model"))
+        }
+        (None, Some(inline)) => {
+            let chain = inline_chain(src, inline)?;
+            Ok((ChainSource::Inline, chain, inline.span(), "chain"))
+        }
+        (Some(_), Some(inline)) => Err(src.error(
+            inline.span(),
+            "chain",
+            "an exercise has either model = \"…\" or chain = \"\"\"…\"\"\", not both",
+        )),
+        (None, None) => Err(src.error(
+            file.title.span(),
+            "model",
+            "the exercise names no chain: add model = \"rr-paper\" (a built-in model) or chain = \"\"\"…\"\"\" (a chain file)",
+        )),
+    }
+}
+
+/// Loads an inline chain file and places its errors on the exercise file's lines: the
+/// chain's line n is the n-th line of the string's content.
+fn inline_chain(src: &Source<'_>, inline: &Spanned<String>) -> Result<Chain, ExerciseError> {
+    let span = inline.span();
+    let (open_line, open_column) = line_column(src.text, span.start);
+    let raw = src.text.get(span.clone()).unwrap_or("");
+    let triple = raw.starts_with("\"\"\"") || raw.starts_with("'''");
+    // The content's first line, and how many columns precede it on that line. TOML drops
+    // a line break right after the opening """.
+    let (first_line, shift) = if triple {
+        let after = raw.get(3..).unwrap_or("");
+        if after.starts_with('\n') || after.starts_with("\r\n") {
+            (open_line + 1, 0)
+        } else {
+            (open_line, open_column + 2)
+        }
+    } else {
+        (open_line, open_column)
+    };
+    load_chain(inline.get_ref()).map_err(|e| {
+        let field = if e.field.is_empty() {
+            "chain".to_string()
+        } else {
+            format!("chain.{}", e.field)
+        };
+        let (line, column) = match e.line {
+            0 => (open_line, open_column),
+            1 => (first_line, e.column + shift),
+            n => (first_line + n - 1, e.column),
+        };
+        ExerciseError {
+            line,
+            column,
+            field,
+            message: e.message,
+        }
+    })
+}
+
+fn overrides(
+    src: &Source<'_>,
+    file: &File,
+    chain: &Chain,
+    chain_span: Range<usize>,
+    chain_field: &str,
+) -> Result<Chain, ExerciseError> {
+    if file.parameters.is_empty() && file.motion.is_empty() {
+        return Ok(chain.clone());
+    }
+    let mut spec = chain.spec().clone();
+    let mut parameter_spans = vec![None; spec.parameters.len()];
+    let parameter_names: Vec<String> = spec.parameters.iter().map(|p| p.name.clone()).collect();
+    for (name, value) in &file.parameters {
+        let field = format!("parameters.{name}");
+        let Some(i) = parameter_names.iter().position(|n| n == name) else {
+            return Err(src.error(
+                value.span(),
+                field,
+                format!(
+                    "the chain has no parameter '{name}' (its parameters: {})",
+                    names(&parameter_names)
+                ),
+            ));
+        };
+        let p = &mut spec.parameters[i];
+        let (v, u) = match value.get_ref() {
+            ParameterValue::Plain(v) => (*v, p.unit),
+            ParameterValue::WithUnit(w) => {
+                let u = match &w.unit {
+                    None => Unit::Metre,
+                    Some(s) => Unit::from_symbol(s).ok_or_else(|| {
+                        src.error(
+                            value.span(),
+                            field.clone(),
+                            format!("unknown unit '{s}': use m, mm, rad or deg"),
+                        )
+                    })?,
+                };
+                (u.to_si(w.value), u)
+            }
+        };
+        if !v.is_finite() {
+            return Err(src.error(value.span(), field, "the value must be a finite number"));
+        }
+        p.value = v;
+        p.unit = u;
+        parameter_spans[i] = Some((value.span(), field));
+    }
+    let mut joint_spans = vec![None; spec.joints.len()];
+    let joint_names: Vec<String> = spec.joints.iter().map(|j| j.name.clone()).collect();
+    for (name, motion) in &file.motion {
+        let field = format!("motion.{name}");
+        let found = spec
+            .joints
+            .iter()
+            .position(|j| j.name == *name)
+            .or_else(|| {
+                spec.joints
+                    .iter()
+                    .position(|j| j.label.as_deref() == Some(name))
+            });
+        let Some(i) = found else {
+            return Err(src.error(
+                motion.span(),
+                field,
+                format!(
+                    "the chain has no joint '{name}' (its joints: {})",
+                    names(&joint_names)
+                ),
+            ));
+        };
+        let joint = &mut spec.joints[i];
+        let Some(law) = motion.get_ref().to_law(joint.unit) else {
+            return Err(src.error(
+                motion.span(),
+                field,
+                "the motion law's values must be finite numbers",
+            ));
+        };
+        joint.motion = law;
+        joint_spans[i] = Some((motion.span(), field));
+    }
+    Chain::new(spec).map_err(|e: ChainError| {
+        let place = match e.place() {
+            Place::Parameter(i) => parameter_spans.get(i).cloned().flatten(),
+            Place::Joint(i) => joint_spans.get(i).cloned().flatten(),
+            _ => None,
+        };
+        let (span, field) = place.unwrap_or((chain_span.clone(), chain_field.to_string()));
+        src.error(span, field, e.to_string())
+    })
+}
+
+fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>, ExerciseError> {
+    let all = chain_steps(chain);
+    let Some(asked) = &file.steps else {
+        return Ok(all);
+    };
+    let list = asked.get_ref();
+    if list.len() > MAX_STEPS {
+        return Err(src.error(
+            asked.span(),
+            "steps",
+            format!(
+                "the exercise asks {} steps; at most {MAX_STEPS} are allowed",
+                list.len()
+            ),
+        ));
+    }
+    if list.is_empty() {
+        return Err(src.error(
+            asked.span(),
+            "steps",
+            "the exercise asks no steps: name at least one, or leave steps out to ask them all",
+        ));
+    }
+    let mut out: Vec<Step> = Vec::new();
+    for (k, name) in list.iter().enumerate() {
+        let field = format!("steps[{k}]");
+        let n = name.get_ref();
+        if let Some(first) = out.iter().position(|s| s.name == *n) {
+            return Err(src.error(
+                name.span(),
+                field,
+                format!("'{n}' is asked twice (first as steps[{first}])"),
+            ));
+        }
+        let Some(step) = all.iter().find(|s| s.name == *n) else {
+            let known: Vec<String> = all.iter().map(|s| s.name.clone()).collect();
+            return Err(src.error(
+                name.span(),
+                field,
+                format!(
+                    "'{n}' is not a step of this chain (its steps: {})",
+                    known.join(", ")
+                ),
+            ));
+        };
+        out.push(step.clone());
+    }
+    Ok(out)
+}
+
+fn hints(
+    src: &Source<'_>,
+    file: &File,
+    chain: &Chain,
+    asked: &[Step],
+) -> Result<IndexMap<String, Vec<String>>, ExerciseError> {
+    let total: usize = file.hints.values().map(|h| h.get_ref().len()).sum();
+    if total > MAX_HINTS {
+        let span = file.hints.values().next().map_or(0..0, Spanned::span);
+        return Err(src.error(
+            span,
+            "hints",
+            format!("the exercise has {total} hints; at most {MAX_HINTS} are allowed"),
+        ));
+    }
+    let mut out = IndexMap::new();
+    for (step, list) in &file.hints {
+        let field = format!("hints.{step}");
+        if !asked.iter().any(|s| s.name == *step) {
+            let message = if chain_steps(chain).iter().any(|s| s.name == *step) {
+                format!("'{step}' is a step of the chain but the exercise does not ask it (add it to steps)")
+            } else {
+                format!("'{step}' is not a step of this chain")
+            };
+            return Err(src.error(list.span(), field, message));
+        }
+        let mut texts = Vec::new();
+        for (j, hint) in list.get_ref().iter().enumerate() {
+            plain_text(
+                src,
+                hint.span(),
+                &format!("{field}[{j}]"),
+                hint.get_ref(),
+                "the hint",
+                MAX_HINT_CHARS,
+            )?;
+            texts.push(hint.get_ref().clone());
+        }
+        out.insert(step.clone(), texts);
+    }
+    Ok(out)
+}

@@ -1,0 +1,85 @@
+//! The statement of an exercise: plain text, in one language or in several.
+
+use std::fmt;
+
+/// A language a statement can be written in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Language {
+    /// English (`en`).
+    English,
+    /// Slovak (`sk`), the language of the paper's university.
+    Slovak,
+    /// Ukrainian (`uk`), the language of the journal's abstracts.
+    Ukrainian,
+}
+
+impl Language {
+    /// Every language, in the order the page offers them.
+    pub const ALL: [Self; 3] = [Self::English, Self::Slovak, Self::Ukrainian];
+
+    /// The language's code as in an exercise file: `en`, `sk`, `uk`.
+    #[must_use]
+    pub fn code(self) -> &'static str {
+        match self {
+            Self::English => "en",
+            Self::Slovak => "sk",
+            Self::Ukrainian => "uk",
+        }
+    }
+
+    /// The language with code `code` (`en`, `sk`, `uk`).
+    #[must_use]
+    pub fn from_code(code: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|l| l.code() == code)
+    }
+}
+
+impl fmt::Display for Language {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.code())
+    }
+}
+
+/// What the exercise asks, as plain text (never HTML: the page shows it as text).
+///
+/// Inline math is written as in the chain files and answers (`r_1M`, `T_Z6(phi2)`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Statement {
+    /// One text, whatever the reader's language.
+    Plain(String),
+    /// One text per language, in the order the file gives them (never empty).
+    Translated(Vec<(Language, String)>),
+}
+
+impl Statement {
+    /// The text for a reader of `language`: that translation, else the English one, else
+    /// the first one given.
+    ///
+    /// # Examples
+    /// ```
+    /// use chainlab::exercise::{Language, Statement};
+    /// let s = Statement::Translated(vec![(Language::English, "Find r_1M.".into())]);
+    /// assert_eq!(s.text(Language::Slovak), "Find r_1M.");
+    /// ```
+    #[must_use]
+    pub fn text(&self, language: Language) -> &str {
+        match self {
+            Self::Plain(text) => text,
+            Self::Translated(texts) => texts
+                .iter()
+                .find(|(l, _)| *l == language)
+                .or_else(|| texts.iter().find(|(l, _)| *l == Language::English))
+                .or_else(|| texts.first())
+                .map_or("", |(_, t)| t.as_str()),
+        }
+    }
+
+    /// The languages it is written in (empty for a [`Statement::Plain`] text).
+    #[must_use]
+    pub fn languages(&self) -> Vec<Language> {
+        match self {
+            Self::Plain(_) => Vec::new(),
+            Self::Translated(texts) => texts.iter().map(|(l, _)| *l).collect(),
+        }
+    }
+}
