@@ -12,6 +12,10 @@ use crate::kinematics::{
     TransformSpec, Unit,
 };
 
+/// The most transforms a chain file may have: a file may come from anyone, and the steps
+/// of the method grow with the square of this.
+pub const MAX_TRANSFORMS: usize = 64;
+
 /// The version of the chain file format this build reads (`chainlab = 1`).
 pub const FORMAT_VERSION: i64 = 1;
 
@@ -389,6 +393,16 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
         });
     }
 
+    if file.transforms.get_ref().len() > MAX_TRANSFORMS {
+        return Err(src.error(
+            file.transforms.span(),
+            "transforms",
+            format!(
+                "{} transforms: a chain may have at most {MAX_TRANSFORMS}",
+                file.transforms.get_ref().len()
+            ),
+        ));
+    }
     let mut transforms = Vec::new();
     for (i, t) in file.transforms.get_ref().iter().enumerate() {
         let field = format!("transforms[{i}]");
@@ -601,6 +615,19 @@ mod tests {
         assert_eq!((e.line, e.field.as_str()), (3, "point"));
         let e = load("chainlab = 1\nname = = \"x\"\n").unwrap_err();
         assert_eq!(e.line, 2);
+    }
+
+    #[test]
+    fn too_many_transforms_are_refused() {
+        let body = "[[transforms]]\nops = [\"T_Z1(1)\"]\n".repeat(MAX_TRANSFORMS + 1);
+        let e = err(&body);
+        assert_eq!(e.field, "transforms");
+        assert!(e.message.contains("at most 64"), "{}", e.message);
+        assert!(load(&format!(
+            "{HEAD}[parameters]\nl = 1\n{}",
+            "[[transforms]]\nops = [\"T_Z1(1)\"]\n".repeat(MAX_TRANSFORMS)
+        ))
+        .is_ok());
     }
 
     #[test]

@@ -6,4 +6,4 @@ mod file;
 
 pub use builtin::{builtin, builtin_names, companion, load_builtin, Builtin, Companion, BUILTIN};
 pub(crate) use file::line_column;
-pub use file::{load, parse_spec, ModelError, FORMAT_VERSION};
+pub use file::{load, parse_spec, ModelError, FORMAT_VERSION, MAX_TRANSFORMS};
