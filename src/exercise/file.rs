@@ -8,11 +8,13 @@ use std::ops::Range;
 
 use indexmap::IndexMap;
 use serde::Deserialize;
+
+use crate::model::entries::{MotionEntry, ParameterValue};
 use toml::Spanned;
 
 use super::error::ExerciseError;
 use super::statement::{Language, Statement};
-use crate::kinematics::{Chain, ChainError, MotionLaw, Place, Unit};
+use crate::kinematics::{Chain, ChainError, Place, Unit};
 use crate::model::{builtin, builtin_names, line_column, load as load_chain};
 use crate::steps::{steps as chain_steps, Step};
 use crate::symbolic::check::CheckerOptions;
@@ -160,92 +162,6 @@ struct File {
     shorthand: bool,
     #[serde(default)]
     labels: bool,
-}
-
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum ParameterValue {
-    Plain(f64),
-    WithUnit(ParameterWithUnit),
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ParameterWithUnit {
-    value: f64,
-    #[serde(default)]
-    unit: Option<String>,
-}
-
-#[derive(Deserialize)]
-#[serde(tag = "law", rename_all = "lowercase", deny_unknown_fields)]
-enum MotionEntry {
-    Constant {
-        q0: f64,
-    },
-    Linear {
-        #[serde(default)]
-        q0: f64,
-        omega: f64,
-    },
-    Quadratic {
-        #[serde(default)]
-        q0: f64,
-        #[serde(default)]
-        omega: f64,
-        epsilon: f64,
-    },
-    Harmonic {
-        #[serde(default)]
-        centre: f64,
-        amplitude: f64,
-        frequency: f64,
-        #[serde(default)]
-        phase: f64,
-    },
-}
-
-impl MotionEntry {
-    /// The law in SI units, for a joint whose values are in `unit`; `None` if a number
-    /// is not finite.
-    fn to_law(&self, unit: Unit) -> Option<MotionLaw> {
-        let c = |x: f64| unit.to_si(x);
-        let law = match *self {
-            Self::Constant { q0 } => MotionLaw::Constant { q0: c(q0) },
-            Self::Linear { q0, omega } => MotionLaw::Linear {
-                q0: c(q0),
-                omega: c(omega),
-            },
-            Self::Quadratic { q0, omega, epsilon } => MotionLaw::Quadratic {
-                q0: c(q0),
-                omega: c(omega),
-                epsilon: c(epsilon),
-            },
-            Self::Harmonic {
-                centre,
-                amplitude,
-                frequency,
-                phase,
-            } => MotionLaw::Harmonic {
-                centre: c(centre),
-                amplitude: c(amplitude),
-                frequency,
-                phase,
-            },
-        };
-        let numbers = match law {
-            MotionLaw::Constant { q0 } => vec![q0],
-            MotionLaw::Linear { q0, omega } => vec![q0, omega],
-            MotionLaw::Quadratic { q0, omega, epsilon } => vec![q0, omega, epsilon],
-            MotionLaw::Harmonic {
-                centre,
-                amplitude,
-                frequency,
-                phase,
-            } => vec![centre, amplitude, frequency, phase],
-        };
-        numbers.iter().all(|x| x.is_finite()).then_some(law)
-    }
 }
 
 /// The exercise file's text, for placing errors.
@@ -606,13 +522,14 @@ fn overrides(
             ));
         };
         let joint = &mut spec.joints[i];
-        let Some(law) = motion.get_ref().to_law(joint.unit) else {
+        let law = motion.get_ref().to_si(joint.unit);
+        if law.coefficients().iter().any(|x| !x.is_finite()) {
             return Err(src.error(
                 motion.span(),
                 field,
                 "the motion law's values must be finite numbers",
             ));
-        };
+        }
         joint.motion = law;
         joint_spans[i] = Some((motion.span(), field));
     }

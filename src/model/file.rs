@@ -5,11 +5,12 @@ use std::ops::Range;
 
 use indexmap::IndexMap;
 use serde::Deserialize;
+
+use super::entries::{MotionEntry, ParameterValue};
 use toml::Spanned;
 
 use crate::kinematics::{
-    Chain, ChainError, ChainSpec, DhConvention, DhRow, Joint, MotionLaw, Parameter, Place,
-    TransformSpec, Unit,
+    Chain, ChainError, ChainSpec, DhConvention, DhRow, Joint, Parameter, Place, TransformSpec, Unit,
 };
 
 /// The most transforms a chain file may have: a file may come from anyone, and the steps
@@ -89,21 +90,6 @@ impl Value {
 }
 
 #[derive(Deserialize)]
-#[serde(untagged)]
-enum ParameterValue {
-    Plain(f64),
-    WithUnit(ParameterWithUnit),
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ParameterWithUnit {
-    value: f64,
-    #[serde(default)]
-    unit: Option<String>,
-}
-
-#[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct JointEntry {
     name: String,
@@ -114,34 +100,6 @@ struct JointEntry {
     motion: Spanned<MotionEntry>,
     #[serde(default)]
     range: Option<Spanned<Vec<Spanned<f64>>>>,
-}
-
-#[derive(Deserialize)]
-#[serde(tag = "law", rename_all = "lowercase", deny_unknown_fields)]
-enum MotionEntry {
-    Constant {
-        q0: f64,
-    },
-    Linear {
-        #[serde(default)]
-        q0: f64,
-        omega: f64,
-    },
-    Quadratic {
-        #[serde(default)]
-        q0: f64,
-        #[serde(default)]
-        omega: f64,
-        epsilon: f64,
-    },
-    Harmonic {
-        #[serde(default)]
-        centre: f64,
-        amplitude: f64,
-        frequency: f64,
-        #[serde(default)]
-        phase: f64,
-    },
 }
 
 #[derive(Deserialize)]
@@ -355,30 +313,7 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
             None => Unit::Radian,
             Some(s) => unit(&src, s, format!("joints[{i}].unit"), None)?,
         };
-        let c = |x: f64| u.to_si(x);
-        let motion = match *entry.motion.get_ref() {
-            MotionEntry::Constant { q0 } => MotionLaw::Constant { q0: c(q0) },
-            MotionEntry::Linear { q0, omega } => MotionLaw::Linear {
-                q0: c(q0),
-                omega: c(omega),
-            },
-            MotionEntry::Quadratic { q0, omega, epsilon } => MotionLaw::Quadratic {
-                q0: c(q0),
-                omega: c(omega),
-                epsilon: c(epsilon),
-            },
-            MotionEntry::Harmonic {
-                centre,
-                amplitude,
-                frequency,
-                phase,
-            } => MotionLaw::Harmonic {
-                centre: c(centre),
-                amplitude: c(amplitude),
-                frequency,
-                phase,
-            },
-        };
+        let motion = entry.motion.get_ref().to_si(u);
         let range = match &entry.range {
             None => None,
             Some(r) => Some(joint_range(&src, r, i, u)?),

@@ -2,6 +2,7 @@
 //! built-in models under `models/`.
 
 mod builtin;
+pub(crate) mod entries;
 mod file;
 
 pub use builtin::{builtin, builtin_names, companion, load_builtin, Builtin, Companion, BUILTIN};
