@@ -14,7 +14,7 @@ use toml::Spanned;
 
 use super::error::ExerciseError;
 use super::statement::{Language, Statement};
-use crate::kinematics::{Chain, ChainError, Place, Unit};
+use crate::kinematics::{Chain, ChainError, Place};
 use crate::model::{builtin, builtin_names, line_column, load as load_chain};
 use crate::steps::{steps as chain_steps, Step};
 use crate::symbolic::check::CheckerOptions;
@@ -475,22 +475,13 @@ fn overrides(
             ));
         };
         let p = &mut spec.parameters[i];
-        let (v, u) = match value.get_ref() {
-            ParameterValue::Plain(v) => (*v, p.unit),
-            ParameterValue::WithUnit(w) => {
-                let u = match &w.unit {
-                    None => Unit::Metre,
-                    Some(s) => Unit::from_symbol(s).ok_or_else(|| {
-                        src.error(
-                            value.span(),
-                            field.clone(),
-                            format!("unknown unit '{s}': use m, mm, rad or deg"),
-                        )
-                    })?,
-                };
-                (u.to_si(w.value), u)
-            }
-        };
+        let (v, u) = value.get_ref().to_si(p.unit).map_err(|s| {
+            src.error(
+                value.span(),
+                field.clone(),
+                format!("unknown unit '{s}': use m, mm, rad or deg"),
+            )
+        })?;
         if !v.is_finite() {
             return Err(src.error(value.span(), field, "the value must be a finite number"));
         }

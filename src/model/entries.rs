@@ -23,6 +23,23 @@ pub(crate) struct ParameterWithUnit {
     pub unit: Option<String>,
 }
 
+impl ParameterValue {
+    /// The value in SI units and the unit it was written in (`default` for a bare
+    /// number); `Err` with the unknown unit's text.
+    pub(crate) fn to_si(&self, default: Unit) -> Result<(f64, Unit), String> {
+        match self {
+            Self::Plain(v) => Ok((*v, default)),
+            Self::WithUnit(p) => {
+                let u = match &p.unit {
+                    None => Unit::Metre,
+                    Some(s) => Unit::from_symbol(s).ok_or_else(|| s.clone())?,
+                };
+                Ok((u.to_si(p.value), u))
+            }
+        }
+    }
+}
+
 /// A motion law as written: `{ law = "linear", q0 = 0, omega = 0.35 }`.
 #[derive(Deserialize)]
 #[serde(tag = "law", rename_all = "lowercase", deny_unknown_fields)]

@@ -282,22 +282,13 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
     let mut parameters = Vec::new();
     for (name, value) in &file.parameters {
         let field = format!("parameters.{name}");
-        let (v, u) = match value.get_ref() {
-            ParameterValue::Plain(v) => (*v, Unit::Metre),
-            ParameterValue::WithUnit(p) => {
-                let u = match &p.unit {
-                    None => Unit::Metre,
-                    Some(s) => Unit::from_symbol(s).ok_or_else(|| {
-                        src.error(
-                            value.span(),
-                            field.clone(),
-                            format!("unknown unit '{s}': use m, mm, rad or deg"),
-                        )
-                    })?,
-                };
-                (u.to_si(p.value), u)
-            }
-        };
+        let (v, u) = value.get_ref().to_si(Unit::Metre).map_err(|s| {
+            src.error(
+                value.span(),
+                field.clone(),
+                format!("unknown unit '{s}': use m, mm, rad or deg"),
+            )
+        })?;
         spans.parameters.push((value.span(), field));
         parameters.push(Parameter {
             name: name.clone(),

@@ -9,11 +9,11 @@
 // Screenshots go to tests/e2e/artifacts/. playwright-core is taken from
 // $CHAINLAB_TOOLS/node_modules (default: <repo>/.tools, see scripts/tools.sh).
 
-import { mkdir, stat } from 'node:fs/promises';
+import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { Failure, check, serve, withBrowser } from './support.mjs';
+import { Failure, check, distFromArgs, serve, withBrowser } from './support.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -49,14 +49,7 @@ function v1m(t) {
 }
 
 async function main() {
-  const distArg = process.argv[2];
-  check(distArg, 'usage: node tests/e2e/page.mjs <dist directory>');
-  const dist = path.resolve(distArg);
-  const distStat = await stat(dist).catch(() => null);
-  check(distStat && distStat.isDirectory(), `${dist} is not a directory: run trunk build --release first`);
-  await stat(path.join(dist, 'index.html')).catch(() => {
-    throw new Failure(`${dist}/index.html is missing: run trunk build --release first`);
-  });
+  const dist = await distFromArgs('node tests/e2e/page.mjs <dist directory>');
   await mkdir(artifacts, { recursive: true });
 
   const { server, url } = await serve(dist);
