@@ -1,10 +1,21 @@
 #!/usr/bin/env bash
-# Serves the page at http://127.0.0.1:8080/ and rebuilds it on change. Installs what is
-# missing first (scripts/tools.sh). Extra arguments go to `trunk serve` (e.g. --release).
+# Serves the page at http://127.0.0.1:8080/: builds the release page into dist/ (what
+# the tests check, with its Content-Security-Policy) and serves it. Installs what is
+# missing first (scripts/tools.sh).
+#   scripts/serve.sh          the release page
+#   scripts/serve.sh --dev    `trunk serve`: a debug build, rebuilt and reloaded on every
+#                             change, without the Content-Security-Policy; further
+#                             arguments go to trunk serve
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 # shellcheck source=scripts/tools.sh
 source scripts/tools.sh
 ensure_build_tools
-exec trunk serve "$@"
+if [[ "${1:-}" == "--dev" ]]; then
+  shift
+  exec trunk serve "$@"
+fi
+trunk build --release
+node scripts/csp.mjs dist
+exec node scripts/serve-dist.mjs dist 8080

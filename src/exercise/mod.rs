@@ -14,6 +14,7 @@
 //! - [`statement`], the statement: [`Statement`] and [`Language`];
 //! - [`error`], the error of a file: [`ExerciseError`];
 //! - [`share`], the links: [`encode`], [`decode`], [`ShareError`];
+//! - [`address`], what a page address asks for (a link, a file, embed, language);
 //! - [`base64url`], the URL-safe base64 codec the links use;
 //! - [`builtin`], the exercises shipped under `exercises/`.
 //!
@@ -27,6 +28,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod address;
 pub mod base64url;
 pub mod builtin;
 pub mod error;

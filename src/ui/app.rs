@@ -1,27 +1,71 @@
 //! The whole page: which model, which time, and what the core computes there.
 
+use std::sync::Arc;
+
 use leptos::prelude::*;
 
+use super::embed;
 use super::format::shortest;
+use super::language::{remember_language, remembered_language};
+use super::source::{open_reference, OpenExercise, Source};
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
-    ChainOperations, CompanionNote, GridControl, JointSliders, ModelInfo, ModelPicker, Plots,
-    Results, Scene, SymbolicView, TimeControl, Workbench, WorkspaceView,
+    ChainOperations, CompanionNote, ExercisePanel, GridControl, JointSliders, ModelInfo,
+    ModelPicker, Plots, Results, Scene, SymbolicView, TimeControl, Workbench, WorkspaceView,
 };
+use crate::exercise::address::read;
 use crate::kinematics::{Jet, Kinematics, NotFiniteError, TimeGrid};
 use crate::model::load_builtin;
 use crate::plot::{FigureSet, Instant, Sampled};
 use crate::scene::{parse_grid, Pose};
+use crate::workbench::HostMessage;
 
 /// The model shown when the page opens: the paper's R-R manipulator.
 pub const DEFAULT_MODEL: &str = "rr-paper";
+/// The "Model" select's value for the chain built in the editor.
+pub const OWN_CHAIN: &str = "(own)";
 
-/// The page. Its state is the name of the model and the text typed for the time; every
-/// number on it comes from [`Chain::evaluate`](crate::kinematics::Chain::evaluate).
+/// The page. Its state is where the chain comes from ([`Source`]: a model, the student's
+/// own chain, an exercise) and the text typed for the time; every number on it comes from
+/// [`Chain::evaluate`](crate::kinematics::Chain::evaluate).
 #[component]
 pub fn App() -> impl IntoView {
-    let model = RwSignal::new(DEFAULT_MODEL.to_string());
-    let chain = Memo::new(move |_| load_builtin(&model.get()));
+    let location = window().location();
+    let (address, address_errors) = read(
+        &location.search().unwrap_or_default(),
+        &location.hash().unwrap_or_default(),
+    );
+    let embedded = address.embed;
+    let language = RwSignal::new(address.language.unwrap_or_else(remembered_language));
+    Effect::new(move |_| remember_language(language.get()));
+    let exercise_error = RwSignal::new((!address_errors.is_empty()).then(|| {
+        let all: Vec<String> = address_errors.iter().map(ToString::to_string).collect();
+        format!("The page address cannot be followed: {}.", all.join("; "))
+    }));
+
+    let source = RwSignal::new(Source::Model(DEFAULT_MODEL.to_string()));
+    // The last chain built in the editor, to go back to.
+    let own = RwSignal::new(None::<crate::kinematics::Chain>);
+    let chain = Memo::new(move |_| {
+        source.with(|s| match s {
+            Source::Model(name) => load_builtin(name),
+            Source::Own(chain) => Ok((**chain).clone()),
+            Source::Exercise(ex) => Ok(ex.file.chain().clone()),
+        })
+    });
+    let open_exercise = Memo::new(move |_| {
+        source.with(|s| match s {
+            Source::Exercise(ex) => Some(ex.clone()),
+            _ => None,
+        })
+    });
+    let model = Signal::derive(move || {
+        source.with(|s| match s {
+            Source::Model(name) => name.clone(),
+            Source::Own(_) => OWN_CHAIN.to_string(),
+            Source::Exercise(ex) => ex.file.chain().spec().name.clone(),
+        })
+    });
     // The model's own grid, and the one typed into the t0, dt, t1 fields (the last valid
     // one while the typed texts are not a grid).
     let model_bounds =
@@ -119,10 +163,10 @@ pub fn App() -> impl IntoView {
         }
     });
 
-    let on_select = Callback::new(move |name: String| {
+    let show = move |next: Source| {
         playing.set(false);
         manual.set(None);
-        model.set(name);
+        source.set(next);
         figures.set(default_figures());
         if let Some((t0, dt, t1)) = model_bounds.get_untracked() {
             for (text, v) in grid_texts.into_iter().zip([t0, dt, t1]) {
@@ -134,7 +178,59 @@ pub fn App() -> impl IntoView {
                 t_text.set(text);
             }
         }
+    };
+    let on_select = Callback::new(move |name: String| {
+        if name == OWN_CHAIN {
+            if let Some(chain) = own.get_untracked() {
+                show(Source::Own(Box::new(chain)));
+            }
+        } else {
+            show(Source::Model(name));
+        }
     });
+    let on_open = Callback::new(move |ex: Option<Arc<OpenExercise>>| {
+        exercise_error.set(None);
+        match ex {
+            Some(ex) => show(Source::Exercise(ex)),
+            None => {
+                let name = chain.with_untracked(|c| {
+                    c.as_ref()
+                        .ok()
+                        .map(|c| c.spec().name.clone())
+                        .filter(|n| load_builtin(n).is_ok())
+                });
+                show(Source::Model(
+                    name.unwrap_or_else(|| DEFAULT_MODEL.to_string()),
+                ));
+            }
+        }
+    });
+    let on_exercise_error = Callback::new(move |e: String| exercise_error.set(Some(e)));
+    // While the exercise the address names is being fetched, the host hears nothing.
+    let pending = RwSignal::new(address.exercise.is_some());
+    if let Some(reference) = address.exercise {
+        open_reference(
+            reference,
+            move |ex| {
+                pending.set(false);
+                on_open.run(Some(Arc::new(ex)));
+            },
+            move |e| {
+                pending.set(false);
+                exercise_error.set(Some(e));
+            },
+        );
+    }
+    let _on_use = Callback::new(move |chain: crate::kinematics::Chain| {
+        own.set(Some(chain.clone()));
+        show(Source::Own(Box::new(chain)));
+    });
+    let own_title =
+        Signal::derive(move || own.with(|c| c.as_ref().map(|c| c.spec().title.clone())));
+    let on_event = embedded.then(|| Callback::new(move |m: HostMessage| embed::post(&m)));
+    if embedded {
+        embed::report_height();
+    }
 
     // A time outside a newly typed grid moves to its nearest end.
     Effect::new(move |_| {
@@ -151,40 +247,73 @@ pub fn App() -> impl IntoView {
             .unwrap_or((0.0, 0.01, 10.0))
     });
 
-    let body = move || match chain.get() {
-        Ok(chain) => view! {
-            <ModelInfo spec=chain.spec().clone()/>
-            <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select/>
-            <ChainOperations chain=chain.clone()/>
-            <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
-            <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>
-            <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>
-            <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
-            <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
-            <WorkspaceView chain=chain.clone()/>
-            <Results chain=chain.clone() t=t kinematics=kinematics/>
-            <Workbench chain=chain.clone()/>
-            <SymbolicView chain=chain/>
+    let body = move || match (chain.get(), open_exercise.get()) {
+        (Ok(chain), exercise) => {
+            if let Some(on_event) = on_event.filter(|_| !pending.get()) {
+                on_event.run(ready_message(&chain, exercise.as_deref()));
+            }
+            view! {
+                <ModelInfo spec=chain.spec().clone()/>
+                <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select/>
+                <ChainOperations chain=chain.clone()/>
+                <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
+                <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>
+                <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>
+                <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
+                <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
+                <WorkspaceView chain=chain.clone()/>
+                <Results chain=chain.clone() t=t kinematics=kinematics/>
+                <Workbench chain=chain.clone() exercise=exercise on_event=on_event/>
+                <SymbolicView chain=chain/>
+            }
+            .into_any()
         }
-        .into_any(),
-        Err(e) => view! {
+        (Err(e), _) => view! {
             <p class="error" role="alert">{format!("The model cannot be loaded: {e}")}</p>
         }
         .into_any(),
     };
 
+    let header = (!embedded).then(|| {
+        view! {
+            <header>
+                <h1>"Chainlab"</h1>
+                <p class="subtitle">
+                    "Kinematics of open kinematic chains by Brát's matrix method "
+                    "(after Hroncová, 2018). Lengths in metres, angles in radians, time in seconds; "
+                    "vectors are columns in homogeneous coordinates."
+                </p>
+            </header>
+        }
+    });
     view! {
-        <header>
-            <h1>"Chainlab"</h1>
-            <p class="subtitle">
-                "Kinematics of open kinematic chains by Brát's matrix method "
-                "(after Hroncová, 2018). Lengths in metres, angles in radians, time in seconds; "
-                "vectors are columns in homogeneous coordinates."
-            </p>
-        </header>
-        <main>
-            <ModelPicker selected=model on_select=on_select/>
+        {header}
+        <main class:embedded=embedded>
+            {(!embedded).then(|| view! { <ModelPicker selected=model own=own_title on_select=on_select/> })}
+            <ExercisePanel
+                open=open_exercise
+                error=exercise_error
+                language=language
+                on_open=on_open
+                on_error=on_exercise_error
+            />
             {body}
         </main>
+    }
+}
+
+/// The embed mode's first message for the chain and exercise shown.
+fn ready_message(chain: &crate::kinematics::Chain, exercise: Option<&OpenExercise>) -> HostMessage {
+    match exercise {
+        Some(ex) => HostMessage::Ready {
+            title: ex.file.title().to_string(),
+            exercise: ex.key.clone(),
+            steps: ex.file.steps().len(),
+        },
+        None => HostMessage::Ready {
+            title: chain.spec().title.clone(),
+            exercise: chain.spec().name.clone(),
+            steps: crate::steps::steps(chain).len(),
+        },
     }
 }

@@ -4,7 +4,13 @@
 //! and what [`Chain::evaluate`](crate::kinematics::Chain::evaluate) returns at the chosen
 //! time; they compute nothing the core can. One file per component:
 //!
-//! - [`App`] (`app.rs`): the whole page and its state (model name, typed time);
+//! - [`App`] (`app.rs`): the whole page and its state (where the chain comes from, typed
+//!   time), and the address it was opened with;
+//! - [`Source`] and [`OpenExercise`] (`source.rs`): a model, the student's own chain or an
+//!   exercise, and opening the exercise of a share link or of a file beside the page;
+//! - [`ExercisePanel`] (`exercise_panel.rs`): the exercise's title, statement and share link;
+//! - `embed.rs`: the embed mode's messages to the host page; `language.rs`: the
+//!   reader's language, remembered;
 //! - [`ModelPicker`] (`model_picker.rs`): the "Model" select over [`BUILTIN`](crate::model::BUILTIN);
 //! - [`ModelInfo`] (`model_info.rs`): title, description, parameters, joints and motion laws;
 //! - [`ChainOperations`] (`chain_operations.rs`): each T_i,i+1 as elementary matrices, and r_nM;
@@ -33,26 +39,31 @@ mod chain_operations;
 mod column_vector;
 mod companion;
 mod download;
+mod embed;
+mod exercise_panel;
 pub mod format;
 mod grid_control;
 mod joint_sliders;
 mod joint_values;
+mod language;
 mod matrix;
 mod model_info;
 mod model_picker;
 mod plots;
 mod results;
 mod scene;
+mod source;
 mod symbolic_view;
 mod time_control;
 pub mod time_input;
 mod workbench;
 mod workspace;
 
-pub use app::{App, DEFAULT_MODEL};
+pub use app::{App, DEFAULT_MODEL, OWN_CHAIN};
 pub use chain_operations::ChainOperations;
 pub use column_vector::ColumnVector;
 pub use companion::CompanionNote;
+pub use exercise_panel::ExercisePanel;
 pub use grid_control::GridControl;
 pub use joint_sliders::JointSliders;
 pub use joint_values::JointValues;
@@ -62,6 +73,7 @@ pub use model_picker::ModelPicker;
 pub use plots::{FigureView, Plots};
 pub use results::Results;
 pub use scene::{draw_scene, Scene, SCENE_SIZE};
+pub use source::{OpenExercise, Source};
 pub use symbolic_view::SymbolicView;
 pub use time_control::TimeControl;
 pub use workbench::{Workbench, STORAGE_KEY as WORKBENCH_STORAGE_KEY};

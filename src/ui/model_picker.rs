@@ -1,7 +1,8 @@
-//! The "Model" select over the built-in models.
+//! The "Model" select over the built-in models, and the student's own chain.
 
 use leptos::prelude::*;
 
+use super::OWN_CHAIN;
 use crate::model::{load_builtin, BUILTIN};
 
 /// A `<select>` labelled "Model" whose options are the built-in models, each shown with
@@ -11,9 +12,22 @@ pub fn ModelPicker(
     /// The name of the model currently shown (e.g. `rr-paper`).
     #[prop(into)]
     selected: Signal<String>,
+    /// The title of the chain the student built, when there is one (offered as
+    /// [`OWN_CHAIN`]).
+    #[prop(into)]
+    own: Signal<Option<String>>,
     /// Called with the name of the model the user picks.
     on_select: Callback<String>,
 ) -> impl IntoView {
+    let own_option = move || {
+        own.get().map(|title| {
+            view! {
+                <option value=OWN_CHAIN prop:selected=move || selected.with(|s| s == OWN_CHAIN)>
+                    {format!("your chain: {title}")}
+                </option>
+            }
+        })
+    };
     let options = BUILTIN
         .iter()
         .map(|b| {
@@ -39,6 +53,7 @@ pub fn ModelPicker(
                 on:change=move |ev| on_select.run(event_target_value(&ev))
             >
                 {options}
+                {own_option}
             </select>
         </p>
     }

@@ -5,6 +5,7 @@
 use std::collections::BTreeMap;
 
 use super::work::ModelWork;
+use crate::exercise::ExerciseFile;
 use crate::kinematics::Chain;
 use crate::steps::{steps, Rendering, Shape, Shown, Step, SymbolicSteps};
 use crate::symbolic::check::{Answer, CheckError, Checker, CheckerOptions, StepCheck};
@@ -30,15 +31,23 @@ pub enum SolutionForm {
     Paper,
 }
 
-/// The steps of one chain, checked against its exact symbolic matrices.
+/// The steps of one chain, checked against its exact symbolic matrices: every step in the
+/// paper's order ([`Exercise::new`]), or the steps a teacher's exercise file asks, with
+/// its hints, its reveal rule and the shorthand it accepts ([`Exercise::from_file`]).
 pub struct Exercise {
     chain: Chain,
     steps: Vec<Step>,
     symbolic: SymbolicSteps,
+    /// The checker's options but `labels`, which the student switches.
+    options: CheckerOptions,
+    reveal: bool,
+    hints: BTreeMap<String, Vec<String>>,
+    labels: bool,
 }
 
 impl Exercise {
-    /// The exercise of `chain`: multiplies it out symbolically once.
+    /// The exercise of `chain`: every step, solutions may be revealed, no hints;
+    /// multiplies the chain out symbolically once.
     ///
     /// # Errors
     /// A [`SymbolicError`] when the chain is outside the exact class or too large.
@@ -48,7 +57,54 @@ impl Exercise {
             steps: steps(&chain),
             chain,
             symbolic,
+            options: CheckerOptions::default(),
+            reveal: true,
+            hints: BTreeMap::new(),
+            labels: false,
         })
+    }
+
+    /// The exercise a teacher's file asks: its chain (with its overrides), its steps in
+    /// its order, its hints, whether solutions may be revealed, and its checker options
+    /// (the shorthand `c1`, `s12` when it accepts it).
+    ///
+    /// # Errors
+    /// A [`SymbolicError`] when the chain is outside the exact class or too large.
+    pub fn from_file(file: &ExerciseFile) -> Result<Self, SymbolicError> {
+        let chain = file.chain().clone();
+        let symbolic = SymbolicSteps::new(&chain)?;
+        Ok(Self {
+            steps: file.steps().to_vec(),
+            chain,
+            symbolic,
+            options: file.checker_options(),
+            reveal: file.reveal(),
+            hints: file
+                .all_hints()
+                .iter()
+                .map(|(k, v)| (k.clone(), v.clone()))
+                .collect(),
+            labels: file.labels(),
+        })
+    }
+
+    /// Whether the student may have solutions revealed.
+    #[must_use]
+    pub fn reveal_allowed(&self) -> bool {
+        self.reveal
+    }
+
+    /// The hints for the step called `step`, in order (none if it has none).
+    #[must_use]
+    pub fn hints(&self, step: &str) -> &[String] {
+        self.hints.get(step).map_or(&[], Vec::as_slice)
+    }
+
+    /// Whether answers are written with the joints' labels until the student switches
+    /// (the exercise's `labels`; false for a plain chain).
+    #[must_use]
+    pub fn labels_by_default(&self) -> bool {
+        self.labels
     }
 
     /// The chain.
@@ -97,7 +153,7 @@ impl Exercise {
         };
         let options = CheckerOptions {
             labels,
-            ..CheckerOptions::default()
+            ..self.options.clone()
         };
         Checker::new(&self.chain, self.symbolic.symbolic(), options).check(step, &answer)
     }
@@ -238,5 +294,29 @@ mod tests {
         // Missing cells are empty: unreadable, never a panic.
         let check = ex.check(&t13, &[], false).unwrap();
         assert_eq!(check.counts().unreadable, 16);
+    }
+
+    #[test]
+    fn an_exercise_file_sets_the_steps_hints_reveal_and_shorthand() {
+        let file = crate::exercise::load_builtin_exercise("planar-3r").unwrap();
+        let ex = Exercise::from_file(&file).unwrap();
+        let names: Vec<&str> = ex.steps().iter().map(|s| s.name.as_str()).collect();
+        assert_eq!(names, ["T_12", "T_23", "T_34", "T_13", "T_14", "r_1M"]);
+        assert!(ex.step("T_1n").is_none() && ex.step("v_1M").is_none());
+        assert!(ex.reveal_allowed() && ex.labels_by_default());
+        assert_eq!(ex.hints("r_1M").len(), 2);
+        assert!(ex.hints("T_12").is_empty());
+        // The exercise accepts the shorthand; the plain chain does not.
+        let r = ex.step("r_1M").unwrap();
+        let typed = cells(&[
+            "l1*c1 + l2*c12 + l3*c123",
+            "l1*s1 + l2*s12 + l3*s123",
+            "0",
+            "1",
+        ]);
+        assert!(ex.check(&r, &typed, true).unwrap().is_correct());
+        let plain = Exercise::new(file.chain().clone()).unwrap();
+        assert!(!plain.check(&r, &typed, true).unwrap().is_correct());
+        assert!(plain.reveal_allowed() && !plain.labels_by_default());
     }
 }

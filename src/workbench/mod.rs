@@ -10,6 +10,7 @@
 //!   thin adapter over [`Checker`](crate::symbolic::check::Checker) and
 //!   [`SymbolicSteps`](crate::steps::SymbolicSteps));
 //! - [`feedback`]: one sentence per checked entry ([`CellFeedback`]);
+//! - [`host`]: the messages an embedded page posts to its host ([`HostMessage`]);
 //! - [`progress`]: how far the student is ([`Progress`], [`StepStatus`]);
 //! - [`navigation`]: which cell an arrow key moves to ([`Move`]);
 //! - [`paste`]: what pasting a whole matrix into a cell does ([`Paste`]).
@@ -33,6 +34,7 @@
 
 pub mod exercise;
 pub mod feedback;
+pub mod host;
 pub mod navigation;
 pub mod paste;
 pub mod progress;
@@ -40,6 +42,7 @@ pub mod work;
 
 pub use exercise::{cell_count, Exercise, SolutionForm};
 pub use feedback::{CellFeedback, Verdict};
+pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};
 pub use navigation::{arrow_move, Direction, Move};
 pub use paste::Paste;
 pub use progress::{Progress, StepStatus};

@@ -33,6 +33,7 @@ const MIME = {
   '.png': 'image/png',
   '.json': 'application/json',
   '.txt': 'text/plain; charset=utf-8',
+  '.toml': 'text/plain; charset=utf-8',
 };
 
 /** The dist directory named on the command line, checked to hold a built page. */
@@ -48,12 +49,29 @@ export async function distFromArgs(usage) {
   return dist;
 }
 
-/** Serves `root` on 127.0.0.1 at a free port; resolves to { server, url }. */
-export function serve(root) {
+/**
+ * Serves `root` on 127.0.0.1 at a free port; resolves to { server, url }. Options:
+ * `prefix` serves the site under a sub-path only (`/courses/kinematics/`: `url` ends
+ * with it, and nothing outside it is served, as on a course server); `extra` maps
+ * paths under the site (`bad/x.toml`) to texts served beside it (test fixtures); `port`
+ * asks for a port (default: any free one).
+ */
+export function serve(root, options = {}) {
+  const prefix = options.prefix || '/';
+  const extra = options.extra || {};
   const server = createServer(async (req, res) => {
     try {
       const url = new URL(req.url, 'http://localhost');
-      let rel = decodeURIComponent(url.pathname);
+      if (!url.pathname.startsWith(prefix)) {
+        res.writeHead(404, { 'content-type': 'text/plain' }).end('not found (outside the site)');
+        return;
+      }
+      let rel = '/' + decodeURIComponent(url.pathname.slice(prefix.length));
+      if (Object.hasOwn(extra, rel.slice(1))) {
+        res.writeHead(200, { 'content-type': 'text/plain; charset=utf-8', 'cache-control': 'no-store' });
+        res.end(extra[rel.slice(1)]);
+        return;
+      }
       if (rel.endsWith('/')) rel += 'index.html';
       const file = path.resolve(root, '.' + rel);
       if (!file.startsWith(root + path.sep)) {
@@ -70,9 +88,9 @@ export function serve(root) {
   });
   return new Promise((resolve, reject) => {
     server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => {
+    server.listen(options.port || 0, '127.0.0.1', () => {
       const { port } = server.address();
-      resolve({ server, url: `http://127.0.0.1:${port}/` });
+      resolve({ server, url: `http://127.0.0.1:${port}${prefix}` });
     });
   });
 }

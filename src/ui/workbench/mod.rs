@@ -16,12 +16,16 @@ mod step_result;
 mod storage;
 
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 use leptos::prelude::*;
 
+use super::source::OpenExercise;
 use crate::kinematics::Chain;
 use crate::symbolic::check::StepCheck;
-use crate::workbench::{cell_count, Exercise, SolutionForm, Work};
+use crate::workbench::{
+    cell_count, Exercise, HostMessage, Progress, SolutionForm, StepStatus, Work,
+};
 use cell_grid::CellGrid;
 use step_list::StepList;
 use step_report::StepReport;
@@ -43,8 +47,10 @@ struct Bench {
     notice: RwSignal<Option<String>>,
     /// The model's steps and their references.
     exercise: StoredValue<Exercise, LocalStorage>,
-    /// The model's name, the key of its work.
+    /// The key of the work: the model's name, or the exercise's key.
     model: StoredValue<String>,
+    /// Told of each check and of the exercise's completion (the embed mode's host).
+    on_event: Option<Callback<HostMessage>>,
 }
 
 impl Bench {
@@ -88,14 +94,67 @@ impl Bench {
         match result {
             Some(Ok(check)) => {
                 self.notice.set(None);
+                let correct = check.is_correct();
                 self.checks.update(|c| {
-                    c.insert(name, check);
+                    c.insert(name.clone(), check);
                 });
+                self.tell(&name, correct);
             }
             Some(Err(e)) => self
                 .notice
                 .set(Some(format!("This step cannot be checked: {e}."))),
             None => self.notice.set(Some(format!("There is no step {name}."))),
+        }
+    }
+
+    /// The status of every step, in the exercise's order (untracked).
+    fn statuses(self) -> Vec<(String, StepStatus)> {
+        let model = self.model.get_value();
+        self.exercise.with_value(|ex| {
+            self.work.with_untracked(|w| {
+                self.checks.with_untracked(|c| {
+                    ex.steps()
+                        .iter()
+                        .map(|s| {
+                            let work = w.model(&model).and_then(|m| m.step(&s.name));
+                            (s.name.clone(), StepStatus::of(work, c.get(&s.name)))
+                        })
+                        .collect()
+                })
+            })
+        })
+    }
+
+    /// Tells the host that `step` was checked, and that the exercise is complete when
+    /// it is.
+    fn tell(self, step: &str, correct: bool) {
+        let Some(on_event) = self.on_event else {
+            return;
+        };
+        let exercise = self.model.get_value();
+        let statuses = self.statuses();
+        let progress = Progress::of(statuses.iter().map(|(_, s)| *s));
+        let revealed = self.work.with_untracked(|w| {
+            w.model(&exercise)
+                .and_then(|m| m.step(step))
+                .is_some_and(|s| s.revealed)
+        });
+        on_event.run(HostMessage::StepChecked {
+            exercise: exercise.clone(),
+            step: step.to_string(),
+            correct,
+            revealed,
+            progress: progress.into(),
+        });
+        let revealed_steps = statuses
+            .into_iter()
+            .filter(|(_, s)| *s == StepStatus::Revealed)
+            .map(|(n, _)| n)
+            .collect();
+        if correct {
+            if let Some(done) = HostMessage::completion(&exercise, progress, revealed_steps) {
+                on_event.run(done);
+            }
         }
     }
 
@@ -114,6 +173,11 @@ impl Bench {
     /// step, and marks the step revealed.
     fn reveal(self, whole: bool, form: SolutionForm) {
         let name = self.current.get_untracked();
+        if !self.exercise.with_value(Exercise::reveal_allowed) {
+            self.notice
+                .set(Some("This exercise does not reveal solutions.".into()));
+            return;
+        }
         let labels = untrack(|| self.labels());
         let solution = self
             .exercise
@@ -141,21 +205,33 @@ impl Bench {
     }
 }
 
-/// The workbench for `chain`: its steps, one at a time, typed, checked, revealed; the
-/// work kept in `localStorage` under `storage_key`.
+/// The workbench for `chain`, or for an exercise's steps: one at a time, typed, checked,
+/// revealed; the work kept in `localStorage` under `storage_key`.
 #[component]
 pub fn Workbench(
-    /// The model to work on.
+    /// The model to work on (an exercise's chain when `exercise` is given).
     chain: Chain,
+    /// The exercise open: its steps, hints and reveal rule, and its own work.
+    #[prop(default = None)]
+    exercise: Option<Arc<OpenExercise>>,
+    /// Told of each check and of the exercise's completion.
+    #[prop(default = None)]
+    on_event: Option<Callback<HostMessage>>,
     /// Where the work is stored (default [`STORAGE_KEY`]; tests use their own).
     #[prop(optional, into)]
     storage_key: Option<String>,
 ) -> impl IntoView {
     let key = storage_key.unwrap_or_else(|| STORAGE_KEY.to_string());
-    let model = chain.spec().name.clone();
-    let title = chain.spec().title.clone();
+    let (model, title) = match &exercise {
+        Some(ex) => (ex.key.clone(), ex.file.title().to_string()),
+        None => (chain.spec().name.clone(), chain.spec().title.clone()),
+    };
+    let built = match &exercise {
+        Some(ex) => Exercise::from_file(&ex.file),
+        None => Exercise::new(chain),
+    };
     let exercise =
-        match Exercise::new(chain) {
+        match built {
             Ok(ex) => ex,
             Err(e) => return view! {
                 <section class="workbench">
@@ -170,7 +246,10 @@ pub fn Workbench(
         .first()
         .map(|s| s.name.clone())
         .unwrap_or_default();
-    let loaded = storage::load(&key);
+    let mut loaded = storage::load(&key);
+    if exercise.labels_by_default() && loaded.work.model(&model).is_none() {
+        loaded.work.model_mut(&model).labels = true;
+    }
     let start = loaded
         .work
         .model(&model)
@@ -185,6 +264,7 @@ pub fn Workbench(
         notice: RwSignal::new(None),
         exercise: StoredValue::new_local(exercise),
         model: StoredValue::new(model.clone()),
+        on_event,
     };
     bench.check_all();
     let storage_notice = RwSignal::new(loaded.notice);
@@ -244,6 +324,87 @@ pub fn Workbench(
         })
     };
 
+    let reveal_buttons = bench.exercise.with_value(Exercise::reveal_allowed).then(|| {
+        view! {
+                        <button type="button" data-testid="wb-reveal-cell" on:click=move |_| bench.reveal(false, form.get_untracked())>
+                            {move || {
+                                let i = bench.focused.get();
+                                let vector = current_step().is_some_and(|s| s.shape() == crate::steps::Shape::Vector);
+                                if vector {
+                                    format!("Reveal row {}", i + 1)
+                                } else {
+                                    format!("Reveal row {}, column {}", i / 4 + 1, i % 4 + 1)
+                                }
+                            }}
+                        </button>
+                        <button type="button" data-testid="wb-reveal-step" on:click=move |_| bench.reveal(true, form.get_untracked())>
+                            "Reveal the whole step"
+                        </button>
+                        <span class="wb-form">
+                            " solutions written "
+                            <label>
+                                <input type="radio" name="wb-form" data-testid="wb-form-simplified"
+                                    prop:checked=move || form.get() == SolutionForm::Simplified
+                                    on:change=move |_| form.set(SolutionForm::Simplified)/>
+                                " simplified"
+                            </label>
+                            " "
+                            <label>
+                                <input type="radio" name="wb-form" data-testid="wb-form-paper"
+                                    prop:checked=move || form.get() == SolutionForm::Paper
+                                    on:change=move |_| form.set(SolutionForm::Paper)/>
+                                " as the paper multiplies out"
+                            </label>
+                        </span>
+        }
+    });
+    // Hints shown so far, per step (one more at each press).
+    let hints_shown = RwSignal::new(BTreeMap::<String, usize>::new());
+    let hint_count = move || {
+        let name = bench.current.get();
+        bench.exercise.with_value(|ex| ex.hints(&name).len())
+    };
+    let shown_count = move || {
+        let name = bench.current.get();
+        hints_shown.with(|h| h.get(&name).copied().unwrap_or(0))
+    };
+    let hint_button = move || {
+        let total = hint_count();
+        (total > 0).then(|| {
+            let shown = shown_count();
+            view! {
+                <button
+                    type="button"
+                    data-testid="wb-hint"
+                    disabled={shown >= total}
+                    on:click=move |_| {
+                        let name = bench.current.get_untracked();
+                        hints_shown.update(|h| {
+                            let n = h.entry(name).or_insert(0);
+                            *n = (*n + 1).min(total);
+                        });
+                    }
+                >
+                    {if shown == 0 { "Hint".to_string() } else { format!("Another hint ({shown} of {total} shown)") }}
+                </button>
+            }
+        })
+    };
+    let hints = move || {
+        let name = bench.current.get();
+        let n = shown_count();
+        let texts: Vec<String> = bench
+            .exercise
+            .with_value(|ex| ex.hints(&name).iter().take(n).cloned().collect());
+        (!texts.is_empty()).then(|| {
+            view! {
+                <ol class="wb-hints" data-testid="wb-hints" aria-label="Hints">
+                    {texts.into_iter().map(|t| view! { <li>{t}</li> }).collect_view()}
+                </ol>
+            }
+        })
+    };
+
     view! {
         <section class="workbench" aria-labelledby="wb-heading">
             <h2 id="wb-heading">"Workbench"</h2>
@@ -283,37 +444,10 @@ pub fn Workbench(
                         <button type="button" class="primary" data-testid="wb-check" on:click=move |_| bench.check()>
                             "Check the step"
                         </button>
-                        <button type="button" data-testid="wb-reveal-cell" on:click=move |_| bench.reveal(false, form.get_untracked())>
-                            {move || {
-                                let i = bench.focused.get();
-                                let vector = current_step().is_some_and(|s| s.shape() == crate::steps::Shape::Vector);
-                                if vector {
-                                    format!("Reveal row {}", i + 1)
-                                } else {
-                                    format!("Reveal row {}, column {}", i / 4 + 1, i % 4 + 1)
-                                }
-                            }}
-                        </button>
-                        <button type="button" data-testid="wb-reveal-step" on:click=move |_| bench.reveal(true, form.get_untracked())>
-                            "Reveal the whole step"
-                        </button>
-                        <span class="wb-form">
-                            " solutions written "
-                            <label>
-                                <input type="radio" name="wb-form" data-testid="wb-form-simplified"
-                                    prop:checked=move || form.get() == SolutionForm::Simplified
-                                    on:change=move |_| form.set(SolutionForm::Simplified)/>
-                                " simplified"
-                            </label>
-                            " "
-                            <label>
-                                <input type="radio" name="wb-form" data-testid="wb-form-paper"
-                                    prop:checked=move || form.get() == SolutionForm::Paper
-                                    on:change=move |_| form.set(SolutionForm::Paper)/>
-                                " as the paper multiplies out"
-                            </label>
-                        </span>
+                        {hint_button}
+                        {reveal_buttons}
                     </div>
+                    {hints}
                     {move || bench.notice.get().map(|n| view! {
                         <p class="wb-notice" role="alert" data-testid="wb-notice">{n}</p>
                     })}

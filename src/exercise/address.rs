@@ -1,0 +1,242 @@
+//! What a page address asks for: an exercise in a share link (`#e1.…`) or in a file
+//! served beside the page (`?exercise=exercises/rr-paper.toml`), the embed mode
+//! (`?embed=1`) and the language (`?lang=sk`).
+//!
+//! Pure: the page passes `location.search` and `location.hash` and acts on the result.
+
+use std::fmt;
+
+use super::share::SHARE_PREFIX;
+use super::statement::Language;
+
+/// Where the exercise the address asks for is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ExerciseRef {
+    /// In the fragment: the share link's data (`e1.…`, without the `#`).
+    Link(String),
+    /// In a file beside the page: its relative URL, as given.
+    File(String),
+}
+
+/// Everything a page address asks for.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Address {
+    /// The exercise to open, if any.
+    pub exercise: Option<ExerciseRef>,
+    /// `?embed=1`: the compact page for an iframe in a course page.
+    pub embed: bool,
+    /// `?lang=sk`: the language asked (else the one remembered, else the browser's).
+    pub language: Option<Language>,
+}
+
+/// Why an address's `exercise` cannot be followed.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum AddressError {
+    /// `?exercise=` names a file on another site, or not a file (`javascript:`, `//host`).
+    NotRelative {
+        /// the value given
+        url: String,
+    },
+    /// A parameter's value is not percent-encoded correctly, or not UTF-8.
+    BadEncoding {
+        /// the parameter's name
+        name: String,
+    },
+    /// `?lang=` names a language the page does not have.
+    UnknownLanguage {
+        /// the code given
+        code: String,
+    },
+}
+
+impl fmt::Display for AddressError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NotRelative { url } => write!(
+                f,
+                "?exercise= must name a file beside this page, such as exercises/rr-paper.toml; '{}' is not one",
+                url.escape_debug()
+            ),
+            Self::BadEncoding { name } => {
+                write!(f, "the address's '{name}' is not correctly percent-encoded")
+            }
+            Self::UnknownLanguage { code } => write!(
+                f,
+                "the page has no language '{}' (it has en, sk and uk)",
+                code.escape_debug()
+            ),
+        }
+    }
+}
+
+impl std::error::Error for AddressError {}
+
+/// Reads `search` (`?a=b&c`, with or without the `?`) and `hash` (`#e1.…`, with or
+/// without the `#`). A share link in the fragment wins over `?exercise=`. What cannot be
+/// followed is returned beside the rest, so one bad parameter spoils nothing else.
+///
+/// # Examples
+/// ```
+/// use chainlab::exercise::address::{read, ExerciseRef};
+/// let (address, errors) = read("?exercise=exercises%2Frr-paper.toml&embed=1", "");
+/// assert_eq!(address.exercise, Some(ExerciseRef::File("exercises/rr-paper.toml".into())));
+/// assert!(address.embed && errors.is_empty());
+/// let (address, errors) = read("?exercise=https://elsewhere.example/x.toml", "");
+/// assert_eq!((address.exercise, errors.len()), (None, 1));
+/// ```
+#[must_use]
+pub fn read(search: &str, hash: &str) -> (Address, Vec<AddressError>) {
+    let mut address = Address::default();
+    let mut errors = Vec::new();
+    for pair in search.trim_start_matches('?').split('&') {
+        if pair.is_empty() {
+            continue;
+        }
+        let (name, raw) = pair.split_once('=').unwrap_or((pair, ""));
+        let Some(value) = percent_decode(raw) else {
+            errors.push(AddressError::BadEncoding { name: name.into() });
+            continue;
+        };
+        match name {
+            "exercise" if relative(&value) => address.exercise = Some(ExerciseRef::File(value)),
+            "exercise" => errors.push(AddressError::NotRelative { url: value }),
+            "embed" => address.embed = !matches!(value.as_str(), "0" | "false" | "no"),
+            "lang" => match Language::from_code(&value) {
+                Some(l) => address.language = Some(l),
+                None => errors.push(AddressError::UnknownLanguage { code: value }),
+            },
+            _ => {}
+        }
+    }
+    let fragment = hash.trim_start_matches('#');
+    if fragment.starts_with(SHARE_PREFIX) || is_link_version(fragment) {
+        address.exercise = Some(ExerciseRef::Link(fragment.to_string()));
+    }
+    (address, errors)
+}
+
+/// Whether `fragment` looks like a share link of any version, `e<digits>.…`.
+fn is_link_version(fragment: &str) -> bool {
+    fragment.strip_prefix('e').is_some_and(|rest| {
+        let digits = rest.bytes().take_while(u8::is_ascii_digit).count();
+        digits > 0 && rest.as_bytes().get(digits) == Some(&b'.')
+    })
+}
+
+/// Whether `url` is a relative reference to a file beside the page: no scheme, no
+/// authority, not absolute-path (`/x` would leave a page served under a sub-path).
+fn relative(url: &str) -> bool {
+    let path_end = url.find(['?', '#']).unwrap_or(url.len());
+    let path = &url[..path_end];
+    let scheme = path.find(':').is_some_and(|i| !path[..i].contains('/'));
+    !path.is_empty()
+        && !scheme
+        && !path.starts_with('/')
+        && !path.starts_with('\\')
+        && !path.contains('\\')
+        && !path.chars().any(char::is_control)
+}
+
+/// `%XX` decoding of a query value (`+` is a space); `None` when malformed or not UTF-8.
+fn percent_decode(raw: &str) -> Option<String> {
+    let bytes = raw.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'%' => {
+                let hex = raw.get(i + 1..i + 3)?;
+                out.push(u8::from_str_radix(hex, 16).ok()?);
+                i += 3;
+            }
+            b'+' => {
+                out.push(b' ');
+                i += 1;
+            }
+            b => {
+                out.push(b);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8(out).ok()
+}
+
+/// A short stable name for an exercise's text (64-bit FNV-1a, hex), the key of the
+/// student's work on it: the same file or link gives the same key on every build of the
+/// page, an edited exercise a new one.
+#[must_use]
+pub fn fingerprint(text: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameters_are_read_and_bad_ones_reported_alone() {
+        let (a, e) = read("embed=1&lang=sk&exercise=ex%20one.toml", "");
+        assert_eq!(a.exercise, Some(ExerciseRef::File("ex one.toml".into())));
+        assert!(a.embed);
+        assert_eq!(a.language, Some(Language::Slovak));
+        assert!(e.is_empty());
+
+        let (a, e) = read("?lang=de&embed=0&exercise=%zz", "#e1.abc");
+        assert_eq!(a.exercise, Some(ExerciseRef::Link("e1.abc".into())));
+        assert!(!a.embed);
+        assert_eq!(
+            e,
+            [
+                AddressError::UnknownLanguage { code: "de".into() },
+                AddressError::BadEncoding {
+                    name: "exercise".into()
+                }
+            ]
+        );
+        assert_eq!(read("", "").0, Address::default());
+        // A newer link version is passed on, for decode to name it.
+        assert_eq!(
+            read("", "#e2.xyz").0.exercise,
+            Some(ExerciseRef::Link("e2.xyz".into()))
+        );
+        assert_eq!(read("", "#section").0.exercise, None);
+        assert_eq!(read("", "#example.1").0.exercise, None);
+    }
+
+    #[test]
+    fn only_files_beside_the_page_are_followed() {
+        for ok in [
+            "rr.toml",
+            "exercises/rr-paper.toml",
+            "../shared/rr.toml",
+            "x/a:b.toml?v=2",
+        ] {
+            assert!(relative(ok), "{ok}");
+        }
+        for bad in [
+            "https://x.example/a.toml",
+            "javascript:alert(1)",
+            "//x.example/a.toml",
+            "/abs.toml",
+            "data:text/plain,x",
+            "a\\b.toml",
+            "",
+            "x\n.toml",
+        ] {
+            assert!(!relative(bad), "{bad}");
+        }
+    }
+
+    #[test]
+    fn fingerprints_are_stable_and_differ() {
+        assert_eq!(fingerprint(""), "cbf29ce484222325");
+        assert_eq!(fingerprint("a"), "af63dc4c8601ec8c");
+        assert_ne!(fingerprint("title = \"A\""), fingerprint("title = \"B\""));
+    }
+}

@@ -1,0 +1,232 @@
+// End-to-end test of exercises, share links, sub-path serving and embedding, in real
+// (headless) Chromium.
+//
+//   trunk build --release && node tests/e2e/exercise.mjs dist
+//
+// The built site is served under a sub-path only (/courses/kinematics/), as a course
+// server would. A student opens `?exercise=exercises/planar-3r.toml`: the title, the
+// statement (as text), the exercise's own 6 steps, a hint, and r_1M typed in the
+// shorthand the exercise accepts; then the exercise's share link, in a fresh tab, opens
+// the same exercise with the same work. A link made here (raw deflate + base64url, as
+// docs/exercise-format.md says) opens a Slovak statement. Malformed links and files, a
+// missing file and a file on another site each give their named error, and the page
+// still works. The example host page (embed-example.html) embeds the page and receives
+// its height and the step-checked message. No console error, failed request (but the
+// one 404 asked for) or Content-Security-Policy violation is allowed. Screenshots go to
+// tests/e2e/artifacts/exercise-*.png.
+
+import { deflateRawSync } from 'node:zlib';
+import { mkdir } from 'node:fs/promises';
+import path from 'node:path';
+
+import { check, distFromArgs, repo, run, serve, withBrowser } from './support.mjs';
+
+const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
+const PREFIX = '/courses/kinematics/';
+
+/** A malformed exercise: `steps` names a step the chain does not have (line 4). */
+const BAD = `chainlab-exercise = 1
+title = "Broken"
+model = "rr-paper"
+steps = ["T_12", "T_99"]
+statement = "x"
+`;
+
+/** An exercise written here, with a statement in English and Slovak. */
+const LINKED = `chainlab-exercise = 1
+title = "R-T-T: only r_1M"
+model = "rtt-paper"
+steps = ["r_1M"]
+
+[statement]
+en = "Find the position vector of M."
+sk = "Určte polohový vektor bodu M."
+`;
+
+async function text(page, testid) {
+  return ((await page.getByTestId(testid).textContent()) || '').trim();
+}
+
+async function waitForText(page, testid, want, what) {
+  try {
+    await page.waitForFunction(
+      ([id, w]) => document.querySelector(`[data-testid="${id}"]`)?.textContent.trim().includes(w),
+      [testid, want],
+      { timeout: 15000 },
+    );
+  } catch {
+    check(false, `${what}: [data-testid=${testid}] shows "${await text(page, testid).catch(() => '?')}", not "${want}"`);
+  }
+}
+
+/** Collects console errors, page errors, failed requests and CSP violations. */
+function watch(page, allowed404 = []) {
+  const problems = [];
+  page.on('console', (msg) => {
+    if (msg.type() === 'error' && !allowed404.some((a) => msg.text().includes('404'))) {
+      problems.push(`console error: ${msg.text()}`);
+    }
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400 && !allowed404.some((a) => res.url().endsWith(a))) {
+      problems.push(`HTTP ${res.status()} for ${res.url()}`);
+    }
+  });
+  return (when) => check(problems.length === 0, `${when}:\n  ${problems.join('\n  ')}`);
+}
+
+async function newPage(context, allowed404) {
+  const page = await context.newPage();
+  const noProblems = watch(page, allowed404);
+  await page.addInitScript(() => {
+    window.__csp = [];
+    document.addEventListener('securitypolicyviolation', (e) =>
+      window.__csp.push(`${e.violatedDirective}: ${e.blockedURI}`),
+    );
+  });
+  const cspClean = async (when) => {
+    const v = await page.evaluate(() => window.__csp);
+    check(v.length === 0, `${when}: Content-Security-Policy violations: ${v.join('; ')}`);
+  };
+  return { page, noProblems, cspClean };
+}
+
+async function main() {
+  const dist = await distFromArgs('node tests/e2e/exercise.mjs <dist directory>');
+  await mkdir(artifacts, { recursive: true });
+  const { server, url } = await serve(dist, { prefix: PREFIX, extra: { 'bad.toml': BAD } });
+  check(url.endsWith(PREFIX), `the server's URL ${url} is not under ${PREFIX}`);
+  try {
+    await withBrowser(async (context) => {
+      // 1. An exercise file beside the page, under the sub-path.
+      {
+        const { page, noProblems, cspClean } = await newPage(context);
+        await page.goto(`${url}?exercise=exercises/planar-3r.toml`, { waitUntil: 'load' });
+        await waitForText(page, 'ex-title', 'Planar 3R arm: the position of M', '?exercise=');
+        await waitForText(page, 'ex-statement', 'Three members turn about parallel z axes', 'the statement');
+        await waitForText(page, 'wb-progress', '0 of 6 steps correct', "the exercise's steps");
+        const csp = await page.evaluate(
+          () => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.content || '',
+        );
+        check(/script-src 'self' 'wasm-unsafe-eval' 'sha256-[A-Za-z0-9+/=]+'/.test(csp), `the page's CSP is "${csp}"`);
+        check(!csp.includes('inline-script-hashes'), 'the CSP placeholder was not replaced by the build');
+
+        await page.getByTestId('wb-go-r_1M').click();
+        await page.getByTestId('wb-hint').click();
+        await waitForText(page, 'wb-hints', 'Each link adds its length along its own direction', 'the first hint');
+        const cells = ['l1*c1 + l2*c12 + l3*c123', 'l1*s1 + l2*s12 + l3*s123', '0', '1'];
+        await page.getByLabel('r_1M row 1', { exact: true }).click();
+        for (let i = 0; i < cells.length; i++) {
+          await page.keyboard.type(cells[i]);
+          await page.keyboard.press(i + 1 < cells.length ? 'Tab' : 'Enter');
+        }
+        await waitForText(page, 'wb-summary', 'Correct: all 4 entries', 'r_1M in the shorthand');
+        await waitForText(page, 'wb-progress', '1 of 6 steps correct', 'after r_1M');
+        await page.screenshot({ path: path.join(artifacts, 'exercise-1-file-under-subpath.png'), fullPage: false });
+        console.log(`?exercise= under ${PREFIX}: title, statement, 6 steps, a hint, r_1M in the shorthand ✓`);
+
+        const link = await page.getByTestId('ex-link').inputValue();
+        check(link.startsWith(`${url}#e1.`), `the share link "${link.slice(0, 80)}…" is not ${url}#e1.…`);
+        await cspClean('an exercise file');
+        noProblems('an exercise file');
+        await page.close();
+
+        // 2. Its share link in a fresh tab: the same exercise, the same work.
+        const second = await newPage(context);
+        await second.page.goto(link, { waitUntil: 'load' });
+        await waitForText(second.page, 'ex-title', 'Planar 3R arm', 'the share link');
+        await waitForText(second.page, 'wb-progress', '1 of 6 steps correct', 'the work on the exercise');
+        await second.cspClean('a share link');
+        second.noProblems('a share link');
+        await second.page.close();
+        console.log('its share link: the same exercise and the same work (1 of 6) in a fresh tab');
+      }
+
+      // 3. A link made outside the page, with two languages.
+      {
+        const { page, noProblems } = await newPage(context);
+        const data = deflateRawSync(Buffer.from(LINKED, 'utf8')).toString('base64url');
+        await page.goto(`${url}#e1.${data}`, { waitUntil: 'load' });
+        await waitForText(page, 'ex-title', 'R-T-T: only r_1M', 'a hand-made link');
+        await waitForText(page, 'wb-progress', '0 of 1 steps correct', 'its one step');
+        await page.getByTestId('ex-language').selectOption('sk');
+        await waitForText(page, 'ex-statement', 'Určte polohový vektor bodu M.', 'the Slovak statement');
+        await page.reload({ waitUntil: 'load' });
+        await waitForText(page, 'ex-statement', 'Určte polohový vektor bodu M.', 'the language after a reload');
+        await page.getByTestId('ex-language').selectOption('en');
+        await waitForText(page, 'ex-statement', 'Find the position vector of M.', 'back to English');
+        noProblems('a hand-made link');
+        await page.close();
+        console.log('a link made with deflate + base64url: opens, Slovak statement, remembered');
+      }
+
+      // 4. Bad links and files: the named error, and the page still works.
+      const cases = [
+        ['#e1.@@@not-base64', 'The share link cannot be read', []],
+        ['#e1.AAAA', 'The share link cannot be read', []],
+        ['#e9.abc', 'newer version', []],
+        ['?exercise=bad.toml', 'bad.toml is not a valid exercise', []],
+        ['?exercise=missing.toml', 'the server answered 404', ['missing.toml']],
+        ['?exercise=https://elsewhere.example/x.toml', 'must name a file beside this page', []],
+      ];
+      for (const [suffix, want, allowed] of cases) {
+        const { page, noProblems } = await newPage(context, allowed);
+        await page.goto(`${url}${suffix}`, { waitUntil: 'load' });
+        await waitForText(page, 'ex-error', want, suffix);
+        const message = await text(page, 'ex-error');
+        if (suffix.includes('bad.toml')) {
+          check(/line 4/.test(message) && message.includes('steps[1]'), `bad.toml's error does not name line 4 and steps[1]: "${message}"`);
+        }
+        await waitForText(page, 'wb-progress', '0 of 8 steps correct', `${suffix}: the page still works`);
+        if (suffix === '?exercise=bad.toml') {
+          await page.screenshot({ path: path.join(artifacts, 'exercise-2-bad-file.png') });
+        }
+        noProblems(suffix);
+        await page.close();
+        console.log(`${suffix}: "${message}"`);
+      }
+
+      // 5. The example host page embeds the page and hears from it.
+      {
+        const { page, noProblems } = await newPage(context);
+        await page.goto(`${url}embed-example.html`, { waitUntil: 'load' });
+        const frame = page.frameLocator('#chainlab');
+        await frame.getByTestId('ex-title').waitFor({ timeout: 20000 });
+        check((await frame.locator('header').count()) === 0, 'the embedded page shows its site header');
+        await page.waitForFunction(() => document.getElementById('chainlab').style.height !== '', null, {
+          timeout: 10000,
+        });
+        const height = await page.evaluate(() => parseInt(document.getElementById('chainlab').style.height, 10));
+        check(height > 300, `the iframe was sized to ${height} px`);
+        const rot = ['cos(q1)', '-sin(q1)', '0', '0', 'sin(q1)', 'cos(q1)', '0', '0', '0', '0', '1', '0', '0', '0', '0', '1'];
+        await frame.getByLabel('T_12 row 1 column 1', { exact: true }).click();
+        for (let i = 0; i < rot.length; i++) {
+          await page.keyboard.type(rot[i]);
+          await page.keyboard.press(i + 1 < rot.length ? 'Tab' : 'Enter');
+        }
+        await waitForText(page, 'score', '1 of 6 steps correct, 0 revealed', 'the host after T_12');
+        const log = await page.evaluate(() =>
+          [...document.querySelectorAll('#log li')].map((li) => JSON.parse(li.textContent)),
+        );
+        const types = log.map((m) => m.type);
+        check(types.filter((t) => t === 'ready').length === 1 && types.includes('height'), `the host got ${types.join(', ')}`);
+        const ready = log.find((m) => m.type === 'ready');
+        check(ready.steps === 6 && ready.title.startsWith('R-R manipulator'), `the ready message is ${JSON.stringify(ready)}`);
+        const checked = log.find((m) => m.type === 'step-checked');
+        check(
+          checked && checked.step === 'T_12' && checked.correct === true && checked.exercise.startsWith('exercise:'),
+          `the step-checked message is ${JSON.stringify(checked)}`,
+        );
+        await page.screenshot({ path: path.join(artifacts, 'exercise-3-embedded.png'), fullPage: true });
+        noProblems('the embedded page');
+        console.log(`embedded: sized to ${height} px; the host heard ${types.join(', ')}`);
+      }
+      console.log('exercise e2e: all checks passed');
+    });
+  } finally {
+    server.close();
+  }
+}
+
+run(main, 'exercise e2e');
