@@ -17,5 +17,5 @@ if [[ "${1:-}" == "--dev" ]]; then
   exec trunk serve "$@"
 fi
 trunk build --release
-node scripts/csp.mjs dist
+node scripts/postbuild.mjs dist
 exec node scripts/serve-dist.mjs dist 8080

@@ -28,7 +28,7 @@ cargo test --target wasm32-unknown-unknown --test web --locked
 
 step "end-to-end: release page in headless Chromium"
 trunk build --release
-node scripts/csp.mjs dist
+node scripts/postbuild.mjs dist
 node tests/e2e/page.mjs dist
 node tests/e2e/figures.mjs dist
 node tests/e2e/workbench.mjs dist

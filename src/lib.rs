@@ -2,11 +2,14 @@
 #![warn(missing_docs)]
 #![warn(clippy::unwrap_used, clippy::expect_used)]
 
+pub mod api;
 pub mod bench;
 #[cfg(target_arch = "wasm32")]
 pub mod bench_page;
 pub mod exercise;
 pub mod expr;
+#[cfg(target_arch = "wasm32")]
+pub mod js_api;
 pub mod kinematics;
 pub mod model;
 pub mod plot;

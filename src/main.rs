@@ -1,10 +1,21 @@
 //! The web page's entry point: installs the panic hook and mounts [`chainlab::ui::App`],
 //! or the bench page ([`chainlab::bench_page::BenchPage`]) when the URL has `?bench`.
 //! Built for wasm32 by Trunk (see `www/index.html` and `Trunk.toml`).
+//!
+//! A course site that imports the module for its functions (`chainlab.js`,
+//! `docs/javascript.md`) gets no page mounted into its own: only a document with
+//! `<meta name="chainlab-page">` (Chainlab's `index.html`) is Chainlab's page.
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
     console_error_panic_hook::set_once();
+    let ours = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.query_selector("meta[name=chainlab-page]").ok().flatten())
+        .is_some();
+    if !ours {
+        return;
+    }
     let search = web_sys::window()
         .and_then(|w| w.location().search().ok())
         .unwrap_or_default();

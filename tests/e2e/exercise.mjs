@@ -11,7 +11,8 @@
 // docs/exercise-format.md says) opens a Slovak statement. Malformed links and files, a
 // missing file and a file on another site each give their named error, and the page
 // still works. The example host page (embed-example.html) embeds the page and receives
-// its height and the step-checked message. No console error, failed request (but the
+// its height and the step-checked message. A widget that imports only chainlab.js
+// computes eq. (8) and checks an answer. No console error, failed request (but the
 // one 404 asked for) or Content-Security-Policy violation is allowed. Screenshots go to
 // tests/e2e/artifacts/exercise-*.png.
 
@@ -19,7 +20,7 @@ import { deflateRawSync } from 'node:zlib';
 import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
 
-import { check, distFromArgs, repo, run, serve, withBrowser } from './support.mjs';
+import { check, distFromArgs, repo, run, serve, text, waitForText, withBrowser } from './support.mjs';
 
 const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
 const PREFIX = '/courses/kinematics/';
@@ -42,22 +43,6 @@ steps = ["r_1M"]
 en = "Find the position vector of M."
 sk = "Určte polohový vektor bodu M."
 `;
-
-async function text(page, testid) {
-  return ((await page.getByTestId(testid).textContent()) || '').trim();
-}
-
-async function waitForText(page, testid, want, what) {
-  try {
-    await page.waitForFunction(
-      ([id, w]) => document.querySelector(`[data-testid="${id}"]`)?.textContent.trim().includes(w),
-      [testid, want],
-      { timeout: 15000 },
-    );
-  } catch {
-    check(false, `${what}: [data-testid=${testid}] shows "${await text(page, testid).catch(() => '?')}", not "${want}"`);
-  }
-}
 
 /** Collects console errors, page errors, failed requests and CSP violations. */
 function watch(page, allowed404 = []) {
@@ -221,6 +206,25 @@ async function main() {
         await page.screenshot({ path: path.join(artifacts, 'exercise-3-embedded.png'), fullPage: true });
         noProblems('the embedded page');
         console.log(`embedded: sized to ${height} px; the host heard ${types.join(', ')}`);
+      }
+      // 6. A course widget that only imports chainlab.js (no Chainlab page).
+      {
+        const { page, noProblems } = await newPage(context);
+        await page.goto(`${url}api-example.html`, { waitUntil: 'load' });
+        await waitForText(page, 'status', 'Ready: 7 models', 'the widget');
+        await waitForText(page, 'status', 'has 29001 samples', "the paper's grid from trajectory()");
+        for (const t of [0, 10, 17, 30]) {
+          const cells = await page.locator(`tr[data-t="${t}"] td`).allTextContents();
+          // eq. (8) of the R-R as written: (l2 + l3)·[cos(φ2 + φ3), sin(φ2 + φ3)], φ = 0.35·t
+          const want = [0.7 * Math.cos(0.7 * t), 0.7 * Math.sin(0.7 * t)];
+          for (let k = 0; k < 2; k++) {
+            check(Math.abs(Number(cells[k + 1]) - want[k]) < 1e-6, `evaluate() at t = ${t}: ${cells} is not eq. (8)'s ${want}`);
+          }
+        }
+        await waitForText(page, 'verdict', 'Entry 2:', 'check() of a wrong T_12');
+        check((await page.locator('[data-chainlab-app], header').count()) === 0, 'the widget got a Chainlab page mounted into it');
+        console.log(`chainlab.js: evaluate() matches eq. (8); check(): "${await text(page, 'verdict')}"`);
+        noProblems('the JavaScript widget');
       }
       console.log('exercise e2e: all checks passed');
     });

@@ -140,6 +140,24 @@ export async function withBrowser(body, options = {}) {
   }
 }
 
+/** The trimmed text of the element with `data-testid=testid`. */
+export async function text(page, testid) {
+  return ((await page.getByTestId(testid).textContent()) || '').trim();
+}
+
+/** Waits until the element with `data-testid=testid` contains `want`; fails saying `what`. */
+export async function waitForText(page, testid, want, what, timeout = 15000) {
+  try {
+    await page.waitForFunction(
+      ([id, w]) => document.querySelector(`[data-testid="${id}"]`)?.textContent.trim().includes(w),
+      [testid, want],
+      { timeout },
+    );
+  } catch {
+    check(false, `${what}: [data-testid=${testid}] shows "${await text(page, testid).catch(() => '?')}", not "${want}"`);
+  }
+}
+
 /** Runs `main`, printing a Failure's message (or any error) and exiting 1 on failure. */
 export function run(main, name) {
   main().then(

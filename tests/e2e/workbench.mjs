@@ -16,7 +16,7 @@
 import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
 
-import { check, distFromArgs, repo, run, serve, withBrowser } from './support.mjs';
+import { check, distFromArgs, repo, run, serve, text, waitForText, withBrowser } from './support.mjs';
 
 const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
 
@@ -66,22 +66,6 @@ function cellLabel(step, count, i) {
   return count === 16
     ? `${step} row ${Math.floor(i / 4) + 1} column ${(i % 4) + 1}`
     : `${step} row ${i + 1}`;
-}
-
-async function text(page, testid) {
-  return ((await page.getByTestId(testid).textContent()) || '').trim();
-}
-
-async function waitForText(page, testid, want, what) {
-  try {
-    await page.waitForFunction(
-      ([id, w]) => document.querySelector(`[data-testid="${id}"]`)?.textContent.trim().includes(w),
-      [testid, want],
-      { timeout: 10000 },
-    );
-  } catch {
-    check(false, `${what}: [data-testid=${testid}] shows "${await text(page, testid).catch(() => '?')}", not "${want}"`);
-  }
 }
 
 async function openStep(page, name) {

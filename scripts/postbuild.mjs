@@ -1,0 +1,68 @@
+// Finishes a built page: `node scripts/postbuild.mjs <dist>`, after every
+// `trunk build` (scripts/serve.sh, scripts/test.sh). `trunk serve --dev` pages skip it.
+//
+// 1. Gives <dist>/index.html its Content-Security-Policy: a <meta> that lets run only
+//    the page's own scripts and wasm, and Trunk's one inline script (the wasm loader) by
+//    its SHA-256 (a hash, unlike a nonce, stays valid on a static server).
+// 2. Writes <dist>/chainlab.js, the module course sites import for Chainlab's functions
+//    (docs/javascript.md): a stable name for Trunk's hashed module, and its wasm.
+import { createHash } from 'node:crypto';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+function fail(message) {
+  console.error(`postbuild.mjs: ${message}`);
+  process.exit(1);
+}
+
+const dist = process.argv[2];
+if (!dist) {
+  console.error('usage: node scripts/postbuild.mjs <dist directory>');
+  process.exit(2);
+}
+const file = join(dist, 'index.html');
+const html = readFileSync(file, 'utf8');
+if (html.includes('http-equiv="Content-Security-Policy"')) {
+  fail(`${file} has a Content-Security-Policy already`);
+}
+const hashes = [...html.matchAll(/<script(?![^>]*\bsrc=)[^>]*>([\s\S]*?)<\/script>/g)].map(
+  (m) => `'sha256-${createHash('sha256').update(m[1], 'utf8').digest('base64')}'`,
+);
+const policy = [
+  "default-src 'none'",
+  `script-src 'self' 'wasm-unsafe-eval' ${hashes.join(' ')}`.trim(),
+  // the wasm itself and ?exercise= files beside the page
+  "connect-src 'self'",
+  "style-src 'self'",
+  // style attributes only (no <style> elements): plotters measures text with a styled span
+  "style-src-attr 'unsafe-inline'",
+  // PNG exports are data: URLs, CSV and SVG exports blob: URLs
+  "img-src 'self' data: blob:",
+  "base-uri 'none'",
+  "form-action 'none'",
+  "object-src 'none'",
+].join('; ');
+const charset = /<meta charset="utf-8"\s*\/?>/i;
+if (!charset.test(html)) fail(`${file} has no <meta charset="utf-8"> to put the policy after`);
+writeFileSync(
+  file,
+  html.replace(charset, (m) => `${m}\n    <meta http-equiv="Content-Security-Policy" content="${policy}" />`),
+);
+console.log(`postbuild.mjs: ${file}: Content-Security-Policy with ${hashes.length} inline script hash(es)`);
+
+const module = html.match(/import init, \* as bindings from '\.\/(chainlab-web-[0-9a-f]+\.js)'/);
+const wasm = html.match(/module_or_path: '\.\/(chainlab-web-[0-9a-f]+_bg\.wasm)'/);
+if (!module || !wasm) fail(`${file}: Trunk's loader does not name chainlab-web-<hash>.js and its wasm`);
+writeFileSync(
+  join(dist, 'chainlab.js'),
+  `// Chainlab's functions for course sites (docs/javascript.md), written by
+// scripts/postbuild.mjs: a stable name for this build's module.
+//   import load, { evaluate } from './chainlab.js'; await load(); evaluate('rr-paper', 2);
+import init from './${module[1]}';
+export * from './${module[1]}';
+export default function load() {
+  return init({ module_or_path: new URL('./${wasm[1]}', import.meta.url) });
+}
+`,
+);
+console.log(`postbuild.mjs: ${join(dist, 'chainlab.js')} loads ${module[1]}`);

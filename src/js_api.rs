@@ -1,0 +1,77 @@
+//! The JavaScript functions of the page's module (`docs/javascript.md`): thin
+//! wasm-bindgen wrappers over [`crate::api`], each result a plain JavaScript object (the
+//! JSON of the core's result), each error a JavaScript `Error` with the core's sentence.
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::api;
+
+fn to_js<T: Serialize>(value: Result<T, String>) -> Result<JsValue, JsError> {
+    let value = value.map_err(|e| JsError::new(&e))?;
+    let json = serde_json::to_string(&value).map_err(|e| JsError::new(&e.to_string()))?;
+    js_sys::JSON::parse(&json).map_err(|_| JsError::new("the result cannot be given to JavaScript"))
+}
+
+/// `models()`: every built-in model, `[{name, title}]`.
+///
+/// # Errors
+/// Never in practice (a result that cannot be converted).
+#[wasm_bindgen]
+pub fn models() -> Result<JsValue, JsError> {
+    to_js(Ok(api::models()))
+}
+
+/// `evaluate(chain, t)`: every matrix of the chain at `t` and r_1M, v_1M, a_1M; `chain`
+/// is a built-in model's name or a chain file's text.
+///
+/// # Errors
+/// The chain's error (line, column, field), or a value not finite at `t`.
+#[wasm_bindgen]
+pub fn evaluate(chain: &str, t: f64) -> Result<JsValue, JsError> {
+    to_js(api::evaluate(chain, t))
+}
+
+/// `trajectory(chain, t0, dt, t1)`: `{t, x, y, z, vx, vy, vz, ax, ay, az}` on the
+/// inclusive grid t0:dt:t1.
+///
+/// # Errors
+/// The chain's or the grid's error.
+#[wasm_bindgen]
+pub fn trajectory(chain: &str, t0: f64, dt: f64, t1: f64) -> Result<JsValue, JsError> {
+    to_js(api::trajectory(chain, t0, dt, t1))
+}
+
+/// `symbolic(chain, labels)`: every step multiplied out, `[{name, paper, simplified,
+/// latex, mathml}]`.
+///
+/// # Errors
+/// The chain's error, or a chain outside the symbolic engine's class.
+#[wasm_bindgen]
+pub fn symbolic(chain: &str, labels: bool) -> Result<JsValue, JsError> {
+    to_js(api::symbolic(chain, labels))
+}
+
+/// `check(chain, step, cells, labels)`: the student's entries of one step, row by row,
+/// checked: `{correct, entries: [{verdict, message}], diagnoses}`.
+///
+/// # Errors
+/// The chain's error, or a step the chain does not have.
+#[wasm_bindgen]
+pub fn check(
+    chain: &str,
+    step: &str,
+    cells: Vec<String>,
+    labels: bool,
+) -> Result<JsValue, JsError> {
+    to_js(api::check(chain, step, &cells, labels))
+}
+
+/// `shareLink(exerciseText)`: the data of the exercise's share link (`e1.…`).
+///
+/// # Errors
+/// The exercise's error (line, column, field).
+#[wasm_bindgen(js_name = shareLink)]
+pub fn share_link(exercise_text: &str) -> Result<String, JsError> {
+    api::share_link(exercise_text).map_err(|e| JsError::new(&e))
+}
