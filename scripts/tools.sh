@@ -62,8 +62,40 @@ ensure_chromium() {
   fi
 }
 
+ensure_python_tools() {
+  # The exported Python scripts run in the tests (tests/export.rs): numpy and sympy.
+  if ! python3 -c 'import numpy, sympy' >/dev/null 2>&1; then
+    log "installing numpy and sympy for python3"
+    if python3 -m pip --version >/dev/null 2>&1; then
+      # Debian's python3 refuses a plain pip install (PEP 668); a pyenv one accepts it.
+      python3 -m pip install --quiet numpy sympy \
+        || python3 -m pip install --quiet --break-system-packages numpy sympy
+    else
+      local sudo=""
+      [ "$(id -u)" -eq 0 ] || sudo="sudo"
+      $sudo apt-get update -q
+      DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends \
+        python3 python3-numpy python3-sympy
+    fi
+  fi
+}
+
+ensure_octave() {
+  # The exported m-files run in the tests: GNU Octave and its symbolic package (which
+  # runs sympy), from Debian.
+  if ! command -v octave-cli >/dev/null 2>&1 \
+     || ! octave-cli --no-gui --quiet --eval 'pkg load symbolic' >/dev/null 2>&1; then
+    log "installing Debian's octave and octave-symbolic (a few minutes)"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -q
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends \
+      octave octave-symbolic
+  fi
+}
+
 ensure_build_tools() { ensure_rust; ensure_npm_tools; ensure_wasm_bindgen; ensure_trunk; }
-ensure_test_tools() { ensure_build_tools; ensure_chromium; }
+ensure_test_tools() { ensure_build_tools; ensure_chromium; ensure_python_tools; ensure_octave; }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
   case "${1:-test}" in

@@ -7,6 +7,7 @@ pub mod bench;
 #[cfg(target_arch = "wasm32")]
 pub mod bench_page;
 pub mod exercise;
+pub mod export;
 pub mod expr;
 #[cfg(target_arch = "wasm32")]
 pub mod js_api;

@@ -684,3 +684,86 @@ fn symbolic_with_laws_gives_the_papers_functions_of_time() {
     );
     fails(&["symbolic", "rr-paper", "--values"], 2);
 }
+
+/// `export` writes the library's script: to stdout, or to `-o` with the language from
+/// the extension; the m-file is Fig. 2a and Fig. 2b (tests/export.rs runs them).
+#[test]
+fn export_writes_matlab_and_python_scripts() {
+    let chain = chainlab::model::load_builtin("rr-paper").unwrap();
+    let m = ok(&["export", "rr-paper", "--format", "matlab"]);
+    assert_eq!(
+        m,
+        chainlab::export::script(&chain, chainlab::export::Format::Matlab)
+    );
+    assert!(
+        m.contains("syms q1 q2 l2 l3\n") && m.contains("\nT13=T12*T23\n"),
+        "{m}"
+    );
+    let dir = Scratch::new("export");
+    let py = dir.file("rr.py");
+    assert_eq!(ok(&["export", "rr-paper", "-o", py.to_str().unwrap()]), "");
+    let text = std::fs::read_to_string(&py).unwrap();
+    assert!(text.starts_with("#!/usr/bin/env python3\n"), "{text}");
+    assert!(text.contains("import numpy as np"));
+    // a chain file, and an exercise with its overrides
+    let out = ok(&["export", "models/rtt-paper.toml", "--format", "python"]);
+    assert!(out.contains("n = 29001"), "{out}");
+    let exercise = dir.file("ex.toml");
+    std::fs::write(
+        &exercise,
+        "chainlab-exercise = 1\ntitle = \"Slow R-T-T\"\nmodel = \"rtt-paper\"\nstatement = \"Find r_1M.\"\n[motion]\nphi12 = { law = \"linear\", q0 = 0, omega = 0.2 }\n",
+    )
+    .unwrap();
+    let out = ok(&[
+        "export",
+        "--exercise",
+        exercise.to_str().unwrap(),
+        "--format",
+        "matlab",
+    ]);
+    assert!(out.contains("% Exercise: Slow R-T-T"), "{out}");
+    assert!(out.contains("q1=0+0.2.*t;"), "{out}");
+}
+
+#[test]
+fn export_refuses_bad_input_with_the_exit_code() {
+    let err = fails(&["export", "rr-paper"], 2);
+    assert!(err.contains("--format matlab"), "{err}");
+    let err = fails(&["export", "rr-paper", "-o", "rr.txt"], 2);
+    assert!(err.contains("rr.txt") && err.contains(".m or .py"), "{err}");
+    let err = fails(&["export", "nope", "--format", "python"], 2);
+    assert!(err.contains("no built-in model 'nope'"), "{err}");
+    fails(&["export", "--format", "python"], 2);
+    fails(
+        &[
+            "export",
+            "rr-paper",
+            "--exercise",
+            "x.toml",
+            "--format",
+            "python",
+        ],
+        2,
+    );
+    let dir = Scratch::new("export-bad");
+    let bad = dir.file("bad.toml");
+    std::fs::write(
+        &bad,
+        "chainlab-exercise = 1\ntitle = \"x\"\nmodel = \"rr-paper\"\nstatement = \"s\"\nhint = 1\n",
+    )
+    .unwrap();
+    let err = fails(
+        &[
+            "export",
+            "--exercise",
+            bad.to_str().unwrap(),
+            "--format",
+            "python",
+        ],
+        2,
+    );
+    assert!(err.contains("bad.toml: line 5"), "{err}");
+    let missing = dir.file("no/such/dir/rr.m");
+    let err = fails(&["export", "rr-paper", "-o", missing.to_str().unwrap()], 1);
+    assert!(err.contains("cannot write the file"), "{err}");
+}

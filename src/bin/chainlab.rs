@@ -67,6 +67,13 @@ mod cli {
         /// Fig. 3 with --labels) or simplified, as MATLAB echoes them, or as LaTeX, MATLAB
         /// text to paste, or MathML.
         Symbolic(SymbolicArgs),
+        /// Write a MATLAB/Octave or Python script that does what the paper's scripts do.
+        ///
+        /// Part 1 is Fig. 2a: the symbolic product T_12*T_23*...*r_nM with syms (sympy),
+        /// simplified. Part 2 is Fig. 2b / Fig. 6: the time grid t0:dt:t1, the motion laws,
+        /// x1M, y1M, z1M and their plots. Of a model or chain file, or of an exercise file
+        /// (its chain with its parameters and motion laws). See docs/export.md.
+        Export(ExportArgs),
     }
 
     /// Which model to read.
@@ -154,6 +161,37 @@ mod cli {
         /// With --laws, put the parameters' values in too (as the paper's scripts do).
         #[arg(long, requires = "laws")]
         values: bool,
+    }
+
+    /// The arguments of `export`.
+    #[derive(Debug, Args)]
+    #[command(group(clap::ArgGroup::new("source").required(true).args(["model", "exercise"])))]
+    struct ExportArgs {
+        /// A built-in model (see `chainlab models`) or a chain file. It is read as a
+        /// file if it contains '/', ends in .toml or names an existing file.
+        #[arg(value_name = "MODEL")]
+        model: Option<String>,
+        /// An exercise file instead of a model: its chain, with its parameters and motion
+        /// laws.
+        #[arg(long, value_name = "FILE.toml")]
+        exercise: Option<PathBuf>,
+        /// The script's language [default: from the extension of -o, .m or .py].
+        #[arg(long, value_enum)]
+        format: Option<ExportFormat>,
+        /// Write the script to this file instead of stdout.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<PathBuf>,
+    }
+
+    /// The language of `export`.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum ExportFormat {
+        /// A MATLAB/Octave m-file (Symbolic Math Toolbox or Octave's symbolic package
+        /// for part 1).
+        Matlab,
+        /// A Python 3 script (numpy; sympy for part 1; matplotlib for the plots, if
+        /// installed).
+        Python,
     }
 
     /// Which symbolic form `symbolic` prints.
@@ -365,6 +403,53 @@ mod cli {
         Ok(result.all_correct())
     }
 
+    /// Writes `text` to `path` (created or overwritten), or to stdout.
+    fn write_output(path: Option<&Path>, text: &str) -> Result<(), Failure> {
+        match path {
+            Some(path) => fs::write(path, text).map_err(|e| {
+                Failure::Output(format!("{}: cannot write the file: {e}", path.display()))
+            }),
+            None => write_stdout(text.as_bytes()),
+        }
+    }
+
+    fn export(args: &ExportArgs) -> Result<(), Failure> {
+        use chainlab::export::{exercise_script, script, Format};
+        let format = match (args.format, &args.output) {
+            (Some(ExportFormat::Matlab), _) => Format::Matlab,
+            (Some(ExportFormat::Python), _) => Format::Python,
+            (None, Some(path)) => Format::from_path(&path.to_string_lossy()).ok_or_else(|| {
+                Failure::Input(format!(
+                    "{}: cannot tell the language from the extension (.m or .py): give --format matlab or --format python",
+                    path.display()
+                ))
+            })?,
+            (None, None) => {
+                return Err(Failure::Input(
+                    "give --format matlab or --format python (or -o FILE.m, -o FILE.py)".into(),
+                ))
+            }
+        };
+        let text = match (&args.exercise, &args.model) {
+            (Some(path), _) => {
+                let shown = path.display();
+                let text = fs::read_to_string(path)
+                    .map_err(|e| Failure::Input(format!("{shown}: cannot read the file: {e}")))?;
+                let exercise = chainlab::exercise::load(&text)
+                    .map_err(|e| Failure::Input(format!("{shown}: {e}")))?;
+                exercise_script(&exercise, format)
+            }
+            (None, Some(model)) => {
+                let chain = load_model(&ModelArg {
+                    model: model.clone(),
+                })?;
+                script(&chain, format)
+            }
+            (None, None) => return Err(Failure::Input("give a MODEL or --exercise FILE".into())),
+        };
+        write_output(args.output.as_deref(), &text)
+    }
+
     /// Writes to stderr, ignoring a failure (there is nowhere left to report it).
     fn symbolic(args: &SymbolicArgs) -> Result<(), Failure> {
         use chainlab::steps::{find, steps, Rendering, SymbolicSteps};
@@ -467,6 +552,7 @@ mod cli {
             Command::Trajectory(args) => trajectory(args).map(|()| true),
             Command::Check(args) => check(args),
             Command::Symbolic(args) => symbolic(args).map(|()| true),
+            Command::Export(args) => export(args).map(|()| true),
         };
         match result {
             Ok(true) => ExitCode::SUCCESS,
