@@ -8,7 +8,7 @@
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    console_error_panic_hook::set_once();
+    chainlab::ui::install_panic_notice();
     let ours = web_sys::window()
         .and_then(|w| w.document())
         .and_then(|d| d.query_selector("meta[name=chainlab-page]").ok().flatten())

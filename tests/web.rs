@@ -1568,3 +1568,181 @@ mod workbench {
         storage().remove_item(&aside).unwrap();
     }
 }
+
+/// The workbench's exercise mode, the numbers beside a correct step, and the notice of a
+/// fault in Chainlab itself.
+mod workbench_exercise {
+    use std::sync::Arc;
+
+    use super::{dispatch, fresh_root, tick};
+    use chainlab::model::load_builtin;
+    use chainlab::ui::{show_crash_notice, OpenExercise, Workbench, CRASH_NOTICE_ID};
+    use leptos::mount::mount_to;
+    use leptos::prelude::*;
+    use wasm_bindgen::JsCast;
+    use wasm_bindgen_test::*;
+    use web_sys::{HtmlElement, HtmlInputElement};
+
+    fn by_id(root: &HtmlElement, testid: &str) -> Option<HtmlElement> {
+        root.query_selector(&format!("[data-testid=\"{testid}\"]"))
+            .unwrap()
+            .map(JsCast::unchecked_into)
+    }
+
+    fn text(root: &HtmlElement, testid: &str) -> String {
+        by_id(root, testid)
+            .unwrap_or_else(|| panic!("no {testid}"))
+            .text_content()
+            .unwrap_or_default()
+            .trim()
+            .to_string()
+    }
+
+    async fn type_and_check(root: &HtmlElement, cells: &[&str]) {
+        for (i, t) in cells.iter().enumerate() {
+            let c: HtmlInputElement = root
+                .query_selector(&format!("input[data-cell=\"{i}\"]"))
+                .unwrap()
+                .unwrap()
+                .unchecked_into();
+            c.set_value(t);
+            dispatch(&c, "input");
+        }
+        tick().await;
+        by_id(root, "wb-check").unwrap().click();
+        tick().await;
+    }
+
+    fn storage() -> web_sys::Storage {
+        web_sys::window().unwrap().local_storage().unwrap().unwrap()
+    }
+
+    #[wasm_bindgen_test]
+    async fn an_exercise_asks_its_steps_gives_hints_and_accepts_its_shorthand() {
+        let key = "chainlab.test.exercise-mode";
+        storage().remove_item(key).unwrap();
+        let text_of = include_str!("../exercises/planar-3r.toml").to_string();
+        let ex = Arc::new(OpenExercise::read(text_of).unwrap());
+        let chain = ex.file.chain().clone();
+        let root = fresh_root();
+        let (ex2, key2) = (ex.clone(), key.to_string());
+        let _handle = mount_to(root.clone(), move || {
+            view! { <Workbench chain=chain exercise=Some(ex2) storage_key=key2/> }
+        });
+        tick().await;
+        assert_eq!(text(&root, "wb-progress"), "0 of 6 steps correct");
+        // Its labels are on by default; the plain chain's steps v_1M, a_1M are not asked.
+        let labels: HtmlInputElement = by_id(&root, "wb-labels").unwrap().unchecked_into();
+        assert!(labels.checked());
+        assert!(by_id(&root, "wb-go-v_1M").is_none());
+        by_id(&root, "wb-go-r_1M").unwrap().click();
+        tick().await;
+        assert!(by_id(&root, "wb-hints").is_none());
+        by_id(&root, "wb-hint").unwrap().click();
+        tick().await;
+        assert!(text(&root, "wb-hints").starts_with("Each link adds its length"));
+        by_id(&root, "wb-hint").unwrap().click();
+        tick().await;
+        assert!(text(&root, "wb-hints").contains("in the shorthand"));
+        let button = by_id(&root, "wb-hint").unwrap();
+        assert!(button.has_attribute("disabled"), "every hint is shown");
+        type_and_check(
+            &root,
+            &[
+                "l1*c1 + l2*c12 + l3*c123",
+                "l1*s1 + l2*s12 + l3*s123",
+                "0",
+                "1",
+            ],
+        )
+        .await;
+        assert_eq!(text(&root, "wb-progress"), "1 of 6 steps correct");
+        // The work is kept under the exercise's own key.
+        let stored = storage().get_item(key).unwrap().unwrap();
+        assert!(stored.contains(&ex.key), "{stored}");
+        storage().remove_item(key).unwrap();
+    }
+
+    #[wasm_bindgen_test]
+    async fn an_exercise_without_reveal_has_no_reveal_buttons() {
+        let key = "chainlab.test.no-reveal";
+        storage().remove_item(key).unwrap();
+        let text_of = "chainlab-exercise = 1\ntitle = \"T\"\nmodel = \"rr-paper\"\nsteps = [\"T_12\"]\nreveal = false\nstatement = \"x\"\n";
+        let ex = Arc::new(OpenExercise::read(text_of.to_string()).unwrap());
+        let chain = ex.file.chain().clone();
+        let root = fresh_root();
+        let key2 = key.to_string();
+        let _handle = mount_to(root.clone(), move || {
+            view! { <Workbench chain=chain exercise=Some(ex) storage_key=key2/> }
+        });
+        tick().await;
+        assert_eq!(text(&root, "wb-progress"), "0 of 1 steps correct");
+        assert!(by_id(&root, "wb-reveal-step").is_none());
+        assert!(by_id(&root, "wb-reveal-cell").is_none());
+        assert!(by_id(&root, "wb-check").is_some());
+        storage().remove_item(key).unwrap();
+    }
+
+    #[wasm_bindgen_test]
+    async fn a_correct_step_shows_its_numbers_at_the_current_time() {
+        let key = "chainlab.test.now";
+        storage().remove_item(key).unwrap();
+        let chain = load_builtin("rr-paper").unwrap();
+        let (t, set_t) = signal(2.0_f64);
+        let c2 = chain.clone();
+        let now = Signal::derive(move || c2.evaluate(t.get()).ok());
+        let root = fresh_root();
+        let key2 = key.to_string();
+        let _handle = mount_to(root.clone(), move || {
+            view! { <Workbench chain=chain now=Some(now) storage_key=key2/> }
+        });
+        tick().await;
+        by_id(&root, "wb-go-r_1M").unwrap().click();
+        tick().await;
+        assert!(
+            by_id(&root, "wb-now").is_none(),
+            "numbers before the step is correct"
+        );
+        type_and_check(
+            &root,
+            &["(l2+l3)*cos(phi2+phi3)", "(l2+l3)*sin(phi2+phi3)", "0", "1"],
+        )
+        .await;
+        // eq. (8): 0.7·[cos(0.7 t), sin(0.7 t)].
+        let shown = |i: usize| text(&root, &format!("wb-now-{i}")).parse::<f64>().unwrap();
+        assert!((shown(0) - 0.7 * 1.4_f64.cos()).abs() < 1e-6);
+        assert!((shown(1) - 0.7 * 1.4_f64.sin()).abs() < 1e-6);
+        assert!(text(&root, "wb-now").contains("at t = 2.000000 s"));
+        // The numbers follow the page's time.
+        set_t.set(10.0);
+        tick().await;
+        assert!((shown(0) - 0.7 * 7.0_f64.cos()).abs() < 1e-6);
+        // The paper's form and, where it differs, the simplified one.
+        assert!(by_id(&root, "wb-result").is_some());
+        storage().remove_item(key).unwrap();
+    }
+
+    #[wasm_bindgen_test]
+    fn a_fault_in_chainlab_shows_a_notice_and_leaves_the_work() {
+        let storage = storage();
+        storage
+            .set_item("chainlab.test.crash", "{\"kept\":true}")
+            .unwrap();
+        show_crash_notice("panicked at src/example.rs:1:1: test");
+        show_crash_notice("a second panic");
+        let document = web_sys::window().unwrap().document().unwrap();
+        let notice = document.get_element_by_id(CRASH_NOTICE_ID).unwrap();
+        assert_eq!(notice.get_attribute("role").as_deref(), Some("alert"));
+        let text = notice.text_content().unwrap();
+        assert!(text.contains("not in what you typed"), "{text}");
+        assert!(text.contains("reload the page"), "{text}");
+        assert!(text.contains("src/example.rs:1:1"), "{text}");
+        assert!(!text.contains("a second panic"), "shown once: {text}");
+        assert_eq!(
+            storage.get_item("chainlab.test.crash").unwrap().as_deref(),
+            Some("{\"kept\":true}")
+        );
+        notice.remove();
+        storage.remove_item("chainlab.test.crash").unwrap();
+    }
+}

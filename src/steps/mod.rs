@@ -4,10 +4,12 @@
 //! and orders them; an answer file names them.
 
 mod symbolic;
+mod value;
 
 use std::fmt;
 
 pub use symbolic::{Rendering, Shown, SymbolicSteps};
+pub use value::{value, StepValue};
 
 use crate::kinematics::{member_pair_label, transform_label, Chain};
 

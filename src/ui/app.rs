@@ -10,8 +10,9 @@ use super::language::{remember_language, remembered_language};
 use super::source::{open_reference, OpenExercise, Source};
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
-    ChainOperations, CompanionNote, ExercisePanel, GridControl, JointSliders, ModelInfo,
-    ModelPicker, Plots, Results, Scene, SymbolicView, TimeControl, Workbench, WorkspaceView,
+    ChainOperations, CompanionNote, ExercisePanel, ExportScripts, GridControl, JointSliders,
+    ModelInfo, ModelPicker, Plots, Results, Scene, SymbolicView, TimeControl, Workbench,
+    WorkspaceView,
 };
 use crate::exercise::address::read;
 use crate::kinematics::{Jet, Kinematics, NotFiniteError, TimeGrid};
@@ -152,6 +153,12 @@ pub fn App() -> impl IntoView {
             _ => None,
         })
     });
+    let now = Signal::derive(move || {
+        kinematics.with(|k| match k {
+            Some(Ok(k)) => Some(k.clone()),
+            _ => None,
+        })
+    });
     let default_figures =
         move || chain.with_untracked(|c| c.as_ref().map(FigureSet::defaults).unwrap_or_default());
     let figures = RwSignal::new(default_figures());
@@ -252,10 +259,22 @@ pub fn App() -> impl IntoView {
             if let Some(on_event) = on_event.filter(|_| !pending.get()) {
                 on_event.run(ready_message(&chain, exercise.as_deref()));
             }
+            // With an exercise open, its workbench comes first.
+            let exercising = exercise.is_some();
+            let workbench = view! {
+                <Workbench chain=chain.clone() exercise=exercise on_event=on_event now=Some(now)/>
+            };
+            let (first, last) = if exercising {
+                (Some(workbench), None)
+            } else {
+                (None, Some(workbench))
+            };
             view! {
+                {first}
                 <ModelInfo spec=chain.spec().clone()/>
                 <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select/>
                 <ChainOperations chain=chain.clone()/>
+                <ExportScripts chain=chain.clone()/>
                 <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
                 <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>
                 <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>
@@ -263,7 +282,7 @@ pub fn App() -> impl IntoView {
                 <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
                 <WorkspaceView chain=chain.clone()/>
                 <Results chain=chain.clone() t=t kinematics=kinematics/>
-                <Workbench chain=chain.clone() exercise=exercise on_event=on_event/>
+                {last}
                 <SymbolicView chain=chain/>
             }
             .into_any()

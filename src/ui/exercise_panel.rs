@@ -173,7 +173,7 @@ pub fn ExercisePanel(
                 <p class="error" role="alert" data-testid="ex-error">{e}</p>
             })}
             <p>
-                <label for="exercise">"Exercise"</label>
+                <label for="exercise">"Work on"</label>
                 " "
                 <select id="exercise" data-testid="ex-pick" on:change=pick>
                         <option value=NONE prop:selected=move || shipped().is_none()>

@@ -9,6 +9,7 @@
 //! - [`Source`] and [`OpenExercise`] (`source.rs`): a model, the student's own chain or an
 //!   exercise, and opening the exercise of a share link or of a file beside the page;
 //! - [`ExercisePanel`] (`exercise_panel.rs`): the exercise's title, statement and share link;
+//! - [`install_panic_notice`] (`crash.rs`): what the student sees if Chainlab itself fails;
 //! - `embed.rs`: the embed mode's messages to the host page; `language.rs`: the
 //!   reader's language, remembered;
 //! - [`ModelPicker`] (`model_picker.rs`): the "Model" select over [`BUILTIN`](crate::model::BUILTIN);
@@ -38,9 +39,11 @@ mod app;
 mod chain_operations;
 mod column_vector;
 mod companion;
+mod crash;
 mod download;
 mod embed;
 mod exercise_panel;
+mod export_scripts;
 pub mod format;
 mod grid_control;
 mod joint_sliders;
@@ -63,7 +66,9 @@ pub use app::{App, DEFAULT_MODEL, OWN_CHAIN};
 pub use chain_operations::ChainOperations;
 pub use column_vector::ColumnVector;
 pub use companion::CompanionNote;
+pub use crash::{install_panic_notice, show_crash_notice, CRASH_NOTICE_ID};
 pub use exercise_panel::ExercisePanel;
+pub use export_scripts::ExportScripts;
 pub use grid_control::GridControl;
 pub use joint_sliders::JointSliders;
 pub use joint_values::JointValues;

@@ -211,6 +211,13 @@ impl Exercise {
         self.symbolic
             .show(step, Rendering::Expanded, &self.naming(labels))
     }
+
+    /// `step` typeset simplified (angle sums folded, common factors out).
+    #[must_use]
+    pub fn show_simplified(&self, step: &Step, labels: bool) -> Option<Shown> {
+        self.symbolic
+            .show(step, Rendering::Simplified, &self.naming(labels))
+    }
 }
 
 #[cfg(test)]

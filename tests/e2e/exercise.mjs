@@ -1,13 +1,14 @@
 // End-to-end test of exercises, share links, sub-path serving and embedding, in real
 // (headless) Chromium.
 //
-//   trunk build --release && node tests/e2e/exercise.mjs dist
+//   trunk build --release && node scripts/postbuild.mjs dist && node tests/e2e/exercise.mjs dist
 //
 // The built site is served under a sub-path only (/courses/kinematics/), as a course
 // server would. A student opens `?exercise=exercises/planar-3r.toml`: the title, the
 // statement (as text), the exercise's own 6 steps, a hint, and r_1M typed in the
 // shorthand the exercise accepts; then the exercise's share link, in a fresh tab, opens
-// the same exercise with the same work. A link made here (raw deflate + base64url, as
+// the same exercise with the same work, and its chain saved as a Python script runs.
+// A link made here (raw deflate + base64url, as
 // docs/exercise-format.md says) opens a Slovak statement. Malformed links and files, a
 // missing file and a file on another site each give their named error, and the page
 // still works. The example host page (embed-example.html) embeds the page and receives
@@ -16,6 +17,7 @@
 // one 404 asked for) or Content-Security-Policy violation is allowed. Screenshots go to
 // tests/e2e/artifacts/exercise-*.png.
 
+import { execFileSync } from 'node:child_process';
 import { deflateRawSync } from 'node:zlib';
 import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
@@ -110,6 +112,21 @@ async function main() {
         await waitForText(page, 'wb-progress', '1 of 6 steps correct', 'after r_1M');
         await page.screenshot({ path: path.join(artifacts, 'exercise-1-file-under-subpath.png'), fullPage: false });
         console.log(`?exercise= under ${PREFIX}: title, statement, 6 steps, a hint, r_1M in the shorthand ✓`);
+
+        // The exercise's chain as a Python script (numpy, sympy) that runs and gives
+        // the trajectory on the chain's grid, as Chainlab samples it.
+        const [download] = await Promise.all([
+          page.waitForEvent('download'),
+          page.getByTestId('export-python').click(),
+        ]);
+        check(download.suggestedFilename() === 'planar_3r.py', `the script is saved as ${download.suggestedFilename()}`);
+        const script = path.join(artifacts, 'exercise-planar_3r.py');
+        await download.saveAs(script);
+        const csv = execFileSync('python3', [script, '--csv', '-', '--no-plot', '--no-symbolic'], { encoding: 'utf8' });
+        const lines = csv.trim().split('\n');
+        // planar-3r's grid is 0:0.01:20: 2001 samples and the header.
+        check(lines[0] === 't,x1M,y1M,z1M' && lines.length === 2002, `the Python script printed ${lines.length} lines starting "${lines[0]}"`);
+        console.log(`export: ${download.suggestedFilename()} runs in python3 and prints ${lines.length - 1} samples`);
 
         const link = await page.getByTestId('ex-link').inputValue();
         check(link.startsWith(`${url}#e1.`), `the share link "${link.slice(0, 80)}…" is not ${url}#e1.…`);
@@ -227,7 +244,7 @@ async function main() {
         noProblems('the JavaScript widget');
       }
       console.log('exercise e2e: all checks passed');
-    });
+    }, { launch: { acceptDownloads: true } });
   } finally {
     server.close();
   }

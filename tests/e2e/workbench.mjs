@@ -142,6 +142,14 @@ async function main() {
         console.log(`${name}: typed ${cells.length} cells, every one ✓`);
       }
       await waitForText(page, 'wb-progress', '6 of 8 steps correct', 'after eqs. (4)-(7)');
+      // Beside the accepted r_1M: its numbers at the page's time, t = 1 s (eq. (8) of the
+      // R-R as written: (l2 + l3)·[cos(φ2 + φ3), sin(φ2 + φ3)] with φ2 = φ3 = 0.35·t).
+      await waitForText(page, 'wb-now', 'r_1M at t = 1.000000 s', 'the numbers beside r_1M');
+      for (const [i, want] of [[0, 0.7 * Math.cos(0.7)], [1, 0.7 * Math.sin(0.7)], [2, 0], [3, 1]]) {
+        const shown = Number(await text(page, `wb-now-${i}`));
+        check(Math.abs(shown - want) < 1e-6, `r_1M entry ${i + 1} beside the grid is ${shown}, not ${want}`);
+      }
+      console.log('beside r_1M: its numbers at t = 1 s match eq. (8)');
       await page.getByTestId('wb-step').screenshot({ path: path.join(artifacts, 'workbench-1-r1m-accepted.png') });
 
       // One sign flipped in T_13: the diagnosis is on that cell only, in one sentence.
@@ -200,6 +208,20 @@ async function main() {
       const first = await page.getByLabel('T_12 row 1 column 1', { exact: true }).inputValue();
       check(first === '', `after Start over T_12 still holds "${first}"`);
       console.log('start over: asked first, cleared, still cleared after a reload');
+
+      // On a tablet (768 × 1024, portrait): nothing wider than the screen, a cell typed.
+      await page.setViewportSize({ width: 768, height: 1024 });
+      await page.getByTestId('wb-progress').scrollIntoViewIfNeeded();
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+      check(overflow <= 0, `on a 768 px wide tablet the page is ${overflow} px too wide`);
+      const tabletCell = page.getByLabel('T_12 row 1 column 1', { exact: true });
+      const box = await tabletCell.boundingBox();
+      check(box && box.x >= 0 && box.x + box.width <= 768, `T_12's first cell is off the tablet's screen: ${JSON.stringify(box)}`);
+      await tabletCell.click();
+      await page.keyboard.type('cos(q1)');
+      check((await tabletCell.inputValue()) === 'cos(q1)', 'typing on the tablet layout does not reach the cell');
+      await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'workbench-4-tablet.png') });
+      console.log('tablet 768 × 1024: no horizontal overflow, the grid fits and takes typing');
 
       noProblems('during the test');
       console.log('workbench e2e: all checks passed');

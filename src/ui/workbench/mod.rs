@@ -21,7 +21,7 @@ use std::sync::Arc;
 use leptos::prelude::*;
 
 use super::source::OpenExercise;
-use crate::kinematics::Chain;
+use crate::kinematics::{Chain, Kinematics};
 use crate::symbolic::check::StepCheck;
 use crate::workbench::{
     cell_count, Exercise, HostMessage, Progress, SolutionForm, StepStatus, Work,
@@ -51,6 +51,9 @@ struct Bench {
     model: StoredValue<String>,
     /// Told of each check and of the exercise's completion (the embed mode's host).
     on_event: Option<Callback<HostMessage>>,
+    /// The chain at the page's current time and joint values, for the numbers beside a
+    /// correct step.
+    now: Option<Signal<Option<Kinematics>>>,
 }
 
 impl Bench {
@@ -217,6 +220,10 @@ pub fn Workbench(
     /// Told of each check and of the exercise's completion.
     #[prop(default = None)]
     on_event: Option<Callback<HostMessage>>,
+    /// The chain at the page's current time and joint values (numbers beside a correct
+    /// step).
+    #[prop(default = None)]
+    now: Option<Signal<Option<Kinematics>>>,
     /// Where the work is stored (default [`STORAGE_KEY`]; tests use their own).
     #[prop(optional, into)]
     storage_key: Option<String>,
@@ -265,6 +272,7 @@ pub fn Workbench(
         exercise: StoredValue::new_local(exercise),
         model: StoredValue::new(model.clone()),
         on_event,
+        now,
     };
     bench.check_all();
     let storage_notice = RwSignal::new(loaded.notice);

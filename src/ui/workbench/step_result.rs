@@ -1,10 +1,14 @@
-//! The symbolic result of a step checked correct, typeset beside its grid.
+//! The result of a step checked correct, beside its grid: multiplied out as the paper
+//! does and simplified (MathML), and its numbers at the page's current time and joint
+//! values.
 
 use leptos::prelude::*;
 
 use super::Bench;
+use crate::steps::value;
+use crate::ui::format::fixed;
 
-/// Step `step` multiplied out (MathML), once its check is correct.
+/// Step `step` multiplied out (MathML) and in numbers, once its check is correct.
 #[component]
 pub(super) fn StepResult(
     /// The workbench's state.
@@ -20,13 +24,54 @@ pub(super) fn StepResult(
             return None;
         }
         let labels = bench.labels();
-        let shown = bench
-            .exercise
-            .with_value(|ex| ex.step(&step).and_then(|s| ex.show(&s, labels)))?;
+        let (paper, simplified, s) = bench.exercise.with_value(|ex| {
+            let s = ex.step(&step)?;
+            Some((ex.show(&s, labels)?, ex.show_simplified(&s, labels), s))
+        })?;
+        // The simplified form only where it reads differently.
+        let simplified = simplified.filter(|x| x.matlab != paper.matlab).map(|x| {
+            view! {
+                <p class="wb-result-label">"simplified"</p>
+                <div class="math" data-testid="wb-result-simplified" inner_html=x.mathml></div>
+            }
+        });
+        let numbers = bench.now.map(|now| {
+            let s = s.clone();
+            let columns = if s.shape() == crate::steps::Shape::Matrix { 4 } else { 1 };
+            move || {
+                now.with(|k| {
+                    let k = k.as_ref()?;
+                    let entries = value(&s, k)?.entries();
+                    let at = format!("at t = {} s", fixed(k.t));
+                    let rows = entries
+                        .chunks(columns)
+                        .enumerate()
+                        .map(|(r, row)| {
+                            let cells = row
+                                .iter()
+                                .enumerate()
+                                .map(|(c, x)| {
+                                    view! { <td data-testid=format!("wb-now-{}", r * columns + c)>{fixed(*x)}</td> }
+                                })
+                                .collect_view();
+                            view! { <tr>{cells}</tr> }
+                        })
+                        .collect_view();
+                    Some(view! {
+                        <table class="matrix wb-now" data-testid="wb-now">
+                            <caption>{format!("{} {at}", s.name)}</caption>
+                            <tbody>{rows}</tbody>
+                        </table>
+                    })
+                })
+            }
+        });
         Some(view! {
             <figure class="wb-result">
                 <figcaption>{format!("{step}, multiplied out")}</figcaption>
-                <div class="math" data-testid="wb-result" inner_html=shown.mathml></div>
+                <div class="math" data-testid="wb-result" inner_html=paper.mathml></div>
+                {simplified}
+                {numbers}
             </figure>
         })
     }
