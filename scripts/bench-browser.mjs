@@ -1,9 +1,78 @@
 // Runs the in-browser bench page (index.html?bench) of a built dist/ in headless
-// Chromium and prints its results as JSON, for BENCHMARKS.md.
+// Chromium and prints its results as JSON, for BENCHMARKS.md; then plays the real page
+// for a few seconds (Fig. 4 alone, then all six figures shown) and reports its frames as
+// requestAnimationFrame saw them.
 //
 //   trunk build --release && node scripts/bench-browser.mjs dist
+//
+// Playback: the page's own player (the Play button) moves t at speed 1 on rr-paper; a
+// second requestAnimationFrame loop records each frame's timestamp for a few seconds, first
+// with the page idle, then playing. A frame that takes longer than its 16.7 ms shows as an
+// interval of 33 ms or more (a frame dropped). A benchmark, never a test: nothing here
+// fails on a slow machine.
 
 import { distFromArgs, serve, withBrowser, check, run } from '../tests/e2e/support.mjs';
+
+const FIGURES = ['fig4', 'fig7', 'fig8', 'fig11', 'velocity', 'acceleration'];
+const PLAY_MS = 4000;
+
+/** Median, 95th percentile and maximum of `xs`. */
+function summary(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const at = (q) => s[Math.min(s.length - 1, Math.floor(q * s.length))];
+  const round = (x) => Math.round(x * 100) / 100;
+  return { median: round(at(0.5)), p95: round(at(0.95)), max: round(s[s.length - 1]) };
+}
+
+/** The timestamps of the frames of the next `ms` milliseconds in the page. */
+function recordFrames(page, ms) {
+  return page.evaluate(
+    (ms) =>
+      new Promise((resolve) => {
+        const frames = [];
+        const frame = (ts) => {
+          frames.push(ts);
+          if (ts - frames[0] < ms) requestAnimationFrame(frame);
+          else resolve(frames);
+        };
+        requestAnimationFrame(frame);
+      }),
+    ms,
+  );
+}
+
+/** Plays the page with `shown` figures and reports its frames. */
+async function playback(page, url, shown) {
+  await page.goto(url, { waitUntil: 'load' });
+  await page.getByLabel('Model').waitFor({ timeout: 20000 });
+  for (const f of FIGURES) {
+    const box = page.getByTestId(`show-${f}`);
+    if (shown.includes(f)) await box.check();
+    else await box.uncheck();
+  }
+  for (const f of shown) {
+    await page.waitForFunction((id) => document.querySelector(`#canvas-${id}`)?.getAttribute('data-layout'), f, { timeout: 20000 });
+  }
+  const idle = await recordFrames(page, 1000);
+  const play = page.getByTestId('play');
+  const t0 = Number(await page.getByLabel('t [s]', { exact: true }).inputValue());
+  await play.click();
+  const frames = await recordFrames(page, PLAY_MS);
+  await play.click();
+  const t1 = Number(await page.getByLabel('t [s]', { exact: true }).inputValue());
+  const report = (frames) => {
+    const intervals = frames.slice(1).map((ts, i) => ts - frames[i]);
+    const seconds = (frames[frames.length - 1] - frames[0]) / 1000;
+    return {
+      frames: frames.length,
+      fps: Math.round(((frames.length - 1) / seconds) * 10) / 10,
+      interval_ms: summary(intervals),
+      // intervals of two frames or more: frames dropped
+      over_25ms: intervals.filter((d) => d > 25).length,
+    };
+  };
+  return { shown, model: 'rr-paper', t_from: t0, t_to: t1, idle: report(idle), playing: report(frames) };
+}
 
 async function main() {
   const dist = await distFromArgs('node scripts/bench-browser.mjs <dist directory>');
@@ -21,7 +90,11 @@ async function main() {
       check(errors.length === 0, `errors on the bench page: ${errors.join(' | ')}`);
       const json = await page.textContent('#bench-json');
       const version = await context.browser()?.version?.();
-      console.log(JSON.stringify({ browser: version || 'chromium', results: JSON.parse(json) }, null, 2));
+      const player = await context.newPage();
+      player.on('pageerror', (e) => errors.push(e.message));
+      const playing = [await playback(player, url, ['fig4']), await playback(player, url, FIGURES)];
+      check(errors.length === 0, `errors while playing: ${errors.join(' | ')}`);
+      console.log(JSON.stringify({ browser: version || 'chromium', results: JSON.parse(json), playback: playing }, null, 2));
     });
   } finally {
     server.close();

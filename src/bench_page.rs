@@ -1,6 +1,7 @@
 //! The bench page, `index.html?bench`: times [`crate::bench::cases`] in the browser with
-//! `performance.now()`, with the frame cases of "moving a slider" on offscreen canvases, and
-//! shows the results, as a table and as JSON in
+//! `performance.now()`, with the frame cases of "moving a slider" and of playing on
+//! offscreen canvases (each run ends by reading a pixel of every canvas drawn, so that the
+//! browser paints it), and shows the results, as a table and as JSON in
 //! `<pre id="bench-json">` for `scripts/bench-browser.mjs` to read.
 
 use std::hint::black_box;
@@ -12,9 +13,9 @@ use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::bench::{cases, measure, Case, Stats};
-use crate::kinematics::{TimeGrid, Trajectory};
+use crate::kinematics::{Chain, TimeGrid, Trajectory};
 use crate::model::load_builtin;
-use crate::plot::{draw_figure_thinned, FigureSet, Instant, Thinning};
+use crate::plot::{draw_figure_thinned, FigureCanvas, FigureSet, Instant, Thinning};
 use crate::scene::{Bounds, Camera, Pose, StandardView};
 use crate::ui::{draw_scene, SCENE_SIZE};
 
@@ -29,69 +30,246 @@ fn offscreen_canvas((width, height): (u32, u32)) -> Option<HtmlCanvasElement> {
     Some(canvas)
 }
 
+/// How a case redraws the figures.
+#[derive(Clone, Copy, PartialEq)]
+enum Redraw {
+    /// Every chart whole (axes, curve, marker), as the SVG export: the page before the
+    /// axes were kept.
+    Whole(Thinning),
+    /// As the page does ([`FigureCanvas`]): the axes kept as an image, curves and markers
+    /// drawn over it.
+    Layered,
+}
+
+/// The figures of a case on offscreen canvases of the page's sizes, with their layers.
+struct Figures {
+    canvases: Vec<(FigureSet, HtmlCanvasElement, FigureCanvas)>,
+}
+
+impl Figures {
+    fn new(sets: &[FigureSet]) -> Option<Self> {
+        let canvases = sets
+            .iter()
+            .map(|&set| Some((set, offscreen_canvas(set.size())?, FigureCanvas::new(set))))
+            .collect::<Option<_>>()?;
+        Some(Self { canvases })
+    }
+
+    /// Paints the 3D view and every figure (see [`Flush`]).
+    fn paint(&self, flush: &Flush, view: &View) {
+        flush.paint(std::iter::once(&view.canvas).chain(self.canvases.iter().map(|c| &c.1)));
+    }
+
+    /// Redraws every figure of `trajectory` (whose samples are named by `revision`) with
+    /// markers at `at`.
+    fn draw(&mut self, how: Redraw, trajectory: &Trajectory, revision: u64, at: Option<&Instant>) {
+        for (set, canvas, layers) in &mut self.canvases {
+            match how {
+                Redraw::Whole(thinning) => {
+                    if let Some(backend) = CanvasBackend::with_canvas_object(canvas.clone()) {
+                        let root = backend.into_drawing_area();
+                        let _ =
+                            black_box(draw_figure_thinned(&root, *set, trajectory, at, thinning));
+                    }
+                }
+                Redraw::Layered => {
+                    let _ = black_box(layers.draw(
+                        canvas,
+                        trajectory,
+                        revision,
+                        at,
+                        Thinning::PerPixel,
+                    ));
+                }
+            }
+        }
+    }
+}
+
+fn context_2d(canvas: &HtmlCanvasElement) -> Option<CanvasRenderingContext2d> {
+    canvas
+        .get_context("2d")
+        .ok()
+        .flatten()?
+        .dyn_into::<CanvasRenderingContext2d>()
+        .ok()
+}
+
+#[wasm_bindgen::prelude::wasm_bindgen]
+extern "C" {
+    /// A canvas's 2D context, for the one method bound here.
+    type Pixels;
+
+    /// `getImageData` (bound here: web-sys's needs its `ImageData` feature).
+    #[wasm_bindgen(method, js_name = getImageData)]
+    fn read_pixels(this: &Pixels, x: f64, y: f64, width: f64, height: f64)
+        -> wasm_bindgen::JsValue;
+}
+
+/// Makes the browser paint what was drawn. Chromium records a canvas's drawing and
+/// rasterises it only when it is shown or read (and may drop what a later opaque fill of
+/// the whole canvas covers): a canvas that is never shown may never be painted. The page's
+/// canvases are painted at every frame, so each run ends by reading a pixel of each
+/// canvas it drew.
+#[derive(Clone, Copy)]
+struct Flush;
+
+impl Flush {
+    #[allow(clippy::unnecessary_wraps)] // ok: as the other parts of a case, made or not
+    fn new() -> Option<Self> {
+        Some(Self)
+    }
+
+    fn paint<'a>(&self, canvases: impl IntoIterator<Item = &'a HtmlCanvasElement>) {
+        for c in canvases {
+            if let Some(ctx) = context_2d(c) {
+                let _ = black_box(
+                    ctx.unchecked_ref::<Pixels>()
+                        .read_pixels(0.0, 0.0, 1.0, 1.0),
+                );
+            }
+        }
+    }
+}
+
+/// The page's 3D view of `chain`: its camera, box and member names.
+struct View {
+    canvas: HtmlCanvasElement,
+    ctx: CanvasRenderingContext2d,
+    camera: Camera,
+    bounds: Bounds,
+    names: Vec<String>,
+}
+
+impl View {
+    fn new(chain: &Chain, trajectory: &Trajectory) -> Option<Self> {
+        let bounds = Bounds::of_motion(chain, trajectory, 64);
+        let canvas = offscreen_canvas(SCENE_SIZE)?;
+        Some(Self {
+            ctx: context_2d(&canvas)?,
+            canvas,
+            camera: Camera::new(StandardView::Perspective, &bounds),
+            bounds,
+            names: (1..=chain.members()).map(|k| k.to_string()).collect(),
+        })
+    }
+
+    /// Evaluates `chain` at `t`, draws the 3D view there, and gives the figures' instant.
+    fn draw(&self, chain: &Chain, trajectory: &Trajectory, t: f64) -> Option<Instant> {
+        let k = chain.evaluate(t).ok();
+        let pose = k.as_ref().map(Pose::from_kinematics);
+        draw_scene(
+            &self.ctx,
+            &self.camera,
+            &self.bounds,
+            trajectory,
+            pose.as_ref(),
+            t,
+            &self.names,
+        );
+        k.map(|k| Instant {
+            t: k.t,
+            point: k.end,
+        })
+    }
+}
+
 /// "Moving a slider" on the paper's R-R: re-sample the 29,001-sample trajectory
 /// (1:0.001:30, reused buffers), then redraw the 3D view and the figures shown, by the
 /// page's own drawing code on canvases of the page's sizes; each run moves t by 0.37 s.
-/// With Fig. 4 (shown by default) and with all six figures, each thinned per pixel (as
-/// the page draws) and undecimated (all 29,001 points, to compare).
+/// With Fig. 4 (shown by default) and with all six figures: drawn as the page draws them
+/// (axes kept, curves thinned per pixel), every chart drawn whole (as before the axes were
+/// kept, thinned per pixel and undecimated), and with axes whose ranges change at every
+/// run (the R-R as written and the conventional one in turn, both re-sampled: what a
+/// change of the chain's parameters costs). Then "playing": t moves by a 60 Hz frame, the
+/// 3D view is redrawn and each figure's markers over its kept curves.
 fn frame_cases() -> Vec<Case> {
     let mut out = Vec::new();
-    let (Ok(chain), Ok(grid)) = (load_builtin("rr-paper"), TimeGrid::new(1.0, 0.001, 30.0)) else {
+    let (Ok(chain), Ok(other), Ok(grid)) = (
+        load_builtin("rr-paper"),
+        load_builtin("rr-conventional"),
+        TimeGrid::new(1.0, 0.001, 30.0),
+    ) else {
         return out;
     };
-    for (figures, shown) in [
-        (vec![FigureSet::Fig4], "Fig. 4 (the default)"),
-        (FigureSet::ALL.to_vec(), "all six figures"),
-    ] {
-        for thinning in [Thinning::PerPixel, Thinning::None] {
-            let Some(ctx) = offscreen_canvas(SCENE_SIZE)
-                .and_then(|c| c.get_context("2d").ok().flatten())
-                .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+    let all = FigureSet::ALL.to_vec();
+    let one = vec![FigureSet::Fig4];
+    for (sets, shown) in [(&one, "Fig. 4 (the default)"), (&all, "all six figures")] {
+        for (how, what) in [
+            (Redraw::Layered, "thinned, axes kept (the page)"),
+            (
+                Redraw::Whole(Thinning::PerPixel),
+                "thinned, every chart drawn whole",
+            ),
+            (
+                Redraw::Whole(Thinning::None),
+                "undecimated (all 29,001 points), drawn whole",
+            ),
+        ] {
+            let mut buffer = Trajectory::default();
+            let _ = chain.sample_into(&grid, &mut buffer);
+            let (Some(view), Some(mut figures), Some(flush)) =
+                (View::new(&chain, &buffer), Figures::new(sets), Flush::new())
             else {
                 continue;
             };
-            let canvases: Option<Vec<HtmlCanvasElement>> =
-                figures.iter().map(|f| offscreen_canvas(f.size())).collect();
-            let Some(canvases) = canvases else {
-                continue;
-            };
-            let mut buffer = Trajectory::default();
-            let _ = chain.sample_into(&grid, &mut buffer);
-            let bounds = Bounds::of_motion(&chain, &buffer, 64);
-            let camera = Camera::new(StandardView::Perspective, &bounds);
-            let names: Vec<String> = (1..=chain.members()).map(|k| k.to_string()).collect();
             let chain = chain.clone();
-            let figures = figures.clone();
-            let mut t = 1.0;
-            let how = match thinning {
-                Thinning::PerPixel => "thinned per pixel",
-                Thinning::None => "undecimated, all 29,001 points",
-            };
+            let (mut t, mut revision) = (1.0, 0_u64);
             out.push(Case::new(
-                format!("slider frame rr-paper: re-sample 29,001 + 3D view + {shown}, {how}"),
-                (thinning == Thinning::PerPixel).then_some(FRAME_MS),
+                format!("slider frame rr-paper: re-sample 29,001 + 3D view + {shown}, {what}"),
+                (how != Redraw::Whole(Thinning::None)).then_some(FRAME_MS),
                 Box::new(move || {
                     let _ = chain.sample_into(&grid, &mut buffer);
+                    revision += 1;
                     t = if t > 29.0 { 1.0 } else { t + 0.37 };
-                    let k = chain.evaluate(t).ok();
-                    let pose = k.as_ref().map(Pose::from_kinematics);
-                    let at = k.as_ref().map(|k| Instant {
-                        t: k.t,
-                        point: k.end,
-                    });
-                    draw_scene(&ctx, &camera, &bounds, &buffer, pose.as_ref(), t, &names);
-                    for (set, canvas) in figures.iter().zip(&canvases) {
-                        if let Some(backend) = CanvasBackend::with_canvas_object(canvas.clone()) {
-                            let root = backend.into_drawing_area();
-                            let _ = black_box(draw_figure_thinned(
-                                &root,
-                                *set,
-                                &buffer,
-                                at.as_ref(),
-                                thinning,
-                            ));
-                        }
-                    }
+                    let at = view.draw(&chain, &buffer, t);
+                    figures.draw(how, &buffer, revision, at.as_ref());
+                    figures.paint(&flush, &view);
+                }),
+            ));
+        }
+        // The axes' ranges change at every run: two chains in turn.
+        let mut buffer = Trajectory::default();
+        let _ = chain.sample_into(&grid, &mut buffer);
+        if let (Some(view), Some(mut figures), Some(flush)) =
+            (View::new(&chain, &buffer), Figures::new(sets), Flush::new())
+        {
+            let chains = [chain.clone(), other.clone()];
+            let (mut t, mut revision) = (1.0, 0_u64);
+            out.push(Case::new(
+                format!(
+                    "slider frame, new ranges: re-sample rr-paper or rr-conventional in turn + 3D view + {shown}, axes redrawn"
+                ),
+                None,
+                Box::new(move || {
+                    revision += 1;
+                    let c = &chains[usize::from(revision % 2 == 1)];
+                    let _ = c.sample_into(&grid, &mut buffer);
+                    t = if t > 29.0 { 1.0 } else { t + 0.37 };
+                    let at = view.draw(c, &buffer, t);
+                    figures.draw(Redraw::Layered, &buffer, revision, at.as_ref());
+                    figures.paint(&flush, &view);
+                }),
+            ));
+        }
+        // Playing: no re-sampling; t moves by a 60 Hz frame at speed 1.
+        let mut buffer = Trajectory::default();
+        let _ = chain.sample_into(&grid, &mut buffer);
+        if let (Some(view), Some(mut figures), Some(flush)) =
+            (View::new(&chain, &buffer), Figures::new(sets), Flush::new())
+        {
+            let chain = chain.clone();
+            let mut t = 1.0;
+            out.push(Case::new(
+                format!(
+                    "play frame rr-paper: t + 1/60 s, 3D view + {shown}' markers over the kept curves"
+                ),
+                Some(FRAME_MS),
+                Box::new(move || {
+                    t = if t > 29.9 { 1.0 } else { t + 1.0 / 60.0 };
+                    let at = view.draw(&chain, &buffer, t);
+                    figures.draw(Redraw::Layered, &buffer, 0, at.as_ref());
+                    figures.paint(&flush, &view);
                 }),
             ));
         }

@@ -40,10 +40,10 @@ pub fn min_max_per_column(
             kept.push(k);
         }
     };
-    // (column, index of the minimum, index of the maximum)
-    let mut current: Option<(u32, usize, usize)> = None;
-    let flush = |kept: &mut Vec<usize>, c: Option<(u32, usize, usize)>| {
-        if let Some((_, a, b)) = c {
+    // The column and its extremes so far: (column, (k, y) of the minimum, of the maximum).
+    let mut current: Option<(u32, Sample, Sample)> = None;
+    let flush = |kept: &mut Vec<usize>, c: Option<(u32, Sample, Sample)>| {
+        if let Some((_, (a, _), (b, _))) = c {
             push(kept, a.min(b));
             push(kept, a.max(b));
         }
@@ -61,16 +61,16 @@ pub fn min_max_per_column(
         let col = column_of(xk);
         match &mut current {
             Some((c, min, max)) if *c == col => {
-                if yk < y(*min) {
-                    *min = k;
+                if yk < min.1 {
+                    *min = (k, yk);
                 }
-                if yk > y(*max) {
-                    *max = k;
+                if yk > max.1 {
+                    *max = (k, yk);
                 }
             }
             _ => {
                 flush(&mut kept, current);
-                current = Some((col, k, k));
+                current = Some((col, (k, yk), (k, yk)));
             }
         }
     }
@@ -80,6 +80,9 @@ pub fn min_max_per_column(
     }
     kept.into_iter().map(|k| (x(k), y(k))).collect()
 }
+
+/// A sample's index and value.
+type Sample = (usize, f64);
 
 /// Pixel columns over an x range: which column a value falls in.
 #[derive(Debug, Clone, Copy)]
@@ -102,6 +105,7 @@ impl Columns {
     }
 
     /// The column of `x`: 0 for NaN or left of the range, the last for right of it.
+    #[inline(always)]
     fn of(self, x: f64) -> u32 {
         let c = ((x - self.lo) * self.scale).floor();
         if c.is_nan() || c < 0.0 {

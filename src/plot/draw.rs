@@ -6,15 +6,16 @@
 use std::fmt;
 
 use glam::DVec3;
-use plotters::coord::cartesian::Cartesian3d;
+use plotters::coord::cartesian::{Cartesian2d, Cartesian3d};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
 use super::decimate::{dedupe_pixels, min_max_per_column, thin_by_distance};
-use super::figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb};
-use super::range::{padded_range, time_range};
+use super::figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector};
+use super::range::{time_range, Extremes};
 use crate::kinematics::{PointJet, Trajectory};
 
 /// The font of titles and labels (the browser's or the SVG viewer's sans-serif).
@@ -40,9 +41,9 @@ pub struct Instant {
 impl Instant {
     fn vector(&self, q: Quantity) -> DVec3 {
         match q.vector {
-            super::figure::Vector::Position => self.point.r,
-            super::figure::Vector::Velocity => self.point.v,
-            super::figure::Vector::Acceleration => self.point.a,
+            Vector::Position => self.point.r,
+            Vector::Velocity => self.point.v,
+            Vector::Acceleration => self.point.a,
         }
     }
 
@@ -145,6 +146,12 @@ pub enum Thinning {
 
 /// [`draw_figure`] with the thinning chosen.
 ///
+/// Each chart is drawn in three layers, in this order: its axes (title, frame, grid,
+/// ticks, labels), its curve and its marker. The page's canvases keep the axes (and the
+/// curves while only the time moves) as images and draw only what changed (`FigureCanvas`
+/// in the wasm32 build); drawn here in one go, the SVG export is the same picture through
+/// the same code.
+///
 /// # Errors
 /// As [`draw_figure`].
 pub fn draw_figure_thinned<DB: DrawingBackend>(
@@ -159,16 +166,18 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
         root.present().map_err(failed)?;
         return Err(PlotError::NoSamples);
     }
-    let at = at.filter(|i| i.t.is_finite());
+    let ranges = figure_ranges(set, trajectory);
     let mut charts = Vec::new();
-    let specs = set.charts();
-    for (spec, area) in specs.iter().zip(root.split_evenly(set.grid())) {
-        let layout = match spec.kind {
-            ChartKind::Time(q) => draw_time(&area, spec, q, trajectory, at, thinning),
-            ChartKind::Plane { x, y } => draw_plane(&area, spec, (x, y), trajectory, at, thinning),
-            ChartKind::Space => draw_space(&area, spec, trajectory, at, thinning),
-        }?;
-        charts.push(layout);
+    for ((spec, area), ranges) in set
+        .charts()
+        .into_iter()
+        .zip(root.split_evenly(set.grid()))
+        .zip(ranges)
+    {
+        let axes = draw_chart_axes(&area, spec, ranges)?;
+        let points = draw_chart_curve(root, &axes, trajectory, thinning)?;
+        let marker = draw_chart_marker(root, &axes, at)?;
+        charts.push(axes.layout(points, marker));
     }
     root.present().map_err(failed)?;
     Ok(FigureLayout {
@@ -204,6 +213,255 @@ pub fn svg_figure(
     Ok(out)
 }
 
+/// The axis ranges of one chart: horizontal, vertical and, for a 3D chart, z1M (the
+/// horizontal and vertical of a 3D chart are x1M and y1M).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChartRanges {
+    /// The horizontal axis (for a 3D chart: x1M).
+    pub x: (f64, f64),
+    /// The vertical axis (for a 3D chart: y1M).
+    pub y: (f64, f64),
+    /// z1M, for a 3D chart only.
+    pub z: Option<(f64, f64)>,
+}
+
+impl ChartRanges {
+    /// The ends of the ranges as bits: two charts whose bits are equal draw the same axes
+    /// (`-0.0` and `0.0` are different labels).
+    fn bits(&self) -> [u64; 6] {
+        let (z0, z1) = self.z.unwrap_or((f64::NAN, f64::NAN));
+        [self.x.0, self.x.1, self.y.0, self.y.1, z0, z1].map(f64::to_bits)
+    }
+
+    /// Whether `a` and `b` are the same ranges, bit for bit.
+    #[must_use]
+    pub fn same(a: &[Self], b: &[Self]) -> bool {
+        a.len() == b.len() && a.iter().zip(b).all(|(a, b)| a.bits() == b.bits())
+    }
+}
+
+/// The axis ranges of each chart of `set` for `trajectory` (time exactly, the rest
+/// [`padded_range`](super::padded_range)), in the order of [`FigureSet::charts`]. One pass over the samples per
+/// vector plotted (r_1M, v_1M, a_1M), all its parts at once.
+#[must_use]
+pub fn figure_ranges(set: FigureSet, trajectory: &Trajectory) -> Vec<ChartRanges> {
+    let specs = set.charts();
+    let quantities = |spec: &ChartSpec| match spec.kind {
+        ChartKind::Time(q) => [Some(q), None, None],
+        ChartKind::Plane { x, y } => [Some(x), Some(y), None],
+        ChartKind::Space => [Part::X, Part::Y, Part::Z].map(|p| Some(Quantity::position(p))),
+    };
+    // For each vector: whether it is plotted, and whether its magnitude is.
+    let mut wanted = [(false, false); 3];
+    for q in specs.iter().flat_map(quantities).flatten() {
+        let w = &mut wanted[vector_index(q.vector)];
+        w.0 = true;
+        w.1 |= q.part == Part::Magnitude;
+    }
+    let n = trajectory.len();
+    let extremes = [Vector::Position, Vector::Velocity, Vector::Acceleration].map(|vector| {
+        let (plotted, magnitude) = wanted[vector_index(vector)];
+        let mut e = [Extremes::NONE; 4];
+        if plotted {
+            let list = match vector {
+                Vector::Position => &trajectory.r,
+                Vector::Velocity => &trajectory.v,
+                Vector::Acceleration => &trajectory.a,
+            };
+            let head = &list[..n.min(list.len())];
+            if magnitude {
+                for v in head {
+                    e[0].add(v.x);
+                    e[1].add(v.y);
+                    e[2].add(v.z);
+                    e[3].add(v.length());
+                }
+            } else {
+                for v in head {
+                    e[0].add(v.x);
+                    e[1].add(v.y);
+                    e[2].add(v.z);
+                }
+            }
+            // A list shorter than the times reads as zeros past its end (as Vector::at).
+            if list.len() < n {
+                e.iter_mut().for_each(|e| e.add(0.0));
+            }
+        }
+        e
+    });
+    let range = |q: Quantity| {
+        let part = match q.part {
+            Part::X => 0,
+            Part::Y => 1,
+            Part::Z => 2,
+            Part::Magnitude => 3,
+        };
+        extremes[vector_index(q.vector)][part].padded()
+    };
+    specs
+        .iter()
+        .map(|spec| match spec.kind {
+            ChartKind::Time(q) => ChartRanges {
+                x: time_range(&trajectory.t),
+                y: range(q),
+                z: None,
+            },
+            ChartKind::Plane { x, y } => ChartRanges {
+                x: range(x),
+                y: range(y),
+                z: None,
+            },
+            ChartKind::Space => ChartRanges {
+                x: range(Quantity::position(Part::X)),
+                y: range(Quantity::position(Part::Y)),
+                z: Some(range(Quantity::position(Part::Z))),
+            },
+        })
+        .collect()
+}
+
+fn vector_index(v: Vector) -> usize {
+    match v {
+        Vector::Position => 0,
+        Vector::Velocity => 1,
+        Vector::Acceleration => 2,
+    }
+}
+
+/// The coordinates of a chart whose axes are drawn.
+#[derive(Clone)]
+enum Coord {
+    /// A 2D chart.
+    Flat(Cartesian2d<RangedCoordf64, RangedCoordf64>),
+    /// A 3D chart (plotters' y up: the paper's (x, y, z) is drawn at (x, z, y)).
+    Space(Cartesian3d<RangedCoordf64, RangedCoordf64, RangedCoordf64>),
+}
+
+/// A chart whose axes are drawn: what its curve and its marker need to be drawn over them,
+/// on the same backend or on another of the same kind and size.
+#[derive(Clone)]
+pub(super) struct ChartAxes {
+    spec: ChartSpec,
+    ranges: ChartRanges,
+    /// The plotting area in backend pixels: left, top, right, bottom.
+    plot: [i32; 4],
+    coord: Coord,
+}
+
+/// The axes of every chart of a figure, as [`draw_axes`] drew them: where each plotting
+/// area is and its coordinates, so that [`draw_curves`] and [`draw_markers`] can draw over
+/// them, on the same backend or over a copy of its pixels (the page's cached axes).
+#[derive(Clone)]
+pub struct FigureAxes {
+    set: FigureSet,
+    charts: Vec<ChartAxes>,
+}
+
+impl ChartAxes {
+    fn layout(&self, points: usize, marker: Option<[i32; 2]>) -> ChartLayout {
+        let kind = match self.spec.kind {
+            ChartKind::Time(_) => "time",
+            ChartKind::Plane { .. } => "plane",
+            ChartKind::Space => "space",
+        };
+        ChartLayout {
+            title: self.spec.title.clone(),
+            kind,
+            plot: self.plot,
+            x_range: [self.ranges.x.0, self.ranges.x.1],
+            y_range: [self.ranges.y.0, self.ranges.y.1],
+            colour: self.spec.colour.to_hex(),
+            points,
+            marker,
+        }
+    }
+
+    /// The plotting area on `root` (a backend with the same pixels as the one the axes
+    /// were drawn on), with the chart's coordinates.
+    fn area<DB: DrawingBackend, CT: CoordTranslate>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        coord: CT,
+    ) -> DrawingArea<DB, CT> {
+        let (bx, by) = root.get_base_pixel();
+        let [l, t, r, b] = self.plot;
+        root.clone()
+            .shrink((l - bx, t - by), (r - l, b - t))
+            .apply_coord_spec(coord)
+    }
+}
+
+impl FigureAxes {
+    /// The layout of the figure with these curves' vertex counts and markers.
+    pub fn layout(&self, points: &[usize], markers: &[Option<[i32; 2]>]) -> FigureLayout {
+        FigureLayout {
+            figure: self.set.id(),
+            charts: self
+                .charts
+                .iter()
+                .zip(points)
+                .zip(markers)
+                .map(|((c, p), m)| c.layout(*p, *m))
+                .collect(),
+        }
+    }
+}
+
+/// Layer 1 of [`draw_figure_thinned`]: the axes of every chart of `set` with the `ranges`
+/// of [`figure_ranges`] (titles, frames, grids, ticks and labels) onto `root`, which is not
+/// filled first.
+///
+/// # Errors
+/// [`PlotError::Drawing`] if the backend fails.
+pub fn draw_axes<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    set: FigureSet,
+    ranges: &[ChartRanges],
+) -> Result<FigureAxes, PlotError> {
+    let charts = set
+        .charts()
+        .into_iter()
+        .zip(root.split_evenly(set.grid()))
+        .zip(ranges)
+        .map(|((spec, area), r)| draw_chart_axes(&area, spec, *r))
+        .collect::<Result<_, _>>()?;
+    Ok(FigureAxes { set, charts })
+}
+
+/// Layer 2 of [`draw_figure_thinned`]: the curve of each chart of `axes` onto `root`
+/// (whose pixels are those `axes` were drawn on); the number of vertices of each.
+///
+/// # Errors
+/// [`PlotError::Drawing`] if the backend fails.
+pub fn draw_curves<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    axes: &FigureAxes,
+    trajectory: &Trajectory,
+    thinning: Thinning,
+) -> Result<Vec<usize>, PlotError> {
+    axes.charts
+        .iter()
+        .map(|c| draw_chart_curve(root, c, trajectory, thinning))
+        .collect()
+}
+
+/// Layer 3 of [`draw_figure_thinned`]: the marker of each chart of `axes` at `at` onto
+/// `root`; where each is (`None` where it falls outside its chart, or `at` is `None`).
+///
+/// # Errors
+/// [`PlotError::Drawing`] if the backend fails.
+pub fn draw_markers<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    axes: &FigureAxes,
+    at: Option<&Instant>,
+) -> Result<Vec<Option<[i32; 2]>>, PlotError> {
+    axes.charts
+        .iter()
+        .map(|c| draw_chart_marker(root, c, at))
+        .collect()
+}
+
 /// The plotting area's rectangle in backend pixels.
 pub(super) fn plot_rect<DB: DrawingBackend, CT: CoordTranslate>(
     area: &DrawingArea<DB, CT>,
@@ -218,17 +476,34 @@ fn inside(v: f64, (lo, hi): (f64, f64)) -> bool {
     v.is_finite() && v >= lo && v <= hi
 }
 
-fn draw_time<DB: DrawingBackend>(
+/// The axes of one chart in its `area`.
+fn draw_chart_axes<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    spec: ChartSpec,
+    ranges: ChartRanges,
+) -> Result<ChartAxes, PlotError> {
+    let (plot, coord) = match (spec.kind, ranges.z) {
+        (ChartKind::Space, Some(z)) => draw_space_axes(area, &spec, (ranges.x, ranges.y, z))?,
+        (ChartKind::Time(_), _) => draw_flat_axes(area, &spec, &ranges, 7)?,
+        _ => draw_flat_axes(area, &spec, &ranges, 6)?,
+    };
+    Ok(ChartAxes {
+        spec,
+        ranges,
+        plot,
+        coord,
+    })
+}
+
+/// The axes of a 2D chart (a quantity against time, or against another), with at most
+/// `x_labels` tick labels along x.
+fn draw_flat_axes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &ChartSpec,
-    q: Quantity,
-    trajectory: &Trajectory,
-    at: Option<&Instant>,
-    thinning: Thinning,
-) -> Result<ChartLayout, PlotError> {
-    let n = trajectory.len();
-    let xr = time_range(&trajectory.t);
-    let yr = padded_range((0..n).map(|k| q.at(trajectory, k)));
+    ranges: &ChartRanges,
+    x_labels: usize,
+) -> Result<([i32; 4], Coord), PlotError> {
+    let (xr, yr) = (ranges.x, ranges.y);
     let mut chart = ChartBuilder::on(area)
         .caption(&spec.title, text_style(15))
         .margin(8)
@@ -243,142 +518,25 @@ fn draw_time<DB: DrawingBackend>(
         .y_desc(spec.y_label())
         // Major grid lines only, as MATLAB's `grid on` (and a tenth of the strokes).
         .max_light_lines(1)
-        .x_labels(7)
+        .x_labels(x_labels)
         .y_labels(6)
         .label_style(text_style(11))
         .axis_desc_style(text_style(12))
         .axis_style(TEXT)
         .draw()
         .map_err(failed)?;
-    let (columns, _) = chart.plotting_area().dim_in_pixel();
-    let points = match thinning {
-        Thinning::PerPixel => {
-            min_max_per_column(n, |k| trajectory.t[k], |k| q.at(trajectory, k), xr, columns)
-        }
-        Thinning::None => (0..n)
-            .map(|k| (trajectory.t[k], q.at(trajectory, k)))
-            .collect(),
-    };
-    let drawn = points.len();
-    chart
-        .draw_series(LineSeries::new(points, colour(spec.colour).stroke_width(2)))
-        .map_err(failed)?;
-    let mut marker = None;
-    if let Some(i) = at {
-        let y = i.value(q);
-        if inside(i.t, xr) && inside(y, yr) {
-            let line = PathElement::new(
-                vec![(i.t, yr.0), (i.t, yr.1)],
-                colour(Rgb::MARKER).mix(0.35).stroke_width(1),
-            );
-            chart.draw_series(std::iter::once(line)).map_err(failed)?;
-            chart
-                .draw_series(std::iter::once(Circle::new(
-                    (i.t, y),
-                    MARKER_RADIUS,
-                    colour(Rgb::MARKER).filled(),
-                )))
-                .map_err(failed)?;
-            let (px, py) = chart.backend_coord(&(i.t, y));
-            marker = Some([px, py]);
-        }
-    }
-    Ok(ChartLayout {
-        title: spec.title.clone(),
-        kind: "time",
-        plot: plot_rect(chart.plotting_area()),
-        x_range: [xr.0, xr.1],
-        y_range: [yr.0, yr.1],
-        colour: spec.colour.to_hex(),
-        points: drawn,
-        marker,
-    })
+    Ok((
+        plot_rect(chart.plotting_area()),
+        Coord::Flat(chart.as_coord_spec().clone()),
+    ))
 }
 
-fn draw_plane<DB: DrawingBackend>(
+/// The axes of the 3D chart of M's trajectory, z up, with their titles.
+fn draw_space_axes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &ChartSpec,
-    (qx, qy): (Quantity, Quantity),
-    trajectory: &Trajectory,
-    at: Option<&Instant>,
-    thinning: Thinning,
-) -> Result<ChartLayout, PlotError> {
-    let n = trajectory.len();
-    let xr = padded_range((0..n).map(|k| qx.at(trajectory, k)));
-    let yr = padded_range((0..n).map(|k| qy.at(trajectory, k)));
-    let mut chart = ChartBuilder::on(area)
-        .caption(&spec.title, text_style(15))
-        .margin(8)
-        .margin_right(16)
-        .x_label_area_size(38)
-        .y_label_area_size(62)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-        .map_err(failed)?;
-    chart
-        .configure_mesh()
-        .x_desc(spec.x_label())
-        .y_desc(spec.y_label())
-        .max_light_lines(1)
-        .x_labels(6)
-        .y_labels(6)
-        .label_style(text_style(11))
-        .axis_desc_style(text_style(12))
-        .axis_style(TEXT)
-        .draw()
-        .map_err(failed)?;
-    let point = |k| (qx.at(trajectory, k), qy.at(trajectory, k));
-    let points = match thinning {
-        Thinning::PerPixel => dedupe_pixels(n, point, |p| {
-            (p.0.is_finite() && p.1.is_finite()).then(|| chart.backend_coord(p))
-        }),
-        Thinning::None => (0..n).map(point).collect(),
-    };
-    let drawn = points.len();
-    chart
-        .draw_series(LineSeries::new(points, colour(spec.colour).stroke_width(2)))
-        .map_err(failed)?;
-    let mut marker = None;
-    if let Some(i) = at {
-        let p = (i.value(qx), i.value(qy));
-        if inside(p.0, xr) && inside(p.1, yr) {
-            chart
-                .draw_series(std::iter::once(Circle::new(
-                    p,
-                    MARKER_RADIUS,
-                    colour(Rgb::MARKER).filled(),
-                )))
-                .map_err(failed)?;
-            let (px, py) = chart.backend_coord(&p);
-            marker = Some([px, py]);
-        }
-    }
-    Ok(ChartLayout {
-        title: spec.title.clone(),
-        kind: "plane",
-        plot: plot_rect(chart.plotting_area()),
-        x_range: [xr.0, xr.1],
-        y_range: [yr.0, yr.1],
-        colour: spec.colour.to_hex(),
-        points: drawn,
-        marker,
-    })
-}
-
-/// plotters' 3D charts have y up: (x, y, z) of the paper is drawn at (x, z, y).
-pub(super) fn up_z(r: DVec3) -> (f64, f64, f64) {
-    (r.x, r.z, r.y)
-}
-
-fn draw_space<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    spec: &ChartSpec,
-    trajectory: &Trajectory,
-    at: Option<&Instant>,
-    thinning: Thinning,
-) -> Result<ChartLayout, PlotError> {
-    let r = &trajectory.r;
-    let [xr, yr, zr] = [Part::X, Part::Y, Part::Z]
-        .map(|p| padded_range(r.iter().map(|v| Quantity::position(p).of(*v))));
+    (xr, yr, zr): ((f64, f64), (f64, f64), (f64, f64)),
+) -> Result<([i32; 4], Coord), PlotError> {
     let mut chart = ChartBuilder::on(area)
         .caption(&spec.title, text_style(15))
         .margin(8)
@@ -402,47 +560,173 @@ fn draw_space<DB: DrawingBackend>(
         .draw()
         .map_err(failed)?;
     draw_space_labels(&chart, area, (xr, yr, zr))?;
-    let coord = chart.as_coord_spec();
-    // Plotters rounds to whole pixels in 3D before projecting: points closer than
-    // SPACE_STEP pixels are dropped so that the rounding does not show as jitter.
-    let points = match thinning {
-        Thinning::PerPixel => thin_by_distance(
-            r.len(),
-            |k| up_z(r[k]),
-            |p| (p.0.is_finite() && p.1.is_finite() && p.2.is_finite()).then(|| coord.translate(p)),
-            SPACE_STEP,
-        ),
-        Thinning::None => r.iter().map(|v| up_z(*v)).collect(),
-    };
-    let drawn = points.len();
-    chart
-        .draw_series(LineSeries::new(points, colour(spec.colour).stroke_width(2)))
-        .map_err(failed)?;
-    let mut marker = None;
-    if let Some(i) = at {
-        let p = i.point.r;
-        if inside(p.x, xr) && inside(p.y, yr) && inside(p.z, zr) {
-            chart
-                .draw_series(std::iter::once(Circle::new(
-                    up_z(p),
-                    MARKER_RADIUS,
-                    colour(Rgb::MARKER).filled(),
-                )))
-                .map_err(failed)?;
-            let (px, py) = chart.as_coord_spec().translate(&up_z(p));
-            marker = Some([px, py]);
+    Ok((
+        plot_rect(chart.plotting_area()),
+        Coord::Space(chart.as_coord_spec().clone()),
+    ))
+}
+
+/// The curve of one chart over its axes, thinned as asked; how many vertices it has.
+fn draw_chart_curve<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    axes: &ChartAxes,
+    trajectory: &Trajectory,
+    thinning: Thinning,
+) -> Result<usize, PlotError> {
+    let n = trajectory.len();
+    let style = colour(axes.spec.colour).stroke_width(2);
+    match (&axes.coord, axes.spec.kind) {
+        (Coord::Flat(coord), ChartKind::Time(q)) => {
+            let columns = u32::try_from(axes.plot[2] - axes.plot[0]).unwrap_or(0);
+            let t = &trajectory.t;
+            let points = match thinning {
+                Thinning::PerPixel => {
+                    let list = match q.vector {
+                        Vector::Position => &trajectory.r,
+                        Vector::Velocity => &trajectory.v,
+                        Vector::Acceleration => &trajectory.a,
+                    };
+                    // One loop per part, each with its own plain closure (the per-sample
+                    // work of the figures' biggest cost, kept free of matches).
+                    let (xr, c) = (axes.ranges.x, columns);
+                    match q.part {
+                        Part::X => thin_time(t, list, |v| v.x, xr, c),
+                        Part::Y => thin_time(t, list, |v| v.y, xr, c),
+                        Part::Z => thin_time(t, list, |v| v.z, xr, c),
+                        Part::Magnitude => thin_time(t, list, DVec3::length, xr, c),
+                    }
+                }
+                Thinning::None => (0..n).map(|k| (t[k], q.at(trajectory, k))).collect(),
+            };
+            draw_line(&axes.area(root, coord.clone()), points, style)
         }
+        (Coord::Flat(coord), ChartKind::Plane { x: qx, y: qy }) => {
+            let point = |k| (qx.at(trajectory, k), qy.at(trajectory, k));
+            let points = match thinning {
+                Thinning::PerPixel => dedupe_pixels(n, point, |p| {
+                    (p.0.is_finite() && p.1.is_finite()).then(|| coord.translate(p))
+                }),
+                Thinning::None => (0..n).map(point).collect(),
+            };
+            draw_line(&axes.area(root, coord.clone()), points, style)
+        }
+        (Coord::Space(coord), _) => {
+            let r = &trajectory.r;
+            // Plotters rounds to whole pixels in 3D before projecting: points closer than
+            // SPACE_STEP pixels are dropped so that the rounding does not show as jitter.
+            let points = match thinning {
+                Thinning::PerPixel => thin_by_distance(
+                    r.len(),
+                    |k| up_z(r[k]),
+                    |p| {
+                        (p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
+                            .then(|| coord.translate(p))
+                    },
+                    SPACE_STEP,
+                ),
+                Thinning::None => r.iter().map(|v| up_z(*v)).collect(),
+            };
+            draw_line(&axes.area(root, coord.clone()), points, style)
+        }
+        (Coord::Flat(_), ChartKind::Space) => Ok(0),
     }
-    Ok(ChartLayout {
-        title: spec.title.clone(),
-        kind: "space",
-        plot: plot_rect(chart.plotting_area()),
-        x_range: [xr.0, xr.1],
-        y_range: [yr.0, yr.1],
-        colour: spec.colour.to_hex(),
-        points: drawn,
-        marker,
-    })
+}
+
+/// [`min_max_per_column`] of `part` of `list` against the times `t` (a list shorter than
+/// the times reads as zeros past its end, as [`Vector::at`]).
+fn thin_time(
+    t: &[f64],
+    list: &[DVec3],
+    part: impl Fn(DVec3) -> f64,
+    x_range: (f64, f64),
+    columns: u32,
+) -> Vec<(f64, f64)> {
+    min_max_per_column(
+        t.len(),
+        |k| t[k],
+        |k| part(list.get(k).copied().unwrap_or_default()),
+        x_range,
+        columns,
+    )
+}
+
+/// A polyline of `points` in `area`; how many vertices it has.
+fn draw_line<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    points: Vec<CT::From>,
+    style: ShapeStyle,
+) -> Result<usize, PlotError>
+where
+    CT::From: Clone + 'static,
+{
+    let drawn = points.len();
+    for element in LineSeries::new(points, style) {
+        area.draw(&element).map_err(failed)?;
+    }
+    Ok(drawn)
+}
+
+/// The marker of one chart at `at` (and, against time, a faint line at t), if it falls
+/// inside the chart; where its centre is.
+fn dot<C>(p: C) -> Circle<C, i32> {
+    Circle::new(p, MARKER_RADIUS, colour(Rgb::MARKER).filled())
+}
+
+fn draw_chart_marker<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    axes: &ChartAxes,
+    at: Option<&Instant>,
+) -> Result<Option<[i32; 2]>, PlotError> {
+    let Some(i) = at.filter(|i| i.t.is_finite()) else {
+        return Ok(None);
+    };
+    let ChartRanges { x: xr, y: yr, z } = axes.ranges;
+    match (&axes.coord, axes.spec.kind) {
+        (Coord::Flat(coord), ChartKind::Time(q)) => {
+            let y = i.value(q);
+            if !(inside(i.t, xr) && inside(y, yr)) {
+                return Ok(None);
+            }
+            let area = axes.area(root, coord.clone());
+            let line = PathElement::new(
+                vec![(i.t, yr.0), (i.t, yr.1)],
+                colour(Rgb::MARKER).mix(0.35).stroke_width(1),
+            );
+            area.draw(&line).map_err(failed)?;
+            area.draw(&dot((i.t, y))).map_err(failed)?;
+            let (px, py) = coord.translate(&(i.t, y));
+            Ok(Some([px, py]))
+        }
+        (Coord::Flat(coord), ChartKind::Plane { x: qx, y: qy }) => {
+            let p = (i.value(qx), i.value(qy));
+            if !(inside(p.0, xr) && inside(p.1, yr)) {
+                return Ok(None);
+            }
+            axes.area(root, coord.clone())
+                .draw(&dot(p))
+                .map_err(failed)?;
+            let (px, py) = coord.translate(&p);
+            Ok(Some([px, py]))
+        }
+        (Coord::Space(coord), _) => {
+            let p = i.point.r;
+            let zr = z.unwrap_or(yr);
+            if !(inside(p.x, xr) && inside(p.y, yr) && inside(p.z, zr)) {
+                return Ok(None);
+            }
+            axes.area(root, coord.clone())
+                .draw(&dot(up_z(p)))
+                .map_err(failed)?;
+            let (px, py) = coord.translate(&up_z(p));
+            Ok(Some([px, py]))
+        }
+        (Coord::Flat(_), ChartKind::Space) => Ok(None),
+    }
+}
+
+/// plotters' 3D charts have y up: (x, y, z) of the paper is drawn at (x, z, y).
+pub(super) fn up_z(r: DVec3) -> (f64, f64, f64) {
+    (r.x, r.z, r.y)
 }
 
 /// The axis titles of a 3D chart: x1M and y1M beside the bottom edge nearest the viewer
@@ -603,6 +887,69 @@ mod tests {
             "{my} vs {}",
             expected[1]
         );
+    }
+
+    #[test]
+    fn the_three_layers_draw_what_the_whole_figure_draws() {
+        // Layer by layer (all axes, then all curves, then all markers) the SVG has the
+        // same elements as the figure drawn chart by chart, and the same layout.
+        for name in ["rr-paper", "rtt-paper"] {
+            let chain = load_builtin(name).unwrap();
+            let trajectory = chain.sample(&chain.grid()).unwrap();
+            let at = instant(&chain, 10.0);
+            for set in FigureSet::ALL {
+                let whole = svg_figure(set, &trajectory, Some(&at)).unwrap();
+                let mut layered = String::new();
+                let layout = {
+                    let root =
+                        SVGBackend::with_string(&mut layered, set.size()).into_drawing_area();
+                    root.fill(&WHITE).unwrap();
+                    let ranges = figure_ranges(set, &trajectory);
+                    let axes = draw_axes(&root, set, &ranges).unwrap();
+                    let points = draw_curves(&root, &axes, &trajectory, Thinning::PerPixel);
+                    let markers = draw_markers(&root, &axes, Some(&at)).unwrap();
+                    axes.layout(&points.unwrap(), &markers)
+                };
+                let sorted = |svg: &str| {
+                    let mut lines: Vec<String> = svg.lines().map(str::to_string).collect();
+                    lines.sort();
+                    lines
+                };
+                assert_eq!(sorted(&layered), sorted(&whole), "{name} {set:?}");
+                let mut svg = String::new();
+                let expected = {
+                    let root = SVGBackend::with_string(&mut svg, set.size()).into_drawing_area();
+                    draw_figure(&root, set, &trajectory, Some(&at)).unwrap()
+                };
+                assert_eq!(layout, expected, "{name} {set:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn ranges_are_compared_bit_for_bit() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let trajectory = chain.sample(&chain.grid()).unwrap();
+        let a = figure_ranges(FigureSet::Fig11, &trajectory);
+        assert_eq!(a.len(), 4);
+        assert!(ChartRanges::same(
+            &a,
+            &figure_ranges(FigureSet::Fig11, &trajectory)
+        ));
+        let mut b = a.clone();
+        b[3].y.0 = f64::from_bits(b[3].y.0.to_bits() + 1);
+        assert!(!ChartRanges::same(&a, &b));
+        assert!(!ChartRanges::same(&a, &a[..3]));
+        let zero = [ChartRanges {
+            x: (0.0, 1.0),
+            y: (0.0, 1.0),
+            z: None,
+        }];
+        let negative_zero = [ChartRanges {
+            x: (-0.0, 1.0),
+            ..zero[0]
+        }];
+        assert!(!ChartRanges::same(&zero, &negative_zero));
     }
 
     #[test]

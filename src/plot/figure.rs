@@ -56,6 +56,7 @@ impl Vector {
 
     /// The vector's value at sample `k` (zero past the end).
     #[must_use]
+    #[inline(always)]
     pub fn at(self, trajectory: &Trajectory, k: usize) -> DVec3 {
         let list = match self {
             Self::Position => &trajectory.r,
@@ -126,6 +127,7 @@ impl Quantity {
 
     /// The quantity picked out of a vector.
     #[must_use]
+    #[inline(always)]
     pub fn of(self, v: DVec3) -> f64 {
         match self.part {
             Part::X => v.x,
@@ -137,6 +139,7 @@ impl Quantity {
 
     /// The quantity at sample `k` of a trajectory.
     #[must_use]
+    #[inline(always)]
     pub fn at(self, trajectory: &Trajectory, k: usize) -> f64 {
         self.of(self.vector.at(trajectory, k))
     }

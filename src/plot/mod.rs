@@ -3,20 +3,26 @@
 //! [`dedupe_pixels`]), and the drawing itself ([`draw_figure`]), written once for any
 //! plotters backend so that the page's canvas and the SVG export are the same picture.
 //!
-//! Plain Rust: no web dependency, tested natively (`draw_figure` into an SVG string).
+//! Plain Rust: no web dependency, tested natively (`draw_figure` into an SVG string);
+//! only [`FigureCanvas`] (the wasm32 build) knows the page's canvases: it keeps each
+//! figure's axes as an image and redraws only what changed, through the same code.
 
+#[cfg(target_arch = "wasm32")]
+mod canvas;
 mod decimate;
 mod draw;
 mod figure;
 mod range;
 mod workspace;
 
+#[cfg(target_arch = "wasm32")]
+pub use canvas::FigureCanvas;
 pub use decimate::{
     dedupe_pixels, min_max_per_column, nearest_sample, thin_by_distance, unique_pixels,
 };
 pub use draw::{
-    draw_figure, draw_figure_thinned, svg_figure, ChartLayout, FigureLayout, Instant, PlotError,
-    Thinning,
+    draw_axes, draw_curves, draw_figure, draw_figure_thinned, draw_markers, figure_ranges,
+    svg_figure, ChartLayout, ChartRanges, FigureAxes, FigureLayout, Instant, PlotError, Thinning,
 };
 pub use figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector, TIME_LABEL};
 pub use range::{padded_range, time_range};

@@ -13,27 +13,55 @@
 /// ```
 #[must_use]
 pub fn padded_range(values: impl IntoIterator<Item = f64>) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut e = Extremes::NONE;
     for v in values {
+        e.add(v);
+    }
+    e.padded()
+}
+
+/// The least and the greatest finite value of a series, gathered one value at a time
+/// (so that several series can be gathered in one pass over a trajectory).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Extremes {
+    lo: f64,
+    hi: f64,
+}
+
+impl Extremes {
+    /// No value yet.
+    pub(super) const NONE: Self = Self {
+        lo: f64::INFINITY,
+        hi: f64::NEG_INFINITY,
+    };
+
+    /// Takes `v` into account if it is finite.
+    #[inline(always)]
+    pub(super) fn add(&mut self, v: f64) {
         if v.is_finite() {
-            lo = lo.min(v);
-            hi = hi.max(v);
+            self.lo = self.lo.min(v);
+            self.hi = self.hi.max(v);
         }
     }
-    if lo > hi {
-        return (-1.0, 1.0);
+
+    /// The range of [`padded_range`] for the values added.
+    pub(super) fn padded(self) -> (f64, f64) {
+        let Self { lo, hi } = self;
+        if lo > hi {
+            return (-1.0, 1.0);
+        }
+        let span = hi - lo;
+        let magnitude = lo.abs().max(hi.abs());
+        if !span.is_finite() || magnitude > 1e300 {
+            return (-1.0, 1.0);
+        }
+        if span <= 1e-9 * magnitude.max(1.0) {
+            let half = (0.1 * magnitude).max(0.1);
+            let centre = 0.5 * (lo + hi);
+            return (centre - half, centre + half);
+        }
+        (lo - 0.05 * span, hi + 0.05 * span)
     }
-    let span = hi - lo;
-    let magnitude = lo.abs().max(hi.abs());
-    if !span.is_finite() || magnitude > 1e300 {
-        return (-1.0, 1.0);
-    }
-    if span <= 1e-9 * magnitude.max(1.0) {
-        let half = (0.1 * magnitude).max(0.1);
-        let centre = 0.5 * (lo + hi);
-        return (centre - half, centre + half);
-    }
-    (lo - 0.05 * span, hi + 0.05 * span)
 }
 
 /// The exact range of increasing times (first to last), widened like [`padded_range`] only

@@ -5,15 +5,34 @@ use leptos::prelude::*;
 
 use super::format::{fixed, shortest};
 use crate::kinematics::{Chain, Unit};
-use crate::scene::joint_ranges;
+use crate::scene::{joint_ranges, JointRange};
 
-/// How many instants of the grid the sliders' ranges are read from.
+/// How many instants of the grid the sliders' ranges are read from (for the joints whose
+/// chain gives no range).
 const RANGE_SAMPLES: usize = 400;
 
-/// A checkbox "Set the joints by hand" and, for each joint, a slider over the range its
-/// motion covers. While it is checked, `manual` holds the slider values (SI units) and the
-/// page shows the chain held still in that pose; unchecked, `manual` is `None` and the
-/// joints follow their motion laws. Playing unchecks it; the sliders are disabled while
+/// The range of each joint's slider: the joint's own `range` when the chain gives one
+/// (`joints[].range` of the chain file, SI units), else the range its motion covers on the
+/// chain's grid, widened ([`joint_ranges`]).
+#[must_use]
+pub fn slider_ranges(chain: &Chain) -> Vec<JointRange> {
+    chain
+        .joints()
+        .iter()
+        .zip(joint_ranges(chain, RANGE_SAMPLES))
+        .map(|(joint, covered)| match joint.range {
+            Some((min, max)) if min.is_finite() && max.is_finite() && min < max => {
+                JointRange { min, max }
+            }
+            _ => covered,
+        })
+        .collect()
+}
+
+/// A checkbox "Set the joints by hand" and, for each joint, a slider over its range
+/// ([`slider_ranges`]: the chain's, or the one its motion covers). While it is checked,
+/// `manual` holds the slider values (SI units) and the page shows the chain held still in
+/// that pose; unchecked, `manual` is `None` and the joints follow their motion laws. Playing unchecks it; the sliders are disabled while
 /// playing. Joint i's slider has `id="joint-i"`.
 #[component]
 pub fn JointSliders(
@@ -28,7 +47,7 @@ pub fn JointSliders(
     #[prop(into)]
     playing: Signal<bool>,
 ) -> impl IntoView {
-    let ranges = joint_ranges(&chain, RANGE_SAMPLES);
+    let ranges = slider_ranges(&chain);
     let at_time = {
         let chain = chain.clone();
         move || {
@@ -43,7 +62,7 @@ pub fn JointSliders(
     let on_mode = move |ev| {
         manual.set(event_target_checked(&ev).then(&at_time));
     };
-    let ranges = joint_ranges(&chain, RANGE_SAMPLES);
+    let ranges = slider_ranges(&chain);
     let rows = chain
         .joints()
         .iter()

@@ -4,12 +4,10 @@
 
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 
 use super::download::{download_text, download_url};
 use crate::kinematics::Chain;
-use crate::plot::{draw_figure, svg_figure, FigureSet, Instant, Sampled};
+use crate::plot::{svg_figure, FigureCanvas, FigureSet, Instant, Sampled, Thinning};
 use crate::report::trajectory_csv;
 
 /// The figure checkboxes, the CSV export of the trajectory, and each chosen figure.
@@ -141,17 +139,33 @@ pub fn FigureView(
     let canvas = NodeRef::<Canvas>::new();
     let problem = RwSignal::new(None::<String>);
     let (width, height) = set.size();
+    // A new number each time the trajectory is re-sampled: while it stays, only the
+    // markers are redrawn (over the axes and curves the figure keeps as images).
+    let revision = Memo::new(move |old: Option<&u64>| {
+        sampled.track();
+        old.map_or(0, |r| r.wrapping_add(1))
+    });
+    let layers = StoredValue::new_local(FigureCanvas::new(set));
     Effect::new(move |_| {
         let at = at.get();
+        let revision = revision.get();
         let Some(element) = canvas.get() else {
             return;
         };
-        let Some(backend) = CanvasBackend::with_canvas_object(element.clone()) else {
-            problem.set(Some("this browser cannot draw on a canvas".into()));
+        let drawn = sampled.with(|s| {
+            layers.try_update_value(|l| {
+                l.draw(
+                    &element,
+                    &s.trajectory,
+                    revision,
+                    at.as_ref(),
+                    Thinning::PerPixel,
+                )
+            })
+        });
+        let Some(drawn) = drawn else {
             return;
         };
-        let root = backend.into_drawing_area();
-        let drawn = sampled.with(|s| draw_figure(&root, set, &s.trajectory, at.as_ref()));
         match drawn {
             Ok(layout) => {
                 let json = serde_json::to_string(&layout).unwrap_or_default();

@@ -8,6 +8,8 @@
 //   canvas, not just "a canvas exists");
 // - after setting t = 10, each marker is where the r_1M shown in the results (checked
 //   against the paper's eqs. 8 and 17) falls in its chart, found by its red pixels;
+// - moving t redraws only the markers over the axes and curves kept as images: the axes
+//   and labels are all still there, and moving back gives the first picture, pixel for pixel;
 // - the SVG export parses (DOMParser: <svg> with a path or polyline), the PNG export is a
 //   PNG, the CSV export of rr-paper has a header and 29,001 rows;
 // - playing for a second moves the time, and the tab being hidden stops it;
@@ -33,6 +35,8 @@ const TOL = 1e-6;
 const MARKER_TOL = 2.5;
 // The fewest pixels of its colour a chart's curve must have.
 const MIN_CURVE_PIXELS = 150;
+// The fewest pixels of text and axes a figure must have outside its plot areas.
+const MIN_AXES_PIXELS = 1000;
 const FIGURES = ['fig4', 'fig7', 'fig8', 'fig11', 'velocity', 'acceleration'];
 
 /** r_1M of the paper's R-R as written, eq. (8): one link l2 + l3 = 0.7 m at 0.7 t. */
@@ -100,6 +104,33 @@ async function readCharts(page, figure) {
       }
       return { title: chart.title, kind: chart.kind, colour: chart.colour, curve, marker, chart };
     });
+  }, figure);
+}
+
+/** The figure's canvas as a PNG data URL (its exact pixels). */
+function picture(page, figure) {
+  return page.evaluate((id) => document.querySelector(`#canvas-${id}`).toDataURL(), figure);
+}
+
+/**
+ * The number of dark grey pixels (the text and axes colour #333, anti-aliased) outside every
+ * chart's plot area: titles, tick labels, axis labels and the axes themselves.
+ */
+function axesPixels(page, figure) {
+  return page.evaluate((id) => {
+    const canvas = document.querySelector(`#canvas-${id}`);
+    const plots = JSON.parse(canvas.getAttribute('data-layout')).charts.map((c) => c.plot);
+    const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    let n = 0;
+    for (let y = 0; y < canvas.height; y++) {
+      for (let x = 0; x < canvas.width; x++) {
+        if (plots.some(([l, t, r, b]) => x >= l && x < r && y >= t && y < b)) continue;
+        const i = 4 * (y * canvas.width + x);
+        const [r, g, b] = [d[i], d[i + 1], d[i + 2]];
+        if (Math.max(r, g, b) < 160 && Math.abs(r - g) < 20 && Math.abs(g - b) < 20) n++;
+      }
+    }
+    return n;
   }, figure);
 }
 
@@ -190,6 +221,8 @@ async function main() {
       check(!(await checked('fig7')), 'Fig. 7 is shown for rr-paper');
       check((await page.locator('canvas[id^=canvas-]:not(#canvas-workspace)').count()) === 1, 'more than one figure shown by default');
       await checkCurves('rr-paper', 'fig4');
+      const startAxes = await axesPixels(page, 'fig4');
+      check(startAxes >= MIN_AXES_PIXELS, `rr-paper fig4: only ${startAxes} pixels of text and axes outside the plot areas`);
 
       await setTime(10);
       let r = await shownR();
@@ -197,6 +230,29 @@ async function main() {
       let charts = await readCharts(page, 'fig4');
       checkMarkers('rr-paper', charts, [[r[0], r[1]], [10, r[0]], [10, r[1]]]);
       console.log(`rr-paper t = 10: r_1M = [${r}], markers where they belong`);
+
+      // Moving t redraws only the markers, over the axes and curves the figure keeps as
+      // images: the axes are all still there, and moving back gives the very same picture.
+      const picture10 = await picture(page, 'fig4');
+      const axes10 = await axesPixels(page, 'fig4');
+      await setTime(15);
+      const moved = await page
+        .waitForFunction(([id, old]) => document.querySelector(`#canvas-${id}`).toDataURL() !== old, ['fig4', picture10], {
+          timeout: 5000,
+        })
+        .then(() => true, () => false);
+      check(moved, 'rr-paper fig4: the picture did not change when t moved to 15');
+      const axes15 = await axesPixels(page, 'fig4');
+      check(axes15 === axes10, `rr-paper fig4: ${axes15} pixels of axes and labels at t = 15, ${axes10} at t = 10`);
+      await setTime(10);
+      const back = await page
+        .waitForFunction(([id, want]) => document.querySelector(`#canvas-${id}`).toDataURL() === want, ['fig4', picture10], {
+          timeout: 5000,
+        })
+        .then(() => true, () => false);
+      check(back, 'rr-paper fig4: back at t = 10 the picture differs from the one drawn there before');
+      checkMarkers('rr-paper back at t = 10', await readCharts(page, 'fig4'), [[r[0], r[1]], [10, r[0]], [10, r[1]]]);
+      console.log(`rr-paper fig4: t moved 10 → 15 → 10: axes and labels kept (${axes10} px), the same picture again`);
 
       // Exports.
       const download = async (testid) => {

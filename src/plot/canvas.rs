@@ -1,0 +1,192 @@
+//! A figure on the page's canvas, redrawn in layers (wasm32 only): the axes of every chart
+//! (titles, frames, grids, ticks, labels: most of the drawing, and the same while the
+//! trajectory keeps its ranges) are kept as an image on an offscreen canvas, and while
+//! only the time moves the curves are kept too. A redraw copies the image kept
+//! (`drawImage`) and draws over it only what changed, through the same plotters code
+//! ([`draw_axes`], [`draw_curves`], [`draw_markers`]) as [`draw_figure_thinned`] and the
+//! SVG export: the picture is the same, pixel for pixel.
+
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use wasm_bindgen::JsCast;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+use super::draw::{
+    draw_axes, draw_curves, draw_figure_thinned, draw_markers, failed, figure_ranges, ChartRanges,
+    FigureAxes, FigureLayout, Instant, PlotError, Thinning,
+};
+use super::figure::FigureSet;
+use crate::kinematics::Trajectory;
+
+/// The axes drawn for some ranges, on a canvas of some size.
+struct AxesLayer {
+    canvas: HtmlCanvasElement,
+    ranges: Vec<ChartRanges>,
+    axes: FigureAxes,
+}
+
+/// What the last drawing drew: for which trajectory, how, and its curves' vertex counts.
+#[derive(Clone, PartialEq)]
+struct Curves {
+    revision: u64,
+    thinning: Thinning,
+    size: (u32, u32),
+    points: Vec<usize>,
+}
+
+/// One figure drawn onto a canvas, with the layers it keeps between drawings.
+pub struct FigureCanvas {
+    set: FigureSet,
+    axes: Option<AxesLayer>,
+    /// The curves of the last drawing (over the axes of `axes`).
+    last: Option<Curves>,
+    /// The axes and the curves of `last`, as an image (made at the second drawing of the
+    /// same trajectory, when only the time moved).
+    curves: Option<(HtmlCanvasElement, Curves)>,
+}
+
+impl FigureCanvas {
+    /// A figure with nothing kept yet.
+    #[must_use]
+    pub fn new(set: FigureSet) -> Self {
+        Self {
+            set,
+            axes: None,
+            last: None,
+            curves: None,
+        }
+    }
+
+    /// Draws the figure of `trajectory` with markers at `at` onto `target` (the same
+    /// picture as [`draw_figure_thinned`] on it). `revision` names the trajectory: the
+    /// caller gives the same number again only for the same samples (then only the
+    /// markers are drawn over the curves kept), another one after any re-sampling.
+    ///
+    /// # Errors
+    /// As [`draw_figure_thinned`], and [`PlotError::Drawing`] if an offscreen canvas
+    /// cannot be made.
+    pub fn draw(
+        &mut self,
+        target: &HtmlCanvasElement,
+        trajectory: &Trajectory,
+        revision: u64,
+        at: Option<&Instant>,
+        thinning: Thinning,
+    ) -> Result<FigureLayout, PlotError> {
+        let size = (target.width(), target.height());
+        let root = backend(target)?.into_drawing_area();
+        if trajectory.is_empty() {
+            self.last = None;
+            return draw_figure_thinned(&root, self.set, trajectory, at, thinning);
+        }
+        let wanted =
+            |c: &Curves| c.revision == revision && c.thinning == thinning && c.size == size;
+        let same_curves = self.last.as_ref().is_some_and(wanted);
+        let axes_layer = match (&self.axes, same_curves) {
+            (Some(layer), true) => layer,
+            _ => axes_for(&mut self.axes, self.set, trajectory, size)?,
+        };
+        let points = if same_curves {
+            // Only the time moved: the curves kept, then the markers.
+            let kept = match self.curves.take() {
+                Some((canvas, c)) if wanted(&c) => (canvas, c),
+                old => {
+                    let canvas = match old {
+                        Some((canvas, c)) if c.size == size => canvas,
+                        _ => offscreen(size)?,
+                    };
+                    copy(&canvas, &axes_layer.canvas)?;
+                    let layer = backend(&canvas)?.into_drawing_area();
+                    let points = draw_curves(&layer, &axes_layer.axes, trajectory, thinning)?;
+                    let c = Curves {
+                        revision,
+                        thinning,
+                        size,
+                        points,
+                    };
+                    (canvas, c)
+                }
+            };
+            copy(target, &kept.0)?;
+            let points = kept.1.points.clone();
+            self.curves = Some(kept);
+            points
+        } else {
+            copy(target, &axes_layer.canvas)?;
+            draw_curves(&root, &axes_layer.axes, trajectory, thinning)?
+        };
+        let markers = draw_markers(&root, &axes_layer.axes, at)?;
+        root.present().map_err(failed)?;
+        let layout = axes_layer.axes.layout(&points, &markers);
+        self.last = Some(Curves {
+            revision,
+            thinning,
+            size,
+            points,
+        });
+        Ok(layout)
+    }
+}
+
+/// The axes for the ranges of `trajectory` on a canvas of `size`: the ones kept in `layer`
+/// if they are the same, bit for bit, else drawn anew (and kept).
+fn axes_for<'a>(
+    layer: &'a mut Option<AxesLayer>,
+    set: FigureSet,
+    trajectory: &Trajectory,
+    size: (u32, u32),
+) -> Result<&'a AxesLayer, PlotError> {
+    let ranges = figure_ranges(set, trajectory);
+    let fresh = match layer.take() {
+        Some(kept)
+            if (kept.canvas.width(), kept.canvas.height()) == size
+                && ChartRanges::same(&kept.ranges, &ranges) =>
+        {
+            kept
+        }
+        old => {
+            let canvas = match old {
+                Some(old) if (old.canvas.width(), old.canvas.height()) == size => old.canvas,
+                _ => offscreen(size)?,
+            };
+            let root = backend(&canvas)?.into_drawing_area();
+            root.fill(&WHITE).map_err(failed)?;
+            let axes = draw_axes(&root, set, &ranges)?;
+            AxesLayer {
+                canvas,
+                ranges,
+                axes,
+            }
+        }
+    };
+    Ok(layer.insert(fresh))
+}
+
+fn backend(canvas: &HtmlCanvasElement) -> Result<CanvasBackend, PlotError> {
+    CanvasBackend::with_canvas_object(canvas.clone())
+        .ok_or_else(|| PlotError::Drawing("this browser cannot draw on a canvas".into()))
+}
+
+/// A canvas of `(width, height)` that is not on the page.
+fn offscreen((width, height): (u32, u32)) -> Result<HtmlCanvasElement, PlotError> {
+    let canvas = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.create_element("canvas").ok())
+        .and_then(|e| e.dyn_into::<HtmlCanvasElement>().ok())
+        .ok_or_else(|| PlotError::Drawing("no canvas can be made".into()))?;
+    canvas.set_width(width);
+    canvas.set_height(height);
+    Ok(canvas)
+}
+
+/// Copies every pixel of `from` onto `to` (the same size, both opaque: the copy replaces).
+fn copy(to: &HtmlCanvasElement, from: &HtmlCanvasElement) -> Result<(), PlotError> {
+    let ctx = to
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+        .ok_or_else(|| PlotError::Drawing("this browser cannot draw on a canvas".into()))?;
+    ctx.draw_image_with_html_canvas_element(from, 0.0, 0.0)
+        .map_err(|_| PlotError::Drawing("a canvas cannot be copied".into()))
+}

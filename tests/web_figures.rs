@@ -1,0 +1,214 @@
+//! Browser tests of the figures' canvases and the joint sliders, in headless Chromium:
+//! a figure redrawn in layers (axes kept as an image, curves kept while only the time
+//! moves) is the very picture drawn whole, and the joint sliders run over the chain's own
+//! ranges.
+//!
+//! Run with `cargo test --target wasm32-unknown-unknown --test web_figures`.
+#![cfg(target_arch = "wasm32")]
+
+use chainlab::kinematics::{Chain, Trajectory};
+use chainlab::model::load_builtin;
+use chainlab::plot::{draw_figure, FigureCanvas, FigureLayout, FigureSet, Instant, Thinning};
+use chainlab::scene::joint_ranges;
+use chainlab::ui::format::shortest;
+use chainlab::ui::JointSliders;
+use leptos::mount::mount_to;
+use leptos::prelude::*;
+use plotters::prelude::IntoDrawingArea;
+use plotters_canvas::CanvasBackend;
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::*;
+use web_sys::{HtmlCanvasElement, HtmlElement, HtmlInputElement};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn canvas((width, height): (u32, u32)) -> HtmlCanvasElement {
+    let c: HtmlCanvasElement = document()
+        .create_element("canvas")
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    c.set_width(width);
+    c.set_height(height);
+    c
+}
+
+fn instant(chain: &Chain, t: f64) -> Instant {
+    let k = chain.evaluate(t).unwrap();
+    Instant { t, point: k.end }
+}
+
+/// The figure drawn whole (as before the layers, and as the SVG export) on a fresh
+/// canvas: its pixels (as a PNG) and its layout.
+fn whole(set: FigureSet, trajectory: &Trajectory, at: Option<&Instant>) -> (String, FigureLayout) {
+    let c = canvas(set.size());
+    let root = CanvasBackend::with_canvas_object(c.clone())
+        .unwrap()
+        .into_drawing_area();
+    let layout = draw_figure(&root, set, trajectory, at).unwrap();
+    (c.to_data_url().unwrap(), layout)
+}
+
+struct Layered {
+    canvas: HtmlCanvasElement,
+    layers: FigureCanvas,
+}
+
+impl Layered {
+    fn new(set: FigureSet) -> Self {
+        Self {
+            canvas: canvas(set.size()),
+            layers: FigureCanvas::new(set),
+        }
+    }
+
+    fn draw(
+        &mut self,
+        t: &Trajectory,
+        revision: u64,
+        at: Option<&Instant>,
+    ) -> (String, FigureLayout) {
+        let layout = self
+            .layers
+            .draw(&self.canvas, t, revision, at, Thinning::PerPixel)
+            .unwrap();
+        (self.canvas.to_data_url().unwrap(), layout)
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_figure_drawn_in_layers_is_the_picture_drawn_whole() {
+    let rr = load_builtin("rr-paper").unwrap();
+    let rtt = load_builtin("rtt-paper").unwrap();
+    let rr_trajectory = rr.sample(&rr.grid()).unwrap();
+    let rtt_trajectory = rtt.sample(&rtt.grid()).unwrap();
+    for set in FigureSet::ALL {
+        let mut layered = Layered::new(set);
+        let at10 = instant(&rr, 10.0);
+        let at20 = instant(&rr, 20.0);
+        // First drawing: axes drawn, then kept.
+        let first = layered.draw(&rr_trajectory, 1, Some(&at10));
+        let expected10 = whole(set, &rr_trajectory, Some(&at10));
+        assert!(first.0 == expected10.0, "{set:?}: first drawing differs");
+        assert_eq!(first.1, expected10.1, "{set:?}");
+        // Only t moves: the curves are kept as an image too, the markers move.
+        let moved = layered.draw(&rr_trajectory, 1, Some(&at20));
+        let expected20 = whole(set, &rr_trajectory, Some(&at20));
+        assert!(moved.0 == expected20.0, "{set:?}: after moving t to 20");
+        assert_eq!(moved.1, expected20.1, "{set:?}");
+        assert!(moved.0 != first.0, "{set:?}: the markers did not move");
+        // ... and back: the very first picture, axes and all.
+        let back = layered.draw(&rr_trajectory, 1, Some(&at10));
+        assert!(back.0 == first.0, "{set:?}: moving t back");
+        // Re-sampled (a new revision, the same ranges): the kept axes, new curves.
+        let resampled = layered.draw(&rr_trajectory, 2, Some(&at20));
+        assert!(resampled.0 == expected20.0, "{set:?}: after re-sampling");
+        // No markers (the joints set by hand).
+        let none = layered.draw(&rr_trajectory, 2, None);
+        assert!(
+            none.0 == whole(set, &rr_trajectory, None).0,
+            "{set:?}: no markers"
+        );
+        assert!(none.1.charts.iter().all(|c| c.marker.is_none()));
+        // Another trajectory (other ranges): the axes are drawn anew.
+        let at_rtt = instant(&rtt, 10.0);
+        let other = layered.draw(&rtt_trajectory, 3, Some(&at_rtt));
+        let expected = whole(set, &rtt_trajectory, Some(&at_rtt));
+        assert!(other.0 == expected.0, "{set:?}: another trajectory");
+        assert_eq!(other.1, expected.1, "{set:?}");
+        assert!(
+            other
+                .1
+                .charts
+                .iter()
+                .zip(&first.1.charts)
+                .any(|(a, b)| a.y_range != b.y_range),
+            "{set:?}: the same ranges"
+        );
+        // An empty trajectory is an error, as drawn whole, and the next drawing recovers.
+        let c = layered.layers.draw(
+            &layered.canvas,
+            &Trajectory::default(),
+            4,
+            None,
+            Thinning::PerPixel,
+        );
+        assert!(c.is_err(), "{set:?}");
+        let again = layered.draw(&rr_trajectory, 5, Some(&at10));
+        assert!(again.0 == first.0, "{set:?}: after an empty trajectory");
+    }
+}
+
+async fn tick() {
+    let promise = js_sys::Promise::new(&mut |resolve, _reject| {
+        web_sys::window()
+            .unwrap()
+            .set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 0)
+            .unwrap();
+    });
+    wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
+}
+
+/// Each slider's (min, max) attributes.
+async fn slider_bounds(chain: Chain) -> Vec<(String, String)> {
+    let root: HtmlElement = document().create_element("div").unwrap().unchecked_into();
+    document().body().unwrap().append_child(&root).unwrap();
+    let joints = chain.joints().len();
+    let handle = mount_to(root.clone(), move || {
+        let manual = RwSignal::new(None);
+        view! { <JointSliders chain=chain.clone() t=Signal::from(1.0) manual=manual playing=Signal::from(false)/> }
+    });
+    tick().await;
+    let bounds = (0..joints)
+        .map(|i| {
+            let input: HtmlInputElement = root
+                .query_selector(&format!("#joint-{i}"))
+                .unwrap()
+                .unwrap()
+                .unchecked_into();
+            (input.min(), input.max())
+        })
+        .collect();
+    drop(handle);
+    root.remove();
+    bounds
+}
+
+#[wasm_bindgen_test]
+async fn joint_sliders_run_over_the_chains_ranges_or_else_over_the_motion() {
+    // The built-in models give every joint a range: the sliders take it.
+    for name in ["puma560", "planar-3r", "rtt-paper"] {
+        let chain = load_builtin(name).unwrap();
+        let expected: Vec<(String, String)> = chain
+            .joints()
+            .iter()
+            .map(|j| {
+                let (lo, hi) = j.range.unwrap();
+                (shortest(lo), shortest(hi))
+            })
+            .collect();
+        assert_eq!(slider_bounds(chain).await, expected, "{name}");
+    }
+    // puma560's q2: −225°..45°, not what its motion covers.
+    let puma = load_builtin("puma560").unwrap();
+    let covered = joint_ranges(&puma, 400);
+    assert_ne!(
+        Some((covered[1].min, covered[1].max)),
+        puma.joints()[1].range
+    );
+    // rtt-paper without its ranges: the range its motion covers, as before.
+    let text: String = chainlab::model::builtin("rtt-paper")
+        .unwrap()
+        .source
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("range"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let rtt = chainlab::model::load(&text).unwrap();
+    assert!(rtt.joints().iter().all(|j| j.range.is_none()));
+    let expected: Vec<(String, String)> = joint_ranges(&rtt, 400)
+        .iter()
+        .map(|r| (shortest(r.min), shortest(r.max)))
+        .collect();
+    assert_eq!(slider_bounds(rtt).await, expected);
+}
