@@ -10,9 +10,9 @@ use super::language::{remember_language, remembered_language};
 use super::source::{open_reference, OpenExercise, Source};
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
-    ChainOperations, CompanionNote, ExercisePanel, ExportScripts, GridControl, JointSliders,
-    ModelInfo, ModelPicker, Plots, Results, Scene, SymbolicView, TimeControl, Workbench,
-    WorkspaceView,
+    ChainEditor, ChainOperations, CompanionNote, ExercisePanel, ExportScripts, GridControl,
+    JointSliders, ModelInfo, ModelPicker, Plots, Results, Scene, SymbolicView, TimeControl,
+    Workbench, WorkspaceView,
 };
 use crate::exercise::address::read;
 use crate::kinematics::{Jet, Kinematics, NotFiniteError, TimeGrid};
@@ -228,12 +228,25 @@ pub fn App() -> impl IntoView {
             },
         );
     }
-    let _on_use = Callback::new(move |chain: crate::kinematics::Chain| {
+    // The editor's box stays open while the page switches to the chain built in it.
+    let editor_open = RwSignal::new(false);
+    let on_use = Callback::new(move |chain: crate::kinematics::Chain| {
         own.set(Some(chain.clone()));
         show(Source::Own(Box::new(chain)));
     });
-    let own_title =
-        Signal::derive(move || own.with(|c| c.as_ref().map(|c| c.spec().title.clone())));
+    // The picker names the student's chain by its title, else by its name.
+    let own_title = Signal::derive(move || {
+        own.with(|c| {
+            c.as_ref().map(|c| {
+                let spec = c.spec();
+                if spec.title.trim().is_empty() {
+                    spec.name.clone()
+                } else {
+                    spec.title.clone()
+                }
+            })
+        })
+    });
     let on_event = embedded.then(|| Callback::new(move |m: HostMessage| embed::post(&m)));
     if embedded {
         embed::report_height();
@@ -261,8 +274,19 @@ pub fn App() -> impl IntoView {
             }
             // With an exercise open, its workbench comes first.
             let exercising = exercise.is_some();
+            // The student's own chain keeps its work apart from a model of the same name.
+            let work_key = source.with_untracked(|s| match s {
+                Source::Own(c) => Some(format!("own:{}", c.spec().name)),
+                _ => None,
+            });
             let workbench = view! {
-                <Workbench chain=chain.clone() exercise=exercise on_event=on_event now=Some(now)/>
+                <Workbench
+                    chain=chain.clone()
+                    exercise=exercise
+                    work_key=work_key
+                    on_event=on_event
+                    now=Some(now)
+                />
             };
             let (first, last) = if exercising {
                 (Some(workbench), None)
@@ -275,6 +299,21 @@ pub fn App() -> impl IntoView {
                 <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select/>
                 <ChainOperations chain=chain.clone()/>
                 <ExportScripts chain=chain.clone()/>
+                {(!embedded).then(|| view! {
+                    <details
+                        class="chain-editor-box"
+                        prop:open=move || editor_open.get()
+                        on:toggle=move |ev| {
+                            use wasm_bindgen::JsCast;
+                            if let Some(d) = ev.target().and_then(|t| t.dyn_into::<web_sys::HtmlDetailsElement>().ok()) {
+                                editor_open.set(d.open());
+                            }
+                        }
+                    >
+                        <summary data-testid="ce-open">"Build your own chain, or edit this one"</summary>
+                        <ChainEditor start=chain.clone() on_use=on_use/>
+                    </details>
+                })}
                 <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
                 <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>
                 <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>

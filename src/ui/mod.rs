@@ -36,6 +36,7 @@
 //! [`time_input`] (reading the typed time).
 
 mod app;
+mod chain_editor;
 mod chain_operations;
 mod column_vector;
 mod companion;
@@ -49,6 +50,7 @@ mod grid_control;
 mod joint_sliders;
 mod joint_values;
 mod language;
+pub mod local_store;
 mod matrix;
 mod model_info;
 mod model_picker;
@@ -63,6 +65,7 @@ mod workbench;
 mod workspace;
 
 pub use app::{App, DEFAULT_MODEL, OWN_CHAIN};
+pub use chain_editor::ChainEditor;
 pub use chain_operations::ChainOperations;
 pub use column_vector::ColumnVector;
 pub use companion::CompanionNote;

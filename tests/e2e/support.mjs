@@ -142,7 +142,7 @@ export async function withBrowser(body, options = {}) {
 
 /** The trimmed text of the element with `data-testid=testid`. */
 export async function text(page, testid) {
-  return ((await page.getByTestId(testid).textContent()) || '').trim();
+  return ((await page.getByTestId(testid).first().textContent()) || '').trim();
 }
 
 /** Waits until the element with `data-testid=testid` contains `want`; fails saying `what`. */

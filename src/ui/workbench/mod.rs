@@ -217,6 +217,10 @@ pub fn Workbench(
     /// The exercise open: its steps, hints and reveal rule, and its own work.
     #[prop(default = None)]
     exercise: Option<Arc<OpenExercise>>,
+    /// The key of the work when it is not the chain's name or the exercise's key (the
+    /// student's own chain: `own:<name>`).
+    #[prop(default = None)]
+    work_key: Option<String>,
     /// Told of each check and of the exercise's completion.
     #[prop(default = None)]
     on_event: Option<Callback<HostMessage>>,
@@ -231,7 +235,10 @@ pub fn Workbench(
     let key = storage_key.unwrap_or_else(|| STORAGE_KEY.to_string());
     let (model, title) = match &exercise {
         Some(ex) => (ex.key.clone(), ex.file.title().to_string()),
-        None => (chain.spec().name.clone(), chain.spec().title.clone()),
+        None => (
+            work_key.unwrap_or_else(|| chain.spec().name.clone()),
+            chain.spec().title.clone(),
+        ),
     };
     let built = match &exercise {
         Some(ex) => Exercise::from_file(&ex.file),
@@ -254,17 +261,17 @@ pub fn Workbench(
         .map(|s| s.name.clone())
         .unwrap_or_default();
     let mut loaded = storage::load(&key);
-    if exercise.labels_by_default() && loaded.work.model(&model).is_none() {
-        loaded.work.model_mut(&model).labels = true;
+    if exercise.labels_by_default() && loaded.value.model(&model).is_none() {
+        loaded.value.model_mut(&model).labels = true;
     }
     let start = loaded
-        .work
+        .value
         .model(&model)
         .and_then(|m| m.current.clone())
         .filter(|c| exercise.step(c).is_some())
         .unwrap_or_else(|| first.clone());
     let bench = Bench {
-        work: RwSignal::new(loaded.work),
+        work: RwSignal::new(loaded.value),
         checks: RwSignal::new_local(BTreeMap::new()),
         current: RwSignal::new(start),
         focused: RwSignal::new(0),

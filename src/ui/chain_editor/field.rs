@@ -1,0 +1,68 @@
+//! One text field of the draft: labelled with its [`Field::label`], marked invalid with
+//! its message (and the column, inside an expression) right beside it, never reset.
+
+use leptos::prelude::*;
+
+use super::Editor;
+use crate::model::draft::{Draft, DraftError, Field};
+
+/// The message shown beside a field: `column 6: unknown symbol 'l4' (…)`.
+pub(super) fn describe(e: &DraftError) -> String {
+    match e.column {
+        Some(c) => format!("column {c}: {}", e.message),
+        None => e.message.clone(),
+    }
+}
+
+/// `members[1].ops[0]` as an id: `members-1-ops-0`.
+fn id_of(field: Field) -> String {
+    field
+        .to_string()
+        .chars()
+        .filter_map(|c| match c {
+            '[' | '.' => Some('-'),
+            ']' => None,
+            c => Some(c),
+        })
+        .collect()
+}
+
+/// A text input for `field`: `get` reads its text from the draft (`None`: the item is
+/// gone), `set` writes what is typed. `data-testid="ce-<path>"`, its message
+/// `data-testid="ce-error-<path>"`.
+pub(super) fn text_field(
+    ed: Editor,
+    field: Field,
+    size: u32,
+    get: impl Fn(&Draft) -> Option<String> + Send + Sync + Copy + 'static,
+    set: impl Fn(&mut Draft, String) + Send + Sync + Copy + 'static,
+) -> impl IntoView {
+    let path = field.to_string();
+    let id = id_of(field);
+    let message_id = format!("ce-msg-{id}");
+    let error = move || ed.error(field);
+    view! {
+        <span class=move || if error().is_some() { "ce-field ce-invalid" } else { "ce-field" }>
+            <input
+                type="text"
+                id=format!("ce-in-{id}")
+                data-testid=format!("ce-{path}")
+                data-field=path.clone()
+                aria-label=field.label()
+                aria-describedby=message_id.clone()
+                aria-invalid=move || if error().is_some() { "true" } else { "false" }
+                autocomplete="off"
+                spellcheck="false"
+                size=size
+                prop:value=move || ed.draft.with(|d| get(d).unwrap_or_default())
+                on:input=move |ev| {
+                    let text = event_target_value(&ev);
+                    ed.draft.update(|d| set(d, text));
+                }
+            />
+            <span class="ce-error" id=message_id data-testid=format!("ce-error-{path}")>
+                {move || error().map(|e| describe(&e))}
+            </span>
+        </span>
+    }
+}

@@ -1,0 +1,200 @@
+//! The joint coordinates: name, label (q1), unit, motion law with its numbers (only those
+//! of the law picked are shown; the others are kept), and the range.
+
+use leptos::prelude::*;
+
+use super::field::text_field;
+use super::parameters::unit_select;
+use super::{focus_testid, Editor};
+use crate::kinematics::Unit;
+use crate::model::draft::{Field, Law};
+
+/// Joint `i`.
+#[component]
+fn JointRow(
+    /// The editor's state.
+    ed: Editor,
+    /// The joint.
+    i: usize,
+) -> impl IntoView {
+    let unit = Memo::new(move |_| {
+        ed.draft
+            .with(|d| d.joints.get(i).map_or(Unit::Radian, |j| j.unit))
+    });
+    let law = Memo::new(move |_| {
+        ed.draft
+            .with(|d| d.joints.get(i).map(|j| j.motion.law).unwrap_or_default())
+    });
+    let label_id = format!("ce-joint-{i}-label");
+    let law_options = Law::ALL
+        .into_iter()
+        .map(|l| {
+            view! {
+                <option value=l.name() prop:selected=move || law.get() == l>
+                    {format!("{}: {}", l.name(), l.formula())}
+                </option>
+            }
+        })
+        .collect_view();
+    let coefficients = move || {
+        law.get()
+            .coefficients()
+            .iter()
+            .map(|&(c, required)| {
+                let u = unit.get().symbol();
+                let per = match c.name() {
+                    "omega" => format!("{u}/s"),
+                    "epsilon" => format!("{u}/s²"),
+                    "frequency" => "rad/s".to_string(),
+                    "phase" => "rad".to_string(),
+                    _ => u.to_string(),
+                };
+                let hint = if required { "" } else { " (0 if empty)" };
+                view! {
+                    <span class="ce-coefficient">
+                        <span aria-hidden="true">{c.symbol()}" ="</span>
+                        {text_field(
+                            ed,
+                            Field::Motion { joint: i, coefficient: c },
+                            6,
+                            move |d| d.joints.get(i).map(|j| j.motion.text(c).to_string()),
+                            move |d, v| {
+                                if let Some(j) = d.joints.get_mut(i) {
+                                    *j.motion.text_mut(c) = v;
+                                }
+                            },
+                        )}
+                        <span class="ce-unit">{format!("{per}{hint}")}</span>
+                    </span>
+                }
+            })
+            .collect_view()
+    };
+    view! {
+        <li class="ce-joint" data-testid=format!("ce-joint-{i}")>
+            <span class="ce-joint-head">
+                <strong>{format!("Joint {}", i + 1)}</strong>
+                " "
+                {text_field(
+                    ed,
+                    Field::JointName(i),
+                    7,
+                    move |d| d.joints.get(i).map(|j| j.name.clone()),
+                    move |d, v| {
+                        if let Some(j) = d.joints.get_mut(i) {
+                            j.name = v;
+                        }
+                    },
+                )}
+                <label for=label_id.clone()>"label"</label>
+                " "
+                <input
+                    type="text"
+                    id=label_id
+                    data-testid=format!("ce-joints[{i}].label")
+                    aria-label=format!("Joint {}, label", i + 1)
+                    size="4"
+                    autocomplete="off"
+                    spellcheck="false"
+                    placeholder="q1"
+                    prop:value=move || ed.draft.with(|d| d.joints.get(i).map(|j| j.label.clone()).unwrap_or_default())
+                    on:input=move |ev| {
+                        let v = event_target_value(&ev);
+                        ed.draft.update(|d| {
+                            if let Some(j) = d.joints.get_mut(i) {
+                                j.label = v;
+                            }
+                        });
+                    }
+                />
+                " unit "
+                {unit_select(
+                    format!("Joint {}, unit", i + 1),
+                    format!("ce-joints[{i}].unit"),
+                    move || unit.get(),
+                    move |u| {
+                        ed.draft.update(|d| {
+                            if let Some(j) = d.joints.get_mut(i) {
+                                j.unit = u;
+                            }
+                        });
+                    },
+                )}
+                <button
+                    type="button"
+                    aria-label=format!("Remove joint {}", i + 1)
+                    data-testid=format!("ce-joint-{i}-remove")
+                    on:click=move |_| ed.draft.update(|d| d.remove_joint(i))
+                >
+                    "✕"
+                </button>
+            </span>
+            <span class="ce-motion">
+                "q(t) = "
+                <select
+                    aria-label=format!("Joint {}, motion law", i + 1)
+                    data-testid=format!("ce-joints[{i}].law")
+                    on:change=move |ev| {
+                        if let Some(l) = Law::from_name(&event_target_value(&ev)) {
+                            ed.draft.update(|d| {
+                                if let Some(j) = d.joints.get_mut(i) {
+                                    j.motion.law = l;
+                                }
+                            });
+                        }
+                    }
+                >
+                    {law_options}
+                </select>
+                " "
+                {coefficients}
+            </span>
+            <span class="ce-range">
+                "range "
+                {(0..2)
+                    .map(|end| {
+                        text_field(
+                            ed,
+                            Field::Range { joint: i, end },
+                            12,
+                            move |d| d.joints.get(i).map(|j| j.range[end].clone()),
+                            move |d, v| {
+                                if let Some(j) = d.joints.get_mut(i) {
+                                    j.range[end] = v;
+                                }
+                            },
+                        )
+                    })
+                    .collect_view()}
+                <span class="ce-unit">{move || format!("{} (both empty: none)", unit.get().symbol())}</span>
+            </span>
+        </li>
+    }
+}
+
+/// The list of joints and its "+ joint" button.
+#[component]
+pub(super) fn Joints(
+    /// The editor's state.
+    ed: Editor,
+) -> impl IntoView {
+    let count = move || ed.draft.with(|d| d.joints.len());
+    let add = move |_| {
+        let i = count();
+        ed.draft.update(|d| d.add_joint());
+        focus_testid(&format!("ce-joints[{i}].name"));
+    };
+    view! {
+        <fieldset class="ce-joints">
+            <legend>"Joint coordinates and their motion"</legend>
+            <ol>
+                <For each=move || 0..count() key=|i| *i let:i>
+                    <JointRow ed=ed i=i/>
+                </For>
+            </ol>
+            <button type="button" data-testid="ce-add-joint" on:click=add>
+                "+ joint"
+            </button>
+        </fieldset>
+    }
+}

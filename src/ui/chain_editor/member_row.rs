@@ -1,0 +1,366 @@
+//! One member T_i,i+1: a row of elementary matrices T_Z1..T_Z6 with their arguments (each
+//! picked from a list that says what it is and shows its matrix), or a DH row (θ, d, a, α).
+//! Members and matrices are added, removed and moved with buttons (keyboard: the focus
+//! follows the item moved).
+
+use leptos::prelude::*;
+
+use super::field::text_field;
+use super::{focus_testid, Editor};
+use crate::kinematics::{transform_label, DhConvention, Elementary};
+use crate::model::draft::{
+    elementary_caption, elementary_matrix_text, DhEntry, Field, MemberKind, OperationDraft,
+};
+
+/// The matrix of `kind` as one line, `[cos(φ) -sin(φ) 0 0; …]`, for a tooltip.
+fn matrix_line(kind: Elementary, arg: &str) -> String {
+    let rows: Vec<String> = elementary_matrix_text(kind, arg)
+        .iter()
+        .map(|r| r.join("  "))
+        .collect();
+    format!("{}({}) = [{}]", kind.name(), arg, rows.join("; "))
+}
+
+/// Operation `k` of member `i`: the matrix picked, its argument, its matrix, and buttons.
+#[component]
+fn OperationRow(
+    /// The editor's state.
+    ed: Editor,
+    /// The member (0 is T_12).
+    i: usize,
+    /// The operation within it.
+    k: usize,
+) -> impl IntoView {
+    let op = move || {
+        ed.draft
+            .with(|d| d.members.get(i).and_then(|m| m.ops.get(k)).cloned())
+    };
+    let kind = Memo::new(move |_| op().map_or(Elementary::Z1, |o| o.kind));
+    let name = format!("{}, matrix {}", transform_label(i), k + 1);
+    let testid = format!("ce-op-{i}-{k}");
+    let options = Elementary::ALL
+        .into_iter()
+        .map(|e| {
+            view! {
+                <option value=e.name() title=matrix_line(e, "") prop:selected=move || kind.get() == e>
+                    {elementary_caption(e)}
+                </option>
+            }
+        })
+        .collect_view();
+    let set_kind = move |ev: leptos::ev::Event| {
+        if let Some(e) = Elementary::from_name(&event_target_value(&ev)) {
+            ed.draft.update(|d| {
+                if let Some(o) = d.members.get_mut(i).and_then(|m| m.ops.get_mut(k)) {
+                    o.kind = e;
+                }
+            });
+        }
+    };
+    let preview = move || {
+        let o = op().unwrap_or(OperationDraft {
+            kind: kind.get(),
+            arg: String::new(),
+        });
+        elementary_matrix_text(o.kind, &o.arg)
+            .into_iter()
+            .map(|row| {
+                let cells = row
+                    .into_iter()
+                    .map(|c| view! { <td>{c}</td> })
+                    .collect_view();
+                view! { <tr>{cells}</tr> }
+            })
+            .collect_view()
+    };
+    let title = move || {
+        op().map(|o| matrix_line(o.kind, &o.arg))
+            .unwrap_or_default()
+    };
+    let count = move || {
+        ed.draft
+            .with(|d| d.members.get(i).map_or(0, |m| m.ops.len()))
+    };
+    let move_to = move |to: usize| {
+        let mut moved = false;
+        ed.draft.update(|d| moved = d.move_operation(i, k, to));
+        if moved {
+            // The same button at the item's new place, or the other one at an end.
+            let left = if to == 0 {
+                false
+            } else {
+                to < k || to + 1 >= count()
+            };
+            let side = if left { "left" } else { "right" };
+            focus_testid(&format!("ce-op-{i}-{to}-{side}"));
+        }
+    };
+    view! {
+        <li class="ce-op" data-testid=testid.clone()>
+            <select
+                aria-label=name.clone()
+                data-testid=format!("{testid}-kind")
+                title=title
+                on:change=set_kind
+            >
+                {options}
+            </select>
+            "("
+            {text_field(
+                ed,
+                Field::Operation { member: i, op: k },
+                12,
+                move |d| d.members.get(i).and_then(|m| m.ops.get(k)).map(|o| o.arg.clone()),
+                move |d, v| {
+                    if let Some(o) = d.members.get_mut(i).and_then(|m| m.ops.get_mut(k)) {
+                        o.arg = v;
+                    }
+                },
+            )}
+            ")"
+            <span class="ce-buttons">
+                <button
+                    type="button"
+                    aria-label=format!("Move {name} left")
+                    data-testid=format!("{testid}-left")
+                    disabled=move || k == 0
+                    on:click=move |_| {
+                        if k > 0 {
+                            move_to(k - 1);
+                        }
+                    }
+                >
+                    "←"
+                </button>
+                <button
+                    type="button"
+                    aria-label=format!("Move {name} right")
+                    data-testid=format!("{testid}-right")
+                    disabled=move || { k + 1 >= count() }
+                    on:click=move |_| move_to(k + 1)
+                >
+                    "→"
+                </button>
+                <button
+                    type="button"
+                    aria-label=format!("Remove {name}")
+                    data-testid=format!("{testid}-remove")
+                    on:click=move |_| ed.draft.update(|d| d.remove_operation(i, k))
+                >
+                    "✕"
+                </button>
+            </span>
+            <table class="ce-preview" aria-hidden="true" title=title>
+                {preview}
+            </table>
+        </li>
+    }
+}
+
+/// The DH row of member `i`: its convention and θ, d, a, α.
+#[component]
+fn DhRowFields(
+    /// The editor's state.
+    ed: Editor,
+    /// The member (0 is T_12).
+    i: usize,
+) -> impl IntoView {
+    let label = transform_label(i);
+    let convention = Memo::new(move |_| {
+        ed.draft.with(|d| {
+            d.members
+                .get(i)
+                .map(|m| m.dh.convention)
+                .unwrap_or_default()
+        })
+    });
+    let set_convention = move |ev: leptos::ev::Event| {
+        let c = match event_target_value(&ev).as_str() {
+            "modified" => DhConvention::Modified,
+            _ => DhConvention::Standard,
+        };
+        ed.draft.update(|d| {
+            if let Some(m) = d.members.get_mut(i) {
+                m.dh.convention = c;
+            }
+        });
+    };
+    let entries = DhEntry::ALL
+        .into_iter()
+        .map(|entry| {
+            view! {
+                <label class="ce-dh-entry">
+                    <span aria-hidden="true">{entry.symbol()}</span>
+                    " "
+                    {text_field(
+                        ed,
+                        Field::Dh { member: i, entry },
+                        8,
+                        move |d| d.members.get(i).map(|m| m.dh.entry(entry).to_string()),
+                        move |d, v| {
+                            if let Some(m) = d.members.get_mut(i) {
+                                *m.dh.entry_mut(entry) = v;
+                            }
+                        },
+                    )}
+                </label>
+            }
+        })
+        .collect_view();
+    view! {
+        <div class="ce-dh">
+            <select
+                aria-label=format!("{label}, DH convention")
+                data-testid=format!("ce-dh-{i}-convention")
+                on:change=set_convention
+            >
+                <option value="standard" prop:selected=move || convention.get() == DhConvention::Standard>
+                    "standard: T_Z6(θ)·T_Z3(d)·T_Z1(a)·T_Z4(α)"
+                </option>
+                <option value="modified" prop:selected=move || convention.get() == DhConvention::Modified>
+                    "modified (Craig): T_Z4(α)·T_Z1(a)·T_Z6(θ)·T_Z3(d)"
+                </option>
+            </select>
+            {entries}
+        </div>
+    }
+}
+
+/// Member `i` of the draft: T_i,i+1 written as elementary matrices or as a DH row.
+#[component]
+pub(super) fn MemberRow(
+    /// The editor's state.
+    ed: Editor,
+    /// The member (0 is T_12).
+    i: usize,
+) -> impl IntoView {
+    let label = transform_label(i);
+    let kind = Memo::new(move |_| {
+        ed.draft
+            .with(|d| d.members.get(i).map(|m| m.kind).unwrap_or_default())
+    });
+    let members = move || ed.draft.with(|d| d.members.len());
+    let ops = move || {
+        ed.draft
+            .with(|d| d.members.get(i).map_or(0, |m| m.ops.len()))
+    };
+    let formula = move || {
+        ed.draft.with(|d| {
+            d.members.get(i).map_or_else(String::new, |m| match m.kind {
+                MemberKind::Operations if m.ops.is_empty() => "I (no matrices yet)".into(),
+                MemberKind::Operations => m
+                    .ops
+                    .iter()
+                    .map(OperationDraft::to_text)
+                    .collect::<Vec<_>>()
+                    .join("·"),
+                MemberKind::Dh => {
+                    format!("DH({}, {}, {}, {})", m.dh.theta, m.dh.d, m.dh.a, m.dh.alpha)
+                }
+            })
+        })
+    };
+    let set_kind = move |ev: leptos::ev::Event| {
+        let k = match event_target_value(&ev).as_str() {
+            "dh" => MemberKind::Dh,
+            _ => MemberKind::Operations,
+        };
+        ed.draft.update(|d| {
+            if let Some(m) = d.members.get_mut(i) {
+                m.kind = k;
+            }
+        });
+    };
+    let move_to = move |to: usize| {
+        let mut moved = false;
+        ed.draft.update(|d| moved = d.move_member(i, to));
+        if moved {
+            let up = if to == 0 {
+                false
+            } else {
+                to < i || to + 1 >= members()
+            };
+            let side = if up { "up" } else { "down" };
+            focus_testid(&format!("ce-member-{to}-{side}"));
+        }
+    };
+    let add_op = move |_| {
+        let k = ops();
+        ed.draft.update(|d| d.add_operation(i));
+        focus_testid(&format!("ce-op-{i}-{k}-kind"));
+    };
+    let body = move || match kind.get() {
+        MemberKind::Operations => view! {
+            <ol class="ce-ops">
+                <For each=move || 0..ops() key=|k| *k let:k>
+                    <OperationRow ed=ed i=i k=k/>
+                </For>
+            </ol>
+            <button
+                type="button"
+                aria-label=format!("Add a matrix to {}", transform_label(i))
+                data-testid=format!("ce-member-{i}-add-op")
+                on:click=add_op
+            >
+                "+ matrix"
+            </button>
+        }
+        .into_any(),
+        MemberKind::Dh => view! { <DhRowFields ed=ed i=i/> }.into_any(),
+    };
+    view! {
+        <li class="ce-member" data-testid=format!("ce-member-{i}")>
+            <div class="ce-member-head">
+                <strong>{label.clone()}</strong>
+                " = "
+                <code data-testid=format!("ce-member-{i}-formula")>{formula}</code>
+                " "
+                <select
+                    aria-label=format!("{label}, written as")
+                    data-testid=format!("ce-member-{i}-kind")
+                    on:change=set_kind
+                >
+                    <option value="ops" prop:selected=move || kind.get() == MemberKind::Operations>
+                        "elementary matrices T_Z1..T_Z6"
+                    </option>
+                    <option value="dh" prop:selected=move || kind.get() == MemberKind::Dh>
+                        "DH row (θ, d, a, α)"
+                    </option>
+                </select>
+                <span class="ce-buttons">
+                    <button
+                        type="button"
+                        aria-label=format!("Move {label} up")
+                        data-testid=format!("ce-member-{i}-up")
+                        disabled=move || i == 0
+                        on:click=move |_| {
+                            if i > 0 {
+                                move_to(i - 1);
+                            }
+                        }
+                    >
+                        "↑"
+                    </button>
+                    <button
+                        type="button"
+                        aria-label=format!("Move {label} down")
+                        data-testid=format!("ce-member-{i}-down")
+                        disabled=move || { i + 1 >= members() }
+                        on:click=move |_| move_to(i + 1)
+                    >
+                        "↓"
+                    </button>
+                    <button
+                        type="button"
+                        aria-label=format!("Remove {label}")
+                        data-testid=format!("ce-member-{i}-remove")
+                        on:click=move |_| ed.draft.update(|d| d.remove_member(i))
+                    >
+                        "✕ remove"
+                    </button>
+                </span>
+            </div>
+            {body}
+        </li>
+    }
+}

@@ -1,0 +1,343 @@
+//! The chain editor: a student defines a chain on the page, as a [`Draft`] (its members
+//! as rows of elementary matrices or DH rows, the point M, parameters with units, joints
+//! with motion laws and ranges, the time grid), built through the core on every edit. An
+//! invalid entry is marked at its field with the message; nothing typed is reset; the
+//! draft is kept in `localStorage`. A live sketch shows the last valid chain; "Use this
+//! chain" hands it to the page, "Download as chain file" saves it as TOML.
+//!
+//! A thin layer over [`crate::model::draft`]. One file per part: [`ChainEditor`] (here:
+//! the state, the start, the status and the actions), `member_row.rs` (a member and its
+//! matrices), `parameters.rs`, `joints.rs`, `point.rs`, `time_grid.rs`, `field.rs` (one
+//! labelled text field with its message), `sketch.rs` and `storage.rs`.
+
+mod field;
+mod joints;
+mod member_row;
+mod parameters;
+mod point;
+mod sketch;
+mod storage;
+mod time_grid;
+
+use std::time::Duration;
+
+use leptos::prelude::*;
+use wasm_bindgen::JsCast;
+
+use super::download::download_text;
+use crate::kinematics::{transform_label, Chain};
+use crate::model::draft::{Draft, DraftError, Field, MemberKind};
+use crate::model::{load_builtin, MAX_TRANSFORMS};
+use field::describe;
+use joints::Joints;
+use member_row::MemberRow;
+use parameters::Parameters;
+use point::PointFields;
+use sketch::Sketch;
+use time_grid::TimeGridFields;
+
+pub use storage::STORAGE_KEY;
+
+/// The editor's state, shared by its parts (all handles: `Copy`).
+#[derive(Clone, Copy)]
+pub(super) struct Editor {
+    /// Everything typed.
+    draft: RwSignal<Draft>,
+    /// The chain the draft builds, or its problems at their fields.
+    built: Memo<Result<Chain, Vec<DraftError>>>,
+}
+
+impl Editor {
+    /// The problem at `field`, if any (tracked).
+    fn error(self, field: Field) -> Option<DraftError> {
+        self.built.with(|b| {
+            b.as_ref()
+                .err()
+                .and_then(|errors| errors.iter().find(|e| e.field == field).cloned())
+        })
+    }
+}
+
+/// Moves the keyboard focus to the element with this `data-testid`, once the page has
+/// drawn what the last change added.
+pub(super) fn focus_testid(testid: &str) {
+    let selector = format!("[data-testid=\"{testid}\"]");
+    set_timeout(
+        move || {
+            if let Some(el) = document()
+                .query_selector(&selector)
+                .ok()
+                .flatten()
+                .and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok())
+            {
+                let _ = el.focus();
+            }
+        },
+        Duration::ZERO,
+    );
+}
+
+/// Where a new draft may start from.
+const START_EMPTY: &str = "empty";
+const START_PAGE: &str = "page";
+
+/// The chain editor, starting from the stored draft, else from `start`.
+#[component]
+pub fn ChainEditor(
+    /// The page's current chain: the draft starts from it when nothing is stored, and
+    /// "Start from" offers it.
+    start: Chain,
+    /// Called with the built chain when the student presses "Use this chain".
+    on_use: Callback<Chain>,
+    /// Where the draft is stored (default [`STORAGE_KEY`]; tests use their own).
+    #[prop(optional, into)]
+    storage_key: Option<String>,
+) -> impl IntoView {
+    let key = storage_key.unwrap_or_else(|| STORAGE_KEY.to_string());
+    let loaded = storage::load(&key);
+    let draft = RwSignal::new(loaded.value.unwrap_or_else(|| Draft::from_chain(&start)));
+    let built = Memo::new(move |_| draft.with(Draft::build));
+    let ed = Editor { draft, built };
+    let notice = RwSignal::new(loaded.notice);
+    let can_save = loaded.can_save;
+    // Stored on every change (not before the first: until the student edits, the editor
+    // follows the page's chain).
+    Effect::new(move |first_done: Option<()>| {
+        draft.with(|d| {
+            if can_save && first_done.is_some() {
+                if let Err(e) = storage::save(&key, d) {
+                    notice.set(Some(e));
+                }
+            }
+        });
+    });
+    // The last chain the draft built, for the sketch.
+    let last_valid: Memo<Option<Chain>> = Memo::new(move |previous: Option<&Option<Chain>>| {
+        built.with(|b| match b {
+            Ok(c) => Some(c.clone()),
+            Err(_) => previous.cloned().flatten(),
+        })
+    });
+    let stale = Signal::derive(move || built.with(Result::is_err));
+
+    // Start from the page's chain, nothing, or a built-in model (asking first).
+    let start_page = StoredValue::new(start.clone());
+    let start_choice = RwSignal::new(START_EMPTY.to_string());
+    let page_name = start.spec().name.clone();
+    let builtin_options = crate::model::BUILTIN
+        .iter()
+        .map(|b| view! { <option value=b.name>{format!("built-in {}", b.name)}</option> })
+        .collect_view();
+    let start_over = move |_| {
+        let choice = start_choice.get_untracked();
+        let next = match choice.as_str() {
+            START_EMPTY => Some(Draft::empty()),
+            START_PAGE => Some(Draft::from_chain(&start_page.get_value())),
+            name => load_builtin(name).ok().map(|c| Draft::from_chain(&c)),
+        };
+        let Some(next) = next else {
+            notice.set(Some(format!("There is no built-in chain {choice}.")));
+            return;
+        };
+        let unchanged = draft.with_untracked(|d| *d == next || *d == Draft::empty());
+        let yes = unchanged
+            || window()
+                .confirm_with_message(
+                    "Start again from this chain? The chain you are editing is replaced (download it first to keep it).",
+                )
+                .unwrap_or(false);
+        if yes {
+            draft.set(next);
+            notice.set(None);
+        }
+    };
+
+    let members = move || draft.with(|d| d.members.len());
+    let add_member = move |kind: MemberKind| {
+        let i = members();
+        if i < MAX_TRANSFORMS {
+            draft.update(|d| d.add_member(kind));
+            let target = match kind {
+                MemberKind::Operations => format!("ce-op-{i}-0-kind"),
+                MemberKind::Dh => format!("ce-members[{i}].dh.theta"),
+            };
+            focus_testid(&target);
+        }
+    };
+    let members_error = move || ed.error(Field::Members).map(|e| describe(&e));
+
+    let status = move || {
+        built.with(|b| match b {
+            Ok(c) => format!(
+                "✓ This chain is valid: {} member{} ({}), {} joint{}.",
+                c.members(),
+                if c.members() == 1 { "" } else { "s" },
+                (0..c.transforms().len())
+                    .map(transform_label)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                c.joints().len(),
+                if c.joints().len() == 1 { "" } else { "s" },
+            ),
+            Err(errors) => format!(
+                "✗ {} problem{}, marked at {}:",
+                errors.len(),
+                if errors.len() == 1 { "" } else { "s" },
+                if errors.len() == 1 {
+                    "its field"
+                } else {
+                    "their fields"
+                }
+            ),
+        })
+    };
+    let problems = move || {
+        built.with(|b| {
+            b.as_ref().err().map(|errors| {
+                errors
+                    .iter()
+                    .map(|e| {
+                        let target = format!("ce-{}", e.field);
+                        view! {
+                            <li>
+                                <button
+                                    type="button"
+                                    class="ce-goto"
+                                    on:click=move |_| focus_testid(&target)
+                                >
+                                    {e.field.label()}
+                                </button>
+                                ": "
+                                {describe(e)}
+                            </li>
+                        }
+                    })
+                    .collect_view()
+            })
+        })
+    };
+    let used = RwSignal::new(None::<String>);
+    let use_chain = move |_| {
+        if let Ok(chain) = built.get_untracked() {
+            let name = chain.spec().name.clone();
+            on_use.run(chain);
+            used.set(Some(format!(
+                "The page now works on your chain \u{201c}{name}\u{201d}."
+            )));
+        }
+    };
+    let download = move |_| {
+        let result = draft.with_untracked(|d| d.to_toml().map(|t| (d.name.trim().to_string(), t)));
+        match result {
+            Ok((name, text)) => {
+                let file = format!("{}.toml", if name.is_empty() { "chain" } else { &name });
+                if let Err(e) = download_text(&file, "application/toml", &text) {
+                    notice.set(Some(format!("The file cannot be saved: {e}")));
+                }
+            }
+            Err(_) => notice.set(Some(
+                "Fix the marked fields first: only a valid chain is saved as a file.".into(),
+            )),
+        }
+    };
+    let invalid = move || built.with(Result::is_err);
+
+    view! {
+        <section class="chain-editor" data-testid="chain-editor" aria-labelledby="ce-heading">
+            <h2 id="ce-heading">"Your own chain"</h2>
+            <p class="ce-start">
+                <label for="ce-start-from">"Start from"</label>
+                " "
+                <select
+                    id="ce-start-from"
+                    data-testid="ce-start-from"
+                    on:change=move |ev| start_choice.set(event_target_value(&ev))
+                >
+                    <option value=START_EMPTY selected>"an empty chain"</option>
+                    <option value=START_PAGE>{format!("the page's chain ({page_name})")}</option>
+                    {builtin_options}
+                </select>
+                " "
+                <button type="button" data-testid="ce-start" on:click=start_over>
+                    "Start"
+                </button>
+            </p>
+            <p class="notice" role="status" data-testid="ce-notice">{move || notice.get()}</p>
+            <div class="ce-layout">
+                <div class="ce-form">
+                    <p class="ce-name">
+                        <span aria-hidden="true">"Name "</span>
+                        {field::text_field(
+                            ed,
+                            Field::Name,
+                            16,
+                            |d| Some(d.name.clone()),
+                            |d, v| d.name = v,
+                        )}
+                        <span aria-hidden="true">" Title "</span>
+                        <input
+                            type="text"
+                            aria-label="Chain title"
+                            data-testid="ce-title"
+                            placeholder="title (optional)"
+                            size="28"
+                            prop:value=move || draft.with(|d| d.title.clone())
+                            on:input=move |ev| {
+                                let v = event_target_value(&ev);
+                                draft.update(|d| d.title = v);
+                            }
+                        />
+                    </p>
+                    <fieldset class="ce-members">
+                        <legend>"Members: each transform T_i,i+1, multiplied left to right"</legend>
+                        <ol>
+                            <For each=move || 0..members() key=|i| *i let:i>
+                                <MemberRow ed=ed i=i/>
+                            </For>
+                        </ol>
+                        <p class="ce-error" data-testid="ce-error-members">{members_error}</p>
+                        <button
+                            type="button"
+                            data-testid="ce-add-member"
+                            disabled=move || { members() >= MAX_TRANSFORMS }
+                            on:click=move |_| add_member(MemberKind::Operations)
+                        >
+                            "+ member (elementary matrices)"
+                        </button>
+                        " "
+                        <button
+                            type="button"
+                            data-testid="ce-add-dh-member"
+                            disabled=move || { members() >= MAX_TRANSFORMS }
+                            on:click=move |_| add_member(MemberKind::Dh)
+                        >
+                            "+ member (DH row)"
+                        </button>
+                    </fieldset>
+                    <PointFields ed=ed/>
+                    <Parameters ed=ed/>
+                    <Joints ed=ed/>
+                    <TimeGridFields ed=ed/>
+                </div>
+                <Sketch chain=last_valid stale=stale/>
+            </div>
+            <div class="ce-status" role="status" aria-live="polite">
+                <p data-testid="ce-status" class=move || if invalid() { "ce-bad" } else { "ce-good" }>
+                    {status}
+                </p>
+                <ul data-testid="ce-problems">{problems}</ul>
+            </div>
+            <p class="ce-actions">
+                <button type="button" data-testid="ce-use" disabled=invalid on:click=use_chain>
+                    "Use this chain"
+                </button>
+                " "
+                <button type="button" data-testid="ce-download" disabled=invalid on:click=download>
+                    "Download as chain file"
+                </button>
+                " "
+                <span role="status" data-testid="ce-used">{move || used.get()}</span>
+            </p>
+        </section>
+    }
+}

@@ -1,0 +1,23 @@
+//! The draft in the browser's `localStorage` ([`crate::ui::local_store`]).
+
+use crate::model::draft::{restore, Draft};
+use crate::ui::local_store::{self, Loaded};
+
+/// The key the draft is stored under.
+pub const STORAGE_KEY: &str = "chainlab.chain-editor";
+
+/// Reads the draft stored under `key` (`None` when none is stored or it is unreadable).
+pub fn load(key: &str) -> Loaded<Option<Draft>> {
+    local_store::load(key, "chain", |text| {
+        let restored = restore(text);
+        (restored.draft, restored.error)
+    })
+}
+
+/// Writes `draft` under `key`.
+///
+/// # Errors
+/// A sentence for the student when the browser refuses (storage full, say).
+pub fn save(key: &str, draft: &Draft) -> Result<(), String> {
+    local_store::save(key, "chain", &draft.to_json())
+}
