@@ -44,9 +44,25 @@ pub fn App() -> impl IntoView {
         format!("The page address cannot be followed: {}.", all.join("; "))
     }));
 
-    let source = RwSignal::new(Source::Model(DEFAULT_MODEL.to_string()));
+    // The page opens where the student left it: on their own chain if they were on it
+    // (and no exercise is asked for), else on the default model.
+    let restored = (!embedded && address.exercise.is_none())
+        .then(restore_own_chain)
+        .flatten();
+    let source = RwSignal::new(match &restored {
+        Some(chain) => Source::Own(Box::new(chain.clone())),
+        None => Source::Model(DEFAULT_MODEL.to_string()),
+    });
     // The last chain built in the editor, to go back to.
-    let own = RwSignal::new(None::<crate::kinematics::Chain>);
+    let own = RwSignal::new(restored);
+    if !embedded {
+        Effect::new(move |_| {
+            source.with(|s| match s {
+                Source::Own(chain) => remember_own_chain(Some(chain)),
+                _ => remember_own_chain(None),
+            });
+        });
+    }
     let chain = Memo::new(move |_| {
         source.with(|s| match s {
             Source::Model(name) => load_builtin(name),
@@ -358,6 +374,31 @@ pub fn App() -> impl IntoView {
             {body}
         </main>
     }
+}
+
+/// Where the page keeps the student's own chain (as a chain file) while it is on it.
+const OWN_CHAIN_KEY: &str = "chainlab.page.own-chain";
+
+fn local_storage() -> Option<web_sys::Storage> {
+    window().local_storage().ok().flatten()
+}
+
+/// The student's own chain, if the page was on it when last left.
+fn restore_own_chain() -> Option<crate::kinematics::Chain> {
+    let text = local_storage()?.get_item(OWN_CHAIN_KEY).ok().flatten()?;
+    crate::model::load(&text).ok()
+}
+
+/// Keeps `chain` as the chain to reopen on (`None`: reopen on a model).
+fn remember_own_chain(chain: Option<&crate::kinematics::Chain>) {
+    let Some(store) = local_storage() else {
+        return;
+    };
+    let text = chain.and_then(|c| crate::model::draft::Draft::from_chain(c).to_toml().ok());
+    let _ = match text {
+        Some(text) => store.set_item(OWN_CHAIN_KEY, &text),
+        None => store.remove_item(OWN_CHAIN_KEY),
+    };
 }
 
 /// The embed mode's first message for the chain and exercise shown.

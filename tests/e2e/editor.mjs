@@ -251,10 +251,12 @@ async function main() {
         await waitForExact(page, 'ce-member-1-formula', 'T_Z6(phi3)·T_Z1(l2)', 'T_23 after the reload');
         check((await field(page, 'Parameter 1, value').inputValue()) === '0.4', 'l2 is lost on reload');
         check((await field(page, 'Joint 2, label').inputValue()) === 'q2', 'the label q2 is lost on reload');
-        if (!(await pageOnOwnChain(page))) {
-          console.log('after the reload the page shows a built-in model: "Use this chain" again');
-          await useChain(page);
-        }
+        await page.waitForFunction(
+          () => (document.querySelector('#model')?.selectedOptions?.[0]?.textContent || '').includes('your chain'),
+          null,
+          { timeout: 20000 },
+        ).catch(() => {});
+        check(await pageOnOwnChain(page), 'after the reload the page is not back on the student\'s chain');
         await waitForText(page, 'wb-progress', '6 of 8 steps correct', 'the work after the reload', 20000);
         await openStep(page, 'T_13');
         await assertAccepted(page, 'T_13', 16);
