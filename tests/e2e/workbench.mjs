@@ -10,8 +10,9 @@
 // the caret never jumps). One sign flipped in T_13 is diagnosed on that cell only. The
 // page is then RELOADED:
 // the texts, the checks and the progress are still there. Finally "Start over" (confirmed)
-// clears this model's work, and a reload shows it cleared. Any console error or page
-// error fails the test. Screenshots go to tests/e2e/artifacts/workbench-*.png.
+// clears this model's work, and a reload shows it cleared. T_23·T_12 typed for T_13 gets
+// the order diagnosis; a MATLAB matrix pasted into one cell fills the grid. Any console
+// error or page error fails the test. Screenshots go to tests/e2e/artifacts/workbench-*.png.
 
 import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
@@ -104,8 +105,33 @@ async function main() {
       await cell.fill(t13[4]);
       await cell.press('Enter');
       await assertAccepted(page, 'T_13', 16);
-      await openStep(page, 'r_1M');
       console.log(`T_13 with one sign flipped: "${flippedMessage}" on that cell only`);
+
+      // T_23·T_12 typed for T_13: the step's finding names the reversed order.
+      const reversed = [
+        'cos(q1+q2)', '-sin(q1+q2)', '0', 'l2*cos(q2)',
+        'sin(q1+q2)', 'cos(q1+q2)', '0', 'l2*sin(q2)',
+        '0', '0', '1', '0',
+        '0', '0', '0', '1',
+      ];
+      for (let i = 0; i < 16; i++) {
+        await page.getByLabel(cellLabel('T_13', 16, i), { exact: true }).fill(reversed[i]);
+      }
+      await page.getByLabel(cellLabel('T_13', 16, 15), { exact: true }).press('Enter');
+      await waitForText(
+        page,
+        'wb-step-diagnoses',
+        'This is T_23·T_12: the order of the product is reversed',
+        'T_23·T_12 typed for T_13',
+      );
+      await page.getByTestId('wb-step').screenshot({ path: path.join(artifacts, 'workbench-0-order-diagnosis.png') });
+      console.log(`T_23·T_12 for T_13: "${await text(page, 'wb-step-diagnoses')}"`);
+      for (let i = 0; i < 16; i++) {
+        await page.getByLabel(cellLabel('T_13', 16, i), { exact: true }).fill(t13[i]);
+      }
+      await page.getByLabel(cellLabel('T_13', 16, 15), { exact: true }).press('Enter');
+      await assertAccepted(page, 'T_13', 16);
+      await openStep(page, 'r_1M');
       await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'workbench-2-progress.png') });
       const stored = await page.evaluate(() => localStorage.getItem('chainlab.workbench'));
       check(stored && JSON.parse(stored).version === 1, `the stored work has no version 1: ${stored}`);
@@ -143,6 +169,23 @@ async function main() {
       check(first === '', `after Start over T_12 still holds "${first}"`);
       console.log('start over: asked first, cleared, still cleared after a reload');
 
+      // A whole MATLAB matrix pasted into one cell fills the grid (as the browser
+      // dispatches a paste with the clipboard's text).
+      await openStep(page, 'T_12');
+      await page.getByTestId('wb-labels').check(); // Start over cleared the option too
+      const matlab = '[cos(q1) -sin(q1) 0 0; sin(q1) cos(q1) 0 0; 0 0 1 0; 0 0 0 1]';
+      await page.getByLabel('T_12 row 1 column 1', { exact: true }).focus();
+      await page.evaluate((text) => {
+        const data = new DataTransfer();
+        data.setData('text/plain', text);
+        const event = new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true });
+        document.activeElement.dispatchEvent(event);
+      }, matlab);
+      await assertCells(page, 'T_12', STEPS[0][1], 'after pasting a MATLAB matrix');
+      await page.getByLabel('T_12 row 4 column 4', { exact: true }).press('Enter');
+      await assertAccepted(page, 'T_12', 16);
+      console.log(`pasted ${matlab} into one cell: the grid filled and accepted`);
+
       // On a tablet (768 × 1024, portrait): nothing wider than the screen, a cell typed.
       await page.setViewportSize({ width: 768, height: 1024 });
       await page.getByTestId('wb-progress').scrollIntoViewIfNeeded();
@@ -151,6 +194,7 @@ async function main() {
       const tabletCell = page.getByLabel('T_12 row 1 column 1', { exact: true });
       const box = await tabletCell.boundingBox();
       check(box && box.x >= 0 && box.x + box.width <= 768, `T_12's first cell is off the tablet's screen: ${JSON.stringify(box)}`);
+      await tabletCell.fill('');
       await tabletCell.click();
       await page.keyboard.type('cos(q1)');
       check((await tabletCell.inputValue()) === 'cos(q1)', 'typing on the tablet layout does not reach the cell');
