@@ -23,8 +23,8 @@ const FONT: &str = "sans-serif";
 /// Radius of the marker at the current time, in pixels.
 const MARKER_RADIUS: i32 = 5;
 /// The 3D view of the trajectory: rotation about the vertical and elevation, radians.
-pub(super) const SPACE_YAW: f64 = 0.65;
-pub(super) const SPACE_PITCH: f64 = 0.35;
+const SPACE_YAW: f64 = 0.65;
+const SPACE_PITCH: f64 = 0.35;
 /// The 3D curve keeps points at least this many pixels apart.
 const SPACE_STEP: f64 = 3.0;
 
@@ -531,14 +531,19 @@ fn draw_flat_axes<DB: DrawingBackend>(
     ))
 }
 
-/// The axes of the 3D chart of M's trajectory, z up, with their titles.
-fn draw_space_axes<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    spec: &ChartSpec,
+/// A 3D chart titled `title` over the ranges of x, y, z (the paper's z drawn up), its
+/// axes and their titles drawn, seen as every 3D figure is: the trajectory's and the
+/// workspace's.
+pub(super) fn space_chart<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    title: &str,
     (xr, yr, zr): ((f64, f64), (f64, f64), (f64, f64)),
-) -> Result<([i32; 4], Coord), PlotError> {
+) -> Result<
+    ChartContext<'a, DB, Cartesian3d<RangedCoordf64, RangedCoordf64, RangedCoordf64>>,
+    PlotError,
+> {
     let mut chart = ChartBuilder::on(area)
-        .caption(&spec.title, text_style(15))
+        .caption(title, text_style(15))
         .margin(8)
         .build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1)
         .map_err(failed)?;
@@ -560,6 +565,16 @@ fn draw_space_axes<DB: DrawingBackend>(
         .draw()
         .map_err(failed)?;
     draw_space_labels(&chart, area, (xr, yr, zr))?;
+    Ok(chart)
+}
+
+/// The axes of the 3D chart of M's trajectory, z up, with their titles.
+fn draw_space_axes<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    spec: &ChartSpec,
+    ranges: ((f64, f64), (f64, f64), (f64, f64)),
+) -> Result<([i32; 4], Coord), PlotError> {
+    let chart = space_chart(area, &spec.title, ranges)?;
     Ok((
         plot_rect(chart.plotting_area()),
         Coord::Space(chart.as_coord_spec().clone()),
@@ -731,7 +746,7 @@ pub(super) fn up_z(r: DVec3) -> (f64, f64, f64) {
 
 /// The axis titles of a 3D chart: x1M and y1M beside the bottom edge nearest the viewer
 /// along their axes, z1M above the leftmost vertical edge.
-pub(super) fn draw_space_labels<DB: DrawingBackend, X, Y, Z>(
+fn draw_space_labels<DB: DrawingBackend, X, Y, Z>(
     chart: &ChartContext<'_, DB, Cartesian3d<X, Y, Z>>,
     area: &DrawingArea<DB, Shift>,
     (xr, yr, zr): ((f64, f64), (f64, f64), (f64, f64)),

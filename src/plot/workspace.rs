@@ -9,8 +9,8 @@ use plotters::prelude::*;
 
 use super::decimate::unique_pixels;
 use super::draw::{
-    colour, draw_space_labels, failed, plot_rect, text_style, up_z, ChartLayout, FigureLayout,
-    PlotError, SPACE_PITCH, SPACE_YAW, TEXT,
+    colour, failed, plot_rect, space_chart, text_style, up_z, ChartLayout, FigureLayout, PlotError,
+    TEXT,
 };
 use super::figure::{Part, Quantity, Rgb};
 use super::range::padded_range;
@@ -142,29 +142,7 @@ fn draw_cloud_space<DB: DrawingBackend>(
     let title = "Workspace of point M";
     let c = Rgb::BLUE;
     let [xr, yr, zr] = [X, Y, Z].map(|q| padded_range(points.iter().map(|p| q.of(*p))));
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, text_style(15))
-        .margin(8)
-        .build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1)
-        .map_err(failed)?;
-    chart.with_projection(|mut p| {
-        p.yaw = SPACE_YAW;
-        p.pitch = SPACE_PITCH;
-        p.scale = 0.72;
-        p.into_matrix()
-    });
-    chart
-        .configure_axes()
-        .label_style(text_style(10))
-        .light_grid_style(BLACK.mix(0.08))
-        .bold_grid_style(BLACK.mix(0.2))
-        .max_light_lines(2)
-        .x_labels(4)
-        .y_labels(4)
-        .z_labels(4)
-        .draw()
-        .map_err(failed)?;
-    draw_space_labels(&chart, area, (xr, yr, zr))?;
+    let mut chart = space_chart(area, title, (xr, yr, zr))?;
     let rect = plot_rect(chart.plotting_area());
     let coord = chart.as_coord_spec();
     let kept = unique_pixels(

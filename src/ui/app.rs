@@ -169,7 +169,8 @@ pub fn App() -> impl IntoView {
             _ => None,
         })
     });
-    let now = Signal::derive(move || {
+    // A memo: the clone is made once per change of time or joints, not per reader.
+    let now = Memo::new(move |_| {
         kinematics.with(|k| match k {
             Some(Ok(k)) => Some(k.clone()),
             _ => None,
@@ -301,7 +302,7 @@ pub fn App() -> impl IntoView {
                     exercise=exercise
                     work_key=work_key
                     on_event=on_event
-                    now=Some(now)
+                    now=Some(now.into())
                 />
             };
             let (first, last) = if exercising {

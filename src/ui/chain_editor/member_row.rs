@@ -118,42 +118,81 @@ fn OperationRow(
                 },
             )}
             ")"
-            <span class="ce-buttons">
-                <button
-                    type="button"
-                    aria-label=format!("Move {name} left")
-                    data-testid=format!("{testid}-left")
-                    disabled=move || k == 0
-                    on:click=move |_| {
-                        if k > 0 {
-                            move_to(k - 1);
-                        }
-                    }
-                >
-                    "←"
-                </button>
-                <button
-                    type="button"
-                    aria-label=format!("Move {name} right")
-                    data-testid=format!("{testid}-right")
-                    disabled=move || { k + 1 >= count() }
-                    on:click=move |_| move_to(k + 1)
-                >
-                    "→"
-                </button>
-                <button
-                    type="button"
-                    aria-label=format!("Remove {name}")
-                    data-testid=format!("{testid}-remove")
-                    on:click=move |_| ed.draft.update(|d| d.remove_operation(i, k))
-                >
-                    "✕"
-                </button>
-            </span>
+            <ItemButtons
+                name=name.clone()
+                prefix=testid.clone()
+                index=k
+                count=Signal::derive(count)
+                ways=["left", "right"]
+                arrows=["←", "→"]
+                remove="✕"
+                on_move=Callback::new(move_to)
+                on_remove=Callback::new(move |()| ed.draft.update(|d| d.remove_operation(i, k)))
+            />
             <table class="ce-preview" aria-hidden="true" title=title>
                 {preview}
             </table>
         </li>
+    }
+}
+
+/// Move-earlier, move-later and remove buttons of item `index` of `count` items, named
+/// `name` for screen readers ("Move T_23 up"); test ids `<prefix>-<way>` and
+/// `<prefix>-remove`.
+#[component]
+fn ItemButtons(
+    /// The item's name in the buttons' labels.
+    name: String,
+    /// The start of the buttons' test ids.
+    prefix: String,
+    /// The item's place, from 0.
+    index: usize,
+    /// How many items there are.
+    count: Signal<usize>,
+    /// The two ways, earlier and later, in words: `left`/`right`, `up`/`down`.
+    ways: [&'static str; 2],
+    /// Their arrows.
+    arrows: [&'static str; 2],
+    /// The remove button's text.
+    remove: &'static str,
+    /// Called with the place to move the item to.
+    on_move: Callback<usize>,
+    /// Called to remove the item.
+    on_remove: Callback<()>,
+) -> impl IntoView {
+    view! {
+        <span class="ce-buttons">
+            <button
+                type="button"
+                aria-label=format!("Move {name} {}", ways[0])
+                data-testid=format!("{prefix}-{}", ways[0])
+                disabled=move || index == 0
+                on:click=move |_| {
+                    if index > 0 {
+                        on_move.run(index - 1);
+                    }
+                }
+            >
+                {arrows[0]}
+            </button>
+            <button
+                type="button"
+                aria-label=format!("Move {name} {}", ways[1])
+                data-testid=format!("{prefix}-{}", ways[1])
+                disabled=move || { index + 1 >= count.get() }
+                on:click=move |_| on_move.run(index + 1)
+            >
+                {arrows[1]}
+            </button>
+            <button
+                type="button"
+                aria-label=format!("Remove {name}")
+                data-testid=format!("{prefix}-remove")
+                on:click=move |_| on_remove.run(())
+            >
+                {remove}
+            </button>
+        </span>
     }
 }
 
@@ -327,38 +366,17 @@ pub(super) fn MemberRow(
                         "DH row (θ, d, a, α)"
                     </option>
                 </select>
-                <span class="ce-buttons">
-                    <button
-                        type="button"
-                        aria-label=format!("Move {label} up")
-                        data-testid=format!("ce-member-{i}-up")
-                        disabled=move || i == 0
-                        on:click=move |_| {
-                            if i > 0 {
-                                move_to(i - 1);
-                            }
-                        }
-                    >
-                        "↑"
-                    </button>
-                    <button
-                        type="button"
-                        aria-label=format!("Move {label} down")
-                        data-testid=format!("ce-member-{i}-down")
-                        disabled=move || { i + 1 >= members() }
-                        on:click=move |_| move_to(i + 1)
-                    >
-                        "↓"
-                    </button>
-                    <button
-                        type="button"
-                        aria-label=format!("Remove {label}")
-                        data-testid=format!("ce-member-{i}-remove")
-                        on:click=move |_| ed.draft.update(|d| d.remove_member(i))
-                    >
-                        "✕ remove"
-                    </button>
-                </span>
+                <ItemButtons
+                    name=label.clone()
+                    prefix=format!("ce-member-{i}")
+                    index=i
+                    count=Signal::derive(members)
+                    ways=["up", "down"]
+                    arrows=["↑", "↓"]
+                    remove="✕ remove"
+                    on_move=Callback::new(move_to)
+                    on_remove=Callback::new(move |()| ed.draft.update(|d| d.remove_member(i)))
+                />
             </div>
             {body}
         </li>
