@@ -24,7 +24,7 @@ step "native tests and doctests"
 cargo test --locked
 
 step "browser tests (wasm-bindgen-test in headless Chromium)"
-cargo test --target wasm32-unknown-unknown --test web --locked
+cargo test --target wasm32-unknown-unknown --test web --test web_figures --locked
 
 step "end-to-end: release page in headless Chromium"
 trunk build --release
@@ -34,5 +34,6 @@ node tests/e2e/figures.mjs dist
 node tests/e2e/workbench.mjs dist
 node tests/e2e/editor.mjs dist
 node tests/e2e/exercise.mjs dist
+node tests/e2e/language.mjs dist
 
 step "all tests passed"

@@ -5,9 +5,12 @@
 //!
 //! Native and tested natively; the browser adds only the conversion to JavaScript values.
 
+use std::collections::BTreeMap;
+
 use serde::Serialize;
 
 use crate::exercise;
+use crate::i18n::{catalogue, Entry, Language};
 use crate::kinematics::{Chain, TimeGrid};
 use crate::model::{self, load_builtin, BUILTIN};
 use crate::report::Snapshot;
@@ -174,11 +177,27 @@ pub struct CheckedEntry {
 }
 
 /// Checks `cells` (row by row: 16 for a matrix, 4 for a vector) as the answer to the
-/// step called `step` of the chain, written with the joints' labels when `labels`.
+/// step called `step` of the chain, written with the joints' labels when `labels`; the
+/// messages in English.
 ///
 /// # Errors
 /// The chain cannot be read, or has no step `step`.
 pub fn check(source: &str, step: &str, cells: &[String], labels: bool) -> Result<Checked, String> {
+    check_in(source, step, cells, labels, Language::English)
+}
+
+/// [`check`], with the messages and diagnoses in `language`.
+///
+/// # Errors
+/// The chain cannot be read, or has no step `step`.
+pub fn check_in(
+    source: &str,
+    step: &str,
+    cells: &[String],
+    labels: bool,
+    language: Language,
+) -> Result<Checked, String> {
+    let cat = catalogue(language);
     let chain = chain(source)?;
     let ex = Exercise::new(chain).map_err(|e| e.to_string())?;
     let Some(s) = ex.step(step) else {
@@ -198,11 +217,15 @@ pub fn check(source: &str, step: &str, cells: &[String], labels: bool) -> Result
                 let f = CellFeedback::of(e);
                 CheckedEntry {
                     verdict: f.verdict.word(),
-                    message: f.message,
+                    message: f.sentence(cat),
                 }
             })
             .collect(),
-        diagnoses: result.diagnoses.iter().map(ToString::to_string).collect(),
+        diagnoses: result
+            .diagnoses
+            .iter()
+            .map(|d| d.message().render(cat))
+            .collect(),
     })
 }
 
@@ -214,4 +237,41 @@ pub fn check(source: &str, step: &str, cells: &[String], labels: bool) -> Result
 pub fn share_link(exercise_text: &str) -> Result<String, String> {
     exercise::load(exercise_text).map_err(|e| e.to_string())?;
     Ok(exercise::encode(exercise_text))
+}
+
+/// The language with code `code` (`en`, `sk`, `uk`).
+///
+/// # Errors
+/// A code the page does not speak.
+pub fn language(code: &str) -> Result<Language, String> {
+    Language::from_code(code).ok_or_else(|| {
+        let codes: Vec<&str> = Language::ALL.iter().map(|l| l.code()).collect();
+        format!(
+            "'{code}' is not a language of Chainlab (it speaks {})",
+            codes.join(", ")
+        )
+    })
+}
+
+/// Every message of the page in `language`, by key: a text (`{name}` for what is filled
+/// in), or for a counted message its text per plural category (`one`, `few`, `many`,
+/// `other`). Course sites use it to label their own widgets as the page does.
+#[must_use]
+pub fn messages(language: Language) -> BTreeMap<String, serde_json::Value> {
+    catalogue(language)
+        .entries()
+        .iter()
+        .map(|(key, entry)| {
+            let value = match entry {
+                Entry::Text(text) => serde_json::Value::String(text.clone()),
+                Entry::Counted(forms) => serde_json::Value::Object(
+                    forms
+                        .iter()
+                        .map(|(p, t)| (p.name().to_string(), serde_json::Value::String(t.clone())))
+                        .collect(),
+                ),
+            };
+            (key.clone(), value)
+        })
+        .collect()
 }

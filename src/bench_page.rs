@@ -68,8 +68,14 @@ impl Figures {
                 Redraw::Whole(thinning) => {
                     if let Some(backend) = CanvasBackend::with_canvas_object(canvas.clone()) {
                         let root = backend.into_drawing_area();
-                        let _ =
-                            black_box(draw_figure_thinned(&root, *set, trajectory, at, thinning));
+                        let _ = black_box(draw_figure_thinned(
+                            &root,
+                            *set,
+                            trajectory,
+                            at,
+                            thinning,
+                            crate::i18n::english(),
+                        ));
                     }
                 }
                 Redraw::Layered => {
@@ -79,6 +85,7 @@ impl Figures {
                         revision,
                         at,
                         Thinning::PerPixel,
+                        crate::i18n::english(),
                     ));
                 }
             }

@@ -52,19 +52,33 @@ pub fn symbolic(chain: &str, labels: bool) -> Result<JsValue, JsError> {
     to_js(api::symbolic(chain, labels))
 }
 
-/// `check(chain, step, cells, labels)`: the student's entries of one step, row by row,
-/// checked: `{correct, entries: [{verdict, message}], diagnoses}`.
+/// `check(chain, step, cells, labels, language)`: the student's entries of one step, row
+/// by row, checked: `{correct, entries: [{verdict, message}], diagnoses}`, the messages in
+/// `language` (`en`, `sk`, `uk`; English when left out).
 ///
 /// # Errors
-/// The chain's error, or a step the chain does not have.
+/// The chain's error, a step the chain does not have, or a language Chainlab does not
+/// speak.
 #[wasm_bindgen]
 pub fn check(
     chain: &str,
     step: &str,
     cells: Vec<String>,
     labels: bool,
+    language: Option<String>,
 ) -> Result<JsValue, JsError> {
-    to_js(api::check(chain, step, &cells, labels))
+    let language =
+        api::language(language.as_deref().unwrap_or("en")).map_err(|e| JsError::new(&e))?;
+    to_js(api::check_in(chain, step, &cells, labels, language))
+}
+
+/// `messages(language)`: every text of the page in `language` (`en`, `sk`, `uk`), by key.
+///
+/// # Errors
+/// A language Chainlab does not speak.
+#[wasm_bindgen]
+pub fn messages(language: &str) -> Result<JsValue, JsError> {
+    to_js(api::language(language).map(api::messages))
 }
 
 /// `shareLink(exerciseText)`: the data of the exercise's share link (`e1.…`).

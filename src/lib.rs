@@ -9,6 +9,7 @@ pub mod bench_page;
 pub mod exercise;
 pub mod export;
 pub mod expr;
+pub mod i18n;
 #[cfg(target_arch = "wasm32")]
 pub mod js_api;
 pub mod kinematics;

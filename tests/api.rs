@@ -64,14 +64,19 @@ fn symbolic_steps_read_as_the_paper() {
     assert!(r.latex.contains("\\begin{bmatrix}"), "{}", r.latex);
 }
 
-#[test]
-fn check_says_what_is_wrong_and_where() {
-    let mut cells: Vec<String> = [
+/// T_12 = T_Z6(q1) of the paper's R-R, row by row (eq. 4).
+fn t12_cells() -> Vec<String> {
+    [
         "cos(q1)", "-sin(q1)", "0", "0", "sin(q1)", "cos(q1)", "0", "0", "0", "0", "1", "0", "0",
         "0", "0", "1",
     ]
     .map(String::from)
-    .to_vec();
+    .to_vec()
+}
+
+#[test]
+fn check_says_what_is_wrong_and_where() {
+    let mut cells = t12_cells();
     let ok = api::check("rr-paper", "T_12", &cells, true).unwrap();
     assert!(ok.correct && ok.entries.iter().all(|e| e.verdict == "correct"));
     cells[1] = "sin(q1)".into();
@@ -99,6 +104,34 @@ fn check_says_what_is_wrong_and_where() {
     assert!(message.starts_with("Column "), "{message}");
     let e = api::check("rr-paper", "T_99", &cells, true).unwrap_err();
     assert!(e.contains("no step 'T_99'") && e.contains("T_13"), "{e}");
+}
+
+#[test]
+fn checks_and_messages_come_in_the_languages_of_the_page() {
+    use chainlab::i18n::Language;
+    // T_12 = T_Z6(q1) with the sign of -sin(q1) reversed.
+    let mut cells = t12_cells();
+    cells[1] = "sin(q1)".into();
+    let sk = api::check_in("rr-paper", "T_12", &cells, true, Language::Slovak).unwrap();
+    assert_eq!(
+        sk.entries[1].message.as_deref(),
+        Some("Znamienko tohto prvku je opačné; toto je prvok z pozície riadok 2, stĺpec 1.")
+    );
+    cells[1] = "-sin(q1".into();
+    let uk = api::check_in("rr-paper", "T_12", &cells, true, Language::Ukrainian).unwrap();
+    assert_eq!(
+        uk.entries[1].message.as_deref(),
+        Some("Стовпчик 5: бракує ')'.")
+    );
+    assert_eq!(api::language("sk"), Ok(Language::Slovak));
+    assert!(api::language("de").unwrap_err().contains("en, sk, uk"));
+    let sk = api::messages(Language::Slovak);
+    assert_eq!(sk["workbench.check"], "Skontrolovať krok");
+    assert_eq!(
+        sk["workbench.progress.correct"]["few"],
+        "{correct} z {n} krokov správne"
+    );
+    assert_eq!(sk.len(), api::messages(Language::English).len());
 }
 
 #[test]

@@ -721,7 +721,10 @@ fn unreadable_entries_keep_the_text_and_say_where() {
     assert_eq!(e.text, "(l2+l3)*cos(q1+q2");
     match &e.verdict {
         EntryVerdict::Unreadable { error } => {
-            assert_eq!((error.column, error.message.as_str()), (12, "missing ')'"));
+            assert_eq!(
+                (error.column, error.message.to_string().as_str()),
+                (12, "missing ')'")
+            );
         }
         other => panic!("{other:?}"),
     }

@@ -223,10 +223,10 @@ fn parse_errors_carry_the_column_of_the_problem() {
     ] {
         let e = error_of(text);
         assert_eq!(e.column, column, "{text:?}: {e}");
-        assert!(e.message.contains(words), "{text:?}: {e}");
+        assert!(e.message.to_string().contains(words), "{text:?}: {e}");
         assert_eq!(e.to_string(), format!("column {column}: {}", e.message));
         assert!(
-            !e.message.ends_with('.'),
+            !e.message.to_string().ends_with('.'),
             "messages have no trailing period: {e}"
         );
     }
@@ -246,7 +246,7 @@ fn operation_errors_count_columns_from_the_start_of_the_operation() {
     ] {
         let e = parse_operation(text).unwrap_err();
         assert_eq!(e.column, column, "{text:?}: {e}");
-        assert!(e.message.contains(words), "{text:?}: {e}");
+        assert!(e.message.to_string().contains(words), "{text:?}: {e}");
     }
     let (kind, arg) = parse_operation("  rz(phi2 + pi/2) ").unwrap();
     assert_eq!(kind, Elementary::Z6);
@@ -273,7 +273,7 @@ fn check_text(text: &str) -> Result<(), TestCaseError> {
                 e.column,
                 end
             );
-            prop_assert!(!e.message.is_empty());
+            prop_assert!(!e.message.to_string().is_empty());
         }
     }
     match parse_operation(text) {
@@ -345,7 +345,7 @@ fn a_long_flat_sum_is_refused_not_a_stack_overflow() {
     let e = parse(&text).unwrap_err();
     assert_eq!(e.column, 1);
     assert!(
-        e.message.starts_with("expression too long"),
+        e.message.to_string().starts_with("expression too long"),
         "{}",
         e.message
     );

@@ -6,6 +6,7 @@
 //! Run with `cargo test --target wasm32-unknown-unknown --test web_figures`.
 #![cfg(target_arch = "wasm32")]
 
+use chainlab::i18n::english;
 use chainlab::kinematics::{Chain, Trajectory};
 use chainlab::model::load_builtin;
 use chainlab::plot::{draw_figure, FigureCanvas, FigureLayout, FigureSet, Instant, Thinning};
@@ -45,7 +46,7 @@ fn whole(set: FigureSet, trajectory: &Trajectory, at: Option<&Instant>) -> (Stri
     let root = CanvasBackend::with_canvas_object(c.clone())
         .unwrap()
         .into_drawing_area();
-    let layout = draw_figure(&root, set, trajectory, at).unwrap();
+    let layout = draw_figure(&root, set, trajectory, at, english()).unwrap();
     (c.to_data_url().unwrap(), layout)
 }
 
@@ -70,7 +71,7 @@ impl Layered {
     ) -> (String, FigureLayout) {
         let layout = self
             .layers
-            .draw(&self.canvas, t, revision, at, Thinning::PerPixel)
+            .draw(&self.canvas, t, revision, at, Thinning::PerPixel, english())
             .unwrap();
         (self.canvas.to_data_url().unwrap(), layout)
     }
@@ -132,6 +133,7 @@ fn a_figure_drawn_in_layers_is_the_picture_drawn_whole() {
             4,
             None,
             Thinning::PerPixel,
+            english(),
         );
         assert!(c.is_err(), "{set:?}");
         let again = layered.draw(&rr_trajectory, 5, Some(&at10));

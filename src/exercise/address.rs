@@ -8,6 +8,7 @@ use std::fmt;
 
 use super::share::SHARE_PREFIX;
 use super::statement::Language;
+use crate::i18n::{english, Catalogue};
 
 /// Where the exercise the address asks for is.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -49,23 +50,29 @@ pub enum AddressError {
     },
 }
 
+impl AddressError {
+    /// What is wrong, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::NotRelative { url } => {
+                let args: [(&str, &str); 1] = [("url", &url.escape_debug().to_string())];
+                cat.fill("exercise.address.not_relative", &args)
+            }
+            Self::BadEncoding { name } => {
+                cat.fill("exercise.address.bad_encoding", &[("name", name)])
+            }
+            Self::UnknownLanguage { code } => {
+                let args: [(&str, &str); 1] = [("code", &code.escape_debug().to_string())];
+                cat.fill("exercise.address.unknown_language", &args)
+            }
+        }
+    }
+}
+
 impl fmt::Display for AddressError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotRelative { url } => write!(
-                f,
-                "?exercise= must name a file beside this page, such as exercises/rr-paper.toml; '{}' is not one",
-                url.escape_debug()
-            ),
-            Self::BadEncoding { name } => {
-                write!(f, "the address's '{name}' is not correctly percent-encoded")
-            }
-            Self::UnknownLanguage { code } => write!(
-                f,
-                "the page has no language '{}' (it has en, sk and uk)",
-                code.escape_debug()
-            ),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 

@@ -3,6 +3,8 @@
 
 use std::fmt;
 
+use crate::i18n::{english, Catalogue};
+
 const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
 
 /// Why a text is not base64url.
@@ -23,21 +25,29 @@ pub enum Base64Error {
     },
 }
 
+impl Base64Error {
+    /// What is wrong, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::Character { index, character } => {
+                let args: [(&str, &str); 2] = [
+                    ("character", &character.escape_debug().to_string()),
+                    ("position", &(index + 1).to_string()),
+                ];
+                cat.fill("exercise.base64.character", &args)
+            }
+            Self::End { index } => {
+                let args: [(&str, &str); 1] = [("position", &(index + 1).to_string())];
+                cat.fill("exercise.base64.end", &args)
+            }
+        }
+    }
+}
+
 impl fmt::Display for Base64Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Character { index, character } => write!(
-                f,
-                "'{}' at position {} is not a base64url character",
-                character.escape_debug(),
-                index + 1
-            ),
-            Self::End { index } => write!(
-                f,
-                "the data ends wrongly at position {}: it was cut or changed",
-                index + 1
-            ),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 

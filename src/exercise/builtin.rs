@@ -1,6 +1,6 @@
 //! The exercises shipped with Chainlab, compiled in from `exercises/*.toml`.
 
-use super::error::ExerciseError;
+use super::error::{ExerciseError, Problem};
 use super::file::{load, ExerciseFile};
 
 /// An exercise shipped with Chainlab.
@@ -54,13 +54,9 @@ pub fn builtin_exercise(name: &str) -> Option<&'static BuiltinExercise> {
 pub fn load_builtin_exercise(name: &str) -> Result<ExerciseFile, ExerciseError> {
     match builtin_exercise(name) {
         Some(e) => load(e.source),
-        None => Err(ExerciseError::whole_file(format!(
-            "there is no shipped exercise '{name}' (there are: {})",
-            EXERCISES
-                .iter()
-                .map(|e| e.name)
-                .collect::<Vec<_>>()
-                .join(", ")
-        ))),
+        None => Err(ExerciseError::problem_of_file(Problem::NoShippedExercise {
+            name: name.to_string(),
+            known: EXERCISES.iter().map(|e| e.name.to_string()).collect(),
+        })),
     }
 }

@@ -12,7 +12,7 @@ use serde::Deserialize;
 use crate::model::entries::{MotionEntry, ParameterValue};
 use toml::Spanned;
 
-use super::error::ExerciseError;
+use super::error::{ExerciseError, Problem, TextField};
 use super::statement::{Language, Statement};
 use crate::kinematics::{Chain, ChainError, Place};
 use crate::model::{builtin, builtin_names, line_column, load as load_chain};
@@ -174,15 +174,10 @@ impl Source<'_> {
         &self,
         span: Range<usize>,
         field: impl Into<String>,
-        message: impl Into<String>,
+        problem: Problem,
     ) -> ExerciseError {
         let (line, column) = line_column(self.text, span.start);
-        ExerciseError {
-            line,
-            column,
-            field: field.into(),
-            message: message.into(),
-        }
+        ExerciseError::at(line, column, field, problem)
     }
 }
 
@@ -193,7 +188,7 @@ fn plain_text(
     span: Range<usize>,
     field: &str,
     text: &str,
-    what: &str,
+    what: &TextField,
     max: usize,
 ) -> Result<(), ExerciseError> {
     let length = text.chars().count();
@@ -201,11 +196,15 @@ fn plain_text(
         return Err(src.error(
             span,
             field,
-            format!("{what} is {length} characters long; at most {max} are allowed"),
+            Problem::TextTooLong {
+                what: what.clone(),
+                length,
+                max,
+            },
         ));
     }
     if text.trim().is_empty() {
-        return Err(src.error(span, field, format!("{what} is empty")));
+        return Err(src.error(span, field, Problem::TextEmpty { what: what.clone() }));
     }
     if let Some(c) = text
         .chars()
@@ -214,21 +213,13 @@ fn plain_text(
         return Err(src.error(
             span,
             field,
-            format!(
-                "{what} contains the control character U+{:04X}; it must be plain text",
-                u32::from(c)
-            ),
+            Problem::ControlCharacter {
+                what: what.clone(),
+                code: u32::from(c),
+            },
         ));
     }
     Ok(())
-}
-
-fn names(list: &[String]) -> String {
-    if list.is_empty() {
-        "none".into()
-    } else {
-        list.join(", ")
-    }
 }
 
 /// Reads and checks an exercise file.
@@ -248,24 +239,24 @@ fn names(list: &[String]) -> String {
 /// ```
 pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
     if text.len() > MAX_FILE_BYTES {
-        return Err(ExerciseError::whole_file(format!(
-            "the exercise file is {} bytes; at most {MAX_FILE_BYTES} bytes (256 KiB) are allowed",
-            text.len()
-        )));
+        return Err(ExerciseError::problem_of_file(Problem::FileTooLarge {
+            bytes: text.len(),
+            max: MAX_FILE_BYTES,
+        }));
     }
     let src = Source { text };
     let file: File = toml::from_str(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
-        src.error(span, "", e.message().trim().to_string())
+        src.error(span, "", Problem::Text(e.message().trim().to_string()))
     })?;
     if *file.version.get_ref() != EXERCISE_FORMAT_VERSION {
         return Err(src.error(
             file.version.span(),
             "chainlab-exercise",
-            format!(
-                "this exercise is format version {}, this Chainlab reads version {EXERCISE_FORMAT_VERSION}",
-                file.version.get_ref()
-            ),
+            Problem::Version {
+                found: *file.version.get_ref(),
+                reads: EXERCISE_FORMAT_VERSION,
+            },
         ));
     }
     plain_text(
@@ -273,7 +264,7 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
         file.title.span(),
         "title",
         file.title.get_ref(),
-        "the title",
+        &TextField::Title,
         MAX_TITLE_CHARS,
     )?;
     let statement = statement(&src, &file.statement)?;
@@ -284,9 +275,12 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
         return Err(src.error(
             chain_span,
             chain_field,
-            format!(
-                "the chain has {transforms} transforms of {operations} elementary matrices; an exercise's chain may have at most {MAX_TRANSFORMS} transforms and {MAX_OPERATIONS} matrices"
-            ),
+            Problem::ChainTooLarge {
+                transforms,
+                operations,
+                max_transforms: MAX_TRANSFORMS,
+                max_operations: MAX_OPERATIONS,
+            },
         ));
     }
     let chain = overrides(&src, &file, &chain, chain_span, chain_field)?;
@@ -306,7 +300,6 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
 }
 
 fn statement(src: &Source<'_>, entry: &Spanned<toml::Value>) -> Result<Statement, ExerciseError> {
-    const SHAPE: &str = "give the statement as a string, or as a table of languages: en = \"…\", sk = \"…\", uk = \"…\"";
     let span = entry.span();
     match entry.get_ref() {
         toml::Value::String(text) => {
@@ -315,18 +308,14 @@ fn statement(src: &Source<'_>, entry: &Spanned<toml::Value>) -> Result<Statement
                 span,
                 "statement",
                 text,
-                "the statement",
+                &TextField::Statement,
                 MAX_STATEMENT_CHARS,
             )?;
             Ok(Statement::Plain(text.clone()))
         }
         toml::Value::Table(texts) => {
             if texts.is_empty() {
-                return Err(src.error(
-                    span,
-                    "statement",
-                    format!("the statement has no text: {SHAPE}"),
-                ));
+                return Err(src.error(span, "statement", Problem::NoStatementText));
             }
             let mut out = Vec::new();
             for (code, value) in texts {
@@ -335,17 +324,17 @@ fn statement(src: &Source<'_>, entry: &Spanned<toml::Value>) -> Result<Statement
                     return Err(src.error(
                         span,
                         field,
-                        format!("unknown language '{code}': use en, sk or uk"),
+                        Problem::UnknownLanguage { code: code.clone() },
                     ));
                 };
                 let toml::Value::String(text) = value else {
                     return Err(src.error(
                         span,
                         field,
-                        format!(
-                            "the statement in '{code}' must be a string, not {}",
-                            value.type_str()
-                        ),
+                        Problem::StatementNotString {
+                            code: code.clone(),
+                            found: value.type_str().to_string(),
+                        },
                     ));
                 };
                 plain_text(
@@ -353,7 +342,7 @@ fn statement(src: &Source<'_>, entry: &Spanned<toml::Value>) -> Result<Statement
                     span.clone(),
                     &field,
                     text,
-                    &format!("the statement in '{code}'"),
+                    &TextField::StatementIn(code.clone()),
                     MAX_STATEMENT_CHARS,
                 )?;
                 out.push((language, text.clone()));
@@ -363,7 +352,9 @@ fn statement(src: &Source<'_>, entry: &Spanned<toml::Value>) -> Result<Statement
         other => Err(src.error(
             span,
             "statement",
-            format!("the statement is {}: {SHAPE}", other.type_str()),
+            Problem::StatementShape {
+                found: other.type_str().to_string(),
+            },
         )),
     }
 }
@@ -378,35 +369,35 @@ fn chain(src: &Source<'_>, file: &File) -> Result<Loaded, ExerciseError> {
                 return Err(src.error(
                     model.span(),
                     "model",
-                    format!(
-                        "there is no built-in model '{name}' (there are: {})",
-                        builtin_names().join(", ")
-                    ),
+                    Problem::NoModel {
+                        name: name.clone(),
+                        known: builtin_names().iter().map(ToString::to_string).collect(),
+                    },
                 ));
             };
             let chain = load_chain(b.source).map_err(|e| {
                 src.error(
                     model.span(),
                     "model",
-                    format!("the built-in model '{name}' does not load: {e}"),
+                    Problem::ModelDoesNotLoad {
+                        name: name.clone(),
+                        error: e.to_string(),
+                    },
                 )
             })?;
-            Ok((ChainSource::Builtin(name.clone()), chain, model.span(), "model"))
+            Ok((
+                ChainSource::Builtin(name.clone()),
+                chain,
+                model.span(),
+                "model",
+            ))
         }
         (None, Some(inline)) => {
             let chain = inline_chain(src, inline)?;
             Ok((ChainSource::Inline, chain, inline.span(), "chain"))
         }
-        (Some(_), Some(inline)) => Err(src.error(
-            inline.span(),
-            "chain",
-            "an exercise has either model = \"…\" or chain = \"\"\"…\"\"\", not both",
-        )),
-        (None, None) => Err(src.error(
-            file.title.span(),
-            "model",
-            "the exercise names no chain: add model = \"rr-paper\" (a built-in model) or chain = \"\"\"…\"\"\" (a chain file)",
-        )),
+        (Some(_), Some(inline)) => Err(src.error(inline.span(), "chain", Problem::ModelAndChain)),
+        (None, None) => Err(src.error(file.title.span(), "model", Problem::NoChain)),
     }
 }
 
@@ -440,12 +431,7 @@ fn inline_chain(src: &Source<'_>, inline: &Spanned<String>) -> Result<Chain, Exe
             1 => (first_line, e.column + shift),
             n => (first_line + n - 1, e.column),
         };
-        ExerciseError {
-            line,
-            column,
-            field,
-            message: e.message,
-        }
+        ExerciseError::at(line, column, field, Problem::Text(e.message))
     })
 }
 
@@ -468,10 +454,10 @@ fn overrides(
             return Err(src.error(
                 value.span(),
                 field,
-                format!(
-                    "the chain has no parameter '{name}' (its parameters: {})",
-                    names(&parameter_names)
-                ),
+                Problem::NoParameter {
+                    name: name.clone(),
+                    known: parameter_names.clone(),
+                },
             ));
         };
         let p = &mut spec.parameters[i];
@@ -479,11 +465,13 @@ fn overrides(
             src.error(
                 value.span(),
                 field.clone(),
-                format!("unknown unit '{s}': use m, mm, rad or deg"),
+                Problem::UnknownUnit {
+                    unit: s.to_string(),
+                },
             )
         })?;
         if !v.is_finite() {
-            return Err(src.error(value.span(), field, "the value must be a finite number"));
+            return Err(src.error(value.span(), field, Problem::NotFinite));
         }
         p.value = v;
         p.unit = u;
@@ -506,20 +494,16 @@ fn overrides(
             return Err(src.error(
                 motion.span(),
                 field,
-                format!(
-                    "the chain has no joint '{name}' (its joints: {})",
-                    names(&joint_names)
-                ),
+                Problem::NoJoint {
+                    name: name.clone(),
+                    known: joint_names.clone(),
+                },
             ));
         };
         let joint = &mut spec.joints[i];
         let law = motion.get_ref().to_si(joint.unit);
         if law.coefficients().iter().any(|x| !x.is_finite()) {
-            return Err(src.error(
-                motion.span(),
-                field,
-                "the motion law's values must be finite numbers",
-            ));
+            return Err(src.error(motion.span(), field, Problem::LawNotFinite));
         }
         joint.motion = law;
         joint_spans[i] = Some((motion.span(), field));
@@ -531,7 +515,7 @@ fn overrides(
             _ => None,
         };
         let (span, field) = place.unwrap_or((chain_span.clone(), chain_field.to_string()));
-        src.error(span, field, e.to_string())
+        src.error(span, field, Problem::Text(e.to_string()))
     })
 }
 
@@ -545,18 +529,14 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
         return Err(src.error(
             asked.span(),
             "steps",
-            format!(
-                "the exercise asks {} steps; at most {MAX_STEPS} are allowed",
-                list.len()
-            ),
+            Problem::TooManySteps {
+                count: list.len(),
+                max: MAX_STEPS,
+            },
         ));
     }
     if list.is_empty() {
-        return Err(src.error(
-            asked.span(),
-            "steps",
-            "the exercise asks no steps: name at least one, or leave steps out to ask them all",
-        ));
+        return Err(src.error(asked.span(), "steps", Problem::NoSteps));
     }
     let mut out: Vec<Step> = Vec::new();
     for (k, name) in list.iter().enumerate() {
@@ -566,7 +546,10 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
             return Err(src.error(
                 name.span(),
                 field,
-                format!("'{n}' is asked twice (first as steps[{first}])"),
+                Problem::AskedTwice {
+                    step: n.clone(),
+                    first,
+                },
             ));
         }
         let Some(step) = all.iter().find(|s| s.name == *n) else {
@@ -574,10 +557,10 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
             return Err(src.error(
                 name.span(),
                 field,
-                format!(
-                    "'{n}' is not a step of this chain (its steps: {})",
-                    known.join(", ")
-                ),
+                Problem::NotAStep {
+                    step: n.clone(),
+                    known,
+                },
             ));
         };
         out.push(step.clone());
@@ -597,19 +580,22 @@ fn hints(
         return Err(src.error(
             span,
             "hints",
-            format!("the exercise has {total} hints; at most {MAX_HINTS} are allowed"),
+            Problem::TooManyHints {
+                count: total,
+                max: MAX_HINTS,
+            },
         ));
     }
     let mut out = IndexMap::new();
     for (step, list) in &file.hints {
         let field = format!("hints.{step}");
         if !asked.iter().any(|s| s.name == *step) {
-            let message = if chain_steps(chain).iter().any(|s| s.name == *step) {
-                format!("'{step}' is a step of the chain but the exercise does not ask it (add it to steps)")
+            let problem = if chain_steps(chain).iter().any(|s| s.name == *step) {
+                Problem::HintNotAsked { step: step.clone() }
             } else {
-                format!("'{step}' is not a step of this chain")
+                Problem::HintNotAStep { step: step.clone() }
             };
-            return Err(src.error(list.span(), field, message));
+            return Err(src.error(list.span(), field, problem));
         }
         let mut texts = Vec::new();
         for (j, hint) in list.get_ref().iter().enumerate() {
@@ -618,7 +604,7 @@ fn hints(
                 hint.span(),
                 &format!("{field}[{j}]"),
                 hint.get_ref(),
-                "the hint",
+                &TextField::Hint,
                 MAX_HINT_CHARS,
             )?;
             texts.push(hint.get_ref().clone());

@@ -8,6 +8,7 @@ use std::fmt;
 
 use super::base64url::{self, Base64Error};
 use super::file::MAX_FILE_BYTES;
+use crate::i18n::{english, Catalogue};
 
 /// The prefix of a version-1 share link's data.
 pub const SHARE_PREFIX: &str = "e1.";
@@ -44,42 +45,54 @@ pub enum ShareError {
     NotText,
 }
 
+impl ShareError {
+    /// What is wrong with the link, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::UnknownVersion { found } if found.is_empty() => {
+                cat.fill("exercise.share.empty", &[("prefix", SHARE_PREFIX)])
+            }
+            Self::UnknownVersion { found } => {
+                let args: [(&str, &str); 2] = [
+                    ("found", &found.escape_debug().to_string()),
+                    ("prefix", SHARE_PREFIX),
+                ];
+                cat.fill("exercise.share.unknown_version", &args)
+            }
+            Self::TooLong { length } => {
+                let args: [(&str, &str); 2] = [
+                    ("length", &length.to_string()),
+                    ("max", &MAX_FRAGMENT_CHARS.to_string()),
+                ];
+                cat.fill("exercise.share.too_long", &args)
+            }
+            Self::BadBase64 { position, error } => match error {
+                Base64Error::Character { character, .. } => {
+                    let args: [(&str, &str); 2] = [
+                        ("character", &character.escape_debug().to_string()),
+                        ("position", &position.to_string()),
+                    ];
+                    cat.fill("exercise.share.bad_character", &args)
+                }
+                Base64Error::End { .. } => {
+                    let args: [(&str, &str); 1] = [("position", &position.to_string())];
+                    cat.fill("exercise.share.bad_end", &args)
+                }
+            },
+            Self::Corrupt => cat.text("exercise.share.corrupt").to_string(),
+            Self::TooLarge => {
+                let args: [(&str, &str); 1] = [("max", &MAX_FILE_BYTES.to_string())];
+                cat.fill("exercise.share.too_large", &args)
+            }
+            Self::NotText => cat.text("exercise.share.not_text").to_string(),
+        }
+    }
+}
+
 impl fmt::Display for ShareError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::UnknownVersion { found } if found.is_empty() => write!(
-                f,
-                "the link has no exercise in it (it should start with '{SHARE_PREFIX}')"
-            ),
-            Self::UnknownVersion { found } => write!(
-                f,
-                "the link starts with '{}', which this Chainlab does not read (it reads '{SHARE_PREFIX}' links): it may be from a newer version",
-                found.escape_debug()
-            ),
-            Self::TooLong { length } => write!(
-                f,
-                "the link's data is {length} characters long; an exercise's link is at most {MAX_FRAGMENT_CHARS}"
-            ),
-            Self::BadBase64 { position, error } => match error {
-                Base64Error::Character { character, .. } => write!(
-                    f,
-                    "the link is damaged: '{}' at position {position} is not a base64url character (A–Z, a–z, 0–9, - and _)",
-                    character.escape_debug()
-                ),
-                Base64Error::End { .. } => write!(
-                    f,
-                    "the link is damaged: it ends wrongly at position {position} (was it cut short?)"
-                ),
-            },
-            Self::Corrupt => f.write_str(
-                "the link is damaged: its data does not decompress (was it cut short or changed?)",
-            ),
-            Self::TooLarge => write!(
-                f,
-                "the link's exercise is larger than {MAX_FILE_BYTES} bytes, the most an exercise file may be"
-            ),
-            Self::NotText => f.write_str("the link is damaged: its exercise is not UTF-8 text"),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 

@@ -1,44 +1,6 @@
 //! The statement of an exercise: plain text, in one language or in several.
 
-use std::fmt;
-
-/// A language a statement can be written in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Language {
-    /// English (`en`).
-    English,
-    /// Slovak (`sk`), the language of the paper's university.
-    Slovak,
-    /// Ukrainian (`uk`), the language of the journal's abstracts.
-    Ukrainian,
-}
-
-impl Language {
-    /// Every language, in the order the page offers them.
-    pub const ALL: [Self; 3] = [Self::English, Self::Slovak, Self::Ukrainian];
-
-    /// The language's code as in an exercise file: `en`, `sk`, `uk`.
-    #[must_use]
-    pub fn code(self) -> &'static str {
-        match self {
-            Self::English => "en",
-            Self::Slovak => "sk",
-            Self::Ukrainian => "uk",
-        }
-    }
-
-    /// The language with code `code` (`en`, `sk`, `uk`).
-    #[must_use]
-    pub fn from_code(code: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|l| l.code() == code)
-    }
-}
-
-impl fmt::Display for Language {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.code())
-    }
-}
+pub use crate::i18n::Language;
 
 /// What the exercise asks, as plain text (never HTML: the page shows it as text).
 ///

@@ -4,6 +4,7 @@
 //! binary operator (`a - b` is one entry, `a -b` two) and inside parentheses.
 
 use super::parse::ParseError;
+use crate::i18n::{msg, Message};
 
 /// One cell of a pasted matrix: its text and the column (1-based, in characters, in the
 /// whole pasted text's line) where it starts, with the line (1-based).
@@ -47,12 +48,14 @@ pub fn split_matrix(text: &str) -> Result<Vec<Vec<Cell>>, ParseError> {
             col += 1;
         }
     }
-    let err = |i: usize, message: String| {
+    let err = |i: usize, message: Message| {
         let (line, column) = pos.get(i).copied().unwrap_or((line, col));
         ParseError {
             column,
             message: if line > 1 || text.contains('\n') {
-                format!("line {line}: {message}")
+                msg("check.paste.at_line")
+                    .with("line", line)
+                    .with_message("message", message)
             } else {
                 message
             },
@@ -62,15 +65,12 @@ pub fn split_matrix(text: &str) -> Result<Vec<Vec<Cell>>, ParseError> {
     let first = chars.iter().position(|c| !c.is_whitespace());
     let last = chars.iter().rposition(|c| !c.is_whitespace());
     let (Some(first), Some(last)) = (first, last) else {
-        return Err(err(
-            0,
-            "nothing to read: paste a matrix like [a b; c d]".into(),
-        ));
+        return Err(err(0, msg("check.paste.nothing")));
     };
     let (start, end) = match (chars[first], chars[last]) {
         ('[', ']') if last > first => (first + 1, last),
-        ('[', _) => return Err(err(first, "missing ']'".into())),
-        (_, ']') => return Err(err(last, "']' without '['".into())),
+        ('[', _) => return Err(err(first, msg("check.paste.missing_bracket"))),
+        (_, ']') => return Err(err(last, msg("check.paste.unopened_bracket"))),
         _ => (first, last + 1),
     };
     let mut rows: Vec<Vec<Cell>> = vec![Vec::new()];
@@ -107,16 +107,13 @@ pub fn split_matrix(text: &str) -> Result<Vec<Vec<Cell>>, ParseError> {
             }
             ')' => {
                 if depth == 0 {
-                    return Err(err(i, "')' without '('".into()));
+                    return Err(err(i, msg("check.paste.unopened_parenthesis")));
                 }
                 depth -= 1;
                 open_at.pop();
             }
             '[' | ']' if depth == 0 => {
-                return Err(err(
-                    i,
-                    format!("unexpected '{c}': nested brackets are not supported"),
-                ))
+                return Err(err(i, msg("check.paste.nested").with("bracket", c)))
             }
             _ => {}
         }
@@ -166,31 +163,32 @@ pub fn split_matrix(text: &str) -> Result<Vec<Vec<Cell>>, ParseError> {
         i += 1;
     }
     if let Some(&open) = open_at.last() {
-        return Err(err(open, "missing ')'".into()));
+        return Err(err(open, msg("check.expr.missing_close")));
     }
     flush(&mut rows, &mut cell, &mut cell_start);
     if rows.last().is_some_and(Vec::is_empty) {
         rows.pop();
     }
     if rows.is_empty() {
-        return Err(err(first, "the matrix is empty".into()));
+        return Err(err(first, msg("check.paste.empty")));
     }
     let width = rows[0].len();
     for (r, row) in rows.iter().enumerate().skip(1) {
         if row.len() != width {
             let at = row.first().map_or((1, 1), |c| (c.line, c.column));
-            let prefix = if text.contains('\n') {
-                format!("line {}: ", at.0)
-            } else {
-                String::new()
-            };
+            let message = msg("check.paste.row_length")
+                .with("row", r + 1)
+                .with("entries", row.len())
+                .with("width", width);
             return Err(ParseError {
                 column: at.1,
-                message: format!(
-                    "{prefix}row {} has {} entries, row 1 has {width}",
-                    r + 1,
-                    row.len()
-                ),
+                message: if text.contains('\n') {
+                    msg("check.paste.at_line")
+                        .with("line", at.0)
+                        .with_message("message", message)
+                } else {
+                    message
+                },
             });
         }
     }
@@ -256,7 +254,7 @@ mod tests {
         assert_eq!(split_matrix("[a b").unwrap_err().message, "missing ']'");
         let e = split_matrix("[a b; c]").unwrap_err();
         assert_eq!(
-            (e.column, e.message.as_str()),
+            (e.column, e.message.to_string().as_str()),
             (7, "row 2 has 1 entries, row 1 has 2")
         );
         assert_eq!(

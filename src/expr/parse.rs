@@ -1,19 +1,31 @@
 use std::fmt;
 
 use super::ast::{BinaryOp, Expr, Function};
+use crate::i18n::{msg, Message};
 
 /// Why a text is not an expression, and where: `column` is 1-based, in characters.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ParseError {
     /// The column (1-based, in characters) of the offending place.
     pub column: usize,
-    /// What is wrong, in words a student understands (lowercase, no trailing period).
-    pub message: String,
+    /// What is wrong, in words a student understands (lowercase, no trailing period;
+    /// `Display` gives the English).
+    pub message: Message,
+}
+
+impl ParseError {
+    /// "column 3: missing ')'", in any language.
+    #[must_use]
+    pub fn to_message(&self) -> Message {
+        msg("check.expr.at_column")
+            .with("column", self.column)
+            .with_message("message", self.message.clone())
+    }
 }
 
 impl fmt::Display for ParseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "column {}: {}", self.column, self.message)
+        self.to_message().fmt(f)
     }
 }
 
@@ -41,7 +53,7 @@ pub const MAX_OPERATORS: usize = 1000;
 /// let e = chainlab::expr::parse("q1 + pi/2")?;
 /// assert_eq!(e.to_string(), "q1 + pi/2");
 /// let err = chainlab::expr::parse("2*(q1 + q2").unwrap_err();
-/// assert_eq!((err.column, err.message.as_str()), (3, "missing ')'"));
+/// assert_eq!((err.column, err.message.to_string()), (3, "missing ')'".into()));
 /// # Ok::<(), chainlab::expr::ParseError>(())
 /// ```
 pub fn parse(text: &str) -> Result<Expr, ParseError> {
@@ -53,7 +65,9 @@ pub fn parse(text: &str) -> Result<Expr, ParseError> {
     if operators > MAX_OPERATORS {
         return Err(ParseError {
             column: 1,
-            message: format!("expression too long: {operators} operators, at most {MAX_OPERATORS}"),
+            message: msg("check.expr.too_long")
+                .with("operators", operators)
+                .with("most", MAX_OPERATORS),
         });
     }
     let mut parser = Parser {
@@ -65,7 +79,7 @@ pub fn parse(text: &str) -> Result<Expr, ParseError> {
     if parser.tokens.is_empty() {
         return Err(ParseError {
             column: 1,
-            message: "empty expression".into(),
+            message: msg("check.expr.empty"),
         });
     }
     let expr = parser.sum()?;
@@ -74,8 +88,8 @@ pub fn parse(text: &str) -> Result<Expr, ParseError> {
         Some(tok) => Err(ParseError {
             column: tok.column,
             message: match &tok.kind {
-                TokenKind::Close => "unexpected ')' with no matching '('".into(),
-                other => format!("expected an operator before {}", other.describe()),
+                TokenKind::Close => msg("check.expr.unmatched_close"),
+                other => msg("check.expr.operator_before").with("token", other.describe()),
             },
         }),
     }
@@ -145,12 +159,12 @@ fn tokenize(text: &str) -> Result<Vec<Token>, ParseError> {
             let literal: String = chars[start..i].iter().collect();
             let value: f64 = literal.parse().map_err(|_| ParseError {
                 column,
-                message: format!("'{literal}' is not a number"),
+                message: msg("check.expr.not_a_number").with("text", &literal),
             })?;
             if !value.is_finite() {
                 return Err(ParseError {
                     column,
-                    message: format!("'{literal}' is too large"),
+                    message: msg("check.expr.too_large").with("text", &literal),
                 });
             }
             tokens.push(Token {
@@ -176,7 +190,7 @@ fn tokenize(text: &str) -> Result<Vec<Token>, ParseError> {
                 _ => {
                     return Err(ParseError {
                         column,
-                        message: format!("unexpected character '{c}'"),
+                        message: msg("check.expr.unexpected_character").with("character", c),
                     })
                 }
             };
@@ -214,7 +228,7 @@ impl Parser {
         if self.depth > MAX_DEPTH {
             return Err(ParseError {
                 column,
-                message: "expression nested too deeply".into(),
+                message: msg("check.expr.too_deep"),
             });
         }
         Ok(())
@@ -298,14 +312,14 @@ impl Parser {
         match self.peek() {
             None => Err(ParseError {
                 column: self.end_column,
-                message: format!("expected a number or a name after '{op}'"),
+                message: msg("check.expr.operand_after").with("op", op),
             }),
             Some(Token {
                 kind: TokenKind::Close | TokenKind::Op('*' | '/' | '^'),
                 column,
             }) => Err(ParseError {
                 column: *column,
-                message: format!("expected a number or a name after '{op}'"),
+                message: msg("check.expr.operand_after").with("op", op),
             }),
             Some(_) => next(self),
         }
@@ -315,7 +329,7 @@ impl Parser {
         let Some(tok) = self.peek().cloned() else {
             return Err(ParseError {
                 column: self.end_column,
-                message: "expected a number or a name".into(),
+                message: msg("check.expr.operand"),
             });
         };
         self.pos += 1;
@@ -330,7 +344,7 @@ impl Parser {
                     let Some(function) = Function::from_name(&name) else {
                         return Err(ParseError {
                             column: tok.column,
-                            message: format!("unknown function '{name}'"),
+                            message: msg("check.expr.unknown_function").with("name", &name),
                         });
                     };
                     let open = self.peek().map_or(tok.column, |t| t.column);
@@ -345,7 +359,7 @@ impl Parser {
                 if Function::from_name(&name).is_some() {
                     return Err(ParseError {
                         column: tok.column,
-                        message: format!("'{name}' needs an argument in parentheses: {name}(...)"),
+                        message: msg("check.expr.needs_argument").with("name", &name),
                     });
                 }
                 if name == "pi" || name == "π" {
@@ -360,11 +374,11 @@ impl Parser {
             TokenKind::Open => self.group(tok.column),
             TokenKind::Close => Err(ParseError {
                 column: tok.column,
-                message: "expected a number or a name before ')'".into(),
+                message: msg("check.expr.operand_before_close"),
             }),
             TokenKind::Op(c) => Err(ParseError {
                 column: tok.column,
-                message: format!("expected a number or a name before '{c}'"),
+                message: msg("check.expr.operand_before").with("op", c),
             }),
         }
     }
@@ -375,7 +389,7 @@ impl Parser {
         if self.peek().is_some_and(|t| t.kind == TokenKind::Close) {
             return Err(ParseError {
                 column: open,
-                message: "empty parentheses".into(),
+                message: msg("check.expr.empty_parentheses"),
             });
         }
         let inner = self.sum()?;
@@ -390,11 +404,12 @@ impl Parser {
             }
             None => Err(ParseError {
                 column: open,
-                message: "missing ')'".into(),
+                message: msg("check.expr.missing_close"),
             }),
             Some(tok) => Err(ParseError {
                 column: tok.column,
-                message: format!("expected an operator or ')' before {}", tok.kind.describe()),
+                message: msg("check.expr.operator_or_close_before")
+                    .with("token", tok.kind.describe()),
             }),
         }
     }
@@ -406,7 +421,7 @@ mod tests {
 
     fn err(text: &str) -> (usize, String) {
         let e = parse(text).unwrap_err();
-        (e.column, e.message)
+        (e.column, e.message.to_string())
     }
 
     #[test]

@@ -15,6 +15,7 @@ use super::motion::MotionLaw;
 use super::program::{Binding, Program};
 use super::units::Unit;
 use crate::expr::{self, Expr, ParseError};
+use crate::i18n::{english, Catalogue};
 
 /// A named constant of the chain (a length such as `l2`, an offset such as `b`).
 #[derive(Debug, Clone, PartialEq)]
@@ -102,23 +103,44 @@ pub enum Place {
     Chain,
 }
 
-impl fmt::Display for Place {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Place {
+    /// The place in words, in the language of `cat`: `parameter 1`, `T_12, matrix 2`.
+    #[must_use]
+    pub fn describe(&self, cat: &'static Catalogue) -> String {
         match self {
-            Self::Parameter(i) => write!(f, "parameter {}", i + 1),
-            Self::Joint(i) => write!(f, "joint {}", i + 1),
+            Self::Parameter(i) => {
+                cat.fill("results.place.parameter", &[("n", &(i + 1).to_string())])
+            }
+            Self::Joint(i) => cat.fill("results.place.joint", &[("n", &(i + 1).to_string())]),
             Self::Operation { transform, op } => {
-                write!(f, "{}, matrix {}", transform_label(*transform), op + 1)
+                let (label, n) = (transform_label(*transform), (op + 1).to_string());
+                cat.fill("results.place.matrix", &[("transform", &label), ("n", &n)])
             }
             Self::Dh { transform, field } => {
-                write!(f, "{}, DH {field}", transform_label(*transform))
+                let label = transform_label(*transform);
+                let args = [("transform", label.as_str()), ("field", field)];
+                cat.fill("results.place.dh", &args)
             }
-            Self::Point(c) => write!(f, "point M, {}", ["x", "y", "z"][(*c).min(2)]),
-            Self::Time => f.write_str("time grid"),
-            Self::Chain => f.write_str("chain"),
+            Self::Point(c) => {
+                let axis = ["x", "y", "z"][(*c).min(2)];
+                cat.fill("results.place.point", &[("axis", axis)])
+            }
+            Self::Time => cat.text("results.place.time").to_string(),
+            Self::Chain => cat.text("results.place.chain").to_string(),
         }
     }
 }
+
+impl fmt::Display for Place {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.describe(english()))
+    }
+}
+
+/// Why a name cannot be used: a reserved one.
+const RESERVED_REASON: &str = "it is reserved (t is time, pi is π, the others are functions)";
+/// Why a name cannot be used: not an identifier.
+const IDENTIFIER_REASON: &str = "a name starts with a letter and has only letters, digits and '_'";
 
 /// Why a chain cannot be built.
 #[derive(Debug, Clone, PartialEq)]
@@ -193,36 +215,71 @@ impl ChainError {
         }
     }
 
-    /// The message without the place.
+    /// The message without the place (in English).
     #[must_use]
     pub fn message(&self) -> String {
+        self.message_in(english())
+    }
+
+    /// The message without the place, in the language of `cat`.
+    #[must_use]
+    pub fn message_in(&self, cat: &'static Catalogue) -> String {
         match self {
-            Self::Syntax { error, .. } => error.message.clone(),
-            Self::UnknownSymbol { name, known, .. } => format!(
-                "unknown symbol '{name}' (defined: {})",
-                if known.is_empty() {
-                    "none".to_string()
+            Self::Syntax { error, .. } => error.message.render(cat),
+            Self::UnknownSymbol { name, known, .. } => {
+                let known = if known.is_empty() {
+                    cat.text("results.chain_error.none").to_string()
                 } else {
                     known.join(", ")
-                }
-            ),
-            Self::DuplicateName { name, .. } => format!("the name '{name}' is defined twice"),
-            Self::BadName { name, reason, .. } => {
-                format!("'{name}' cannot be used as a name: {reason}")
+                };
+                let args = [("name", name.as_str()), ("known", &known)];
+                cat.fill("results.chain_error.unknown_symbol", &args)
             }
-            Self::NotFinite { .. } => "the value must be a finite number".into(),
-            Self::Grid(e) => e.to_string(),
-            Self::NoTransforms => "the chain needs at least one transform T_12".into(),
+            Self::DuplicateName { name, .. } => {
+                cat.fill("results.chain_error.duplicate", &[("name", name)])
+            }
+            Self::BadName { name, reason, .. } => {
+                let reason = match *reason {
+                    RESERVED_REASON => cat.text("results.chain_error.reserved"),
+                    IDENTIFIER_REASON => cat.text("results.chain_error.identifier"),
+                    other => other,
+                };
+                let args = [("name", name.as_str()), ("reason", reason)];
+                cat.fill("results.chain_error.bad_name", &args)
+            }
+            Self::NotFinite { .. } => cat.text("results.chain_error.not_finite").to_string(),
+            Self::Grid(e) => e.message(cat),
+            Self::NoTransforms => cat.text("results.chain_error.no_transforms").to_string(),
+        }
+    }
+
+    /// The place, the column and the message, in the language of `cat` (what `Display`
+    /// writes in English).
+    #[must_use]
+    pub fn describe(&self, cat: &'static Catalogue) -> String {
+        let place = self.place().describe(cat);
+        let message = self.message_in(cat);
+        match self.column() {
+            Some(c) => {
+                let c = c.to_string();
+                let args = [
+                    ("place", place.as_str()),
+                    ("column", &c),
+                    ("message", &message),
+                ];
+                cat.fill("results.chain_error.at_column", &args)
+            }
+            None => {
+                let args = [("place", place.as_str()), ("message", &message)];
+                cat.fill("results.chain_error.at", &args)
+            }
         }
     }
 }
 
 impl fmt::Display for ChainError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.column() {
-            Some(c) => write!(f, "{}, column {c}: {}", self.place(), self.message()),
-            None => write!(f, "{}: {}", self.place(), self.message()),
-        }
+        f.write_str(&self.describe(english()))
     }
 }
 
@@ -235,13 +292,17 @@ pub struct NotFiniteError {
     pub t: f64,
 }
 
+impl NotFiniteError {
+    /// What is wrong, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        cat.fill("results.error.not_finite", &[("t", &self.t.to_string())])
+    }
+}
+
 impl fmt::Display for NotFiniteError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "at t = {} a result is not a finite number: check the expressions for a division by zero or the square root of a negative number",
-            self.t
-        )
+        f.write_str(&self.message(english()))
     }
 }
 
@@ -378,12 +439,12 @@ fn check_name(name: &str, place: &Place) -> Result<(), ChainError> {
         })
     };
     if RESERVED.contains(&name) {
-        return bad("it is reserved (t is time, pi is π, the others are functions)");
+        return bad(RESERVED_REASON);
     }
     let mut chars = name.chars();
     let first_ok = chars.next().is_some_and(|c| c.is_alphabetic() || c == '_');
     if !first_ok || !chars.all(|c| c.is_alphanumeric() || c == '_') {
-        return bad("a name starts with a letter and has only letters, digits and '_'");
+        return bad(IDENTIFIER_REASON);
     }
     Ok(())
 }

@@ -5,6 +5,7 @@ use glam::{DMat4, DVec3, DVec4};
 use super::jet::Jet;
 use super::matjet::{MatJet, PointJet};
 use crate::expr::{self, Expr, ParseError};
+use crate::i18n::msg;
 
 /// One of Brát's elementary 4×4 matrices: T_Z1, T_Z2, T_Z3 translate along x, y, z;
 /// T_Z4, T_Z5, T_Z6 rotate about x, y, z (right-handed, radians).
@@ -254,15 +255,13 @@ pub fn parse_operation(text: &str) -> Result<(Elementary, Expr), ParseError> {
     if name.is_empty() {
         return Err(ParseError {
             column,
-            message: "expected an elementary matrix such as T_Z6(phi2)".into(),
+            message: msg("check.elementary.expected"),
         });
     }
     let Some(kind) = Elementary::from_name(&name) else {
         return Err(ParseError {
             column,
-            message: format!(
-                "unknown elementary matrix '{name}': use T_Z1..T_Z6 (or Tx, Ty, Tz, Rx, Ry, Rz)"
-            ),
+            message: msg("check.elementary.unknown").with("name", &name),
         });
     };
     let trimmed = after.trim_end();
@@ -270,13 +269,13 @@ pub fn parse_operation(text: &str) -> Result<(Elementary, Expr), ParseError> {
     if !trimmed.starts_with('(') {
         return Err(ParseError {
             column: open,
-            message: format!("expected '(' after {name}: write {name}(argument)"),
+            message: msg("check.elementary.open").with("name", &name),
         });
     }
     if !trimmed.ends_with(')') || trimmed.chars().count() < 2 {
         return Err(ParseError {
             column: open,
-            message: "missing ')'".into(),
+            message: msg("check.expr.missing_close"),
         });
     }
     let inner: String = {
@@ -326,7 +325,7 @@ mod tests {
         assert_eq!(err.column, 5);
         let err = parse_operation("T_Z1(l2 +)").unwrap_err();
         assert_eq!(
-            (err.column, err.message.as_str()),
+            (err.column, err.message.to_string().as_str()),
             (10, "expected a number or a name after '+'")
         );
     }

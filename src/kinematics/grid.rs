@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::i18n::{english, Catalogue};
+
 /// The most samples a grid may have (10^7: 240 MB of r, v and a).
 pub const MAX_SAMPLES: usize = 10_000_000;
 
@@ -43,19 +45,31 @@ pub enum GridError {
     },
 }
 
+impl GridError {
+    /// What is wrong, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::NotFinite { field } => cat.fill("time.error.not_finite", &[("field", field)]),
+            Self::StepNotPositive { dt } => {
+                cat.fill("time.error.step_not_positive", &[("dt", &dt.to_string())])
+            }
+            Self::EndBeforeStart { t0, t1 } => {
+                let (t0, t1) = (t0.to_string(), t1.to_string());
+                cat.fill("time.error.end_before_start", &[("t0", &t0), ("t1", &t1)])
+            }
+            Self::TooManySamples { samples } => {
+                let (samples, max) = (format!("{samples:.0}"), MAX_SAMPLES.to_string());
+                let args = [("samples", samples.as_str()), ("max", &max)];
+                cat.fill("time.error.too_many_samples", &args)
+            }
+        }
+    }
+}
+
 impl fmt::Display for GridError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotFinite { field } => write!(f, "{field} must be a finite number"),
-            Self::StepNotPositive { dt } => write!(f, "the time step dt must be positive (got {dt})"),
-            Self::EndBeforeStart { t0, t1 } => {
-                write!(f, "the end time t1 = {t1} is before the start time t0 = {t0}")
-            }
-            Self::TooManySamples { samples } => write!(
-                f,
-                "the grid would have {samples:.0} samples; at most {MAX_SAMPLES} are allowed (use a larger dt)"
-            ),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 

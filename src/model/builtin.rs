@@ -1,6 +1,7 @@
 //! The models shipped with Chainlab, compiled into the binary from `models/*.toml`.
 
 use super::file::{load, ModelError};
+use crate::i18n::{msg, Message};
 use crate::kinematics::Chain;
 
 /// A model shipped with Chainlab.
@@ -71,12 +72,12 @@ pub fn load_builtin(name: &str) -> Result<Chain, ModelError> {
 }
 
 /// A built-in model that teaches by comparison with another one.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Companion {
     /// The model to compare with.
     pub other: &'static str,
     /// What the comparison shows, in one paragraph.
-    pub lesson: &'static str,
+    pub lesson: Message,
 }
 
 /// The model `name` is best compared with, and why: the paper's R-R as written and the
@@ -92,11 +93,11 @@ pub fn companion(name: &str) -> Option<Companion> {
     match name {
         "rr-paper" => Some(Companion {
             other: "rr-conventional",
-            lesson: "The paper's eq. (5) writes T_23 = T_Z6(φ3)·T_Z1(l2): member 3 is turned before it is carried along member 2. Multiplied out, r_1M = (l2 + l3)·[cos(φ2+φ3), sin(φ2+φ3), 0]: one straight link of length l2 + l3. The conventional arm, T_23 = T_Z1(l2)·T_Z6(φ3), has its elbow at the end of member 2. Only the order of two factors differs.",
+            lesson: msg("page.companion.lesson_rr_paper"),
         }),
         "rr-conventional" => Some(Companion {
             other: "rr-paper",
-            lesson: "This is the two-link arm as usually drawn: T_23 = T_Z1(l2)·T_Z6(φ3) carries member 3 to the end of member 2, then turns it. The paper's eq. (5) has the same two matrices in the other order, T_Z6(φ3)·T_Z1(l2), which makes the arm one straight link of length l2 + l3.",
+            lesson: msg("page.companion.lesson_rr_conventional"),
         }),
         _ => None,
     }

@@ -44,6 +44,7 @@ use serde::{Deserialize, Serialize};
 
 use super::entries::{MotionEntry, ParameterValue, ParameterWithUnit};
 use super::file::MAX_TRANSFORMS;
+use crate::i18n::{english, Catalogue};
 use crate::kinematics::{
     transform_label, Chain, ChainError, ChainSpec, DhConvention, DhRow, Elementary, GridError,
     Joint, MotionLaw, Parameter, Place, TimeGrid, TransformSpec, Unit,
@@ -499,28 +500,50 @@ impl Field {
     /// `Parameter 1, value`, `Joint 2, ω`, `Point M, x`, `Time grid, dt`.
     #[must_use]
     pub fn label(&self) -> String {
+        self.label_in(english())
+    }
+
+    /// [`label`](Self::label) in the language of `cat`.
+    #[must_use]
+    pub fn label_in(&self, cat: &'static Catalogue) -> String {
         match *self {
-            Self::Name => "Chain name".into(),
-            Self::Members => "Members".into(),
+            Self::Name => cat.text("editor.field.name").to_string(),
+            Self::Members => cat.text("editor.field.members").to_string(),
             Self::Operation { member, op } => {
-                format!("{}, matrix {}, argument", transform_label(member), op + 1)
+                let (member, k) = (transform_label(member), (op + 1).to_string());
+                cat.fill("editor.field.operation", &[("member", &member), ("k", &k)])
             }
             Self::Dh { member, entry } => {
-                format!("{}, DH {}", transform_label(member), entry.symbol())
+                let member = transform_label(member);
+                let args = [("member", member.as_str()), ("entry", entry.symbol())];
+                cat.fill("editor.field.dh", &args)
             }
-            Self::Point(c) => format!("Point M, {}", ["x", "y", "z"][c.min(2)]),
-            Self::ParameterName(i) => format!("Parameter {}, name", i + 1),
-            Self::ParameterValue(i) => format!("Parameter {}, value", i + 1),
-            Self::JointName(i) => format!("Joint {}, name", i + 1),
+            Self::Point(c) => cat.fill("editor.field.point", &[("c", ["x", "y", "z"][c.min(2)])]),
+            Self::ParameterName(i) => {
+                let i = (i + 1).to_string();
+                cat.fill("editor.field.parameter_name", &[("i", &i)])
+            }
+            Self::ParameterValue(i) => {
+                let i = (i + 1).to_string();
+                cat.fill("editor.field.parameter_value", &[("i", &i)])
+            }
+            Self::JointName(i) => {
+                cat.fill("editor.field.joint_name", &[("i", &(i + 1).to_string())])
+            }
             Self::Motion { joint, coefficient } => {
-                format!("Joint {}, {}", joint + 1, coefficient.symbol())
+                let i = (joint + 1).to_string();
+                let args = [("i", i.as_str()), ("coefficient", coefficient.symbol())];
+                cat.fill("editor.field.motion", &args)
             }
-            Self::Range { joint, end } => format!(
-                "Joint {}, range {}",
-                joint + 1,
-                if end == 0 { "min" } else { "max" }
-            ),
-            Self::Time(k) => format!("Time grid, {}", TIME_FIELDS[k.min(2)]),
+            Self::Range { joint, end } => {
+                let i = (joint + 1).to_string();
+                if end == 0 {
+                    cat.fill("editor.field.range_min", &[("i", &i)])
+                } else {
+                    cat.fill("editor.field.range_max", &[("i", &i)])
+                }
+            }
+            Self::Time(k) => cat.fill("editor.field.time", &[("f", TIME_FIELDS[k.min(2)])]),
         }
     }
 
@@ -577,23 +600,119 @@ const TIME_FIELDS: [&str; 3] = ["t0", "dt", "t1"];
 /// for (a name nobody types).
 const STAND_IN: &str = "_draft_stand_in_";
 
+/// What is wrong in a field of a draft.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Problem {
+    /// The chain has no name.
+    NoName,
+    /// More members than a chain may have.
+    TooManyMembers {
+        /// How many there are.
+        count: usize,
+    },
+    /// A number is needed and the field is empty.
+    EnterNumber,
+    /// A number that is not finite.
+    NotFinite,
+    /// Text that is not a number.
+    NotANumber {
+        /// The text, trimmed.
+        text: String,
+    },
+    /// A range whose min is not below its max.
+    RangeOrder {
+        /// The min, as shown.
+        min: String,
+        /// The max, as shown.
+        max: String,
+    },
+    /// The time grid cannot be made.
+    Grid(GridError),
+    /// A problem building the chain (a name, an expression), its names put in place of
+    /// bad ones left out.
+    Chain(ChainError),
+}
+
+impl Problem {
+    /// The problem in words, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::NoName => cat.text("editor.problem.no_name").to_string(),
+            Self::TooManyMembers { count } => {
+                let (count, max) = (count.to_string(), MAX_TRANSFORMS.to_string());
+                let args = [("count", count.as_str()), ("max", max.as_str())];
+                cat.fill("editor.problem.too_many_members", &args)
+            }
+            Self::EnterNumber => cat.text("editor.problem.enter_number").to_string(),
+            Self::NotFinite => cat.text("editor.problem.not_finite").to_string(),
+            Self::NotANumber { text } => cat.fill("editor.problem.not_a_number", &[("text", text)]),
+            Self::RangeOrder { min, max } => {
+                cat.fill("editor.problem.range_order", &[("min", min), ("max", max)])
+            }
+            Self::Grid(e) => e.message(cat),
+            Self::Chain(e) => e.message_in(cat),
+        }
+    }
+}
+
 /// A problem in a draft, at the field it is in.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct DraftError {
     /// The field.
     pub field: Field,
     /// The 1-based column in the field's text, when the problem is inside an expression.
     pub column: Option<usize>,
-    /// What is wrong, in words.
+    /// What is wrong, in words (English).
     pub message: String,
+    /// What is wrong.
+    pub problem: Problem,
+}
+
+impl DraftError {
+    /// The problem `problem` at `field` (and `column`).
+    #[must_use]
+    pub fn new(field: Field, column: Option<usize>, problem: Problem) -> Self {
+        Self {
+            field,
+            column,
+            message: problem.message(english()),
+            problem,
+        }
+    }
+
+    /// What is wrong, without the field, in the language of `cat`.
+    #[must_use]
+    pub fn what(&self, cat: &'static Catalogue) -> String {
+        self.problem.message(cat)
+    }
+
+    /// The whole message, `members[0].ops[1], column 3: …`, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        let field = self.field.to_string();
+        let what = self.what(cat);
+        match self.column {
+            Some(c) => {
+                let column = c.to_string();
+                let args = [
+                    ("field", field.as_str()),
+                    ("column", &column),
+                    ("message", &what),
+                ];
+                cat.fill("editor.error.at_column", &args)
+            }
+            None => {
+                let args = [("field", field.as_str()), ("message", &what)];
+                cat.fill("editor.error.at_field", &args)
+            }
+        }
+    }
 }
 
 impl fmt::Display for DraftError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.column {
-            Some(c) => write!(f, "{}, column {c}: {}", self.field, self.message),
-            None => write!(f, "{}: {}", self.field, self.message),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 
@@ -603,12 +722,21 @@ impl std::error::Error for DraftError {}
 /// `T_Z6 rotate z`.
 #[must_use]
 pub fn elementary_caption(kind: Elementary) -> String {
-    let verb = if kind.is_rotation() {
-        "rotate"
-    } else {
-        "translate"
-    };
-    format!("{} {verb} {}", kind.name(), kind.axis().name())
+    elementary_caption_in(kind, english())
+}
+
+/// [`elementary_caption`] in the language of `cat`.
+#[must_use]
+pub fn elementary_caption_in(kind: Elementary, cat: &'static Catalogue) -> String {
+    let name = [("name", kind.name())];
+    match kind {
+        Elementary::Z1 => cat.fill("editor.op.z1", &name),
+        Elementary::Z2 => cat.fill("editor.op.z2", &name),
+        Elementary::Z3 => cat.fill("editor.op.z3", &name),
+        Elementary::Z4 => cat.fill("editor.op.z4", &name),
+        Elementary::Z5 => cat.fill("editor.op.z5", &name),
+        Elementary::Z6 => cat.fill("editor.op.z6", &name),
+    }
 }
 
 /// The matrix of `kind` with the argument `arg` written in (`x` or `φ` when it is
@@ -652,20 +780,18 @@ pub fn elementary_matrix_text(kind: Elementary, arg: &str) -> [[String; 4]; 4] {
 /// A number as typed: trimmed, finite.
 fn number(text: &str, field: Field, errors: &mut Vec<DraftError>) -> Option<f64> {
     let t = text.trim();
-    let message = if t.is_empty() {
-        "enter a number".to_string()
+    let problem = if t.is_empty() {
+        Problem::EnterNumber
     } else {
         match t.parse::<f64>() {
             Ok(v) if v.is_finite() => return Some(v),
-            Ok(_) => "the value must be a finite number".to_string(),
-            Err(_) => format!("'{t}' is not a number: write it like 0.4, -2 or 1e-3"),
+            Ok(_) => Problem::NotFinite,
+            Err(_) => Problem::NotANumber {
+                text: t.to_string(),
+            },
         }
     };
-    errors.push(DraftError {
-        field,
-        column: None,
-        message,
-    });
+    errors.push(DraftError::new(field, None, problem));
     None
 }
 
@@ -728,17 +854,29 @@ pub enum StoredDraftError {
     },
 }
 
+impl StoredDraftError {
+    /// Why the stored chain cannot be read, in the language of `cat` (the JSON parser's
+    /// own words stay as they are).
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::NotJson { message } => {
+                cat.fill("editor.stored.not_json", &[("message", message)])
+            }
+            Self::NoVersion => cat.text("editor.stored.no_version").to_string(),
+            Self::UnsupportedVersion { found } => {
+                let (found, version) = (found.to_string(), DRAFT_FORMAT_VERSION.to_string());
+                let args = [("found", found.as_str()), ("version", version.as_str())];
+                cat.fill("editor.stored.unsupported_version", &args)
+            }
+            Self::Invalid { message } => cat.fill("editor.stored.invalid", &[("message", message)]),
+        }
+    }
+}
+
 impl fmt::Display for StoredDraftError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotJson { message } => write!(f, "the stored chain is not JSON: {message}"),
-            Self::NoVersion => f.write_str("the stored chain has no version"),
-            Self::UnsupportedVersion { found } => write!(
-                f,
-                "the stored chain has version {found}, this page reads version {DRAFT_FORMAT_VERSION}"
-            ),
-            Self::Invalid { message } => write!(f, "the stored chain is not readable: {message}"),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 
@@ -982,26 +1120,17 @@ impl Draft {
     /// below its max, a time grid that cannot be made, an empty name, too many members.
     pub fn to_spec(&self) -> Result<ChainSpec, Vec<DraftError>> {
         let mut errors = Vec::new();
-        let error = |field, message: String| DraftError {
-            field,
-            column: None,
-            message,
-        };
+        let error = |field, problem: Problem| DraftError::new(field, None, problem);
         if self.name.trim().is_empty() {
-            let e = error(
-                Field::Name,
-                "the chain needs a name, e.g. my-arm (the workbench keeps your work under it)"
-                    .into(),
-            );
+            let e = error(Field::Name, Problem::NoName);
             errors.push(e);
         }
         if self.members.len() > MAX_TRANSFORMS {
             let e = error(
                 Field::Members,
-                format!(
-                    "{} members: a chain may have at most {MAX_TRANSFORMS}",
-                    self.members.len()
-                ),
+                Problem::TooManyMembers {
+                    count: self.members.len(),
+                },
             );
             errors.push(e);
         }
@@ -1054,7 +1183,10 @@ impl Draft {
                         (Some(a), Some(b)) => {
                             errors.push(error(
                                 Field::Range { joint: i, end: 1 },
-                                format!("the range's min {a} must be less than its max {b}"),
+                                Problem::RangeOrder {
+                                    min: a.to_string(),
+                                    max: b.to_string(),
+                                },
                             ));
                             None
                         }
@@ -1106,7 +1238,7 @@ impl Draft {
                         }
                         GridError::EndBeforeStart { .. } => Field::Time(2),
                     };
-                    errors.push(error(field, e.to_string()));
+                    errors.push(error(field, Problem::Grid(e)));
                     None
                 }
             },
@@ -1179,7 +1311,7 @@ impl Draft {
             Place::Chain => (Field::Members, 0),
         };
         // The names put in place of bad ones are not the student's: leave them out.
-        let message = match e {
+        let problem = match e {
             ChainError::UnknownSymbol {
                 place,
                 name,
@@ -1194,15 +1326,14 @@ impl Draft {
                     .filter(|k| !k.starts_with(STAND_IN))
                     .cloned()
                     .collect(),
-            }
-            .message(),
-            _ => e.message(),
+            },
+            _ => e.clone(),
         };
-        DraftError {
+        DraftError::new(
             field,
-            column: e.column().map(|c| c.saturating_sub(shift).max(1)),
-            message,
-        }
+            e.column().map(|c| c.saturating_sub(shift).max(1)),
+            Problem::Chain(problem),
+        )
     }
 
     /// Builds the chain through the core ([`Chain::new`]).
@@ -1550,5 +1681,41 @@ mod convention_name {
                 "unknown DH convention '{other}'"
             ))),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::i18n::{catalogue, Language};
+
+    #[test]
+    fn messages_follow_the_language() {
+        let mut draft = Draft::empty();
+        draft.name = " ".into();
+        let errors = draft.build().unwrap_err();
+        let e = errors.iter().find(|e| e.field == Field::Name).unwrap();
+        assert_eq!(e.to_string(), e.message(english()));
+        assert!(e.to_string().starts_with("name: the chain needs a name"));
+        let sk = catalogue(Language::Slovak);
+        assert!(
+            e.message(sk).starts_with("name: reťazec potrebuje názov"),
+            "{}",
+            e.message(sk)
+        );
+        let uk = catalogue(Language::Ukrainian);
+        assert_eq!(Field::Point(1).label_in(uk), "Точка M, y");
+        assert_eq!(Field::Point(1).label(), "Point M, y");
+        assert_eq!(
+            elementary_caption_in(Elementary::Z6, sk),
+            "T_Z6 rotácia okolo z"
+        );
+        let stored = StoredDraftError::UnsupportedVersion { found: 9 };
+        assert!(stored
+            .to_string()
+            .starts_with("the stored chain has version 9"));
+        assert!(stored
+            .message(uk)
+            .starts_with("збережений ланцюг має версію 9"));
     }
 }

@@ -9,6 +9,7 @@ use serde::Deserialize;
 use super::entries::{MotionEntry, ParameterValue};
 use toml::Spanned;
 
+use crate::i18n::{english, Catalogue};
 use crate::kinematics::{
     Chain, ChainError, ChainSpec, DhConvention, DhRow, Joint, Parameter, Place, TransformSpec, Unit,
 };
@@ -33,22 +34,43 @@ pub struct ModelError {
     pub message: String,
 }
 
+impl ModelError {
+    /// The problem with where it is, in the language of `cat` (the line, column and
+    /// field in its words; what is wrong is the reader's own text).
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        let line = self.line.to_string();
+        let column = self.column.to_string();
+        match (self.line, self.field.is_empty()) {
+            (0, true) => self.message.clone(),
+            (0, false) => {
+                let args = [("field", self.field.as_str()), ("message", &self.message)];
+                cat.fill("editor.file.at_field", &args)
+            }
+            (_, true) => {
+                let args = [
+                    ("line", line.as_str()),
+                    ("column", &column),
+                    ("message", &self.message),
+                ];
+                cat.fill("editor.file.at_line", &args)
+            }
+            (_, false) => {
+                let args = [
+                    ("line", line.as_str()),
+                    ("column", &column),
+                    ("field", &self.field),
+                    ("message", &self.message),
+                ];
+                cat.fill("editor.file.at_line_field", &args)
+            }
+        }
+    }
+}
+
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match (self.line, self.field.is_empty()) {
-            (0, true) => f.write_str(&self.message),
-            (0, false) => write!(f, "{}: {}", self.field, self.message),
-            (_, true) => write!(
-                f,
-                "line {}, column {}: {}",
-                self.line, self.column, self.message
-            ),
-            (_, false) => write!(
-                f,
-                "line {}, column {} ({}): {}",
-                self.line, self.column, self.field, self.message
-            ),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 

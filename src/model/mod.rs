@@ -7,6 +7,6 @@ pub(crate) mod entries;
 mod file;
 
 pub use builtin::{builtin, builtin_names, companion, load_builtin, Builtin, Companion, BUILTIN};
-pub use draft::{Draft, DraftError, Field};
+pub use draft::{Draft, DraftError, Field, Problem};
 pub(crate) use file::line_column;
 pub use file::{load, parse_spec, ModelError, FORMAT_VERSION, MAX_TRANSFORMS};

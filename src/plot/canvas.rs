@@ -16,11 +16,14 @@ use super::draw::{
     FigureAxes, FigureLayout, Instant, PlotError, Thinning,
 };
 use super::figure::FigureSet;
+use crate::i18n::{Catalogue, Language};
 use crate::kinematics::Trajectory;
 
 /// The axes drawn for some ranges, on a canvas of some size.
 struct AxesLayer {
     canvas: HtmlCanvasElement,
+    /// The language of the titles drawn.
+    language: Language,
     ranges: Vec<ChartRanges>,
     axes: FigureAxes,
 }
@@ -29,6 +32,7 @@ struct AxesLayer {
 #[derive(Clone, PartialEq)]
 struct Curves {
     revision: u64,
+    language: Language,
     thinning: Thinning,
     size: (u32, u32),
     points: Vec<usize>,
@@ -60,10 +64,11 @@ impl FigureCanvas {
     /// Draws the figure of `trajectory` with markers at `at` onto `target` (the same
     /// picture as [`draw_figure_thinned`] on it). `revision` names the trajectory: the
     /// caller gives the same number again only for the same samples (then only the
-    /// markers are drawn over the curves kept), another one after any re-sampling.
+    /// markers are drawn over the curves kept), another one after any re-sampling. The
+    /// titles are in the language of `cat`; another language redraws the axes.
     ///
     /// # Errors
-    /// As [`draw_figure_thinned`], and [`PlotError::Drawing`] if an offscreen canvas
+    /// As [`draw_figure_thinned`], and [`PlotError::NoOffscreen`] if an offscreen canvas
     /// cannot be made.
     pub fn draw(
         &mut self,
@@ -72,19 +77,25 @@ impl FigureCanvas {
         revision: u64,
         at: Option<&Instant>,
         thinning: Thinning,
+        cat: &'static Catalogue,
     ) -> Result<FigureLayout, PlotError> {
         let size = (target.width(), target.height());
         let root = backend(target)?.into_drawing_area();
         if trajectory.is_empty() {
             self.last = None;
-            return draw_figure_thinned(&root, self.set, trajectory, at, thinning);
+            return draw_figure_thinned(&root, self.set, trajectory, at, thinning, cat);
         }
-        let wanted =
-            |c: &Curves| c.revision == revision && c.thinning == thinning && c.size == size;
+        let language = cat.language();
+        let wanted = |c: &Curves| {
+            c.revision == revision
+                && c.thinning == thinning
+                && c.size == size
+                && c.language == language
+        };
         let same_curves = self.last.as_ref().is_some_and(wanted);
         let axes_layer = match (&self.axes, same_curves) {
             (Some(layer), true) => layer,
-            _ => axes_for(&mut self.axes, self.set, trajectory, size)?,
+            _ => axes_for(&mut self.axes, self.set, trajectory, size, cat)?,
         };
         let points = if same_curves {
             // Only the time moved: the curves kept, then the markers.
@@ -100,6 +111,7 @@ impl FigureCanvas {
                     let points = draw_curves(&layer, &axes_layer.axes, trajectory, thinning)?;
                     let c = Curves {
                         revision,
+                        language,
                         thinning,
                         size,
                         points,
@@ -120,6 +132,7 @@ impl FigureCanvas {
         let layout = axes_layer.axes.layout(&points, &markers);
         self.last = Some(Curves {
             revision,
+            language,
             thinning,
             size,
             points,
@@ -129,17 +142,19 @@ impl FigureCanvas {
 }
 
 /// The axes for the ranges of `trajectory` on a canvas of `size`: the ones kept in `layer`
-/// if they are the same, bit for bit, else drawn anew (and kept).
+/// if they are the same, bit for bit, and in the same language, else drawn anew (and kept).
 fn axes_for<'a>(
     layer: &'a mut Option<AxesLayer>,
     set: FigureSet,
     trajectory: &Trajectory,
     size: (u32, u32),
+    cat: &'static Catalogue,
 ) -> Result<&'a AxesLayer, PlotError> {
     let ranges = figure_ranges(set, trajectory);
     let fresh = match layer.take() {
         Some(kept)
             if (kept.canvas.width(), kept.canvas.height()) == size
+                && kept.language == cat.language()
                 && ChartRanges::same(&kept.ranges, &ranges) =>
         {
             kept
@@ -151,9 +166,10 @@ fn axes_for<'a>(
             };
             let root = backend(&canvas)?.into_drawing_area();
             root.fill(&WHITE).map_err(failed)?;
-            let axes = draw_axes(&root, set, &ranges)?;
+            let axes = draw_axes(&root, set, &ranges, cat)?;
             AxesLayer {
                 canvas,
+                language: cat.language(),
                 ranges,
                 axes,
             }
@@ -163,8 +179,7 @@ fn axes_for<'a>(
 }
 
 fn backend(canvas: &HtmlCanvasElement) -> Result<CanvasBackend, PlotError> {
-    CanvasBackend::with_canvas_object(canvas.clone())
-        .ok_or_else(|| PlotError::Drawing("this browser cannot draw on a canvas".into()))
+    CanvasBackend::with_canvas_object(canvas.clone()).ok_or(PlotError::NoContext)
 }
 
 /// A canvas of `(width, height)` that is not on the page.
@@ -173,7 +188,7 @@ fn offscreen((width, height): (u32, u32)) -> Result<HtmlCanvasElement, PlotError
         .and_then(|w| w.document())
         .and_then(|d| d.create_element("canvas").ok())
         .and_then(|e| e.dyn_into::<HtmlCanvasElement>().ok())
-        .ok_or_else(|| PlotError::Drawing("no canvas can be made".into()))?;
+        .ok_or(PlotError::NoOffscreen)?;
     canvas.set_width(width);
     canvas.set_height(height);
     Ok(canvas)
@@ -186,7 +201,7 @@ fn copy(to: &HtmlCanvasElement, from: &HtmlCanvasElement) -> Result<(), PlotErro
         .ok()
         .flatten()
         .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-        .ok_or_else(|| PlotError::Drawing("this browser cannot draw on a canvas".into()))?;
+        .ok_or(PlotError::NoContext)?;
     ctx.draw_image_with_html_canvas_element(from, 0.0, 0.0)
-        .map_err(|_| PlotError::Drawing("a canvas cannot be copied".into()))
+        .map_err(|_| PlotError::NoCopy)
 }

@@ -16,6 +16,7 @@ use serde::Serialize;
 use super::decimate::{dedupe_pixels, min_max_per_column, thin_by_distance};
 use super::figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector};
 use super::range::{time_range, Extremes};
+use crate::i18n::{english, Catalogue};
 use crate::kinematics::{PointJet, Trajectory};
 
 /// The font of titles and labels (the browser's or the SVG viewer's sans-serif).
@@ -90,16 +91,40 @@ pub enum PlotError {
     NoSamples,
     /// The backend failed (a canvas that is gone, ...).
     Drawing(String),
+    /// The browser gives no 2D context to draw on a canvas.
+    NoContext,
+    /// No offscreen canvas can be made.
+    NoOffscreen,
+    /// A canvas cannot be copied onto another.
+    NoCopy,
+}
+
+impl PlotError {
+    /// What is wrong, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::NoSamples => cat.text("figures.error.no_samples").to_string(),
+            Self::Drawing(e) => cat.fill("figures.error.drawing", &[("error", e)]),
+            Self::NoContext => {
+                let e = cat.text("figures.error.no_context");
+                cat.fill("figures.error.drawing", &[("error", e)])
+            }
+            Self::NoOffscreen => {
+                let e = cat.text("figures.error.no_offscreen");
+                cat.fill("figures.error.drawing", &[("error", e)])
+            }
+            Self::NoCopy => {
+                let e = cat.text("figures.error.no_copy");
+                cat.fill("figures.error.drawing", &[("error", e)])
+            }
+        }
+    }
 }
 
 impl fmt::Display for PlotError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NoSamples => {
-                f.write_str("there is nothing to plot: the trajectory has no samples")
-            }
-            Self::Drawing(e) => write!(f, "the figure cannot be drawn: {e}"),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 
@@ -131,8 +156,9 @@ pub fn draw_figure<DB: DrawingBackend>(
     set: FigureSet,
     trajectory: &Trajectory,
     at: Option<&Instant>,
+    cat: &'static Catalogue,
 ) -> Result<FigureLayout, PlotError> {
-    draw_figure_thinned(root, set, trajectory, at, Thinning::PerPixel)
+    draw_figure_thinned(root, set, trajectory, at, Thinning::PerPixel, cat)
 }
 
 /// Whether a curve is thinned to its pixels before it is drawn.
@@ -160,6 +186,7 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
     trajectory: &Trajectory,
     at: Option<&Instant>,
     thinning: Thinning,
+    cat: &'static Catalogue,
 ) -> Result<FigureLayout, PlotError> {
     root.fill(&WHITE).map_err(failed)?;
     if trajectory.is_empty() {
@@ -169,7 +196,7 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
     let ranges = figure_ranges(set, trajectory);
     let mut charts = Vec::new();
     for ((spec, area), ranges) in set
-        .charts()
+        .charts_in(cat)
         .into_iter()
         .zip(root.split_evenly(set.grid()))
         .zip(ranges)
@@ -186,7 +213,8 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
     })
 }
 
-/// The figure `set` as an SVG document of [`FigureSet::size`].
+/// The figure `set` as an SVG document of [`FigureSet::size`], its titles in the language
+/// of `cat`.
 ///
 /// # Errors
 /// As [`draw_figure`].
@@ -196,7 +224,7 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
 /// use chainlab::plot::{svg_figure, FigureSet};
 /// let chain = chainlab::model::load_builtin("rr-paper")?;
 /// let trajectory = chain.sample(&chain.grid())?;
-/// let svg = svg_figure(FigureSet::Fig4, &trajectory, None)?;
+/// let svg = svg_figure(FigureSet::Fig4, &trajectory, None, chainlab::i18n::english())?;
 /// assert!(svg.starts_with("<svg") && svg.contains("x1M = x1M(t)"));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -204,11 +232,12 @@ pub fn svg_figure(
     set: FigureSet,
     trajectory: &Trajectory,
     at: Option<&Instant>,
+    cat: &'static Catalogue,
 ) -> Result<String, PlotError> {
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, set.size()).into_drawing_area();
-        draw_figure(&root, set, trajectory, at)?;
+        draw_figure(&root, set, trajectory, at, cat)?;
     }
     Ok(out)
 }
@@ -418,9 +447,10 @@ pub fn draw_axes<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     set: FigureSet,
     ranges: &[ChartRanges],
+    cat: &'static Catalogue,
 ) -> Result<FigureAxes, PlotError> {
     let charts = set
-        .charts()
+        .charts_in(cat)
         .into_iter()
         .zip(root.split_evenly(set.grid()))
         .zip(ranges)
@@ -831,7 +861,7 @@ mod tests {
             let trajectory = chain.sample(&chain.grid()).unwrap();
             let at = instant(&chain, 10.0);
             for set in FigureSet::ALL {
-                let svg = svg_figure(set, &trajectory, Some(&at)).unwrap();
+                let svg = svg_figure(set, &trajectory, Some(&at), english()).unwrap();
                 assert!(svg.starts_with("<svg"), "{name} {set:?}");
                 assert!(
                     svg.contains("<polyline") || svg.contains("<path"),
@@ -855,7 +885,7 @@ mod tests {
         let layout = {
             let root =
                 SVGBackend::with_string(&mut svg, FigureSet::Fig4.size()).into_drawing_area();
-            draw_figure(&root, FigureSet::Fig4, &trajectory, Some(&at)).unwrap()
+            draw_figure(&root, FigureSet::Fig4, &trajectory, Some(&at), english()).unwrap()
         };
         assert_eq!(layout.figure, "fig4");
         assert_eq!(layout.charts.len(), 3);
@@ -913,14 +943,14 @@ mod tests {
             let trajectory = chain.sample(&chain.grid()).unwrap();
             let at = instant(&chain, 10.0);
             for set in FigureSet::ALL {
-                let whole = svg_figure(set, &trajectory, Some(&at)).unwrap();
+                let whole = svg_figure(set, &trajectory, Some(&at), english()).unwrap();
                 let mut layered = String::new();
                 let layout = {
                     let root =
                         SVGBackend::with_string(&mut layered, set.size()).into_drawing_area();
                     root.fill(&WHITE).unwrap();
                     let ranges = figure_ranges(set, &trajectory);
-                    let axes = draw_axes(&root, set, &ranges).unwrap();
+                    let axes = draw_axes(&root, set, &ranges, english()).unwrap();
                     let points = draw_curves(&root, &axes, &trajectory, Thinning::PerPixel);
                     let markers = draw_markers(&root, &axes, Some(&at)).unwrap();
                     axes.layout(&points.unwrap(), &markers)
@@ -934,7 +964,7 @@ mod tests {
                 let mut svg = String::new();
                 let expected = {
                     let root = SVGBackend::with_string(&mut svg, set.size()).into_drawing_area();
-                    draw_figure(&root, set, &trajectory, Some(&at)).unwrap()
+                    draw_figure(&root, set, &trajectory, Some(&at), english()).unwrap()
                 };
                 assert_eq!(layout, expected, "{name} {set:?}");
             }
@@ -971,7 +1001,10 @@ mod tests {
     fn an_empty_trajectory_is_an_error_not_a_panic() {
         let empty = Trajectory::default();
         for set in FigureSet::ALL {
-            assert_eq!(svg_figure(set, &empty, None), Err(PlotError::NoSamples));
+            assert_eq!(
+                svg_figure(set, &empty, None, english()),
+                Err(PlotError::NoSamples)
+            );
         }
         let bad = Instant {
             t: f64::NAN,
@@ -982,7 +1015,36 @@ mod tests {
             .sample(&crate::kinematics::TimeGrid::single(2.0))
             .unwrap();
         for set in FigureSet::ALL {
-            assert!(svg_figure(set, &trajectory, Some(&bad)).is_ok(), "{set:?}");
+            assert!(
+                svg_figure(set, &trajectory, Some(&bad), english()).is_ok(),
+                "{set:?}"
+            );
         }
+    }
+
+    #[test]
+    fn titles_follow_the_language() {
+        use crate::i18n::{catalogue, Language};
+        let chain = load_builtin("rr-paper").unwrap();
+        let trajectory = chain.sample(&chain.grid()).unwrap();
+        let sk = svg_figure(
+            FigureSet::Fig4,
+            &trajectory,
+            None,
+            catalogue(Language::Slovak),
+        )
+        .unwrap();
+        assert!(sk.contains("Trajektória y1M = y1M(x1M)"));
+        assert!(sk.contains("x1M [m]") && sk.contains("t [s]"));
+        let uk = svg_figure(
+            FigureSet::Fig11,
+            &trajectory,
+            None,
+            catalogue(Language::Ukrainian),
+        )
+        .unwrap();
+        assert!(uk.contains("Модуль |r1M|(t)"));
+        let en = svg_figure(FigureSet::Fig4, &trajectory, None, english()).unwrap();
+        assert!(en.contains("Trajectory y1M = y1M(x1M)"));
     }
 }

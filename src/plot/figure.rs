@@ -5,6 +5,7 @@
 
 use glam::DVec3;
 
+use crate::i18n::{english, Catalogue};
 use crate::kinematics::{Chain, Trajectory, Unit};
 
 /// A colour as 8-bit red, green, blue.
@@ -178,7 +179,7 @@ pub struct ChartSpec {
 impl ChartSpec {
     fn time(title: &str, quantity: Quantity, colour: Rgb) -> Self {
         Self {
-            title: title.replace('#', &quantity.symbol()),
+            title: title.replace("{q}", &quantity.symbol()),
             kind: ChartKind::Time(quantity),
             colour,
         }
@@ -257,29 +258,41 @@ impl FigureSet {
         }
     }
 
-    /// The name on its checkbox: `Fig. 4`, `Velocity`.
+    /// The name on its checkbox: `Fig. 4`, `Velocity` (in English).
     #[must_use]
     pub fn name(self) -> &'static str {
+        self.name_in(english())
+    }
+
+    /// The name on its checkbox in the language of `cat`.
+    #[must_use]
+    pub fn name_in(self, cat: &'static Catalogue) -> &'static str {
         match self {
-            Self::Fig4 => "Fig. 4",
-            Self::Fig7 => "Fig. 7",
-            Self::Fig8 => "Fig. 8",
-            Self::Fig11 => "Fig. 11",
-            Self::Velocity => "Velocity",
-            Self::Acceleration => "Acceleration",
+            Self::Fig4 => cat.text("figures.fig4.name"),
+            Self::Fig7 => cat.text("figures.fig7.name"),
+            Self::Fig8 => cat.text("figures.fig8.name"),
+            Self::Fig11 => cat.text("figures.fig11.name"),
+            Self::Velocity => cat.text("figures.velocity.name"),
+            Self::Acceleration => cat.text("figures.acceleration.name"),
         }
     }
 
-    /// What it shows, in a sentence.
+    /// What it shows, in a sentence (in English).
     #[must_use]
     pub fn caption(self) -> &'static str {
+        self.caption_in(english())
+    }
+
+    /// What it shows, in a sentence, in the language of `cat`.
+    #[must_use]
+    pub fn caption_in(self, cat: &'static Catalogue) -> &'static str {
         match self {
-            Self::Fig4 => "The trajectory y1M = y1M(x1M) and the position x1M(t), y1M(t), as the paper's Fig. 4 shows the R-R manipulator.",
-            Self::Fig7 => "The trajectory of M in space and the position x1M(t), y1M(t), z1M(t), as the paper's Fig. 7 shows the R-T-T manipulator.",
-            Self::Fig8 => "The projections of the trajectory y1M = y1M(x1M), z1M = z1M(x1M), z1M = z1M(y1M), as the paper's Fig. 8.",
-            Self::Fig11 => "The position x1M, y1M, z1M and the magnitude of the position vector |r1M| against time, as the Adams postprocessor shows them in the paper's Fig. 11.",
-            Self::Velocity => "The velocity v1M = ṙ1M: its components and its magnitude against time.",
-            Self::Acceleration => "The acceleration a1M = r̈1M: its components and its magnitude against time.",
+            Self::Fig4 => cat.text("figures.fig4.caption"),
+            Self::Fig7 => cat.text("figures.fig7.caption"),
+            Self::Fig8 => cat.text("figures.fig8.caption"),
+            Self::Fig11 => cat.text("figures.fig11.caption"),
+            Self::Velocity => cat.text("figures.velocity.caption"),
+            Self::Acceleration => cat.text("figures.acceleration.caption"),
         }
     }
 
@@ -309,35 +322,51 @@ impl FigureSet {
         format!("{model}-{}.{extension}", self.id())
     }
 
-    /// Its charts, row by row.
+    /// Its charts, row by row, titled in English.
     #[must_use]
     pub fn charts(self) -> Vec<ChartSpec> {
+        self.charts_in(english())
+    }
+
+    /// Its charts, row by row, titled in the language of `cat`.
+    #[must_use]
+    pub fn charts_in(self, cat: &'static Catalogue) -> Vec<ChartSpec> {
         match self {
             Self::Fig4 => vec![
-                ChartSpec::plane("Trajectory y1M = y1M(x1M)", X, Y, Rgb::BLACK),
-                ChartSpec::time("# = #(t)", X, Rgb::BLUE),
-                ChartSpec::time("# = #(t)", Y, Rgb::GREEN),
+                ChartSpec::plane(cat.text("figures.chart.trajectory_plane"), X, Y, Rgb::BLACK),
+                ChartSpec::time("{q} = {q}(t)", X, Rgb::BLUE),
+                ChartSpec::time("{q} = {q}(t)", Y, Rgb::GREEN),
             ],
             Self::Fig7 => vec![
                 ChartSpec {
-                    title: "Trajectory of point M".into(),
+                    title: cat.text("figures.chart.trajectory_space").into(),
                     kind: ChartKind::Space,
                     colour: Rgb::BLACK,
                 },
-                ChartSpec::time("Position # = #(t)", X, Rgb::CYAN),
-                ChartSpec::time("Position # = #(t)", Y, Rgb::MAGENTA),
-                ChartSpec::time("Position # = #(t)", Z, Rgb::GREEN),
+                ChartSpec::time(cat.text("figures.chart.position_law"), X, Rgb::CYAN),
+                ChartSpec::time(cat.text("figures.chart.position_law"), Y, Rgb::MAGENTA),
+                ChartSpec::time(cat.text("figures.chart.position_law"), Z, Rgb::GREEN),
             ],
             Self::Fig8 => vec![
                 ChartSpec::plane("y1M = y1M(x1M)", X, Y, Rgb::CYAN),
                 ChartSpec::plane("z1M = z1M(x1M)", X, Z, Rgb::MAGENTA),
                 ChartSpec::plane("z1M = z1M(y1M)", Y, Z, Rgb::GREEN),
             ],
-            Self::Fig11 => parts(Vector::Position, "Position #(t)", "Magnitude #(t)"),
-            Self::Velocity => parts(Vector::Velocity, "Velocity #(t)", "Speed #(t)"),
-            Self::Acceleration => {
-                parts(Vector::Acceleration, "Acceleration #(t)", "Magnitude #(t)")
-            }
+            Self::Fig11 => parts(
+                Vector::Position,
+                cat.text("figures.chart.position"),
+                cat.text("figures.chart.magnitude"),
+            ),
+            Self::Velocity => parts(
+                Vector::Velocity,
+                cat.text("figures.chart.velocity"),
+                cat.text("figures.chart.speed"),
+            ),
+            Self::Acceleration => parts(
+                Vector::Acceleration,
+                cat.text("figures.chart.acceleration"),
+                cat.text("figures.chart.magnitude"),
+            ),
         }
     }
 

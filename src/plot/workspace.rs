@@ -14,6 +14,7 @@ use super::draw::{
 };
 use super::figure::{Part, Quantity, Rgb};
 use super::range::padded_range;
+use crate::i18n::Catalogue;
 
 /// The workspace figure's size in pixels (width, height): four charts, 2 × 2.
 pub const WORKSPACE_SIZE: (u32, u32) = (960, 640);
@@ -23,7 +24,8 @@ const Y: Quantity = Quantity::position(Part::Y);
 const Z: Quantity = Quantity::position(Part::Z);
 
 /// Draws the workspace `points` (r_1M of each lattice point) onto `root`, filled white
-/// first: "Workspace of point M" in 3D, then the projections y1M(x1M), z1M(x1M), z1M(y1M).
+/// first: "Workspace of point M" in 3D, then the projections y1M(x1M), z1M(x1M), z1M(y1M),
+/// titled in the language of `cat`.
 ///
 /// # Errors
 /// [`PlotError::NoSamples`] when there are no points yet (the area is left white), or
@@ -31,6 +33,7 @@ const Z: Quantity = Quantity::position(Part::Z);
 pub fn draw_workspace<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     points: &[DVec3],
+    cat: &'static Catalogue,
 ) -> Result<FigureLayout, PlotError> {
     root.fill(&WHITE).map_err(failed)?;
     if points.is_empty() {
@@ -40,17 +43,15 @@ pub fn draw_workspace<DB: DrawingBackend>(
     let areas = root.split_evenly((2, 2));
     let mut charts = Vec::with_capacity(4);
     if let Some(area) = areas.first() {
-        charts.push(draw_cloud_space(area, points)?);
+        charts.push(draw_cloud_space(area, points, cat)?);
     }
-    for ((title, qx, qy, c), area) in [
-        ("Projection y1M(x1M)", X, Y, Rgb::CYAN),
-        ("Projection z1M(x1M)", X, Z, Rgb::MAGENTA),
-        ("Projection z1M(y1M)", Y, Z, Rgb::GREEN),
-    ]
-    .into_iter()
-    .zip(areas.iter().skip(1))
+    for ((qx, qy, c), area) in [(X, Y, Rgb::CYAN), (X, Z, Rgb::MAGENTA), (Y, Z, Rgb::GREEN)]
+        .into_iter()
+        .zip(areas.iter().skip(1))
     {
-        charts.push(draw_cloud_plane(area, title, (qx, qy), c, points)?);
+        let (x, y) = (qx.symbol(), qy.symbol());
+        let title = cat.fill("figures.chart.projection", &[("x", &x), ("y", &y)]);
+        charts.push(draw_cloud_plane(area, &title, (qx, qy), c, points)?);
     }
     root.present().map_err(failed)?;
     Ok(FigureLayout {
@@ -71,15 +72,15 @@ pub fn draw_workspace<DB: DrawingBackend>(
 /// let chain = chainlab::model::load_builtin("rtt-paper")?;
 /// let mut w = Workspace::new(&chain, 1_000);
 /// w.next_chunk(1_000);
-/// let svg = svg_workspace(w.points())?;
+/// let svg = svg_workspace(w.points(), chainlab::i18n::english())?;
 /// assert!(svg.contains("Workspace of point M") && svg.contains("Projection z1M(y1M)"));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn svg_workspace(points: &[DVec3]) -> Result<String, PlotError> {
+pub fn svg_workspace(points: &[DVec3], cat: &'static Catalogue) -> Result<String, PlotError> {
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, WORKSPACE_SIZE).into_drawing_area();
-        draw_workspace(&root, points)?;
+        draw_workspace(&root, points, cat)?;
     }
     Ok(out)
 }
@@ -138,8 +139,9 @@ fn draw_cloud_plane<DB: DrawingBackend>(
 fn draw_cloud_space<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     points: &[DVec3],
+    cat: &'static Catalogue,
 ) -> Result<ChartLayout, PlotError> {
-    let title = "Workspace of point M";
+    let title = cat.text("figures.chart.workspace");
     let c = Rgb::BLUE;
     let [xr, yr, zr] = [X, Y, Z].map(|q| padded_range(points.iter().map(|p| q.of(*p))));
     let mut chart = space_chart(area, title, (xr, yr, zr))?;
@@ -182,7 +184,7 @@ mod tests {
         let mut svg = String::new();
         let layout = {
             let root = SVGBackend::with_string(&mut svg, WORKSPACE_SIZE).into_drawing_area();
-            draw_workspace(&root, w.points()).unwrap()
+            draw_workspace(&root, w.points(), crate::i18n::english()).unwrap()
         };
         assert_eq!(layout.figure, "workspace");
         assert_eq!(layout.charts.len(), 4);
@@ -213,6 +215,9 @@ mod tests {
         ] {
             assert!(svg.contains(title), "{title}");
         }
-        assert_eq!(svg_workspace(&[]), Err(PlotError::NoSamples));
+        assert_eq!(
+            svg_workspace(&[], crate::i18n::english()),
+            Err(PlotError::NoSamples)
+        );
     }
 }

@@ -11,6 +11,7 @@ use std::f64::consts::FRAC_PI_2;
 use glam::{DVec2, DVec3};
 
 use super::bounds::Bounds;
+use crate::i18n::{english, Catalogue};
 
 /// The views a button sets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -29,14 +30,20 @@ impl StandardView {
     /// Every view, in the order of the buttons.
     pub const ALL: [Self; 4] = [Self::Perspective, Self::Top, Self::Front, Self::Side];
 
-    /// The button's words.
+    /// The button's words (in English).
     #[must_use]
     pub fn name(self) -> &'static str {
+        self.name_in(english())
+    }
+
+    /// The button's words in the language of `cat`.
+    #[must_use]
+    pub fn name_in(self, cat: &'static Catalogue) -> &'static str {
         match self {
-            Self::Perspective => "3D",
-            Self::Top => "Top (x-y)",
-            Self::Front => "Front (x-z)",
-            Self::Side => "Side (y-z)",
+            Self::Perspective => cat.text("figures.view.perspective"),
+            Self::Top => cat.text("figures.view.top"),
+            Self::Front => cat.text("figures.view.front"),
+            Self::Side => cat.text("figures.view.side"),
         }
     }
 

@@ -3,6 +3,7 @@
 
 use std::fmt;
 
+use crate::i18n::{english, Catalogue};
 use crate::kinematics::{GridError, TimeGrid};
 
 /// One of the three fields of the time grid.
@@ -46,18 +47,49 @@ impl GridField {
     }
 }
 
+/// What is wrong with a typed grid.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GridProblem {
+    /// The field is empty.
+    Empty,
+    /// The field's text is not a number.
+    NotANumber {
+        /// what was typed
+        text: String,
+    },
+    /// The numbers do not make a grid.
+    Grid(GridError),
+}
+
 /// Why the typed grid cannot be used, and in which field. The texts stay as typed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridInputError {
     /// The field that is wrong.
     pub field: GridField,
-    /// What is wrong, in words (for a grid that is not one: the [`GridError`]'s message).
-    pub message: String,
+    /// What is wrong.
+    pub problem: GridProblem,
+}
+
+impl GridInputError {
+    /// What is wrong, in words in the language of `cat` (for a grid that is not one: the
+    /// [`GridError`]'s message).
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match &self.problem {
+            GridProblem::Empty => {
+                cat.fill("time.error.grid_empty", &[("field", self.field.name())])
+            }
+            GridProblem::NotANumber { text } => {
+                cat.fill("time.error.grid_not_a_number", &[("text", text)])
+            }
+            GridProblem::Grid(e) => e.message(cat),
+        }
+    }
 }
 
 impl fmt::Display for GridInputError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.field.name(), self.message)
+        write!(f, "{}: {}", self.field.name(), self.message(english()))
     }
 }
 
@@ -66,9 +98,9 @@ impl std::error::Error for GridInputError {}
 /// Reads one number of seconds: spaces around it are ignored, a decimal comma is accepted.
 fn number(text: &str, field: GridField) -> Result<f64, GridInputError> {
     let trimmed = text.trim();
-    let bad = |message: String| Err(GridInputError { field, message });
+    let bad = |problem: GridProblem| Err(GridInputError { field, problem });
     if trimmed.is_empty() {
-        return bad(format!("enter {} in seconds", field.name()));
+        return bad(GridProblem::Empty);
     }
     let normalised = if trimmed.contains('.') {
         trimmed.to_string()
@@ -77,7 +109,9 @@ fn number(text: &str, field: GridField) -> Result<f64, GridInputError> {
     };
     match normalised.parse::<f64>() {
         Ok(v) => Ok(v),
-        Err(_) => bad(format!("'{text}' is not a number of seconds")),
+        Err(_) => bad(GridProblem::NotANumber {
+            text: text.to_string(),
+        }),
     }
 }
 
@@ -93,7 +127,7 @@ fn number(text: &str, field: GridField) -> Result<f64, GridInputError> {
 /// assert_eq!(parse_grid("1", "0,001", "30")?.len(), 29_001);
 /// let e = parse_grid("0", "1e-9", "1").unwrap_err();
 /// assert_eq!(e.field, GridField::Dt);
-/// assert!(e.message.contains("at most 10000000"));
+/// assert!(e.message(chainlab::i18n::english()).contains("at most 10000000"));
 /// # Ok::<(), chainlab::scene::GridInputError>(())
 /// ```
 pub fn parse_grid(t0: &str, dt: &str, t1: &str) -> Result<TimeGrid, GridInputError> {
@@ -102,7 +136,7 @@ pub fn parse_grid(t0: &str, dt: &str, t1: &str) -> Result<TimeGrid, GridInputErr
     let b = number(t1, GridField::T1)?;
     TimeGrid::new(a, d, b).map_err(|e| GridInputError {
         field: GridField::of(&e),
-        message: e.to_string(),
+        problem: GridProblem::Grid(e),
     })
 }
 
@@ -132,11 +166,11 @@ mod tests {
         assert_eq!(field("0", "0.1", "NaN"), GridField::T1);
         let e = parse_grid("5", "0.1", "1").unwrap_err();
         assert_eq!(
-            e.message,
+            e.message(english()),
             GridError::EndBeforeStart { t0: 5.0, t1: 1.0 }.to_string()
         );
         let e = parse_grid("0", "x", "1").unwrap_err();
-        assert_eq!(e.message, "'x' is not a number of seconds");
+        assert_eq!(e.message(english()), "'x' is not a number of seconds");
         assert_eq!(e.to_string(), "dt: 'x' is not a number of seconds");
     }
 
@@ -144,11 +178,25 @@ mod tests {
     fn a_billion_samples_is_refused_without_being_made() {
         let e = parse_grid("0", "0.000000001", "1").unwrap_err();
         assert_eq!(e.field, GridField::Dt);
-        assert!(e.message.contains("at most 10000000"), "{}", e.message);
+        let message = e.message(english());
+        assert!(message.contains("at most 10000000"), "{message}");
         assert!(
-            e.message.starts_with("the grid would have 1000000"),
-            "{}",
-            e.message
+            message.starts_with("the grid would have 1000000"),
+            "{message}"
         );
+    }
+
+    #[test]
+    fn the_messages_follow_the_language() {
+        use crate::i18n::{catalogue, Language};
+        let e = parse_grid("0", "x", "1").unwrap_err();
+        assert_eq!(
+            e.message(catalogue(Language::Slovak)),
+            "‚x‘ nie je počet sekúnd"
+        );
+        let e = parse_grid("5", "0.1", "1").unwrap_err();
+        assert!(e
+            .message(catalogue(Language::Ukrainian))
+            .starts_with("кінцевий час t1 = 1"));
     }
 }

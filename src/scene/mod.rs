@@ -17,7 +17,7 @@ mod workspace;
 
 pub use bounds::Bounds;
 pub use camera::{Camera, Projection, StandardView, ViewBasis};
-pub use grid_input::{parse_grid, GridField, GridInputError};
+pub use grid_input::{parse_grid, GridField, GridInputError, GridProblem};
 pub use joints::{joint_ranges, JointRange};
 pub use pose::{Frame, Pose};
 pub use workspace::{

@@ -11,6 +11,7 @@ use std::fmt;
 pub use symbolic::{Rendering, Shown, SymbolicSteps};
 pub use value::{value, StepValue};
 
+use crate::i18n::{msg, Message};
 use crate::kinematics::{member_pair_label, transform_label, Chain};
 
 /// What a step asks for.
@@ -52,7 +53,7 @@ pub struct Step {
     /// Its name, as in answer files and on the page: `T_23[2]`, `T_23`, `T_13`, `r_1M`.
     pub name: String,
     /// What it is, in words: `T_Z1(l2), the 2nd matrix of T_23`.
-    pub title: String,
+    pub title: Message,
 }
 
 impl Step {
@@ -72,17 +73,6 @@ impl fmt::Display for Step {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.name)
     }
-}
-
-fn ordinal(n: usize) -> String {
-    let suffix = match (n % 10, n % 100) {
-        (1, 11) | (2, 12) | (3, 13) => "th",
-        (1, _) => "st",
-        (2, _) => "nd",
-        (3, _) => "rd",
-        _ => "th",
-    };
-    format!("{n}{suffix}")
 }
 
 /// Every step for `chain`, in the paper's order.
@@ -111,7 +101,10 @@ pub fn steps(chain: &Chain) -> Vec<Step> {
                         op: j,
                     },
                     name: format!("{label}[{}]", j + 1),
-                    title: format!("{}, the {} matrix of {label}", op.to_text(), ordinal(j + 1)),
+                    title: msg("check.step.elementary")
+                        .with("operation", op.to_text())
+                        .with_ordinal("ordinal", j + 1)
+                        .with("transform", &label),
                 });
             }
         }
@@ -119,7 +112,9 @@ pub fn steps(chain: &Chain) -> Vec<Step> {
         out.push(Step {
             kind: StepKind::Transform(i),
             name: label.clone(),
-            title: format!("{label} = {}", ops.join("·")),
+            title: msg("check.step.product")
+                .with("name", &label)
+                .with("factors", ops.join("·")),
         });
     }
     for k in 1..n {
@@ -128,7 +123,9 @@ pub fn steps(chain: &Chain) -> Vec<Step> {
         out.push(Step {
             kind: StepKind::Partial(k),
             name: name.clone(),
-            title: format!("{name} = {}", factors.join("·")),
+            title: msg("check.step.product")
+                .with("name", &name)
+                .with("factors", factors.join("·")),
         });
     }
     let t_1n = member_pair_label("T", 1, n + 1);
@@ -136,17 +133,19 @@ pub fn steps(chain: &Chain) -> Vec<Step> {
     out.push(Step {
         kind: StepKind::Position,
         name: "r_1M".into(),
-        title: format!("r_1M = {t_1n}·r_{members}M, the position of M"),
+        title: msg("check.step.position")
+            .with("transform", &t_1n)
+            .with("members", members),
     });
     out.push(Step {
         kind: StepKind::Velocity,
         name: "v_1M".into(),
-        title: "v_1M = dr_1M/dt, the velocity of M".into(),
+        title: msg("check.step.velocity"),
     });
     out.push(Step {
         kind: StepKind::Acceleration,
         name: "a_1M".into(),
-        title: "a_1M = dv_1M/dt, the acceleration of M".into(),
+        title: msg("check.step.acceleration"),
     });
     out
 }
@@ -171,7 +170,7 @@ mod tests {
             ["T_12", "T_23", "T_34", "T_13", "T_14", "r_1M", "v_1M", "a_1M"]
         );
         let s = find(&chain, "T_14").unwrap();
-        assert_eq!(s.title, "T_14 = T_12·T_23·T_34");
+        assert_eq!(s.title.to_string(), "T_14 = T_12·T_23·T_34");
         assert_eq!(s.shape(), Shape::Matrix);
         assert_eq!(find(&chain, "r_1M").unwrap().shape(), Shape::Vector);
         assert!(find(&chain, "T_15").is_none());
@@ -182,10 +181,10 @@ mod tests {
         let chain = load_builtin("puma560").unwrap();
         let all = steps(&chain);
         assert_eq!(all.len(), 6 * 5 + 5 + 3);
-        assert_eq!(all[0].title, "T_Z6(q1), the 1st matrix of T_12");
+        assert_eq!(all[0].title.to_string(), "T_Z6(q1), the 1st matrix of T_12");
+        let sk = crate::i18n::catalogue(crate::i18n::Language::Slovak);
+        assert_eq!(all[0].title.render(sk), "T_Z6(q1), 1. matica súčinu T_12");
         assert_eq!(all[3].name, "T_12[4]");
         assert!(all.iter().any(|s| s.name == "T_17"));
-        assert_eq!(ordinal(12), "12th");
-        assert_eq!(ordinal(22), "22nd");
     }
 }

@@ -3,6 +3,7 @@
 use std::fmt;
 
 use crate::expr::Function;
+use crate::i18n::{msg, Message};
 use crate::kinematics::Place;
 
 /// Why an expression is outside the exact class (polynomials in the symbols times sines
@@ -34,27 +35,29 @@ pub enum OutsideReason {
     UnreadableNumber(String),
 }
 
+impl OutsideReason {
+    /// Why, in any language.
+    #[must_use]
+    pub fn message(&self) -> Message {
+        match self {
+            Self::Function(fun) => msg("check.symbolic.function").with("name", fun.name()),
+            Self::DivisionByNonConstant => msg("check.symbolic.division_by_non_constant"),
+            Self::DivisionByZero => msg("check.symbolic.division_by_zero"),
+            Self::NonIntegerPower => msg("check.symbolic.non_integer_power"),
+            Self::NegativePower => msg("check.symbolic.negative_power"),
+            Self::NonAffineArgument => msg("check.symbolic.non_affine_argument"),
+            Self::IrrationalOffset => msg("check.symbolic.irrational_offset"),
+            Self::PiOutsideTrig => msg("check.symbolic.pi_outside_trig"),
+            Self::UnreadableNumber(text) => {
+                msg("check.symbolic.unreadable_number").with("text", text)
+            }
+        }
+    }
+}
+
 impl fmt::Display for OutsideReason {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Function(fun) => write!(f, "{}(...) is outside exact algebra", fun.name()),
-            Self::DivisionByNonConstant => {
-                f.write_str("division by an expression that is not a rational constant")
-            }
-            Self::DivisionByZero => f.write_str("division by zero"),
-            Self::NonIntegerPower => f.write_str("a power whose exponent is not an integer"),
-            Self::NegativePower => {
-                f.write_str("a negative power of an expression that is not a constant")
-            }
-            Self::NonAffineArgument => f.write_str(
-                "the argument of sin or cos is not a linear combination of symbols and pi",
-            ),
-            Self::IrrationalOffset => {
-                f.write_str("a constant angle inside sin or cos that is not a multiple of pi/2")
-            }
-            Self::PiOutsideTrig => f.write_str("pi outside a sine or cosine"),
-            Self::UnreadableNumber(text) => write!(f, "'{text}' is not a decimal number"),
-        }
+        self.message().fmt(f)
     }
 }
 
@@ -126,29 +129,32 @@ impl SymbolicError {
     pub(crate) const TOO_LARGE: Self = Self::TooLarge { column: None };
 }
 
+impl SymbolicError {
+    /// What went wrong, in any language.
+    #[must_use]
+    pub fn message(&self) -> Message {
+        let at = |column: &Option<usize>, m: Message| match column {
+            Some(c) => msg("check.expr.at_column")
+                .with("column", c)
+                .with_message("message", m),
+            None => m,
+        };
+        match self {
+            Self::Overflow { column } => at(column, msg("check.symbolic.overflow")),
+            Self::Outside { reason, column } => at(&Some(*column), reason.message()),
+            Self::TooLarge { column } => at(column, msg("check.symbolic.too_large")),
+            Self::Unbound { name } => msg("check.symbolic.unbound").with("name", name),
+            Self::NameClash { name } => msg("check.symbolic.name_clash").with("name", name),
+            Self::InChain { place, error } => msg("check.symbolic.in_chain")
+                .with("place", place)
+                .with_message("error", error.message()),
+        }
+    }
+}
+
 impl fmt::Display for SymbolicError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Overflow { column } => {
-                if let Some(c) = column {
-                    write!(f, "column {c}: ")?;
-                }
-                f.write_str("a number grew too large for exact arithmetic (over 38 digits)")
-            }
-            Self::Outside { reason, column } => write!(f, "column {column}: {reason}"),
-            Self::TooLarge { column } => {
-                if let Some(c) = column {
-                    write!(f, "column {c}: ")?;
-                }
-                f.write_str("the exact result would have too many terms")
-            }
-            Self::Unbound { name } => write!(f, "the symbol '{name}' has no value"),
-            Self::NameClash { name } => write!(
-                f,
-                "'{name}' is the name of a derivative of a joint coordinate: rename it"
-            ),
-            Self::InChain { place, error } => write!(f, "{place}: {error}"),
-        }
+        self.message().fmt(f)
     }
 }
 

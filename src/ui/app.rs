@@ -6,8 +6,10 @@ use leptos::prelude::*;
 
 use super::embed;
 use super::format::shortest;
-use super::language::{remember_language, remembered_language};
-use super::source::{open_reference, OpenExercise, Source};
+use super::language::{
+    remember_language, remembered_language, set_document_language, tr, I18n, LanguageSwitch,
+};
+use super::source::{open_reference, OpenError, OpenExercise, Source};
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
     ChainEditor, ChainOperations, CompanionNote, ExercisePanel, ExportScripts, GridControl,
@@ -39,10 +41,11 @@ pub fn App() -> impl IntoView {
     let embedded = address.embed;
     let language = RwSignal::new(address.language.unwrap_or_else(remembered_language));
     Effect::new(move |_| remember_language(language.get()));
-    let exercise_error = RwSignal::new((!address_errors.is_empty()).then(|| {
-        let all: Vec<String> = address_errors.iter().map(ToString::to_string).collect();
-        format!("The page address cannot be followed: {}.", all.join("; "))
-    }));
+    provide_context::<Signal<crate::i18n::Language>>(language.into());
+    let i18n = I18n::get();
+    Effect::new(move |_| set_document_language(language.get()));
+    let exercise_error: RwSignal<Option<OpenError>> =
+        RwSignal::new((!address_errors.is_empty()).then_some(OpenError::Address(address_errors)));
 
     // The page opens where the student left it: on their own chain if they were on it
     // (and no exercise is asked for), else on the default model.
@@ -229,7 +232,7 @@ pub fn App() -> impl IntoView {
             }
         }
     });
-    let on_exercise_error = Callback::new(move |e: String| exercise_error.set(Some(e)));
+    let on_exercise_error = Callback::new(move |e: OpenError| exercise_error.set(Some(e)));
     // While the exercise the address names is being fetched, the host hears nothing.
     let pending = RwSignal::new(address.exercise.is_some());
     if let Some(reference) = address.exercise {
@@ -327,7 +330,7 @@ pub fn App() -> impl IntoView {
                             }
                         }
                     >
-                        <summary data-testid="ce-open">"Build your own chain, or edit this one"</summary>
+                        <summary data-testid="ce-open">{tr("page.open_editor")}</summary>
                         <ChainEditor start=chain.clone() on_use=on_use/>
                     </details>
                 })}
@@ -344,7 +347,9 @@ pub fn App() -> impl IntoView {
             .into_any()
         }
         (Err(e), _) => view! {
-            <p class="error" role="alert">{format!("The model cannot be loaded: {e}")}</p>
+            <p class="error" role="alert">
+                {move || i18n.cat().fill("page.model_not_loaded", &[("error", &e.to_string())])}
+            </p>
         }
         .into_any(),
     };
@@ -353,17 +358,19 @@ pub fn App() -> impl IntoView {
         view! {
             <header>
                 <h1>"Chainlab"</h1>
-                <p class="subtitle">
-                    "Kinematics of open kinematic chains by Brát's matrix method "
-                    "(after Hroncová, 2018). Lengths in metres, angles in radians, time in seconds; "
-                    "vectors are columns in homogeneous coordinates."
-                </p>
+                <LanguageSwitch language=language/>
+                <p class="subtitle">{tr("page.subtitle")}</p>
             </header>
         }
     });
     view! {
         {header}
         <main class:embedded=embedded>
+            {embedded.then(|| view! {
+                <div class="embed-language">
+                    <LanguageSwitch language=language/>
+                </div>
+            })}
             {(!embedded).then(|| view! { <ModelPicker selected=model own=own_title on_select=on_select/> })}
             <ExercisePanel
                 open=open_exercise

@@ -2,6 +2,8 @@
 
 use leptos::prelude::*;
 
+use super::language::tr;
+
 use crate::kinematics::{transform_label, Chain};
 
 /// Each transform T_12, T_23, ... written as its product of elementary matrices, the point
@@ -42,11 +44,8 @@ pub fn ChainOperations(
         .join(" · ");
     view! {
         <section class="chain-operations">
-            <h2>"The chain"</h2>
-            <p>
-                "Each transform T_i,i+1 is a product of Brát's elementary matrices "
-                "(T_Z1, T_Z2, T_Z3: translation along x, y, z; T_Z4, T_Z5, T_Z6: rotation about x, y, z)."
-            </p>
+            <h2>{tr("results.chain.heading")}</h2>
+            <p>{tr("results.chain.intro")}</p>
             <ul class="transforms">{transforms}</ul>
             <p data-testid="point">
                 <strong>{point_label}</strong>

@@ -4,6 +4,8 @@ use glam::DVec4;
 use leptos::prelude::*;
 
 use super::format::fixed;
+use super::language::I18n;
+use crate::i18n::Catalogue;
 
 /// A homogeneous column vector [x, y, z, w]ᵀ as a one-column table captioned with its
 /// label (e.g. `r_1M`). Component i (0-based) has `data-testid="<label>-<i>"`.
@@ -11,13 +13,16 @@ use super::format::fixed;
 pub fn ColumnVector(
     /// The name shown as the caption and used in the cells' test ids, e.g. `r_1M`.
     label: String,
-    /// A word or two on what the vector is, shown under the caption.
+    /// A word or two on what the vector is, shown as its title, in the language of the
+    /// catalogue given.
     #[prop(optional)]
-    note: &'static str,
+    note: Option<fn(&'static Catalogue) -> &'static str>,
     /// The vector, or `None` when it cannot be computed (cells show a dash).
     #[prop(into)]
     value: Signal<Option<DVec4>>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
+    let note = move || note.map_or("", |f| f(i18n.cat()));
     let rows = (0..4)
         .map(|i| {
             let text = move || value.with(|v| v.map_or_else(|| "—".to_string(), |v| fixed(v[i])));

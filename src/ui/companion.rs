@@ -4,6 +4,7 @@
 use leptos::prelude::*;
 
 use super::format::fixed;
+use super::language::{tr, I18n};
 use crate::model::{companion, load_builtin};
 
 /// A note comparing the shown model with its companion at the current time: the lesson,
@@ -18,6 +19,7 @@ pub fn CompanionNote(
     /// Called with the companion's name when the student switches to it.
     on_select: Callback<String>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let Some(c) = companion(&model) else {
         return ().into_any();
     };
@@ -26,7 +28,7 @@ pub fn CompanionNote(
     };
     let r = move |chain: &crate::kinematics::Chain| {
         chain.evaluate(t.get()).map_or_else(
-            |e| e.to_string(),
+            |e| e.message(i18n.cat()),
             |k| {
                 let r = k.r_1m();
                 format!("[{}, {}, {}]", fixed(r.x), fixed(r.y), fixed(r.z))
@@ -35,19 +37,27 @@ pub fn CompanionNote(
     };
     let name = model.clone();
     let other_name = c.other;
+    let heading = {
+        let name = name.clone();
+        move || {
+            let args: [(&str, &str); 2] = [("this", &name), ("other", other_name)];
+            i18n.cat().fill("page.companion.compare", &args)
+        }
+    };
     view! {
-        <aside class="companion" aria-label="Comparison of two arms">
-            <h2>"Compare: " {name.clone()} " and " {other_name}</h2>
-            <p>{c.lesson}</p>
+        <aside class="companion" aria-label=tr("page.companion.label")>
+            <h2>{heading}</h2>
+            <p>{move || c.lesson.render(i18n.cat())}</p>
             <p>
-                "At t = " {move || fixed(t.get())} " s: r_1M of " <b>{name.clone()}</b> " = "
+                {move || i18n.cat().fill("page.companion.at", &[("t", &fixed(t.get()))])}
+                <b>{name.clone()}</b> " = "
                 <output data-testid="companion-this">{move || r(&this)}</output>
-                "; of " <b>{other_name}</b> " = "
+                {tr("page.companion.of")} <b>{other_name}</b> " = "
                 <output data-testid="companion-other">{move || r(&other)}</output>
                 "."
             </p>
             <button type="button" data-testid="companion-switch" on:click=move |_| on_select.run(other_name.to_string())>
-                {format!("Show {other_name}")}
+                {move || i18n.cat().fill("page.companion.switch", &[("other", other_name)])}
             </button>
         </aside>
     }

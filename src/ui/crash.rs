@@ -5,6 +5,9 @@
 
 use wasm_bindgen::JsCast;
 
+use super::language::remembered_language;
+use crate::i18n::catalogue;
+
 /// The notice's element id.
 pub const CRASH_NOTICE_ID: &str = "chainlab-crash";
 
@@ -35,6 +38,7 @@ pub fn show_crash_notice(detail: &str) {
     notice.set_id(CRASH_NOTICE_ID);
     notice.set_class_name("crash-notice");
     let _ = notice.set_attribute("role", "alert");
+    let cat = catalogue(remembered_language());
     let text = |tag: &str, content: &str| {
         document
             .create_element(tag)
@@ -42,15 +46,9 @@ pub fn show_crash_notice(detail: &str) {
             .inspect(|e| e.set_text_content(Some(content)))
     };
     let parts = [
-        text(
-            "strong",
-            "Chainlab stopped because of a fault in its own code, not in what you typed.",
-        ),
-        text(
-            "p",
-            "Everything you typed in the workbench is saved in this browser: reload the page to go on.",
-        ),
-        text("p", &format!("For a report: {detail}")),
+        text("strong", cat.text("page.crash.stopped")),
+        text("p", cat.text("page.crash.saved")),
+        text("p", &cat.fill("page.crash.report", &[("detail", detail)])),
     ];
     for part in parts.into_iter().flatten() {
         let _ = notice.append_child(&part);

@@ -8,6 +8,9 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::js_sys::Array;
 use web_sys::{Blob, BlobPropertyBag, HtmlAnchorElement, Url};
 
+use super::language::remembered_language;
+use crate::i18n::catalogue;
+
 /// Why a file cannot be saved, in words.
 fn describe(e: &JsValue) -> String {
     e.as_string()
@@ -15,7 +18,11 @@ fn describe(e: &JsValue) -> String {
             e.dyn_ref::<web_sys::js_sys::Error>()
                 .map(|e| String::from(e.message()))
         })
-        .unwrap_or_else(|| "the browser refused".to_string())
+        .unwrap_or_else(|| {
+            catalogue(remembered_language())
+                .text("page.download.refused")
+                .to_string()
+        })
 }
 
 /// Starts the download of `url` as `name`.

@@ -5,7 +5,8 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 
-use super::source::OpenExercise;
+use super::language::{tr, I18n};
+use super::source::{OpenError, OpenExercise};
 use crate::exercise::{Language, EXERCISES};
 
 /// The value of the "Exercise" select when none is open.
@@ -21,14 +22,16 @@ pub fn ExercisePanel(
     open: Signal<Option<Arc<OpenExercise>>>,
     /// Why the exercise asked for could not be opened, if it could not.
     #[prop(into)]
-    error: Signal<Option<String>>,
-    /// The language statements are read in.
-    language: RwSignal<Language>,
+    error: Signal<Option<OpenError>>,
+    /// The page's language, which statements are read in.
+    #[prop(into)]
+    language: Signal<Language>,
     /// Called with the exercise picked (`None`: leave the exercise, practise freely).
     on_open: Callback<Option<Arc<OpenExercise>>>,
     /// Called with an error of a shipped exercise (which the tests rule out).
-    on_error: Callback<String>,
+    on_error: Callback<OpenError>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     // Which shipped exercise is open, by its text.
     let shipped = move || {
         open.with(|o| {
@@ -44,10 +47,15 @@ pub fn ExercisePanel(
         .iter()
         .map(|b| {
             let name = b.name;
-            let title = OpenExercise::read(b.source.to_string()).map_or_else(
-                |_| format!("{name} (cannot be read)"),
-                |ex| ex.file.title().to_string(),
-            );
+            let title = OpenExercise::read(b.source.to_string())
+                .ok()
+                .map(|ex| ex.file.title().to_string());
+            let title = move || {
+                title.clone().unwrap_or_else(|| {
+                    i18n.cat()
+                        .fill("exercise.panel.cannot_be_read", &[("name", name)])
+                })
+            };
             view! {
                 <option value=name prop:selected=move || shipped() == Some(name)>{title}</option>
             }
@@ -62,12 +70,13 @@ pub fn ExercisePanel(
         if let Some(b) = EXERCISES.iter().find(|b| b.name == value) {
             match OpenExercise::read(b.source.to_string()) {
                 Ok(ex) => on_open.run(Some(Arc::new(ex))),
-                Err(e) => on_error.run(format!("The exercise {value} cannot be read: {e}")),
+                Err(error) => on_error.run(OpenError::Shipped { name: value, error }),
             }
         }
     };
 
-    let copied = RwSignal::new(None::<String>);
+    // What copying the link did: `Some(true)` copied, `Some(false)` refused.
+    let copied = RwSignal::new(None::<bool>);
     let link = move || {
         open.with(|o| {
             o.as_ref().map(|ex| {
@@ -85,58 +94,28 @@ pub fn ExercisePanel(
         let Some(link) = link() else { return };
         let clipboard = window().navigator().clipboard();
         let promise = clipboard.write_text(&link);
-        copied.set(Some("Copied.".into()));
+        copied.set(Some(true));
         leptos::task::spawn_local(async move {
             if wasm_bindgen_futures::JsFuture::from(promise).await.is_err() {
-                copied.set(Some(
-                    "The browser did not allow copying: select the link and copy it.".into(),
-                ));
+                copied.set(Some(false));
             }
         });
     };
 
     let details = move || {
         open.get().map(|ex| {
-            let languages = ex.file.statement().languages();
             let statement = {
                 let ex = ex.clone();
                 move || ex.file.statement().text(language.get()).to_string()
             };
-            let choose = (languages.len() > 1).then(|| {
-                let buttons = languages
-                    .into_iter()
-                    .map(|l| {
-                        view! {
-                            <option value=l.code() prop:selected=move || language.get() == l>
-                                {l.code()}
-                            </option>
-                        }
-                    })
-                    .collect_view();
-                view! {
-                    <label class="ex-language">
-                        "Statement in "
-                        <select
-                            data-testid="ex-language"
-                            on:change=move |ev| {
-                                if let Some(l) = Language::from_code(&event_target_value(&ev)) {
-                                    language.set(l);
-                                }
-                            }
-                        >
-                            {buttons}
-                        </select>
-                    </label>
-                }
-            });
             view! {
                 <div class="ex-open">
                     <h3 data-testid="ex-title">{ex.file.title().to_string()}</h3>
-                    {choose}
                     <p class="ex-statement" data-testid="ex-statement">{statement}</p>
                     <p class="ex-share">
                         <label>
-                            "Share link "
+                            {i18n.tr("exercise.panel.share_link")}
+                            " "
                             <input
                                 type="text"
                                 readonly
@@ -154,12 +133,22 @@ pub fn ExercisePanel(
                             />
                         </label>
                         " "
-                        <button type="button" data-testid="ex-copy" on:click=copy>"Copy"</button>
+                        <button type="button" data-testid="ex-copy" on:click=copy>{i18n.tr("exercise.panel.copy")}</button>
                         " "
-                        <span role="status">{move || copied.get()}</span>
+                        <span role="status">
+                            {move || {
+                                copied.get().map(|ok| {
+                                    if ok {
+                                        i18n.cat().text("exercise.panel.copied")
+                                    } else {
+                                        i18n.cat().text("exercise.panel.copy_refused")
+                                    }
+                                })
+                            }}
+                        </span>
                     </p>
                     <button type="button" data-testid="ex-leave" on:click=move |_| on_open.run(None)>
-                        "Leave the exercise"
+                        {i18n.tr("exercise.panel.leave")}
                     </button>
                 </div>
             }
@@ -168,20 +157,20 @@ pub fn ExercisePanel(
 
     view! {
         <section class="exercise" aria-labelledby="ex-heading">
-            <h2 id="ex-heading">"Exercise"</h2>
+            <h2 id="ex-heading">{tr("exercise.panel.heading")}</h2>
             {move || error.get().map(|e| view! {
-                <p class="error" role="alert" data-testid="ex-error">{e}</p>
+                <p class="error" role="alert" data-testid="ex-error">{move || e.message(i18n.cat())}</p>
             })}
             <p>
-                <label for="exercise">"Work on"</label>
+                <label for="exercise">{tr("exercise.panel.work_on")}</label>
                 " "
                 <select id="exercise" data-testid="ex-pick" on:change=pick>
                         <option value=NONE prop:selected=move || shipped().is_none()>
-                            "none: free practice"
+                            {tr("exercise.panel.none")}
                         </option>
                         {options}
                         <option value=OPENED disabled prop:selected=move || shipped() == Some(OPENED)>
-                            "opened from a link or a file"
+                            {tr("exercise.panel.opened")}
                         </option>
                 </select>
             </p>

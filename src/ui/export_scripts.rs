@@ -4,6 +4,7 @@
 use leptos::prelude::*;
 
 use super::download::download_text;
+use super::language::{tr, I18n};
 use crate::export::{file_name, script, Format};
 use crate::kinematics::Chain;
 
@@ -14,6 +15,7 @@ pub fn ExportScripts(
     /// The chain to export (with an exercise's parameters and motion laws, if any).
     chain: Chain,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let (error, set_error) = signal(None::<String>);
     let save = move |chain: &Chain, format: Format| {
         let name = file_name(chain, format);
@@ -23,27 +25,33 @@ pub fn ExportScripts(
     let matlab_chain = chain.clone();
     let python_chain = chain;
     view! {
-        <div class="export-scripts" role="group" aria-label="Export as a script">
+        <div class="export-scripts" role="group" aria-label=tr("page.export.label")>
             <button
                 type="button"
                 data-testid="export-matlab"
-                title="An m-file: the syms product of Fig. 2a and the trajectory plots of Fig. 2b / Fig. 6"
+                title=tr("page.export.matlab_title")
                 on:click=move |_| save(&matlab_chain, Format::Matlab)
             >
-                "MATLAB/Octave script"
+                {tr("page.export.matlab")}
             </button>
             <button
                 type="button"
                 data-testid="export-python"
-                title="A Python script: sympy for the symbolic product, numpy for the trajectory"
+                title=tr("page.export.python_title")
                 on:click=move |_| save(&python_chain, Format::Python)
             >
-                "Python script"
+                {tr("page.export.python")}
             </button>
             {move || {
                 error
                     .get()
-                    .map(|e| view! { <p class="error" role="alert">{format!("Cannot save the script: {e}")}</p> })
+                    .map(|e| {
+                        view! {
+                            <p class="error" role="alert">
+                                {move || i18n.cat().fill("page.export.cannot_save", &[("error", &e)])}
+                            </p>
+                        }
+                    })
             }}
         </div>
     }

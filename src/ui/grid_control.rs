@@ -3,6 +3,7 @@
 use leptos::prelude::*;
 
 use super::format::shortest;
+use super::language::{tr, I18n};
 use crate::kinematics::TimeGrid;
 use crate::scene::{GridField, GridInputError};
 
@@ -25,6 +26,7 @@ pub fn GridControl(
     #[prop(into)]
     defaults: Signal<Option<(f64, f64, f64)>>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let fields = GridField::ALL
         .into_iter()
         .zip(texts)
@@ -34,7 +36,7 @@ pub fn GridControl(
             let message_id = format!("grid-{name}-message");
             let message = move || {
                 status.with(|s| match s {
-                    Err(e) if e.field == field => e.message.clone(),
+                    Err(e) if e.field == field => e.message(i18n.cat()),
                     _ => String::new(),
                 })
             };
@@ -79,22 +81,18 @@ pub fn GridControl(
     let summary = move || {
         grid.get().map_or_else(String::new, |g| {
             let (t0, dt, t1) = g.bounds();
-            format!(
-                "The figures are sampled on t = {} : {} : {} s, {} samples.",
-                shortest(t0),
-                shortest(dt),
-                shortest(t1),
-                g.len()
-            )
+            let (t0, dt, t1) = (shortest(t0), shortest(dt), shortest(t1));
+            let args = [("t0", t0.as_str()), ("dt", &dt), ("t1", &t1)];
+            i18n.cat().count("time.grid_summary", g.len() as u64, &args)
         })
     };
     view! {
         <section class="grid-control">
-            <h3>"Time grid"</h3>
+            <h3>{tr("time.grid_heading")}</h3>
             <p class="grid-fields">
                 {fields}
                 " "
-                <button type="button" data-testid="grid-reset" on:click=reset>"Model's grid"</button>
+                <button type="button" data-testid="grid-reset" on:click=reset>{tr("time.grid_reset")}</button>
             </p>
             <p class="grid-note" data-testid="grid-summary">{summary}</p>
         </section>

@@ -4,6 +4,7 @@
 use leptos::prelude::*;
 
 use super::format::{fixed, shortest};
+use super::language::tr;
 use crate::kinematics::{Chain, Unit};
 use crate::scene::{joint_ranges, JointRange};
 
@@ -108,7 +109,7 @@ pub fn JointSliders(
         .collect_view();
     view! {
         <section class="joint-sliders">
-            <h2>"Joints by hand"</h2>
+            <h2>{tr("time.by_hand.heading")}</h2>
             <p>
                 <label class="by-hand">
                     <input
@@ -118,7 +119,8 @@ pub fn JointSliders(
                         prop:disabled=move || playing.get()
                         on:change=on_mode
                     />
-                    " Set the joint coordinates by hand (the chain held still: q̇ = q̈ = 0; the figures' markers are hidden)"
+                    " "
+                    {tr("time.by_hand.label")}
                 </label>
             </p>
             <table class="joint-slider-table">

@@ -3,6 +3,7 @@
 use leptos::prelude::*;
 
 use super::format::fixed;
+use super::language::tr;
 use crate::kinematics::{Jet, Joint, Unit};
 
 /// A table of q, q̇ and q̈ for each joint, in SI units. Joint i (0-based) has cells
@@ -48,14 +49,14 @@ pub fn JointValues(
         .collect_view();
     view! {
         <table class="joint-values">
-            <caption>"Joint coordinates"</caption>
+            <caption>{tr("results.joints.caption")}</caption>
             <thead>
                 <tr>
-                    <th scope="col">"joint"</th>
+                    <th scope="col">{tr("results.joints.joint")}</th>
                     <th scope="col">"q"</th>
                     <th scope="col">"q̇"</th>
                     <th scope="col">"q̈"</th>
-                    <th scope="col">"units"</th>
+                    <th scope="col">{tr("results.joints.units")}</th>
                 </tr>
             </thead>
             <tbody>{rows}</tbody>

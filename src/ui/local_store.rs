@@ -5,6 +5,17 @@
 
 use std::fmt::Display;
 
+use crate::i18n::{msg, Message};
+
+/// What is kept, to name it to the student.
+#[derive(Clone, Copy)]
+pub enum Kept {
+    /// The workbench's work.
+    Work,
+    /// The chain editor's chain.
+    Chain,
+}
+
 fn storage() -> Option<web_sys::Storage> {
     web_sys::window()?.local_storage().ok().flatten()
 }
@@ -18,24 +29,24 @@ pub struct Loaded<T> {
     /// or there is no storage).
     pub can_save: bool,
     /// A sentence for the student, if something went wrong.
-    pub notice: Option<String>,
+    pub notice: Option<Message>,
 }
 
 /// Reads what is stored under `key` with `restore` (the stored text, if any → the value
-/// and why the text could not be read, if it could not). `what` names it for the student:
-/// "work", "chain".
+/// and why the text could not be read, if it could not). `what` names it for the student.
 pub fn load<T: Default, E: Display>(
     key: &str,
-    what: &str,
+    what: Kept,
     restore: impl FnOnce(Option<&str>) -> (T, Option<E>),
 ) -> Loaded<T> {
     let Some(store) = storage() else {
         return Loaded {
             value: T::default(),
             can_save: false,
-            notice: Some(format!(
-                "This browser does not let the page store your {what}: it is lost when you leave."
-            )),
+            notice: Some(match what {
+                Kept::Work => msg("common.storage.work.unavailable"),
+                Kept::Chain => msg("common.storage.chain.unavailable"),
+            }),
         };
     };
     let text = store.get_item(key).ok().flatten();
@@ -57,14 +68,13 @@ pub fn load<T: Default, E: Display>(
     let kept = aside
         .as_deref()
         .is_some_and(|k| store.set_item(k, &text).is_ok());
-    let notice = match (kept, aside) {
-        (true, Some(k)) => format!(
-            "Your earlier {what} could not be read ({error}). It is kept in this browser's storage under \"{k}\"; you start afresh."
-        ),
-        _ => format!(
-            "Your earlier {what} could not be read ({error}) and could not be kept aside, so nothing new is saved."
-        ),
-    };
+    let notice = match (kept, aside, what) {
+        (true, Some(k), Kept::Work) => msg("common.storage.work.kept_aside").with("key", k),
+        (true, Some(k), Kept::Chain) => msg("common.storage.chain.kept_aside").with("key", k),
+        (_, _, Kept::Work) => msg("common.storage.work.lost"),
+        (_, _, Kept::Chain) => msg("common.storage.chain.lost"),
+    }
+    .with("error", error);
     Loaded {
         value,
         can_save: kept,
@@ -76,9 +86,11 @@ pub fn load<T: Default, E: Display>(
 ///
 /// # Errors
 /// A sentence for the student when the browser refuses (storage full, say).
-pub fn save(key: &str, what: &str, text: &str) -> Result<(), String> {
-    let store = storage().ok_or("there is no storage")?;
-    store
-        .set_item(key, text)
-        .map_err(|_| format!("This browser refused to store your {what} (is its storage full?)."))
+pub fn save(key: &str, what: Kept, text: &str) -> Result<(), Message> {
+    let refused = || match what {
+        Kept::Work => msg("common.storage.work.refused"),
+        Kept::Chain => msg("common.storage.chain.refused"),
+    };
+    let store = storage().ok_or_else(refused)?;
+    store.set_item(key, text).map_err(|_| refused())
 }

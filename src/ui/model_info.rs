@@ -3,6 +3,7 @@
 use leptos::prelude::*;
 
 use super::format::shortest;
+use super::language::tr;
 use crate::kinematics::{ChainSpec, Unit};
 
 /// The SI unit a value of `unit` is computed in (`m` or `rad`).
@@ -52,28 +53,32 @@ pub fn ModelInfo(
         })
         .collect_view();
     let has_parameters = !spec.parameters.is_empty();
+    // The built-in models are written in English (a chain of one's own, in any language).
+    let written_in = crate::model::load_builtin(&spec.name)
+        .is_ok_and(|c| c.spec().title == spec.title && c.spec().description == spec.description)
+        .then_some("en");
     view! {
         <section class="model-info">
-            <h2 data-testid="model-title">{spec.title.clone()}</h2>
-            <p class="description" data-testid="model-description">{spec.description.clone()}</p>
+            <h2 data-testid="model-title" lang=written_in>{spec.title.clone()}</h2>
+            <p class="description" data-testid="model-description" lang=written_in>{spec.description.clone()}</p>
             <div class="tables">
                 {has_parameters
                     .then(|| {
                         view! {
                             <table class="parameters">
-                                <caption>"Parameters"</caption>
+                                <caption>{tr("page.info.parameters")}</caption>
                                 <tbody>{parameters}</tbody>
                             </table>
                         }
                     })}
                 <table class="joints">
-                    <caption>"Joints and motion laws (SI units, t in s)"</caption>
+                    <caption>{tr("page.info.joints")}</caption>
                     <thead>
                         <tr>
                             <th scope="col">"q"</th>
-                            <th scope="col">"name"</th>
-                            <th scope="col">"unit"</th>
-                            <th scope="col">"motion law"</th>
+                            <th scope="col">{tr("page.info.name")}</th>
+                            <th scope="col">{tr("page.info.unit")}</th>
+                            <th scope="col">{tr("page.info.motion_law")}</th>
                         </tr>
                     </thead>
                     <tbody>{joints}</tbody>

@@ -2,6 +2,7 @@
 
 use leptos::prelude::*;
 
+use super::language::{tr, I18n};
 use super::OWN_CHAIN;
 use crate::model::{load_builtin, BUILTIN};
 
@@ -19,11 +20,12 @@ pub fn ModelPicker(
     /// Called with the name of the model the user picks.
     on_select: Callback<String>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let own_option = move || {
         own.get().map(|title| {
             view! {
                 <option value=OWN_CHAIN prop:selected=move || selected.with(|s| s == OWN_CHAIN)>
-                    {format!("your chain: {title}")}
+                    {move || i18n.cat().fill("page.picker.own", &[("title", &title)])}
                 </option>
             }
         })
@@ -32,12 +34,18 @@ pub fn ModelPicker(
         .iter()
         .map(|b| {
             let name = b.name;
-            let text = match load_builtin(name) {
-                Ok(chain) => format!("{name}: {}", chain.spec().title),
-                Err(_) => format!("{name} (cannot be loaded)"),
+            let title = load_builtin(name)
+                .ok()
+                .map(|chain| chain.spec().title.clone());
+            let text = move || match &title {
+                Some(title) => format!("{name}: {title}"),
+                None => i18n
+                    .cat()
+                    .fill("page.picker.cannot_load", &[("name", name)]),
             };
             view! {
-                <option value=name prop:selected=move || selected.with(|s| s == name)>
+                // The built-in models' titles are written in English.
+                <option value=name lang="en" prop:selected=move || selected.with(|s| s == name)>
                     {text}
                 </option>
             }
@@ -45,7 +53,7 @@ pub fn ModelPicker(
         .collect_view();
     view! {
         <p class="model-picker">
-            <label for="model">"Model"</label>
+            <label for="model">{tr("page.picker.label")}</label>
             " "
             <select
                 id="model"

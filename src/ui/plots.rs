@@ -6,9 +6,72 @@ use leptos::html::Canvas;
 use leptos::prelude::*;
 
 use super::download::{download_text, download_url};
+use super::language::{tr, I18n};
+use crate::i18n::Catalogue;
 use crate::kinematics::Chain;
-use crate::plot::{svg_figure, FigureCanvas, FigureSet, Instant, Sampled, Thinning};
+use crate::plot::{svg_figure, FigureCanvas, FigureSet, Instant, PlotError, Sampled, Thinning};
 use crate::report::trajectory_csv;
+
+/// Why a figure cannot be shown or saved (kept typed, so that its message follows the
+/// language switch).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum FigureProblem {
+    /// The figure cannot be drawn.
+    Draw(PlotError),
+    /// The SVG export cannot be made or saved.
+    Svg(SaveProblem),
+    /// The PNG export cannot be made or saved.
+    Png(SaveProblem),
+}
+
+/// Why an export cannot be saved.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum SaveProblem {
+    /// The drawing fails.
+    Plot(PlotError),
+    /// The browser's reason, in its words.
+    Browser(String),
+    /// The canvas cannot be read.
+    Unreadable,
+    /// The canvas is not on the page.
+    NotOnPage,
+}
+
+impl SaveProblem {
+    fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::Plot(e) => e.message(cat),
+            Self::Browser(e) => e.clone(),
+            Self::Unreadable => cat.text("figures.error.unreadable").to_string(),
+            Self::NotOnPage => cat.text("figures.error.not_on_page").to_string(),
+        }
+    }
+}
+
+impl FigureProblem {
+    /// What is wrong, in the language of `cat`.
+    pub(super) fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::Draw(e) => e.message(cat),
+            Self::Svg(e) => cat.fill("figures.error.svg", &[("error", &e.message(cat))]),
+            Self::Png(e) => cat.fill("figures.error.png", &[("error", &e.message(cat))]),
+        }
+    }
+}
+
+/// The PNG of `canvas` saved as `name`.
+pub(super) fn save_png(
+    canvas: Option<web_sys::HtmlCanvasElement>,
+    name: &str,
+) -> Result<(), SaveProblem> {
+    match canvas {
+        Some(c) => c
+            .to_data_url()
+            .map_err(|_| SaveProblem::Unreadable)
+            .and_then(|url| download_url(name, &url).map_err(SaveProblem::Browser)),
+        None => Err(SaveProblem::NotOnPage),
+    }
+}
 
 /// The figure checkboxes, the CSV export of the trajectory, and each chosen figure.
 #[component]
@@ -24,8 +87,9 @@ pub fn Plots(
     /// Which figures are shown.
     figures: RwSignal<Vec<FigureSet>>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let model = chain.spec().name.clone();
-    let status = RwSignal::new(String::new());
+    let status = RwSignal::new(None::<String>);
     let boxes = FigureSet::ALL
         .into_iter()
         .map(|set| {
@@ -41,7 +105,7 @@ pub fn Plots(
                 });
             };
             view! {
-                <label class="figure-choice" title=set.caption()>
+                <label class="figure-choice" title=move || set.caption_in(i18n.cat())>
                     <input
                         type="checkbox"
                         id=id.clone()
@@ -50,7 +114,7 @@ pub fn Plots(
                         on:change=toggle
                     />
                     " "
-                    {set.name()}
+                    {move || set.name_in(i18n.cat())}
                 </label>
             }
         })
@@ -62,26 +126,27 @@ pub fn Plots(
             Ok(text) => download_text(&csv_name, "text/csv", &text),
             Err(e) => Err(e.to_string()),
         };
-        status.set(match outcome {
-            Ok(()) => String::new(),
-            Err(e) => format!("The CSV cannot be saved: {e}"),
-        });
+        status.set(outcome.err());
     };
     let summary = move || {
         sampled.with(|s| {
             let n = s.trajectory.len();
             match (s.trajectory.t.first(), s.trajectory.t.last()) {
-                (Some(a), Some(b)) => format!("{n} samples from t = {a} s to {b} s."),
-                _ => "No samples.".to_string(),
+                (Some(a), Some(b)) => {
+                    let (a, b) = (a.to_string(), b.to_string());
+                    i18n.cat()
+                        .count("figures.samples", n as u64, &[("t0", &a), ("t1", &b)])
+                }
+                _ => i18n.cat().text("figures.no_samples").to_string(),
             }
         })
     };
     let sample_error = move || {
         sampled.with(|s| {
-            s.error.as_ref().map(|e| {
+            s.error.clone().map(|e| {
                 view! {
                     <p class="error" role="alert" data-testid="trajectory-error">
-                        {format!("The trajectory stops early: {e}")}
+                        {move || i18n.cat().fill("figures.stops_early", &[("error", &e.message(i18n.cat()))])}
                     </p>
                 }
             })
@@ -100,19 +165,25 @@ pub fn Plots(
         .collect_view();
     view! {
         <section class="plots">
-            <h2>"Figures"</h2>
+            <h2>{tr("figures.heading")}</h2>
             <fieldset class="figure-picker">
-                <legend>"Show"</legend>
+                <legend>{tr("figures.show")}</legend>
                 {boxes}
             </fieldset>
             <p class="grid-note">
                 <span data-testid="trajectory-summary">{summary}</span>
                 " "
                 <button type="button" data-testid="save-csv" on:click=save_csv>
-                    "Save the trajectory (CSV)"
+                    {tr("figures.save_csv")}
                 </button>
                 " "
-                <span class="message" role="status">{move || status.get()}</span>
+                <span class="message" role="status">
+                    {move || {
+                        status
+                            .get()
+                            .map(|e| i18n.cat().fill("figures.csv_failed", &[("error", &e)]))
+                    }}
+                </span>
             </p>
             {sample_error}
             <div class="figures">{shown}</div>
@@ -136,8 +207,9 @@ pub fn FigureView(
     #[prop(into)]
     at: Signal<Option<Instant>>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let canvas = NodeRef::<Canvas>::new();
-    let problem = RwSignal::new(None::<String>);
+    let problem = RwSignal::new(None::<FigureProblem>);
     let (width, height) = set.size();
     // A new number each time the trajectory is re-sampled: while it stays, only the
     // markers are redrawn (over the axes and curves the figure keeps as images).
@@ -149,6 +221,7 @@ pub fn FigureView(
     Effect::new(move |_| {
         let at = at.get();
         let revision = revision.get();
+        let cat = i18n.cat();
         let Some(element) = canvas.get() else {
             return;
         };
@@ -160,6 +233,7 @@ pub fn FigureView(
                     revision,
                     at.as_ref(),
                     Thinning::PerPixel,
+                    cat,
                 )
             })
         });
@@ -176,40 +250,32 @@ pub fn FigureView(
             }
             Err(e) => {
                 let _ = element.remove_attribute("data-layout");
-                problem.set(Some(e.to_string()));
+                problem.set(Some(FigureProblem::Draw(e)));
             }
         }
     });
     let svg_name = set.file_name(&model, "svg");
     let save_svg = move |_| {
         let at = at.get_untracked();
+        let cat = untrack(|| i18n.cat());
         let outcome = sampled
-            .with_untracked(|s| svg_figure(set, &s.trajectory, at.as_ref()))
-            .map_err(|e| e.to_string())
-            .and_then(|svg| download_text(&svg_name, "image/svg+xml", &svg));
-        problem.set(
-            outcome
-                .err()
-                .map(|e| format!("The SVG cannot be saved: {e}")),
-        );
+            .with_untracked(|s| svg_figure(set, &s.trajectory, at.as_ref(), cat))
+            .map_err(SaveProblem::Plot)
+            .and_then(|svg| {
+                download_text(&svg_name, "image/svg+xml", &svg).map_err(SaveProblem::Browser)
+            });
+        problem.set(outcome.err().map(FigureProblem::Svg));
     };
     let png_name = set.file_name(&model, "png");
     let save_png = move |_| {
-        let outcome = match canvas.get_untracked() {
-            Some(c) => c
-                .to_data_url()
-                .map_err(|_| "the canvas cannot be read".to_string())
-                .and_then(|url| download_url(&png_name, &url)),
-            None => Err("the figure is not on the page".to_string()),
-        };
-        problem.set(
-            outcome
-                .err()
-                .map(|e| format!("The PNG cannot be saved: {e}")),
-        );
+        let outcome = save_png(canvas.get_untracked(), &png_name);
+        problem.set(outcome.err().map(FigureProblem::Png));
     };
     let id = set.id();
-    let label = format!("{}: {}", set.name(), set.caption());
+    let label = move || {
+        let cat = i18n.cat();
+        format!("{}: {}", set.name_in(cat), set.caption_in(cat))
+    };
     view! {
         <figure class="figure" data-testid=format!("figure-{id}")>
             <canvas
@@ -222,18 +288,18 @@ pub fn FigureView(
                 aria-label=label
             ></canvas>
             <figcaption>
-                <strong>{set.name()}</strong>
+                <strong>{move || set.name_in(i18n.cat())}</strong>
                 " "
-                {set.caption()}
+                {move || set.caption_in(i18n.cat())}
                 " "
-                <button type="button" data-testid=format!("svg-{id}") on:click=save_svg>"SVG"</button>
+                <button type="button" data-testid=format!("svg-{id}") on:click=save_svg>{tr("figures.svg")}</button>
                 " "
-                <button type="button" data-testid=format!("png-{id}") on:click=save_png>"PNG"</button>
+                <button type="button" data-testid=format!("png-{id}") on:click=save_png>{tr("figures.png")}</button>
             </figcaption>
             {move || {
                 problem
                     .get()
-                    .map(|p| view! { <p class="error" role="alert">{p}</p> })
+                    .map(|p| view! { <p class="error" role="alert">{p.message(i18n.cat())}</p> })
             }}
         </figure>
     }

@@ -3,7 +3,9 @@
 use leptos::prelude::*;
 
 use super::format::fixed;
+use super::language::{tr, I18n};
 use super::{ColumnVector, JointValues, Matrix};
+use crate::i18n::Catalogue;
 use crate::kinematics::{member_pair_label, transform_label, Chain, Kinematics, NotFiniteError};
 
 /// The joint values, each T_i,i+1, the partial products T_13, ..., T_1n, and r_nM, r_1M,
@@ -19,11 +21,14 @@ pub fn Results(
     #[prop(into)]
     kinematics: Signal<Option<Result<Kinematics, NotFiniteError>>>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let n = chain.transforms().len();
     let members = chain.members();
     let error = move || {
         kinematics.with(|k| match k {
-            Some(Err(e)) => Some(view! { <p class="error" role="alert">{e.to_string()}</p> }),
+            Some(Err(e)) => {
+                Some(view! { <p class="error" role="alert">{e.message(i18n.cat())}</p> })
+            }
             _ => None,
         })
     };
@@ -43,17 +48,26 @@ pub fn Results(
         .map(|k| view! { <Matrix label=member_pair_label("T", 1, k + 2) value=single(k, true)/> })
         .collect_view();
     let t_1n = member_pair_label("T", 1, members);
-    let products_note = if n < 2 {
-        format!("With one transform, {t_1n} = T_12 is the whole chain.")
-    } else {
-        format!("The last, {t_1n}, is the whole chain (eq. 10).")
+    let products_note = {
+        let t_1n = t_1n.clone();
+        move || {
+            if n < 2 {
+                i18n.cat().fill("results.products_one", &[("t_1n", &t_1n)])
+            } else {
+                i18n.cat().fill("results.products_last", &[("t_1n", &t_1n)])
+            }
+        }
+    };
+    let point_note = move || {
+        let args = [("t_1n", t_1n.as_str()), ("members", &members.to_string())];
+        i18n.cat().fill("results.point_note", &args)
     };
     let vector = move |f: fn(&Kinematics) -> glam::DVec4| {
         Signal::derive(move || kinematics.with(|k| k.as_ref().and_then(|k| k.as_ref().ok()).map(f)))
     };
     view! {
         <section class="results">
-            <h2>"At t = " <span data-testid="results-t">{move || fixed(t.get())}</span> " s"</h2>
+            <h2>{tr("results.at")} <span data-testid="results-t">{move || fixed(t.get())}</span> " s"</h2>
             {error}
             <JointValues
                 joints=chain.joints().to_vec()
@@ -61,20 +75,18 @@ pub fn Results(
                     kinematics.with(|k| k.as_ref().and_then(|k| k.as_ref().ok()).map(|k| k.joints.clone()))
                 })
             />
-            <h3>"Transforms T_i,i+1"</h3>
+            <h3>{tr("results.transforms")}</h3>
             <div class="matrices">{transforms}</div>
-            <h3>"Partial products T_1k = T_12 · … · T_k-1,k"</h3>
+            <h3>{tr("results.partial_products")}</h3>
             <p>{products_note}</p>
             <div class="matrices">{partials}</div>
-            <h3>"Point M"</h3>
-            <p>
-                {format!("r_1M = {t_1n} · r_{members}M (position), v_1M = ṙ_1M (velocity), a_1M = r̈_1M (acceleration).")}
-            </p>
+            <h3>{tr("results.point")}</h3>
+            <p>{point_note}</p>
             <div class="vectors">
-                <ColumnVector label=format!("r_{members}M") note="M in the last member's frame" value=vector(Kinematics::r_nm)/>
-                <ColumnVector label="r_1M".to_string() note="position of M in the base frame [m]" value=vector(Kinematics::r_1m)/>
-                <ColumnVector label="v_1M".to_string() note="velocity of M [m/s]" value=vector(Kinematics::v_1m)/>
-                <ColumnVector label="a_1M".to_string() note="acceleration of M [m/s²]" value=vector(Kinematics::a_1m)/>
+                <ColumnVector label=format!("r_{members}M") note=|c: &'static Catalogue| c.text("results.r_nm_note") value=vector(Kinematics::r_nm)/>
+                <ColumnVector label="r_1M".to_string() note=|c: &'static Catalogue| c.text("results.r_1m_note") value=vector(Kinematics::r_1m)/>
+                <ColumnVector label="v_1M".to_string() note=|c: &'static Catalogue| c.text("results.v_1m_note") value=vector(Kinematics::v_1m)/>
+                <ColumnVector label="a_1M".to_string() note=|c: &'static Catalogue| c.text("results.a_1m_note") value=vector(Kinematics::a_1m)/>
             </div>
         </section>
     }

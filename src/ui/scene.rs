@@ -9,6 +9,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::CanvasRenderingContext2d;
 
+use super::language::{tr, I18n};
 use crate::kinematics::{Chain, Trajectory};
 use crate::plot::{dedupe_pixels, nearest_sample, Sampled};
 use crate::scene::{Bounds, Camera, Pose, Projection, StandardView};
@@ -152,6 +153,7 @@ pub fn Scene(
         let factor = (-ev.delta_y() * 0.0015).clamp(-1.0, 1.0).exp();
         camera.update(|c| c.zoom_by(factor));
     };
+    let i18n = I18n::get();
     let views = StandardView::ALL
         .into_iter()
         .map(|v| {
@@ -161,7 +163,7 @@ pub fn Scene(
                     data-testid=format!("view-{}", v.id())
                     on:click=move |_| camera.update(|c| c.set_view(v))
                 >
-                    {v.name()}
+                    {move || v.name_in(i18n.cat())}
                 </button>
                 " "
             }
@@ -169,11 +171,11 @@ pub fn Scene(
         .collect_view();
     view! {
         <section class="scene">
-            <h2>"The chain in 3D"</h2>
+            <h2>{tr("figures.scene.heading")}</h2>
             <p class="scene-controls">
                 {views}
                 <button type="button" data-testid="view-reset" on:click=move |_| camera.set(home)>
-                    "Reset view"
+                    {tr("figures.scene.reset")}
                 </button>
             </p>
             <canvas
@@ -183,7 +185,7 @@ pub fn Scene(
                 width=WIDTH
                 height=HEIGHT
                 role="img"
-                aria-label="The chain in 3D: the base, the links between the frames' origins, each frame's x, y, z axes, the point M and its trajectory"
+                aria-label=tr("figures.scene.label")
                 on:pointerdown=on_down
                 on:pointermove=on_move
                 on:pointerup=on_up
@@ -191,10 +193,10 @@ pub fn Scene(
                 on:wheel=on_wheel
             ></canvas>
             <p class="grid-note">
-                "Drag to turn the view, use the wheel (or pinch) to zoom. Each frame's axes: "
-                <span class="axis-x">"x red"</span>", "<span class="axis-y">"y green"</span>", "
-                <span class="axis-z">"z blue"</span>
-                ", numbered by member (1 is the base). M is the black dot; its trajectory is orange, darker up to the current time."
+                {tr("figures.scene.help")}
+                <span class="axis-x">{tr("figures.scene.x_red")}</span>", "<span class="axis-y">{tr("figures.scene.y_green")}</span>", "
+                <span class="axis-z">{tr("figures.scene.z_blue")}</span>
+                {tr("figures.scene.help_end")}
             </p>
         </section>
     }

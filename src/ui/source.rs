@@ -8,8 +8,9 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
-use crate::exercise::address::{fingerprint, ExerciseRef};
-use crate::exercise::{decode, encode, load, ExerciseFile};
+use crate::exercise::address::{fingerprint, AddressError, ExerciseRef};
+use crate::exercise::{decode, encode, load, ExerciseError, ExerciseFile, ShareError};
+use crate::i18n::Catalogue;
 use crate::kinematics::Chain;
 
 /// An exercise open on the page.
@@ -27,9 +28,9 @@ impl OpenExercise {
     /// Reads `text` as an exercise file.
     ///
     /// # Errors
-    /// The file's error, with its field, line and column, in words.
-    pub fn read(text: String) -> Result<Self, String> {
-        let file = load(&text).map_err(|e| e.to_string())?;
+    /// The file's error, with its field, line and column.
+    pub fn read(text: String) -> Result<Self, ExerciseError> {
+        let file = load(&text)?;
         Ok(Self {
             file,
             key: format!("exercise:{}", fingerprint(&text)),
@@ -61,32 +62,129 @@ pub enum Source {
     Exercise(Arc<OpenExercise>),
 }
 
+/// Why an exercise cannot be fetched.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FetchProblem {
+    /// The request failed.
+    Network,
+    /// The browser gave no response.
+    NoResponse,
+    /// The server answered with an error status.
+    Server {
+        /// the status code
+        status: u16,
+        /// the status text
+        text: String,
+    },
+    /// The response's text cannot be read.
+    NoText,
+}
+
+/// Why the exercise asked for cannot be opened (said in the page's language).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum OpenError {
+    /// The page address has parameters that cannot be followed.
+    Address(Vec<AddressError>),
+    /// The share link cannot be decoded.
+    LinkUnreadable(ShareError),
+    /// The share link's exercise is not valid.
+    LinkInvalid(ExerciseError),
+    /// The exercise file is not valid.
+    FileInvalid {
+        /// the file's URL
+        url: String,
+        /// what is wrong in it
+        error: ExerciseError,
+    },
+    /// The exercise file cannot be fetched.
+    FileNotLoaded {
+        /// the file's URL
+        url: String,
+        /// why
+        why: FetchProblem,
+    },
+    /// A shipped exercise cannot be read (which the tests rule out).
+    Shipped {
+        /// the exercise's name
+        name: String,
+        /// what is wrong in it
+        error: ExerciseError,
+    },
+}
+
+impl OpenError {
+    /// What went wrong, in the language of `cat`, naming the link or the file, the field,
+    /// line and column.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::Address(errors) => {
+                let all: Vec<String> = errors.iter().map(|e| e.message(cat)).collect();
+                cat.fill("exercise.open.address", &[("errors", &all.join("; "))])
+            }
+            Self::LinkUnreadable(e) => {
+                let args: [(&str, &str); 1] = [("error", &e.message(cat))];
+                cat.fill("exercise.open.link_unreadable", &args)
+            }
+            Self::LinkInvalid(e) => {
+                cat.fill("exercise.open.link_invalid", &[("error", &e.message(cat))])
+            }
+            Self::FileInvalid { url, error } => {
+                let args: [(&str, &str); 2] = [("url", url), ("error", &error.message(cat))];
+                cat.fill("exercise.open.file_invalid", &args)
+            }
+            Self::FileNotLoaded { url, why } => {
+                let why = match why {
+                    FetchProblem::Network => cat.text("exercise.open.network").to_string(),
+                    FetchProblem::NoResponse => cat.text("exercise.open.no_response").to_string(),
+                    FetchProblem::Server { status, text } => {
+                        let args: [(&str, &str); 2] =
+                            [("status", &status.to_string()), ("text", text)];
+                        cat.fill("exercise.open.server", &args)
+                    }
+                    FetchProblem::NoText => cat.text("exercise.open.no_text").to_string(),
+                };
+                cat.fill("exercise.open.cannot_load", &[("url", url), ("why", &why)])
+            }
+            Self::Shipped { name, error } => {
+                let args: [(&str, &str); 2] = [("name", name), ("error", &error.message(cat))];
+                cat.fill("exercise.open.shipped", &args)
+            }
+        }
+    }
+}
+
 /// Opens the exercise `reference` names: a share link at once, a file once fetched.
-/// `open` gets the exercise, `failed` what went wrong (in words, naming the link or the
-/// file, the field, line and column).
+/// `open` gets the exercise, `failed` what went wrong (naming the link or the file, the
+/// field, line and column).
 pub fn open_reference(
     reference: ExerciseRef,
     open: impl Fn(OpenExercise) + 'static,
-    failed: impl Fn(String) + 'static,
+    failed: impl Fn(OpenError) + 'static,
 ) {
     match reference {
         ExerciseRef::Link(data) => {
             match decode(&data)
-                .map_err(|e| format!("The share link cannot be read: {e}."))
-                .and_then(|text| {
-                    OpenExercise::read(text)
-                        .map_err(|e| format!("The exercise in the share link is not valid: {e}"))
-                }) {
+                .map_err(OpenError::LinkUnreadable)
+                .and_then(|text| OpenExercise::read(text).map_err(OpenError::LinkInvalid))
+            {
                 Ok(ex) => open(ex),
                 Err(e) => failed(e),
             }
         }
         ExerciseRef::File(url) => {
             leptos::task::spawn_local(async move {
-                match fetch_text(&url).await.and_then(|text| {
-                    OpenExercise::read(text)
-                        .map_err(|e| format!("{url} is not a valid exercise: {e}"))
-                }) {
+                let result = match fetch_text(&url).await {
+                    Ok(text) => OpenExercise::read(text).map_err(|error| OpenError::FileInvalid {
+                        url: url.clone(),
+                        error,
+                    }),
+                    Err(why) => Err(OpenError::FileNotLoaded {
+                        url: url.clone(),
+                        why,
+                    }),
+                };
+                match result {
                     Ok(ex) => open(ex),
                     Err(e) => failed(e),
                 }
@@ -96,28 +194,22 @@ pub fn open_reference(
 }
 
 /// The text of the file at `url` (relative to the page).
-async fn fetch_text(url: &str) -> Result<String, String> {
-    let cannot = |why: &str| format!("The exercise file {url} cannot be loaded: {why}.");
+async fn fetch_text(url: &str) -> Result<String, FetchProblem> {
     let promise = window().fetch_with_str(url);
     let response = JsFuture::from(promise)
         .await
-        .map_err(|_| cannot("the network request failed"))?;
-    let response: web_sys::Response = response
-        .dyn_into()
-        .map_err(|_| cannot("the browser gave no response"))?;
+        .map_err(|_| FetchProblem::Network)?;
+    let response: web_sys::Response = response.dyn_into().map_err(|_| FetchProblem::NoResponse)?;
     if !response.ok() {
-        return Err(cannot(&format!(
-            "the server answered {} {}",
-            response.status(),
-            response.status_text()
-        )));
+        return Err(FetchProblem::Server {
+            status: response.status(),
+            text: response.status_text(),
+        });
     }
-    let text = response
-        .text()
-        .map_err(|_| cannot("its text cannot be read"))?;
+    let text = response.text().map_err(|_| FetchProblem::NoText)?;
     JsFuture::from(text)
         .await
         .ok()
         .and_then(|t| t.as_string())
-        .ok_or_else(|| cannot("its text cannot be read"))
+        .ok_or(FetchProblem::NoText)
 }

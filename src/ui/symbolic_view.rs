@@ -3,6 +3,8 @@
 
 use leptos::prelude::*;
 
+use super::language::{tr, I18n};
+
 use crate::kinematics::Chain;
 use crate::steps::{steps, Rendering, SymbolicSteps};
 use crate::symbolic::Naming;
@@ -14,12 +16,18 @@ pub fn SymbolicView(
     /// The chain to multiply out.
     chain: Chain,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let rendering = RwSignal::new(Rendering::Expanded);
     let labels = RwSignal::new(false);
     let computed = SymbolicSteps::new(&chain);
     let body = match computed {
         Err(e) => view! {
-            <p class="error" role="alert">{format!("No symbolic form: {e}")}</p>
+            <p class="error" role="alert">
+                {move || {
+                    let cat = i18n.cat();
+                    cat.fill("results.symbolic.none", &[("error", &e.message().render(cat))])
+                }}
+            </p>
         }
         .into_any(),
         Ok(sym) => {
@@ -33,15 +41,15 @@ pub fn SymbolicView(
                         let shown = sym.show(step, rendering.get(), naming)?;
                         let note = (rendering.get() == Rendering::Expanded
                             && shown.rendering == Rendering::Simplified)
-                            .then_some(" (simplified: there is no expanded product for this step)");
+                            .then(|| i18n.cat().text("results.symbolic.no_expanded"));
                         let id = format!("sym-{}", step.name);
                         let matlab_id = format!("matlab-{}", step.name);
                         Some(view! {
                             <details class="symbolic-step" open=step.name == "T_13" || step.name == "r_1M">
-                                <summary>{step.title.clone()} {note}</summary>
+                                <summary>{step.title.render(i18n.cat())} {note}</summary>
                                 <div class="math" data-testid=id inner_html=shown.mathml></div>
                                 <details class="copy">
-                                    <summary>"LaTeX and MATLAB"</summary>
+                                    <summary>{tr("results.symbolic.copy")}</summary>
                                     <pre>{shown.latex}</pre>
                                     <pre data-testid=matlab_id>{shown.matlab}</pre>
                                 </details>
@@ -55,7 +63,7 @@ pub fn SymbolicView(
     };
     view! {
         <section class="symbolic">
-            <h2>"Symbolic"</h2>
+            <h2>{tr("results.symbolic.heading")}</h2>
             <p class="controls">
                 <label>
                     <input
@@ -65,7 +73,8 @@ pub fn SymbolicView(
                         prop:checked=move || rendering.get() == Rendering::Expanded
                         on:change=move |_| rendering.set(Rendering::Expanded)
                     />
-                    " expanded, as the paper multiplies out (Fig. 3)"
+                    " "
+                    {tr("results.symbolic.expanded")}
                 </label>
                 " "
                 <label>
@@ -76,7 +85,8 @@ pub fn SymbolicView(
                         prop:checked=move || rendering.get() == Rendering::Simplified
                         on:change=move |_| rendering.set(Rendering::Simplified)
                     />
-                    " simplified"
+                    " "
+                    {tr("results.symbolic.simplified")}
                 </label>
                 " "
                 <label>
@@ -86,7 +96,8 @@ pub fn SymbolicView(
                         prop:checked=move || labels.get()
                         on:change=move |ev| labels.set(event_target_checked(&ev))
                     />
-                    " joints as q1, q2, … (the paper's MATLAB names)"
+                    " "
+                    {tr("results.symbolic.labels")}
                 </label>
             </p>
             {body}

@@ -4,6 +4,7 @@
 use leptos::prelude::*;
 
 use super::format::{fixed, shortest};
+use super::language::{tr, I18n};
 use super::time_input::TimeError;
 use crate::scene::playback::{self, SPEEDS};
 
@@ -136,6 +137,7 @@ pub fn TimeControl(
         looping: RwSignal::new(false),
         run: StoredValue::new(0),
     };
+    let i18n = I18n::get();
     // A hidden tab stops the player (requestAnimationFrame stops anyway; this makes it
     // show "Play" again rather than jump when the tab comes back).
     let hidden = window_event_listener_untyped("visibilitychange", move |_| {
@@ -163,16 +165,16 @@ pub fn TimeControl(
         status.with(|s| {
             s.as_ref()
                 .err()
-                .map(ToString::to_string)
+                .map(|e| e.message(i18n.cat()))
                 .unwrap_or_default()
         })
     };
     let invalid = move || status.with(|s| if s.is_err() { "true" } else { "false" });
     view! {
         <section class="time-control">
-            <h2>"Time"</h2>
+            <h2>{tr("time.heading")}</h2>
             <p class="time-row">
-                <label for="t-range" class="visually-hidden">"t [s], slider"</label>
+                <label for="t-range" class="visually-hidden">{tr("time.slider")}</label>
                 <input
                     id="t-range"
                     type="range"
@@ -209,18 +211,18 @@ pub fn TimeControl(
                     aria-pressed=move || if playing.get() { "true" } else { "false" }
                     on:click=move |_| if playing.get_untracked() { player.pause() } else { player.play() }
                 >
-                    {move || if playing.get() { "❚❚ Pause" } else { "▶ Play" }}
+                    {move || if playing.get() { i18n.cat().text("time.pause.label") } else { i18n.cat().text("time.play.label") }}
                 </button>
                 " "
-                <button type="button" data-testid="step-back" title="One frame back" on:click=move |_| player.step(-1)>
-                    "◀ Step"
+                <button type="button" data-testid="step-back" title=tr("time.step_back.title") on:click=move |_| player.step(-1)>
+                    {tr("time.step_back.label")}
                 </button>
                 " "
-                <button type="button" data-testid="step-forward" title="One frame forward" on:click=move |_| player.step(1)>
-                    "Step ▶"
+                <button type="button" data-testid="step-forward" title=tr("time.step_forward.title") on:click=move |_| player.step(1)>
+                    {tr("time.step_forward.label")}
                 </button>
                 " "
-                <label for="speed">"Speed"</label>
+                <label for="speed">{tr("time.speed")}</label>
                 " "
                 <select id="speed" data-testid="speed" on:change=on_speed>
                     {speeds}
@@ -233,21 +235,19 @@ pub fn TimeControl(
                         prop:checked=move || player.looping.get()
                         on:change=move |ev| player.looping.set(event_target_checked(&ev))
                     />
-                    " Loop"
+                    " "
+                    {tr("time.loop")}
                 </label>
             </p>
             <p class="grid-note">
                 {move || {
                     let (t0, dt, t1) = bounds.get();
-                    format!(
-                        "The time grid: t = {} : {} : {} s. Results are shown for t = ",
-                        shortest(t0),
-                        shortest(dt),
-                        shortest(t1),
-                    )
+                    let (t0, dt, t1) = (shortest(t0), shortest(dt), shortest(t1));
+                    let args = [("t0", t0.as_str()), ("dt", &dt), ("t1", &t1)];
+                    i18n.cat().fill("time.grid_note", &args)
                 }}
                 <output data-testid="t-shown">{move || fixed(t.get())}</output>
-                " s."
+                {tr("time.grid_note_end")}
             </p>
         </section>
     }

@@ -3,6 +3,7 @@
 use std::fmt;
 
 use super::format::shortest;
+use crate::i18n::{english, Catalogue};
 
 /// Why the typed time cannot be used. The text itself stays in the field.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,24 +26,25 @@ pub enum TimeError {
     },
 }
 
+impl TimeError {
+    /// What is wrong, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::Empty => cat.text("time.error.empty").to_string(),
+            Self::NotANumber { text } => cat.fill("time.error.not_a_number", &[("text", text)]),
+            Self::OutOfRange { t, t0, t1 } => {
+                let (t, t0, t1) = (shortest(*t), shortest(*t0), shortest(*t1));
+                let args = [("t", t.as_str()), ("t0", &t0), ("t1", &t1)];
+                cat.fill("time.error.out_of_range", &args)
+            }
+        }
+    }
+}
+
 impl fmt::Display for TimeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Empty => f.write_str("enter a time in seconds, e.g. 2.5"),
-            Self::NotANumber { text } => {
-                write!(
-                    f,
-                    "'{text}' is not a number: enter a time in seconds, e.g. 2.5"
-                )
-            }
-            Self::OutOfRange { t, t0, t1 } => write!(
-                f,
-                "t = {} s is outside the model's time grid: choose a time from {} s to {} s",
-                shortest(*t),
-                shortest(*t0),
-                shortest(*t1)
-            ),
-        }
+        f.write_str(&self.message(english()))
     }
 }
 

@@ -6,9 +6,12 @@ use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 
-use super::download::{download_text, download_url};
+use super::download::download_text;
+use super::language::{tr, I18n};
+use super::plots::{save_png, FigureProblem, SaveProblem};
+use crate::i18n::Language;
 use crate::kinematics::Chain;
-use crate::plot::{draw_workspace, svg_workspace, WORKSPACE_SIZE};
+use crate::plot::{draw_workspace, svg_workspace, PlotError, WORKSPACE_SIZE};
 use crate::scene::{Progress, Workspace, MAX_POINTS};
 
 /// Lattice points per call of [`Workspace::next_chunk`].
@@ -31,7 +34,9 @@ struct Job {
     running: RwSignal<bool>,
     /// Bumped at each start and cancel, so that an old slice still waiting ends.
     run: StoredValue<u32>,
-    problem: RwSignal<Option<String>>,
+    problem: RwSignal<Option<FigureProblem>>,
+    /// The page's language (the figure's titles follow it).
+    language: Signal<Language>,
 }
 
 impl Job {
@@ -48,13 +53,14 @@ impl Job {
         };
         let Some(backend) = CanvasBackend::with_canvas_object(element.clone()) else {
             self.problem
-                .set(Some("this browser cannot draw on a canvas".into()));
+                .set(Some(FigureProblem::Draw(PlotError::NoContext)));
             return;
         };
         let root = backend.into_drawing_area();
+        let cat = crate::i18n::catalogue(self.language.get_untracked());
         let drawn = self
             .work
-            .with_value(|w| w.as_ref().map(|w| draw_workspace(&root, w.points())));
+            .with_value(|w| w.as_ref().map(|w| draw_workspace(&root, w.points(), cat)));
         match drawn {
             Some(Ok(layout)) => {
                 let json = serde_json::to_string(&layout).unwrap_or_default();
@@ -62,7 +68,7 @@ impl Job {
             }
             Some(Err(e)) => {
                 let _ = element.remove_attribute("data-layout");
-                self.problem.set(Some(e.to_string()));
+                self.problem.set(Some(FigureProblem::Draw(e)));
             }
             None => {}
         }
@@ -129,6 +135,7 @@ pub fn WorkspaceView(
     /// The chain (its joints' ranges and its name, for the exported files).
     chain: Chain,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let model = chain.spec().name.clone();
     let lattice = Workspace::new(&chain, MAX_POINTS);
     let steps = lattice
@@ -137,28 +144,40 @@ pub fn WorkspaceView(
         .map(|l| l.steps.to_string())
         .collect::<Vec<_>>()
         .join(" × ");
-    let ranges = chain
+    let joints = chain
         .joints()
         .iter()
         .zip(lattice.lattice())
         .map(|(j, l)| {
             let unit = if j.unit.is_angle() { "rad" } else { "m" };
-            format!(
-                "{} {:.3}..{:.3} {unit}{}",
-                j.name,
-                l.min,
-                l.max,
-                if l.from_chain { "" } else { " (its motion)" }
+            (
+                format!("{} {:.3}..{:.3} {unit}", j.name, l.min, l.max),
+                l.from_chain,
             )
         })
-        .collect::<Vec<_>>()
-        .join(", ");
+        .collect::<Vec<_>>();
     let total = lattice.progress().total;
-    let note = format!(
-        "Every position of M as each joint runs over its range ({ranges}), on a lattice of \
-         {steps} = {} points; a joint that does not move M gets one step.",
-        thousands(total)
-    );
+    let note = move || {
+        let cat = i18n.cat();
+        let ranges = joints
+            .iter()
+            .map(|(range, from_chain)| {
+                if *from_chain {
+                    range.clone()
+                } else {
+                    cat.fill("figures.workspace.its_motion", &[("range", range)])
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        let total = thousands(total);
+        let args = [
+            ("ranges", ranges.as_str()),
+            ("steps", &steps),
+            ("total", &total),
+        ];
+        cat.fill("figures.workspace.note", &args)
+    };
     let job = Job {
         canvas: NodeRef::new(),
         work: StoredValue::new(None),
@@ -166,7 +185,16 @@ pub fn WorkspaceView(
         running: RwSignal::new(false),
         run: StoredValue::new(0),
         problem: RwSignal::new(None),
+        language: Signal::derive(move || i18n.language()),
     };
+    // The figure's titles follow the language: what was computed is drawn again.
+    Effect::new(move |old: Option<Language>| {
+        let language = i18n.language();
+        if old.is_some_and(|o| o != language) && !job.running.get_untracked() {
+            job.draw();
+        }
+        language
+    });
     let compute = move |_| {
         let Some(id) = job.bump() else {
             return;
@@ -182,58 +210,50 @@ pub fn WorkspaceView(
         job.running.set(false);
         job.draw();
     };
-    let status = move || match (job.progress.get(), job.running.get()) {
-        (None, _) => "Not computed yet.".to_string(),
-        (Some(p), true) => format!(
-            "Computing: {} of {} points ({:.0} %).",
-            thousands(p.done),
-            thousands(p.total),
-            100.0 * p.fraction()
-        ),
-        (Some(p), false) if p.is_done() => format!("Done: {} points.", thousands(p.total)),
-        (Some(p), false) => format!(
-            "Cancelled at {} of {} points ({:.0} %).",
-            thousands(p.done),
-            thousands(p.total),
-            100.0 * p.fraction()
-        ),
+    let status = move || {
+        let cat = i18n.cat();
+        let Some(p) = job.progress.get() else {
+            return cat.text("figures.workspace.not_computed").to_string();
+        };
+        let (done, total) = (thousands(p.done), thousands(p.total));
+        let percent = format!("{:.0}", 100.0 * p.fraction());
+        let args = [
+            ("done", done.as_str()),
+            ("total", &total),
+            ("percent", &percent),
+        ];
+        if job.running.get() {
+            cat.fill("figures.workspace.computing", &args)
+        } else if p.is_done() {
+            cat.fill("figures.workspace.done", &args)
+        } else {
+            cat.fill("figures.workspace.cancelled", &args)
+        }
     };
     let svg_name = format!("{model}-workspace.svg");
     let save_svg = move |_| {
+        let cat = untrack(|| i18n.cat());
         let outcome = job
             .work
-            .with_value(|w| w.as_ref().map(|w| svg_workspace(w.points())))
-            .unwrap_or(Err(crate::plot::PlotError::NoSamples))
-            .map_err(|e| e.to_string())
-            .and_then(|svg| download_text(&svg_name, "image/svg+xml", &svg));
-        job.problem.set(
-            outcome
-                .err()
-                .map(|e| format!("The SVG cannot be saved: {e}")),
-        );
+            .with_value(|w| w.as_ref().map(|w| svg_workspace(w.points(), cat)))
+            .unwrap_or(Err(PlotError::NoSamples))
+            .map_err(SaveProblem::Plot)
+            .and_then(|svg| {
+                download_text(&svg_name, "image/svg+xml", &svg).map_err(SaveProblem::Browser)
+            });
+        job.problem.set(outcome.err().map(FigureProblem::Svg));
     };
     let png_name = format!("{model}-workspace.png");
     let save_png = move |_| {
-        let outcome = match job.canvas.get_untracked() {
-            Some(c) => c
-                .to_data_url()
-                .map_err(|_| "the canvas cannot be read".to_string())
-                .and_then(|url| download_url(&png_name, &url)),
-            None => Err("the figure is not on the page".to_string()),
-        };
-        job.problem.set(
-            outcome
-                .err()
-                .map(|e| format!("The PNG cannot be saved: {e}")),
-        );
+        let outcome = save_png(job.canvas.get_untracked(), &png_name);
+        job.problem.set(outcome.err().map(FigureProblem::Png));
     };
     let (width, height) = WORKSPACE_SIZE;
     view! {
         <section class="workspace">
-            <h2>"Workspace"</h2>
+            <h2>{tr("figures.workspace.heading")}</h2>
             <p class="grid-note">
-                "The effector handling space (the paper's conclusion): the reachable positions of M, "
-                "in 3D and in the projections x-y, x-z, y-z. "
+                {tr("figures.workspace.intro")}
                 {note}
             </p>
             <p>
@@ -243,7 +263,7 @@ pub fn WorkspaceView(
                     prop:disabled=move || job.running.get()
                     on:click=compute
                 >
-                    "Compute the workspace"
+                    {tr("figures.workspace.compute")}
                 </button>
                 " "
                 <button
@@ -252,7 +272,7 @@ pub fn WorkspaceView(
                     prop:disabled=move || !job.running.get()
                     on:click=cancel
                 >
-                    "Cancel"
+                    {tr("figures.workspace.cancel")}
                 </button>
                 " "
                 <progress
@@ -271,19 +291,21 @@ pub fn WorkspaceView(
                     width=width
                     height=height
                     role="img"
-                    aria-label="The workspace of M: in 3D and its projections x-y, x-z, y-z"
+                    aria-label=tr("figures.workspace.label")
                 ></canvas>
                 <figcaption>
-                    <strong>"Workspace"</strong>
-                    " The reachable positions of M, one dot per pixel. "
-                    <button type="button" data-testid="svg-workspace" on:click=save_svg>"SVG"</button>
+                    <strong>{tr("figures.workspace.heading")}</strong>
                     " "
-                    <button type="button" data-testid="png-workspace" on:click=save_png>"PNG"</button>
+                    {tr("figures.workspace.caption")}
+                    " "
+                    <button type="button" data-testid="svg-workspace" on:click=save_svg>{tr("figures.svg")}</button>
+                    " "
+                    <button type="button" data-testid="png-workspace" on:click=save_png>{tr("figures.png")}</button>
                 </figcaption>
                 {move || {
                     job.problem
                         .get()
-                        .map(|p| view! { <p class="error" role="alert">{p}</p> })
+                        .map(|p| view! { <p class="error" role="alert">{p.message(i18n.cat())}</p> })
                 }}
             </figure>
         </section>

@@ -1,7 +1,8 @@
 //! What a checked cell shows: a verdict (drawn as an icon and a colour) and at most one
 //! sentence.
 
-use crate::symbolic::check::{EntryCheck, EntryVerdict};
+use crate::i18n::{msg, Catalogue, Message};
+use crate::symbolic::check::{Diagnosis, EntryCheck, EntryVerdict};
 
 /// A checked cell's verdict, as the page marks it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -45,8 +46,9 @@ impl Verdict {
 pub struct CellFeedback {
     /// The verdict.
     pub verdict: Verdict,
-    /// One sentence for a cell that is not correct (`None` for a correct one).
-    pub message: Option<String>,
+    /// One sentence for a cell that is not correct (`None` for a correct one), in any
+    /// language: [`CellFeedback::sentence`].
+    pub message: Option<Message>,
 }
 
 impl CellFeedback {
@@ -57,16 +59,17 @@ impl CellFeedback {
     /// # Examples
     /// ```
     /// use chainlab::expr::ParseError;
+    /// use chainlab::i18n::{english, msg};
     /// use chainlab::symbolic::check::{EntryCheck, EntryVerdict, Position};
     /// use chainlab::workbench::{CellFeedback, Verdict};
     /// let entry = EntryCheck {
     ///     position: Position::Matrix(0, 0),
     ///     text: "cos(q1".into(),
-    ///     verdict: EntryVerdict::Unreadable { error: ParseError { column: 7, message: "a ')' is missing".into() } },
+    ///     verdict: EntryVerdict::Unreadable { error: ParseError { column: 7, message: msg("check.expr.missing_close") } },
     /// };
     /// let f = CellFeedback::of(&entry);
     /// assert_eq!(f.verdict, Verdict::Unreadable);
-    /// assert_eq!(f.message.as_deref(), Some("Column 7: a ')' is missing."));
+    /// assert_eq!(f.sentence(english()).as_deref(), Some("Column 7: missing ')'."));
     /// ```
     #[must_use]
     pub fn of(entry: &EntryCheck) -> Self {
@@ -75,35 +78,30 @@ impl CellFeedback {
                 verdict: Verdict::Correct,
                 message: None,
             },
-            EntryVerdict::Wrong { diagnoses, .. } => {
-                let text = if diagnoses.is_empty() {
-                    "this entry is not correct".to_string()
+            EntryVerdict::Wrong { diagnoses, .. } => Self {
+                verdict: Verdict::Wrong,
+                message: Some(if diagnoses.is_empty() {
+                    msg("workbench.feedback.not_correct")
                 } else {
-                    diagnoses
-                        .iter()
-                        .map(ToString::to_string)
-                        .collect::<Vec<_>>()
-                        .join("; ")
-                };
-                Self {
-                    verdict: Verdict::Wrong,
-                    message: Some(sentence(&text)),
-                }
-            }
+                    let all = diagnoses.iter().map(Diagnosis::message).collect();
+                    msg("workbench.feedback.diagnoses").with_joined("diagnoses", all, "; ")
+                }),
+            },
             EntryVerdict::Unreadable { error } => Self {
                 verdict: Verdict::Unreadable,
-                message: Some(sentence(&format!(
-                    "column {}: {}",
-                    error.column, error.message
-                ))),
+                message: Some(error.to_message()),
             },
             EntryVerdict::Undecided { .. } => Self {
                 verdict: Verdict::Undecided,
-                message: Some(sentence(
-                    "this entry could not be evaluated at enough points to decide",
-                )),
+                message: Some(msg("workbench.feedback.undecided")),
             },
         }
+    }
+
+    /// The message as a sentence in the language of `cat`.
+    #[must_use]
+    pub fn sentence(&self, cat: &'static Catalogue) -> Option<String> {
+        self.message.as_ref().map(|m| sentence(&m.render(cat)))
     }
 }
 
@@ -124,7 +122,8 @@ pub fn sentence(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::symbolic::check::{Diagnosis, Position};
+    use crate::i18n::english;
+    use crate::symbolic::check::Position;
     use crate::symbolic::DecidedBy;
 
     fn wrong(diagnoses: Vec<Diagnosis>) -> EntryCheck {
@@ -143,11 +142,22 @@ mod tests {
         let f = CellFeedback::of(&wrong(vec![Diagnosis::SignReversed]));
         assert_eq!(f.verdict, Verdict::Wrong);
         assert_eq!(
-            f.message.as_deref(),
+            f.sentence(english()).as_deref(),
             Some("The sign of this entry is reversed.")
         );
+        let f = CellFeedback::of(&wrong(vec![
+            Diagnosis::SignReversed,
+            Diagnosis::SinCosSwapped,
+        ]));
+        assert_eq!(
+            f.sentence(english()).as_deref(),
+            Some("The sign of this entry is reversed; sin and cos are swapped in this entry.")
+        );
         let f = CellFeedback::of(&wrong(vec![]));
-        assert_eq!(f.message.as_deref(), Some("This entry is not correct."));
+        assert_eq!(
+            f.sentence(english()).as_deref(),
+            Some("This entry is not correct.")
+        );
         assert_eq!(Verdict::Correct.icon(), "✓");
         assert_eq!(sentence(""), "");
         assert_eq!(sentence("done?"), "Done?");

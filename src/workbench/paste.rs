@@ -2,6 +2,7 @@
 //! Fig. 3, rows of text) fills every cell of the step; one expression goes into the cell.
 
 use super::feedback::sentence;
+use crate::i18n::{msg, Catalogue, Message};
 use crate::steps::Shape;
 use crate::symbolic::check::{Answer, AnswerError};
 
@@ -13,8 +14,8 @@ pub enum Paste {
     /// One expression: the field pastes it as usual.
     Into,
     /// It looks like a matrix but is not one of the right size: nothing is pasted, and
-    /// this sentence says why.
-    Reject(String),
+    /// this says why ([`Paste::sentence`]).
+    Reject(Message),
 }
 
 impl Paste {
@@ -48,11 +49,22 @@ impl Paste {
                 let looks_like_matrix =
                     t.contains(['[', ';', '\n']) || matches!(e, AnswerError::Shape { .. });
                 if looks_like_matrix {
-                    Self::Reject(sentence(&format!("the pasted text was not used: {e}")))
+                    Self::Reject(msg("workbench.paste.rejected").with_message("error", e.message()))
                 } else {
                     Self::Into
                 }
             }
+        }
+    }
+}
+
+impl Paste {
+    /// Why a paste was refused, as a sentence in the language of `cat`.
+    #[must_use]
+    pub fn sentence(&self, cat: &'static Catalogue) -> Option<String> {
+        match self {
+            Self::Reject(m) => Some(sentence(&m.render(cat))),
+            _ => None,
         }
     }
 }
@@ -70,11 +82,10 @@ mod tests {
         assert_eq!(cells.len(), 16);
         assert_eq!((cells[1].as_str(), cells[15].as_str()), ("-sin(q1)", "1"));
         assert_eq!(
-            Paste::of("[1 2 3; 4 5 6; 7 8 9]", Shape::Matrix),
-            Paste::Reject(
-                "The pasted text was not used: expected a 4×4 matrix, found 3 rows of 3 entries."
-                    .into()
-            )
+            Paste::of("[1 2 3; 4 5 6; 7 8 9]", Shape::Matrix)
+                .sentence(crate::i18n::english())
+                .as_deref(),
+            Some("The pasted text was not used: expected a 4×4 matrix, found 3 rows of 3 entries.")
         );
         assert!(matches!(
             Paste::of("[cos(q1 0; 0 1]", Shape::Matrix),

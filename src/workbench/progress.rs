@@ -1,6 +1,7 @@
 //! How far the student is: each step's status, and the count over the steps.
 
 use super::work::StepWork;
+use crate::i18n::{msg, Message};
 use crate::symbolic::check::StepCheck;
 
 /// Where a step stands.
@@ -92,14 +93,29 @@ impl Progress {
     }
 }
 
+impl Progress {
+    /// `3 of 8 steps correct, 1 revealed`, in any language.
+    #[must_use]
+    pub fn message(&self) -> Message {
+        let correct = msg("workbench.progress.correct")
+            .counted(self.total)
+            .with("correct", self.correct);
+        if self.revealed == 0 {
+            return correct;
+        }
+        msg("workbench.progress.with_revealed")
+            .with_message("progress", correct)
+            .with_message(
+                "revealed",
+                msg("workbench.progress.revealed").counted(self.revealed),
+            )
+    }
+}
+
 /// `3 of 8 steps correct, 1 revealed`.
 impl std::fmt::Display for Progress {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} of {} steps correct", self.correct, self.total)?;
-        if self.revealed > 0 {
-            write!(f, ", {} revealed", self.revealed)?;
-        }
-        Ok(())
+        self.message().fmt(f)
     }
 }
 

@@ -151,12 +151,12 @@ async function main() {
         const data = deflateRawSync(Buffer.from(LINKED, 'utf8')).toString('base64url');
         await page.goto(`${url}#e1.${data}`, { waitUntil: 'load' });
         await waitForText(page, 'ex-title', 'R-T-T: only r_1M', 'a hand-made link');
-        await waitForText(page, 'wb-progress', '0 of 1 steps correct', 'its one step');
-        await page.getByTestId('ex-language').selectOption('sk');
+        await waitForText(page, 'wb-progress', '0 of 1 step correct', 'its one step');
+        await page.locator('[data-testid="language"]').selectOption('sk');
         await waitForText(page, 'ex-statement', 'Určte polohový vektor bodu M.', 'the Slovak statement');
         await page.reload({ waitUntil: 'load' });
         await waitForText(page, 'ex-statement', 'Určte polohový vektor bodu M.', 'the language after a reload');
-        await page.getByTestId('ex-language').selectOption('en');
+        await page.locator('[data-testid="language"]').selectOption('en');
         await waitForText(page, 'ex-statement', 'Find the position vector of M.', 'back to English');
         noProblems('a hand-made link');
         await page.close();

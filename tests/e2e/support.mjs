@@ -140,6 +140,23 @@ export async function withBrowser(body, options = {}) {
   }
 }
 
+/**
+ * Collects what goes wrong on `page` (page errors, console errors, failed requests,
+ * HTTP errors) into the array it returns.
+ */
+export function watchProblems(page) {
+  const problems = [];
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+  });
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} (${req.failure()?.errorText})`));
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()} for ${res.url()}`);
+  });
+  return problems;
+}
+
 /** The trimmed text of the element with `data-testid=testid`. */
 export async function text(page, testid) {
   return ((await page.getByTestId(testid).first().textContent()) || '').trim();

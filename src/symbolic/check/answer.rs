@@ -5,6 +5,7 @@
 use std::fmt;
 
 use crate::expr::{split_matrix, ParseError};
+use crate::i18n::{msg, Message};
 use crate::steps::Shape;
 
 /// Where an entry is in a step's answer (0-based; shown 1-based, as MATLAB indexes).
@@ -55,12 +56,22 @@ impl Position {
 }
 
 /// `row 1, column 4` or `row 2`.
+impl Position {
+    /// "row 2, column 3", in any language.
+    #[must_use]
+    pub fn message(self) -> Message {
+        match self {
+            Self::Vector(r) => msg("check.position.vector").with("row", r + 1),
+            Self::Matrix(r, c) => msg("check.position.matrix")
+                .with("row", r + 1)
+                .with("column", c + 1),
+        }
+    }
+}
+
 impl fmt::Display for Position {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Vector(r) => write!(f, "row {}", r + 1),
-            Self::Matrix(r, c) => write!(f, "row {}, column {}", r + 1, c + 1),
-        }
+        self.message().fmt(f)
     }
 }
 
@@ -97,27 +108,27 @@ pub enum AnswerError {
     },
 }
 
-impl fmt::Display for AnswerError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl AnswerError {
+    /// What is wrong, in any language.
+    #[must_use]
+    pub fn message(&self) -> Message {
         match self {
-            Self::Unreadable(e) => write!(f, "{e}"),
+            Self::Unreadable(e) => e.to_message(),
             Self::Shape {
                 expected,
                 rows,
                 columns,
-            } => {
-                let want = match expected {
-                    Shape::Matrix => "a 4×4 matrix",
-                    Shape::Vector => "a vector of 4 entries",
-                };
-                write!(
-                    f,
-                    "expected {want}, found {rows} row{} of {columns} entr{}",
-                    if *rows == 1 { "" } else { "s" },
-                    if *columns == 1 { "y" } else { "ies" }
-                )
-            }
+            } => msg("check.paste.shape")
+                .with_message("expected", super::checker::shape_name(*expected))
+                .with_message("rows", msg("check.paste.rows").counted(*rows))
+                .with_message("entries", msg("check.paste.entries").counted(*columns)),
         }
+    }
+}
+
+impl fmt::Display for AnswerError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.message().fmt(f)
     }
 }
 
@@ -336,7 +347,9 @@ fn split_display_rows(groups: &[String]) -> Result<Vec<Vec<String>>, AnswerError
         let cells = split_matrix(g).map_err(|e| {
             AnswerError::Unreadable(ParseError {
                 column: e.column,
-                message: format!("row {}: {}", i + 1, e.message),
+                message: msg("check.paste.in_row")
+                    .with("row", i + 1)
+                    .with_message("message", e.message),
             })
         })?;
         let mut row = Vec::new();
@@ -349,7 +362,10 @@ fn split_display_rows(groups: &[String]) -> Result<Vec<Vec<String>>, AnswerError
     if let Some((i, r)) = rows.iter().enumerate().find(|(_, r)| r.len() != width) {
         return Err(AnswerError::Unreadable(ParseError {
             column: 1,
-            message: format!("row {} has {} entries, row 1 has {width}", i + 1, r.len()),
+            message: msg("check.paste.row_length")
+                .with("row", i + 1)
+                .with("entries", r.len())
+                .with("width", width),
         }));
     }
     Ok(rows)

@@ -13,6 +13,7 @@ use super::rotation;
 use super::substitute::rename_form;
 use super::verdict::{EntryCheck, EntryVerdict, StepCheck};
 use crate::expr::{parse, Expr, ParseError};
+use crate::i18n::{msg, Message};
 use crate::kinematics::Chain;
 use crate::steps::{self, Shape, Step, StepKind};
 use crate::symbolic::{
@@ -97,31 +98,38 @@ pub enum CheckError {
     },
 }
 
-fn shape_name(shape: Shape) -> &'static str {
+/// "a 4×4 matrix" or "a vector of 4 entries".
+pub(super) fn shape_name(shape: Shape) -> Message {
     match shape {
-        Shape::Matrix => "a 4×4 matrix",
-        Shape::Vector => "a vector of 4 entries",
+        Shape::Matrix => msg("check.shape.matrix"),
+        Shape::Vector => msg("check.shape.vector"),
+    }
+}
+
+impl CheckError {
+    /// What is wrong, in any language.
+    #[must_use]
+    pub fn message(&self) -> Message {
+        match self {
+            Self::UnknownStep { name } => msg("check.error.unknown_step").with("name", name),
+            Self::Shape {
+                step,
+                expected,
+                found,
+            } => msg("check.error.shape")
+                .with("step", step)
+                .with_message("expected", shape_name(*expected))
+                .with_message("found", shape_name(*found)),
+            Self::Position { step, position } => msg("check.error.position")
+                .with("step", step)
+                .with_message("position", position.message()),
+        }
     }
 }
 
 impl fmt::Display for CheckError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::UnknownStep { name } => write!(f, "'{name}' is not a step of this chain"),
-            Self::Shape {
-                step,
-                expected,
-                found,
-            } => write!(
-                f,
-                "{step} is {}, not {}",
-                shape_name(*expected),
-                shape_name(*found)
-            ),
-            Self::Position { step, position } => {
-                write!(f, "{step} has no entry at {position}")
-            }
-        }
+        self.message().fmt(f)
     }
 }
 
@@ -410,7 +418,7 @@ impl<'a> Checker<'a> {
         if text.trim().is_empty() {
             return Err(ParseError {
                 column: 1,
-                message: "the entry is empty: write 0 for an entry that is zero".into(),
+                message: msg("check.entry_empty"),
             });
         }
         let expr = self.naming.to_chain(&parse(&elementwise_operators(text))?);

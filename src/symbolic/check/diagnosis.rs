@@ -9,6 +9,7 @@
 use std::fmt;
 
 use super::answer::Position;
+use crate::i18n::{msg, Message};
 use crate::steps::Shape;
 
 /// A degree value found inside a sine or cosine, and how to write it in radians.
@@ -123,81 +124,72 @@ impl Diagnosis {
 }
 
 /// `a`, `a and b`, `a, b and c`.
-fn and_list(items: &[String]) -> String {
-    match items {
-        [] => String::new(),
-        [one] => one.clone(),
-        [init @ .., last] => format!("{} and {last}", init.join(", ")),
-    }
+fn negated(angles: &[String]) -> Vec<String> {
+    angles.iter().map(|a| format!("−{a}")).collect()
 }
 
-fn negated_angles(angles: &[String]) -> String {
-    let minus: Vec<String> = angles.iter().map(|a| format!("−{a}")).collect();
-    and_list(&minus)
-}
-
-fn angle_subject(angles: &[String]) -> String {
-    if angles.len() == 1 {
-        format!("the angle {} has", angles[0])
-    } else {
-        format!("the angles {} have", and_list(angles))
-    }
-}
-
-/// The entry at a position, in words: `the entry in row 2, column 1`.
-fn entry_at(p: Position) -> String {
-    format!("the entry in {p}")
-}
-
-impl fmt::Display for Diagnosis {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Diagnosis {
+    /// What it says, in any language.
+    #[must_use]
+    pub fn message(&self) -> Message {
         match self {
-            Self::SignReversed => f.write_str("the sign of this entry is reversed"),
-            Self::Missing { terms } => write!(f, "missing: {terms}"),
-            Self::Extra { terms } => write!(f, "extra: {terms}"),
+            Self::SignReversed => msg("check.diagnosis.sign_reversed"),
+            Self::Missing { terms } => msg("check.diagnosis.missing").with("terms", terms),
+            Self::Extra { terms } => msg("check.diagnosis.extra").with("terms", terms),
             Self::TermSignReversed { terms } => {
-                write!(f, "the sign of the term {terms} is reversed")
+                msg("check.diagnosis.term_sign_reversed").with("terms", terms)
             }
-            Self::MissingFactor { factor } => write!(f, "a factor is missing: {factor}"),
-            Self::ExtraFactor { factor } => write!(f, "an extra factor: {factor}"),
+            Self::MissingFactor { factor } => {
+                msg("check.diagnosis.missing_factor").with("factor", factor)
+            }
+            Self::ExtraFactor { factor } => {
+                msg("check.diagnosis.extra_factor").with("factor", factor)
+            }
             Self::Swapped { other } => {
-                write!(f, "this entry and {} are swapped", entry_at(*other))
+                msg("check.diagnosis.swapped").with_message("position", other.message())
             }
-            Self::BelongsAt { other } => write!(f, "this is {}", entry_at(*other)),
+            Self::BelongsAt { other } => {
+                msg("check.diagnosis.belongs_at").with_message("position", other.message())
+            }
             Self::ReversedOrder { product } => {
-                write!(f, "this is {product}: the order of the product is reversed")
+                msg("check.diagnosis.reversed_order").with("product", product)
             }
-            Self::FactorMissing { product, missing } => {
-                write!(f, "this is {product}: {missing} is missing from the product")
-            }
-            Self::AngleReversed { angles } => write!(
-                f,
-                "{} the wrong direction: this is the entry for {}",
-                angle_subject(angles),
-                negated_angles(angles)
-            ),
+            Self::FactorMissing { product, missing } => msg("check.diagnosis.factor_missing")
+                .with("product", product)
+                .with("missing", missing),
+            Self::AngleReversed { angles } => msg("check.diagnosis.angle_reversed_entry")
+                .counted(angles.len())
+                .with_list("angles", angles)
+                .with_list("negated", &negated(angles)),
             Self::Degrees { conversions } => {
-                let parts: Vec<String> = conversions
+                let parts = conversions
                     .iter()
-                    .map(|c| format!("{} degrees as {}", c.degrees, c.radians))
+                    .map(|c| {
+                        msg("check.diagnosis.degrees_as")
+                            .with("degrees", &c.degrees)
+                            .with("radians", &c.radians)
+                    })
                     .collect();
-                write!(f, "degrees used: write {}", and_list(&parts))
+                msg("check.diagnosis.degrees").with_message_list("conversions", parts)
             }
-            Self::SinCosSwapped => f.write_str("sin and cos are swapped in this entry"),
+            Self::SinCosSwapped => msg("check.diagnosis.sin_cos_swapped"),
             Self::UnknownSymbol {
                 name,
                 label_of: Some(joint),
                 ..
-            } => write!(
-                f,
-                "'{name}' is not a symbol of this chain: it is the label of the joint {joint}, so write {joint} or answer with labels"
-            ),
-            Self::UnknownSymbol { name, known, .. } => write!(
-                f,
-                "'{name}' is not a symbol of this chain (it has {}, and rates such as q_dot and q_ddot)",
-                and_list(known)
-            ),
+            } => msg("check.diagnosis.label_of_joint")
+                .with("name", name)
+                .with("joint", joint),
+            Self::UnknownSymbol { name, known, .. } => msg("check.diagnosis.unknown_symbol")
+                .with("name", name)
+                .with_list("known", known),
         }
+    }
+}
+
+impl fmt::Display for Diagnosis {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.message().fmt(f)
     }
 }
 
@@ -256,42 +248,37 @@ impl StepDiagnosis {
     }
 }
 
-impl fmt::Display for StepDiagnosis {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl StepDiagnosis {
+    /// What it says, in any language.
+    #[must_use]
+    pub fn message(&self) -> Message {
         match self {
             Self::ReversedOrder { product } => {
-                write!(f, "this is {product}: the order of the product is reversed")
+                msg("check.diagnosis.reversed_order").with("product", product)
             }
-            Self::FactorMissing { product, missing } => {
-                write!(f, "this is {product}: {missing} is missing from the product")
+            Self::FactorMissing { product, missing } => msg("check.diagnosis.factor_missing")
+                .with("product", product)
+                .with("missing", missing),
+            Self::AngleReversed { angles, shape } => match shape {
+                Shape::Matrix => msg("check.diagnosis.angle_reversed_matrix"),
+                Shape::Vector => msg("check.diagnosis.angle_reversed_vector"),
             }
-            Self::AngleReversed { angles, shape } => write!(
-                f,
-                "{} the wrong direction: this is the {} for {}",
-                angle_subject(angles),
-                match shape {
-                    Shape::Matrix => "matrix",
-                    Shape::Vector => "vector",
-                },
-                negated_angles(angles)
-            ),
-            Self::RotationTransposed => {
-                f.write_str("the rotation block is transposed: this is the inverse rotation")
-            }
-            Self::NotOrthonormal => f.write_str(
-                "the rotation block is not a rotation: its columns are not orthonormal (RᵀR is not the identity)",
-            ),
-            Self::Reflection => f.write_str(
-                "the rotation block is not a rotation: its determinant is −1 (a reflection), not 1",
-            ),
-            Self::LastRow => f.write_str("the last row of a transformation matrix is [0 0 0 1]"),
-            Self::LastEntry { expected: 1 } => {
-                f.write_str("the last entry of a position vector is 1")
-            }
-            Self::LastEntry { .. } => f.write_str(
-                "the last entry of a velocity or an acceleration vector is 0",
-            ),
+            .counted(angles.len())
+            .with_list("angles", angles)
+            .with_list("negated", &negated(angles)),
+            Self::RotationTransposed => msg("check.diagnosis.rotation_transposed"),
+            Self::NotOrthonormal => msg("check.diagnosis.not_orthonormal"),
+            Self::Reflection => msg("check.diagnosis.reflection"),
+            Self::LastRow => msg("check.diagnosis.last_row"),
+            Self::LastEntry { expected: 1 } => msg("check.diagnosis.last_entry_position"),
+            Self::LastEntry { .. } => msg("check.diagnosis.last_entry_rate"),
         }
+    }
+}
+
+impl fmt::Display for StepDiagnosis {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.message().fmt(f)
     }
 }
 
@@ -338,8 +325,17 @@ mod tests {
             .to_string(),
             "this entry and the entry in row 2, column 1 are swapped"
         );
+        let sk = crate::i18n::catalogue(crate::i18n::Language::Slovak);
         assert_eq!(
-            and_list(&["a".into(), "b".into(), "c".into()]),
+            Diagnosis::AngleReversed {
+                angles: vec!["q1".into(), "q2".into()]
+            }
+            .message()
+            .render(sk),
+            "uhly q1 a q2 majú opačný smer: toto je prvok pre −q1 a −q2"
+        );
+        assert_eq!(
+            crate::i18n::english().list(&["a".into(), "b".into(), "c".into()]),
             "a, b and c"
         );
     }

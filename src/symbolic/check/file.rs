@@ -354,7 +354,7 @@ impl AnswerFile {
                         Ok(c) => Outcome::Checked(c),
                         Err(e) => Outcome::Unreadable(ParseError {
                             column: 1,
-                            message: e.to_string(),
+                            message: e.message(),
                         }),
                     },
                 };

@@ -69,8 +69,14 @@ fn status(c: Counts) -> String {
 fn heading(a: &AnswerCheck) -> String {
     match a.position {
         Some(p) => format!("{} ({p} of {})", a.key, a.step.name),
-        None if a.step.title.starts_with(&a.step.name) => a.step.title.clone(),
-        None => format!("{}: {}", a.step.name, a.step.title),
+        None => {
+            let title = a.step.title.to_string();
+            if title.starts_with(&a.step.name) {
+                title
+            } else {
+                format!("{}: {title}", a.step.name)
+            }
+        }
     }
 }
 
@@ -136,7 +142,7 @@ fn entry_json(e: &EntryCheck) -> Value {
             v["points"] = points;
         }
         EntryVerdict::Unreadable { error } => {
-            v["error"] = json!({ "column": error.column, "message": error.message });
+            v["error"] = json!({ "column": error.column, "message": error.message.to_string() });
         }
         EntryVerdict::Undecided { finite_points } => {
             v["finite_points"] = json!(finite_points);
@@ -244,7 +250,7 @@ impl FileCheck {
                     "key": a.key,
                     "line": a.line,
                     "step": a.step.name,
-                    "title": a.step.title,
+                    "title": a.step.title.to_string(),
                     "row": row,
                     "column": column,
                     "status": status,
@@ -261,7 +267,8 @@ impl FileCheck {
                         );
                     }
                     Outcome::Unreadable(e) => {
-                        v["error"] = json!({ "column": e.column, "message": e.message });
+                        v["error"] =
+                            json!({ "column": e.column, "message": e.message.to_string() });
                         v["entries"] = json!([]);
                         v["diagnoses"] = json!([]);
                     }

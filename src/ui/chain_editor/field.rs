@@ -3,14 +3,20 @@
 
 use leptos::prelude::*;
 
+use super::super::language::I18n;
 use super::Editor;
+use crate::i18n::Catalogue;
 use crate::model::draft::{Draft, DraftError, Field};
 
 /// The message shown beside a field: `column 6: unknown symbol 'l4' (…)`.
-pub(super) fn describe(e: &DraftError) -> String {
+pub(super) fn describe(e: &DraftError, cat: &'static Catalogue) -> String {
     match e.column {
-        Some(c) => format!("column {c}: {}", e.message),
-        None => e.message.clone(),
+        Some(c) => {
+            let (column, message) = (c.to_string(), e.what(cat));
+            let args = [("column", column.as_str()), ("message", &message)];
+            cat.fill("editor.error.column", &args)
+        }
+        None => e.what(cat),
     }
 }
 
@@ -37,6 +43,7 @@ pub(super) fn text_field(
     get: impl Fn(&Draft) -> Option<String> + Send + Sync + Copy + 'static,
     set: impl Fn(&mut Draft, String) + Send + Sync + Copy + 'static,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let path = field.to_string();
     let id = id_of(field);
     let message_id = format!("ce-msg-{id}");
@@ -48,7 +55,7 @@ pub(super) fn text_field(
                 id=format!("ce-in-{id}")
                 data-testid=format!("ce-{path}")
                 data-field=path.clone()
-                aria-label=field.label()
+                aria-label=move || field.label_in(i18n.cat())
                 aria-describedby=message_id.clone()
                 aria-invalid=move || if error().is_some() { "true" } else { "false" }
                 autocomplete="off"
@@ -61,7 +68,7 @@ pub(super) fn text_field(
                 }
             />
             <span class="ce-error" id=message_id data-testid=format!("ce-error-{path}")>
-                {move || error().map(|e| describe(&e))}
+                {move || error().map(|e| describe(&e, i18n.cat()))}
             </span>
         </span>
     }

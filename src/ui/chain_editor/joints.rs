@@ -3,6 +3,7 @@
 
 use leptos::prelude::*;
 
+use super::super::language::{tr, I18n};
 use super::field::text_field;
 use super::parameters::unit_select;
 use super::{focus_testid, Editor};
@@ -17,6 +18,8 @@ fn JointRow(
     /// The joint.
     i: usize,
 ) -> impl IntoView {
+    let i18n = I18n::get();
+    let n = StoredValue::new((i + 1).to_string());
     let unit = Memo::new(move |_| {
         ed.draft
             .with(|d| d.joints.get(i).map_or(Unit::Radian, |j| j.unit))
@@ -49,7 +52,13 @@ fn JointRow(
                     "phase" => "rad".to_string(),
                     _ => u.to_string(),
                 };
-                let hint = if required { "" } else { " (0 if empty)" };
+                let hint = move || {
+                    if required {
+                        String::new()
+                    } else {
+                        format!(" {}", i18n.cat().text("editor.joints.optional"))
+                    }
+                };
                 view! {
                     <span class="ce-coefficient">
                         <span aria-hidden="true">{c.symbol()}" ="</span>
@@ -64,7 +73,7 @@ fn JointRow(
                                 }
                             },
                         )}
-                        <span class="ce-unit">{format!("{per}{hint}")}</span>
+                        <span class="ce-unit">{move || format!("{per}{}", hint())}</span>
                     </span>
                 }
             })
@@ -73,7 +82,9 @@ fn JointRow(
     view! {
         <li class="ce-joint" data-testid=format!("ce-joint-{i}")>
             <span class="ce-joint-head">
-                <strong>{format!("Joint {}", i + 1)}</strong>
+                <strong>
+                    {move || n.with_value(|n| i18n.cat().fill("editor.joints.heading", &[("i", n)]))}
+                </strong>
                 " "
                 {text_field(
                     ed,
@@ -86,13 +97,15 @@ fn JointRow(
                         }
                     },
                 )}
-                <label for=label_id.clone()>"label"</label>
+                <label for=label_id.clone()>{tr("editor.joints.label")}</label>
                 " "
                 <input
                     type="text"
                     id=label_id
                     data-testid=format!("ce-joints[{i}].label")
-                    aria-label=format!("Joint {}, label", i + 1)
+                    aria-label=move || {
+                        n.with_value(|n| i18n.cat().fill("editor.joints.label_label", &[("i", n)]))
+                    }
                     size="4"
                     autocomplete="off"
                     spellcheck="false"
@@ -107,9 +120,11 @@ fn JointRow(
                         });
                     }
                 />
-                " unit "
+                " "
+                {tr("editor.joints.unit")}
+                " "
                 {unit_select(
-                    format!("Joint {}, unit", i + 1),
+                    move || n.with_value(|n| i18n.cat().fill("editor.joints.unit_label", &[("i", n)])),
                     format!("ce-joints[{i}].unit"),
                     move || unit.get(),
                     move |u| {
@@ -122,7 +137,9 @@ fn JointRow(
                 )}
                 <button
                     type="button"
-                    aria-label=format!("Remove joint {}", i + 1)
+                    aria-label=move || {
+                        n.with_value(|n| i18n.cat().fill("editor.joints.remove_label", &[("i", n)]))
+                    }
                     data-testid=format!("ce-joint-{i}-remove")
                     on:click=move |_| ed.draft.update(|d| d.remove_joint(i))
                 >
@@ -132,7 +149,9 @@ fn JointRow(
             <span class="ce-motion">
                 "q(t) = "
                 <select
-                    aria-label=format!("Joint {}, motion law", i + 1)
+                    aria-label=move || {
+                        n.with_value(|n| i18n.cat().fill("editor.joints.law_label", &[("i", n)]))
+                    }
                     data-testid=format!("ce-joints[{i}].law")
                     on:change=move |ev| {
                         if let Some(l) = Law::from_name(&event_target_value(&ev)) {
@@ -150,7 +169,8 @@ fn JointRow(
                 {coefficients}
             </span>
             <span class="ce-range">
-                "range "
+                {tr("editor.joints.range")}
+                " "
                 {(0..2)
                     .map(|end| {
                         text_field(
@@ -166,7 +186,10 @@ fn JointRow(
                         )
                     })
                     .collect_view()}
-                <span class="ce-unit">{move || format!("{} (both empty: none)", unit.get().symbol())}</span>
+                <span class="ce-unit">{move || {
+                    i18n.cat()
+                        .fill("editor.joints.range_unit", &[("unit", unit.get().symbol())])
+                }}</span>
             </span>
         </li>
     }
@@ -186,14 +209,14 @@ pub(super) fn Joints(
     };
     view! {
         <fieldset class="ce-joints">
-            <legend>"Joint coordinates and their motion"</legend>
+            <legend>{tr("editor.joints.legend")}</legend>
             <ol>
                 <For each=move || 0..count() key=|i| *i let:i>
                     <JointRow ed=ed i=i/>
                 </For>
             </ol>
             <button type="button" data-testid="ce-add-joint" on:click=add>
-                "+ joint"
+                {tr("editor.joints.add")}
             </button>
         </fieldset>
     }

@@ -5,11 +5,12 @@
 
 use leptos::prelude::*;
 
+use super::super::language::{tr, I18n};
 use super::field::text_field;
 use super::{focus_testid, Editor};
 use crate::kinematics::{transform_label, DhConvention, Elementary};
 use crate::model::draft::{
-    elementary_caption, elementary_matrix_text, DhEntry, Field, MemberKind, OperationDraft,
+    elementary_caption_in, elementary_matrix_text, DhEntry, Field, MemberKind, OperationDraft,
 };
 
 /// The matrix of `kind` as one line, `[cos(φ) -sin(φ) 0 0; …]`, for a tooltip.
@@ -35,15 +36,20 @@ fn OperationRow(
         ed.draft
             .with(|d| d.members.get(i).and_then(|m| m.ops.get(k)).cloned())
     };
+    let i18n = I18n::get();
     let kind = Memo::new(move |_| op().map_or(Elementary::Z1, |o| o.kind));
-    let name = format!("{}, matrix {}", transform_label(i), k + 1);
+    let name = Signal::derive(move || {
+        let (member, k) = (transform_label(i), (k + 1).to_string());
+        let args = [("member", member.as_str()), ("k", &k)];
+        i18n.cat().fill("editor.member.matrix_name", &args)
+    });
     let testid = format!("ce-op-{i}-{k}");
     let options = Elementary::ALL
         .into_iter()
         .map(|e| {
             view! {
                 <option value=e.name() title=matrix_line(e, "") prop:selected=move || kind.get() == e>
-                    {elementary_caption(e)}
+                    {move || elementary_caption_in(e, i18n.cat())}
                 </option>
             }
         })
@@ -98,7 +104,7 @@ fn OperationRow(
     view! {
         <li class="ce-op" data-testid=testid.clone()>
             <select
-                aria-label=name.clone()
+                aria-label=name
                 data-testid=format!("{testid}-kind")
                 title=title
                 on:change=set_kind
@@ -119,13 +125,13 @@ fn OperationRow(
             )}
             ")"
             <ItemButtons
-                name=name.clone()
+                name=name
                 prefix=testid.clone()
                 index=k
                 count=Signal::derive(count)
                 ways=["left", "right"]
                 arrows=["←", "→"]
-                remove="✕"
+                remove=Signal::stored("✕".to_string())
                 on_move=Callback::new(move_to)
                 on_remove=Callback::new(move |()| ed.draft.update(|d| d.remove_operation(i, k)))
             />
@@ -142,29 +148,42 @@ fn OperationRow(
 #[component]
 fn ItemButtons(
     /// The item's name in the buttons' labels.
-    name: String,
+    name: Signal<String>,
     /// The start of the buttons' test ids.
     prefix: String,
     /// The item's place, from 0.
     index: usize,
     /// How many items there are.
     count: Signal<usize>,
-    /// The two ways, earlier and later, in words: `left`/`right`, `up`/`down`.
+    /// The two ways, earlier and later: `left`/`right`, `up`/`down` (in the test ids;
+    /// the labels say them in the page's language).
     ways: [&'static str; 2],
     /// Their arrows.
     arrows: [&'static str; 2],
     /// The remove button's text.
-    remove: &'static str,
+    remove: Signal<String>,
     /// Called with the place to move the item to.
     on_move: Callback<usize>,
     /// Called to remove the item.
     on_remove: Callback<()>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
+    let label = move |way: &'static str| {
+        let cat = i18n.cat();
+        let name = name.get();
+        let args = [("name", name.as_str())];
+        match way {
+            "left" => cat.fill("editor.buttons.move_left", &args),
+            "right" => cat.fill("editor.buttons.move_right", &args),
+            "up" => cat.fill("editor.buttons.move_up", &args),
+            _ => cat.fill("editor.buttons.move_down", &args),
+        }
+    };
     view! {
         <span class="ce-buttons">
             <button
                 type="button"
-                aria-label=format!("Move {name} {}", ways[0])
+                aria-label=move || label(ways[0])
                 data-testid=format!("{prefix}-{}", ways[0])
                 disabled=move || index == 0
                 on:click=move |_| {
@@ -177,7 +196,7 @@ fn ItemButtons(
             </button>
             <button
                 type="button"
-                aria-label=format!("Move {name} {}", ways[1])
+                aria-label=move || label(ways[1])
                 data-testid=format!("{prefix}-{}", ways[1])
                 disabled=move || { index + 1 >= count.get() }
                 on:click=move |_| on_move.run(index + 1)
@@ -186,7 +205,7 @@ fn ItemButtons(
             </button>
             <button
                 type="button"
-                aria-label=format!("Remove {name}")
+                aria-label=move || i18n.cat().fill("editor.buttons.remove", &[("name", &name.get())])
                 data-testid=format!("{prefix}-remove")
                 on:click=move |_| on_remove.run(())
             >
@@ -204,6 +223,7 @@ fn DhRowFields(
     /// The member (0 is T_12).
     i: usize,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let label = transform_label(i);
     let convention = Memo::new(move |_| {
         ed.draft.with(|d| {
@@ -249,15 +269,15 @@ fn DhRowFields(
     view! {
         <div class="ce-dh">
             <select
-                aria-label=format!("{label}, DH convention")
+                aria-label=move || i18n.cat().fill("editor.dh.convention_label", &[("member", &label)])
                 data-testid=format!("ce-dh-{i}-convention")
                 on:change=set_convention
             >
                 <option value="standard" prop:selected=move || convention.get() == DhConvention::Standard>
-                    "standard: T_Z6(θ)·T_Z3(d)·T_Z1(a)·T_Z4(α)"
+                    {tr("editor.dh.standard")}
                 </option>
                 <option value="modified" prop:selected=move || convention.get() == DhConvention::Modified>
-                    "modified (Craig): T_Z4(α)·T_Z1(a)·T_Z6(θ)·T_Z3(d)"
+                    {tr("editor.dh.modified")}
                 </option>
             </select>
             {entries}
@@ -273,6 +293,7 @@ pub(super) fn MemberRow(
     /// The member (0 is T_12).
     i: usize,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let label = transform_label(i);
     let kind = Memo::new(move |_| {
         ed.draft
@@ -284,9 +305,12 @@ pub(super) fn MemberRow(
             .with(|d| d.members.get(i).map_or(0, |m| m.ops.len()))
     };
     let formula = move || {
+        let cat = i18n.cat();
         ed.draft.with(|d| {
             d.members.get(i).map_or_else(String::new, |m| match m.kind {
-                MemberKind::Operations if m.ops.is_empty() => "I (no matrices yet)".into(),
+                MemberKind::Operations if m.ops.is_empty() => {
+                    cat.text("editor.member.identity").to_string()
+                }
                 MemberKind::Operations => m
                     .ops
                     .iter()
@@ -328,7 +352,8 @@ pub(super) fn MemberRow(
         ed.draft.update(|d| d.add_operation(i));
         focus_testid(&format!("ce-op-{i}-{k}-kind"));
     };
-    let body = move || match kind.get() {
+    let body = move || {
+        match kind.get() {
         MemberKind::Operations => view! {
             <ol class="ce-ops">
                 <For each=move || 0..ops() key=|k| *k let:k>
@@ -337,15 +362,18 @@ pub(super) fn MemberRow(
             </ol>
             <button
                 type="button"
-                aria-label=format!("Add a matrix to {}", transform_label(i))
+                aria-label=move || {
+                    i18n.cat().fill("editor.member.add_op_label", &[("member", &transform_label(i))])
+                }
                 data-testid=format!("ce-member-{i}-add-op")
                 on:click=add_op
             >
-                "+ matrix"
+                {tr("editor.member.add_op")}
             </button>
         }
         .into_any(),
         MemberKind::Dh => view! { <DhRowFields ed=ed i=i/> }.into_any(),
+    }
     };
     view! {
         <li class="ce-member" data-testid=format!("ce-member-{i}")>
@@ -355,25 +383,30 @@ pub(super) fn MemberRow(
                 <code data-testid=format!("ce-member-{i}-formula")>{formula}</code>
                 " "
                 <select
-                    aria-label=format!("{label}, written as")
+                    aria-label={
+                        let label = label.clone();
+                        move || i18n.cat().fill("editor.member.kind_label", &[("member", &label)])
+                    }
                     data-testid=format!("ce-member-{i}-kind")
                     on:change=set_kind
                 >
                     <option value="ops" prop:selected=move || kind.get() == MemberKind::Operations>
-                        "elementary matrices T_Z1..T_Z6"
+                        {tr("editor.member.kind_operations")}
                     </option>
                     <option value="dh" prop:selected=move || kind.get() == MemberKind::Dh>
-                        "DH row (θ, d, a, α)"
+                        {tr("editor.member.kind_dh")}
                     </option>
                 </select>
                 <ItemButtons
-                    name=label.clone()
+                    name=Signal::stored(label.clone())
                     prefix=format!("ce-member-{i}")
                     index=i
                     count=Signal::derive(members)
                     ways=["up", "down"]
                     arrows=["↑", "↓"]
-                    remove="✕ remove"
+                    remove=Signal::derive(move || {
+                        format!("✕ {}", i18n.cat().text("editor.buttons.remove_word"))
+                    })
                     on_move=Callback::new(move_to)
                     on_remove=Callback::new(move |()| ed.draft.update(|d| d.remove_member(i)))
                 />

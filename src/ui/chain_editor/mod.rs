@@ -25,6 +25,8 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
 use super::download::download_text;
+use super::language::{tr, I18n};
+use crate::i18n::{Catalogue, Message};
 use crate::kinematics::{transform_label, Chain};
 use crate::model::draft::{Draft, DraftError, Field, MemberKind};
 use crate::model::{load_builtin, MAX_TRANSFORMS};
@@ -77,6 +79,30 @@ pub(super) fn focus_testid(testid: &str) {
     );
 }
 
+/// What the editor tells the student above the form.
+#[derive(Clone, Debug, PartialEq)]
+enum Notice {
+    /// A sentence of the browser storage.
+    Stored(Message),
+    /// There is no built-in chain of this name.
+    NoBuiltin(String),
+    /// The file could not be saved, and why.
+    CannotSave(String),
+    /// The draft has problems: nothing is saved as a file.
+    FixFirst,
+}
+
+impl Notice {
+    fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::Stored(m) => m.render(cat),
+            Self::NoBuiltin(name) => cat.fill("editor.notice.no_builtin", &[("name", name)]),
+            Self::CannotSave(e) => cat.fill("editor.notice.cannot_save", &[("error", e)]),
+            Self::FixFirst => cat.text("editor.notice.fix_first").to_string(),
+        }
+    }
+}
+
 /// Where a new draft may start from.
 const START_EMPTY: &str = "empty";
 const START_PAGE: &str = "page";
@@ -93,12 +119,13 @@ pub fn ChainEditor(
     #[prop(optional, into)]
     storage_key: Option<String>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let key = storage_key.unwrap_or_else(|| STORAGE_KEY.to_string());
     let loaded = storage::load(&key);
     let draft = RwSignal::new(loaded.value.unwrap_or_else(|| Draft::from_chain(&start)));
     let built = Memo::new(move |_| draft.with(Draft::build));
     let ed = Editor { draft, built };
-    let notice = RwSignal::new(loaded.notice);
+    let notice = RwSignal::new(loaded.notice.map(Notice::Stored));
     let can_save = loaded.can_save;
     // Stored on every change (not before the first: until the student edits, the editor
     // follows the page's chain).
@@ -106,7 +133,7 @@ pub fn ChainEditor(
         draft.with(|d| {
             if can_save && first_done.is_some() {
                 if let Err(e) = storage::save(&key, d) {
-                    notice.set(Some(e));
+                    notice.set(Some(Notice::Stored(e)));
                 }
             }
         });
@@ -126,7 +153,14 @@ pub fn ChainEditor(
     let page_name = start.spec().name.clone();
     let builtin_options = crate::model::BUILTIN
         .iter()
-        .map(|b| view! { <option value=b.name>{format!("built-in {}", b.name)}</option> })
+        .map(|b| {
+            let name = b.name;
+            view! {
+                <option value=name>
+                    {move || i18n.cat().fill("editor.start.builtin", &[("name", name)])}
+                </option>
+            }
+        })
         .collect_view();
     let start_over = move |_| {
         let choice = start_choice.get_untracked();
@@ -136,15 +170,13 @@ pub fn ChainEditor(
             name => load_builtin(name).ok().map(|c| Draft::from_chain(&c)),
         };
         let Some(next) = next else {
-            notice.set(Some(format!("There is no built-in chain {choice}.")));
+            notice.set(Some(Notice::NoBuiltin(choice)));
             return;
         };
         let unchanged = draft.with_untracked(|d| *d == next || *d == Draft::empty());
         let yes = unchanged
             || window()
-                .confirm_with_message(
-                    "Start again from this chain? The chain you are editing is replaced (download it first to keep it).",
-                )
+                .confirm_with_message(i18n.cat().text("editor.start.confirm"))
                 .unwrap_or(false);
         if yes {
             draft.set(next);
@@ -164,34 +196,30 @@ pub fn ChainEditor(
             focus_testid(&target);
         }
     };
-    let members_error = move || ed.error(Field::Members).map(|e| describe(&e));
+    let members_error = move || ed.error(Field::Members).map(|e| describe(&e, i18n.cat()));
 
     let status = move || {
+        let cat = i18n.cat();
         built.with(|b| match b {
-            Ok(c) => format!(
-                "✓ This chain is valid: {} member{} ({}), {} joint{}.",
-                c.members(),
-                if c.members() == 1 { "" } else { "s" },
-                (0..c.transforms().len())
+            Ok(c) => {
+                let members = cat.count("editor.status.members", c.members() as u64, &[]);
+                let joints = cat.count("editor.status.joints", c.joints().len() as u64, &[]);
+                let labels = (0..c.transforms().len())
                     .map(transform_label)
                     .collect::<Vec<_>>()
-                    .join(", "),
-                c.joints().len(),
-                if c.joints().len() == 1 { "" } else { "s" },
-            ),
-            Err(errors) => format!(
-                "✗ {} problem{}, marked at {}:",
-                errors.len(),
-                if errors.len() == 1 { "" } else { "s" },
-                if errors.len() == 1 {
-                    "its field"
-                } else {
-                    "their fields"
-                }
-            ),
+                    .join(", ");
+                let args = [
+                    ("members", members.as_str()),
+                    ("labels", &labels),
+                    ("joints", &joints),
+                ];
+                cat.fill("editor.status.valid", &args)
+            }
+            Err(errors) => cat.count("editor.status.problems", errors.len() as u64, &[]),
         })
     };
     let problems = move || {
+        let cat = i18n.cat();
         built.with(|b| {
             b.as_ref().err().map(|errors| {
                 errors
@@ -205,10 +233,10 @@ pub fn ChainEditor(
                                     class="ce-goto"
                                     on:click=move |_| focus_testid(&target)
                                 >
-                                    {e.field.label()}
+                                    {e.field.label_in(cat)}
                                 </button>
                                 ": "
-                                {describe(e)}
+                                {describe(e, cat)}
                             </li>
                         }
                     })
@@ -221,9 +249,7 @@ pub fn ChainEditor(
         if let Ok(chain) = built.get_untracked() {
             let name = chain.spec().name.clone();
             on_use.run(chain);
-            used.set(Some(format!(
-                "The page now works on your chain \u{201c}{name}\u{201d}."
-            )));
+            used.set(Some(name));
         }
     };
     let download = move |_| {
@@ -232,41 +258,44 @@ pub fn ChainEditor(
             Ok((name, text)) => {
                 let file = format!("{}.toml", if name.is_empty() { "chain" } else { &name });
                 if let Err(e) = download_text(&file, "application/toml", &text) {
-                    notice.set(Some(format!("The file cannot be saved: {e}")));
+                    notice.set(Some(Notice::CannotSave(e.to_string())));
                 }
             }
-            Err(_) => notice.set(Some(
-                "Fix the marked fields first: only a valid chain is saved as a file.".into(),
-            )),
+            Err(_) => notice.set(Some(Notice::FixFirst)),
         }
     };
     let invalid = move || built.with(Result::is_err);
 
     view! {
         <section class="chain-editor" data-testid="chain-editor" aria-labelledby="ce-heading">
-            <h2 id="ce-heading">"Your own chain"</h2>
+            <h2 id="ce-heading">{tr("editor.heading")}</h2>
             <p class="ce-start">
-                <label for="ce-start-from">"Start from"</label>
+                <label for="ce-start-from">{tr("editor.start.label")}</label>
                 " "
                 <select
                     id="ce-start-from"
                     data-testid="ce-start-from"
                     on:change=move |ev| start_choice.set(event_target_value(&ev))
                 >
-                    <option value=START_EMPTY selected>"an empty chain"</option>
-                    <option value=START_PAGE>{format!("the page's chain ({page_name})")}</option>
+                    <option value=START_EMPTY selected>
+                        {tr("editor.start.empty")}
+                    </option>
+                    <option value=START_PAGE>
+                        {move || i18n.cat().fill("editor.start.page", &[("name", &page_name)])}
+                    </option>
                     {builtin_options}
                 </select>
                 " "
                 <button type="button" data-testid="ce-start" on:click=start_over>
-                    "Start"
+                    {tr("editor.start.button")}
                 </button>
             </p>
-            <p class="notice" role="status" data-testid="ce-notice">{move || notice.get()}</p>
+            <p class="notice" role="status" data-testid="ce-notice">{move || notice.with(|n| n.as_ref().map(|n| n.message(i18n.cat())))}
+            </p>
             <div class="ce-layout">
                 <div class="ce-form">
                     <p class="ce-name">
-                        <span aria-hidden="true">"Name "</span>
+                        <span aria-hidden="true">{tr("editor.name")}</span>
                         {field::text_field(
                             ed,
                             Field::Name,
@@ -274,12 +303,12 @@ pub fn ChainEditor(
                             |d| Some(d.name.clone()),
                             |d, v| d.name = v,
                         )}
-                        <span aria-hidden="true">" Title "</span>
+                        <span aria-hidden="true">{tr("editor.title")}</span>
                         <input
                             type="text"
-                            aria-label="Chain title"
+                            aria-label=tr("editor.title_label")
                             data-testid="ce-title"
-                            placeholder="title (optional)"
+                            placeholder=tr("editor.title_placeholder")
                             size="28"
                             prop:value=move || draft.with(|d| d.title.clone())
                             on:input=move |ev| {
@@ -289,7 +318,7 @@ pub fn ChainEditor(
                         />
                     </p>
                     <fieldset class="ce-members">
-                        <legend>"Members: each transform T_i,i+1, multiplied left to right"</legend>
+                        <legend>{tr("editor.members.legend")}</legend>
                         <ol>
                             <For each=move || 0..members() key=|i| *i let:i>
                                 <MemberRow ed=ed i=i/>
@@ -302,7 +331,7 @@ pub fn ChainEditor(
                             disabled=move || { members() >= MAX_TRANSFORMS }
                             on:click=move |_| add_member(MemberKind::Operations)
                         >
-                            "+ member (elementary matrices)"
+                            {tr("editor.members.add_operations")}
                         </button>
                         " "
                         <button
@@ -311,7 +340,7 @@ pub fn ChainEditor(
                             disabled=move || { members() >= MAX_TRANSFORMS }
                             on:click=move |_| add_member(MemberKind::Dh)
                         >
-                            "+ member (DH row)"
+                            {tr("editor.members.add_dh")}
                         </button>
                     </fieldset>
                     <PointFields ed=ed/>
@@ -329,14 +358,20 @@ pub fn ChainEditor(
             </div>
             <p class="ce-actions">
                 <button type="button" data-testid="ce-use" disabled=invalid on:click=use_chain>
-                    "Use this chain"
+                    {tr("editor.use")}
                 </button>
                 " "
                 <button type="button" data-testid="ce-download" disabled=invalid on:click=download>
-                    "Download as chain file"
+                    {tr("editor.download")}
                 </button>
                 " "
-                <span role="status" data-testid="ce-used">{move || used.get()}</span>
+                <span role="status" data-testid="ce-used">{move || {
+                        used.with(|u| {
+                            u.as_ref()
+                                .map(|name| i18n.cat().fill("editor.used", &[("name", name)]))
+                        })
+                    }}
+                </span>
             </p>
         </section>
     }

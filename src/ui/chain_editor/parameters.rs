@@ -3,6 +3,7 @@
 
 use leptos::prelude::*;
 
+use super::super::language::{tr, I18n};
 use super::field::text_field;
 use super::{focus_testid, Editor};
 use crate::kinematics::Unit;
@@ -13,7 +14,7 @@ pub(super) const UNITS: [Unit; 4] = [Unit::Metre, Unit::Millimetre, Unit::Radian
 
 /// A unit `<select>` labelled `label`, showing `get` and setting through `set`.
 pub(super) fn unit_select(
-    label: String,
+    label: impl Fn() -> String + Send + Sync + 'static,
     testid: String,
     get: impl Fn() -> Unit + Send + Sync + Copy + 'static,
     set: impl Fn(Unit) + Send + Sync + Copy + 'static,
@@ -51,6 +52,15 @@ fn ParameterRow(
     /// The parameter.
     i: usize,
 ) -> impl IntoView {
+    let i18n = I18n::get();
+    let number = (i + 1).to_string();
+    let unit_label = {
+        let number = number.clone();
+        move || {
+            i18n.cat()
+                .fill("editor.parameters.unit_label", &[("i", &number)])
+        }
+    };
     let unit = Memo::new(move |_| {
         ed.draft
             .with(|d| d.parameters.get(i).map_or(Unit::Metre, |p| p.unit))
@@ -85,7 +95,7 @@ fn ParameterRow(
             </td>
             <td>
                 {unit_select(
-                    format!("Parameter {}, unit", i + 1),
+                    unit_label,
                     format!("ce-parameters[{i}].unit"),
                     move || unit.get(),
                     move |u| {
@@ -100,7 +110,7 @@ fn ParameterRow(
             <td>
                 <button
                     type="button"
-                    aria-label=format!("Remove parameter {}", i + 1)
+                    aria-label=move || i18n.cat().fill("editor.parameters.remove_label", &[("i", &number)])
                     data-testid=format!("ce-parameter-{i}-remove")
                     on:click=move |_| ed.draft.update(|d| d.remove_parameter(i))
                 >
@@ -125,14 +135,16 @@ pub(super) fn Parameters(
     };
     view! {
         <fieldset class="ce-parameters">
-            <legend>"Parameters"</legend>
+            <legend>{tr("editor.parameters.legend")}</legend>
             <table>
                 <thead>
                     <tr>
-                        <th scope="col">"name"</th>
-                        <th scope="col">"value"</th>
-                        <th scope="col">"unit"</th>
-                        <th scope="col"><span class="visually-hidden">"remove"</span></th>
+                        <th scope="col">{tr("editor.parameters.name")}</th>
+                        <th scope="col">{tr("editor.parameters.value")}</th>
+                        <th scope="col">{tr("editor.parameters.unit")}</th>
+                        <th scope="col">
+                            <span class="visually-hidden">{tr("editor.parameters.remove")}</span>
+                        </th>
                     </tr>
                 </thead>
                 <tbody>
@@ -142,7 +154,7 @@ pub(super) fn Parameters(
                 </tbody>
             </table>
             <button type="button" data-testid="ce-add-parameter" on:click=add>
-                "+ parameter"
+                {tr("editor.parameters.add")}
             </button>
         </fieldset>
     }

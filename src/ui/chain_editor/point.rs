@@ -2,6 +2,7 @@
 
 use leptos::prelude::*;
 
+use super::super::language::tr;
 use super::field::text_field;
 use super::Editor;
 use crate::model::draft::Field;
@@ -33,7 +34,7 @@ pub(super) fn PointFields(
         .collect_view();
     view! {
         <fieldset class="ce-point">
-            <legend>"The point M in the last member's frame"</legend>
+            <legend>{tr("editor.point.legend")}</legend>
             <span data-testid="ce-point-label">{move || format!("r_{}M = [", n())}</span>
             {fields}
             "]"

@@ -7,6 +7,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::CanvasRenderingContext2d;
 
+use super::super::language::{tr, I18n};
 use crate::kinematics::{Chain, TimeGrid, Trajectory};
 use crate::scene::{Bounds, Camera, Pose, StandardView};
 use crate::ui::{draw_scene, SCENE_SIZE};
@@ -42,6 +43,7 @@ pub(super) fn Sketch(
     #[prop(into)]
     stale: Signal<bool>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let canvas = NodeRef::<Canvas>::new();
     Effect::new(move |_| {
         let chain = chain.get();
@@ -92,11 +94,12 @@ pub(super) fn Sketch(
     });
     let (w, h) = SCENE_SIZE;
     let caption = move || {
+        let cat = i18n.cat();
         match (chain.with(Option::is_some), stale.get()) {
-        (false, _) => "No sketch yet: the chain has problems (see above).",
-        (true, true) => "The last valid version of your chain, at t0 (fix the marked fields to update it).",
-        (true, false) => "Your chain at t0: each frame's x, y, z (red, green, blue), the links, M (black) and its path (orange).",
-    }
+            (false, _) => cat.text("editor.sketch.none"),
+            (true, true) => cat.text("editor.sketch.stale"),
+            (true, false) => cat.text("editor.sketch.valid"),
+        }
     };
     view! {
         <figure class="ce-sketch">
@@ -106,7 +109,7 @@ pub(super) fn Sketch(
                 width=w
                 height=h
                 role="img"
-                aria-label="Sketch of your chain: the frames' axes, the links and the point M"
+                aria-label=tr("editor.sketch.label")
             ></canvas>
             <figcaption data-testid="ce-sketch-caption">{caption}</figcaption>
         </figure>

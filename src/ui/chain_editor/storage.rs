@@ -1,14 +1,15 @@
 //! The draft in the browser's `localStorage` ([`crate::ui::local_store`]).
 
+use crate::i18n::Message;
 use crate::model::draft::{restore, Draft};
-use crate::ui::local_store::{self, Loaded};
+use crate::ui::local_store::{self, Kept, Loaded};
 
 /// The key the draft is stored under.
 pub const STORAGE_KEY: &str = "chainlab.chain-editor";
 
 /// Reads the draft stored under `key` (`None` when none is stored or it is unreadable).
 pub fn load(key: &str) -> Loaded<Option<Draft>> {
-    local_store::load(key, "chain", |text| {
+    local_store::load(key, Kept::Chain, |text| {
         let restored = restore(text);
         (restored.draft, restored.error)
     })
@@ -18,6 +19,6 @@ pub fn load(key: &str) -> Loaded<Option<Draft>> {
 ///
 /// # Errors
 /// A sentence for the student when the browser refuses (storage full, say).
-pub fn save(key: &str, draft: &Draft) -> Result<(), String> {
-    local_store::save(key, "chain", &draft.to_json())
+pub fn save(key: &str, draft: &Draft) -> Result<(), Message> {
+    local_store::save(key, Kept::Chain, &draft.to_json())
 }

@@ -2,6 +2,7 @@
 
 use leptos::prelude::*;
 
+use super::super::language::tr;
 use super::field::text_field;
 use super::Editor;
 use crate::model::draft::Field;
@@ -32,7 +33,7 @@ pub(super) fn TimeGridFields(
         .collect_view();
     view! {
         <fieldset class="ce-time">
-            <legend>"Time grid t0 : dt : t1 (seconds)"</legend>
+            <legend>{tr("editor.time.legend")}</legend>
             {fields}
         </fieldset>
     }

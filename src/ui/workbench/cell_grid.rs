@@ -9,10 +9,11 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlElement, HtmlInputElement};
 
+use super::super::language::I18n;
 use super::Bench;
 use crate::steps::{Shape, Step};
 use crate::symbolic::check::Position;
-use crate::workbench::{arrow_move, cell_count, CellFeedback, Move, Paste};
+use crate::workbench::{arrow_move, cell_count, CellFeedback, Move, Paste, Verdict};
 
 /// The cells of `step`.
 #[component]
@@ -22,6 +23,7 @@ pub(super) fn CellGrid(
     /// The step.
     step: Step,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let grid: NodeRef<leptos::html::Div> = NodeRef::new();
     let shape = step.shape();
     let count = cell_count(shape);
@@ -50,9 +52,23 @@ pub(super) fn CellGrid(
                 Shape::Matrix => Position::Matrix(i / 4, i % 4),
                 Shape::Vector => Position::Vector(i),
             };
-            let label = match position {
-                Position::Matrix(r, c) => format!("{} row {} column {}", step.name, r + 1, c + 1),
-                Position::Vector(r) => format!("{} row {}", step.name, r + 1),
+            let step_name = step.name.clone();
+            let label = move || {
+                let cat = i18n.cat();
+                match position {
+                    Position::Matrix(r, c) => cat.fill(
+                        "workbench.cell.matrix",
+                        &[
+                            ("step", &step_name),
+                            ("row", &(r + 1).to_string()),
+                            ("column", &(c + 1).to_string()),
+                        ],
+                    ),
+                    Position::Vector(r) => cat.fill(
+                        "workbench.cell.vector",
+                        &[("step", &step_name), ("row", &(r + 1).to_string())],
+                    ),
+                }
             };
             let message_id = format!("wb-msg-{i}");
             let value = move || {
@@ -141,15 +157,24 @@ pub(super) fn CellGrid(
             };
             let icon = move || feedback().map(|f| f.verdict.icon());
             let spoken = move || {
-                feedback().map(|f| match f.message {
-                    Some(_) => format!("{}: ", f.verdict.word()),
-                    None => f.verdict.word().to_string(),
+                feedback().map(|f| {
+                    let cat = i18n.cat();
+                    let word = match f.verdict {
+                        Verdict::Correct => cat.text("workbench.verdict.correct"),
+                        Verdict::Wrong => cat.text("workbench.verdict.wrong"),
+                        Verdict::Unreadable => cat.text("workbench.verdict.unreadable"),
+                        Verdict::Undecided => cat.text("workbench.verdict.undecided"),
+                    };
+                    match f.message {
+                        Some(_) => format!("{word}: "),
+                        None => word.to_string(),
+                    }
                 })
             };
-            let message = move || feedback().and_then(|f| f.message);
+            let message = move || feedback().and_then(|f| f.sentence(i18n.cat()));
             let invalid = move || {
                 feedback().map(|f| {
-                    if f.verdict == crate::workbench::Verdict::Correct {
+                    if f.verdict == Verdict::Correct {
                         "false"
                     } else {
                         "true"
@@ -191,9 +216,13 @@ pub(super) fn CellGrid(
         Shape::Matrix => "wb-grid wb-matrix",
         Shape::Vector => "wb-grid wb-vector",
     };
-    let what = match shape {
-        Shape::Matrix => format!("{}, a 4×4 matrix", step.name),
-        Shape::Vector => format!("{}, a column of 4", step.name),
+    let what = move || match shape {
+        Shape::Matrix => i18n
+            .cat()
+            .fill("workbench.grid.matrix", &[("step", &step.name)]),
+        Shape::Vector => i18n
+            .cat()
+            .fill("workbench.grid.vector", &[("step", &step.name)]),
     };
     view! {
         <div class=columns node_ref=grid role="group" aria-label=what data-testid="wb-grid">

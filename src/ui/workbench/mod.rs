@@ -20,9 +20,12 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 
+use super::language::{tr, I18n};
 use super::source::OpenExercise;
+use crate::i18n::{msg, Message};
 use crate::kinematics::{Chain, Kinematics};
 use crate::symbolic::check::StepCheck;
+use crate::workbench::feedback::sentence;
 use crate::workbench::{
     cell_count, Exercise, HostMessage, Progress, SolutionForm, StepStatus, Work,
 };
@@ -44,7 +47,7 @@ struct Bench {
     /// The cell last focused in the current step (for "reveal this cell").
     focused: RwSignal<usize>,
     /// A sentence about the last action that could not be done (a refused paste, say).
-    notice: RwSignal<Option<String>>,
+    notice: RwSignal<Option<Message>>,
     /// The model's steps and their references.
     exercise: StoredValue<Exercise, LocalStorage>,
     /// The key of the work: the model's name, or the exercise's key.
@@ -103,10 +106,12 @@ impl Bench {
                 });
                 self.tell(&name, correct);
             }
-            Some(Err(e)) => self
+            Some(Err(e)) => self.notice.set(Some(
+                msg("workbench.cannot_check").with_message("error", e.message()),
+            )),
+            None => self
                 .notice
-                .set(Some(format!("This step cannot be checked: {e}."))),
-            None => self.notice.set(Some(format!("There is no step {name}."))),
+                .set(Some(msg("workbench.no_step").with("name", name))),
         }
     }
 
@@ -177,8 +182,7 @@ impl Bench {
     fn reveal(self, whole: bool, form: SolutionForm) {
         let name = self.current.get_untracked();
         if !self.exercise.with_value(Exercise::reveal_allowed) {
-            self.notice
-                .set(Some("This exercise does not reveal solutions.".into()));
+            self.notice.set(Some(msg("workbench.no_reveal")));
             return;
         }
         let labels = untrack(|| self.labels());
@@ -187,7 +191,7 @@ impl Bench {
             .with_value(|ex| ex.step(&name).and_then(|s| ex.solution(&s, form, labels)));
         let Some(solution) = solution else {
             self.notice
-                .set(Some(format!("There is no solution to show for {name}.")));
+                .set(Some(msg("workbench.no_solution").with("name", name)));
             return;
         };
         let focused = self.focused.get_untracked();
@@ -232,6 +236,7 @@ pub fn Workbench(
     #[prop(optional, into)]
     storage_key: Option<String>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let key = storage_key.unwrap_or_else(|| STORAGE_KEY.to_string());
     let (model, title) = match &exercise {
         Some(ex) => (ex.key.clone(), ex.file.title().to_string()),
@@ -249,8 +254,10 @@ pub fn Workbench(
             Ok(ex) => ex,
             Err(e) => return view! {
                 <section class="workbench">
-                    <h2>"Workbench"</h2>
-                    <p class="error" role="alert">{format!("No exercise for this chain: {e}")}</p>
+                    <h2>{tr("workbench.heading")}</h2>
+                    <p class="error" role="alert">
+                        {move || i18n.cat().fill("workbench.no_exercise", &[("error", &e.message().render(i18n.cat()))])}
+                    </p>
                 </section>
             }
             .into_any(),
@@ -308,9 +315,9 @@ pub fn Workbench(
 
     let form = RwSignal::new(SolutionForm::Simplified);
     let start_over = move |_| {
-        let question = format!(
-            "Start over on {title}? Everything you typed for it is cleared (other arms keep theirs)."
-        );
+        let question = i18n
+            .cat()
+            .fill("workbench.start_over_question", &[("title", &title)]);
         let yes = window().confirm_with_message(&question).unwrap_or(false);
         if yes {
             let model = bench.model.get_value();
@@ -328,7 +335,7 @@ pub fn Workbench(
         current_step().map(|step| {
             view! {
                 <div class="wb-step" data-testid="wb-step">
-                    <h3 data-testid="wb-step-title">{step.title.clone()}</h3>
+                    <h3 data-testid="wb-step-title">{step.title.render(i18n.cat())}</h3>
                     <StepReport bench=bench step=step.name.clone()/>
                     <div class="wb-work">
                         <CellGrid bench=bench step=step.clone()/>
@@ -345,30 +352,31 @@ pub fn Workbench(
                             {move || {
                                 let i = bench.focused.get();
                                 let vector = current_step().is_some_and(|s| s.shape() == crate::steps::Shape::Vector);
-                                if vector {
-                                    format!("Reveal row {}", i + 1)
+                                let position = if vector {
+                                    crate::symbolic::check::Position::Vector(i)
                                 } else {
-                                    format!("Reveal row {}, column {}", i / 4 + 1, i % 4 + 1)
-                                }
+                                    crate::symbolic::check::Position::Matrix(i / 4, i % 4)
+                                };
+                                i18n.cat().fill("workbench.reveal_cell", &[("position", &position.message().render(i18n.cat()))])
                             }}
                         </button>
                         <button type="button" data-testid="wb-reveal-step" on:click=move |_| bench.reveal(true, form.get_untracked())>
-                            "Reveal the whole step"
+                            {tr("workbench.reveal_step")}
                         </button>
                         <span class="wb-form">
-                            " solutions written "
+                            " " {tr("workbench.solutions_written")} " "
                             <label>
                                 <input type="radio" name="wb-form" data-testid="wb-form-simplified"
                                     prop:checked=move || form.get() == SolutionForm::Simplified
                                     on:change=move |_| form.set(SolutionForm::Simplified)/>
-                                " simplified"
+                                " " {tr("workbench.form_simplified")}
                             </label>
                             " "
                             <label>
                                 <input type="radio" name="wb-form" data-testid="wb-form-paper"
                                     prop:checked=move || form.get() == SolutionForm::Paper
                                     on:change=move |_| form.set(SolutionForm::Paper)/>
-                                " as the paper multiplies out"
+                                " " {tr("workbench.form_paper")}
                             </label>
                         </span>
         }
@@ -400,7 +408,11 @@ pub fn Workbench(
                         });
                     }
                 >
-                    {if shown == 0 { "Hint".to_string() } else { format!("Another hint ({shown} of {total} shown)") }}
+                    {move || if shown == 0 {
+                        i18n.cat().text("workbench.hint").to_string()
+                    } else {
+                        i18n.cat().fill("workbench.another_hint", &[("shown", &shown.to_string()), ("total", &total.to_string())])
+                    }}
                 </button>
             }
         })
@@ -413,7 +425,7 @@ pub fn Workbench(
             .with_value(|ex| ex.hints(&name).iter().take(n).cloned().collect());
         (!texts.is_empty()).then(|| {
             view! {
-                <ol class="wb-hints" data-testid="wb-hints" aria-label="Hints">
+                <ol class="wb-hints" data-testid="wb-hints" aria-label=tr("workbench.hints")>
                     {texts.into_iter().map(|t| view! { <li>{t}</li> }).collect_view()}
                 </ol>
             }
@@ -422,16 +434,10 @@ pub fn Workbench(
 
     view! {
         <section class="workbench" aria-labelledby="wb-heading">
-            <h2 id="wb-heading">"Workbench"</h2>
-            <p class="wb-help">
-                "Work through the steps by hand: type each entry (as in MATLAB: cos(q1)*l2), "
-                "Tab and Shift-Tab go from cell to cell, ↑ ↓ always move between rows, ← → move "
-                "to the next cell when the caret is at the start or end of the text, Enter checks "
-                "the step. Paste a whole matrix ([a b; c d] or MATLAB's display) into any cell "
-                "to fill the grid. Your work is saved in this browser."
-            </p>
+            <h2 id="wb-heading">{tr("workbench.heading")}</h2>
+            <p class="wb-help">{tr("workbench.help")}</p>
             {move || storage_notice.get().map(|n| view! {
-                <p class="wb-notice" role="status" data-testid="wb-storage-notice">{n}</p>
+                <p class="wb-notice" role="status" data-testid="wb-storage-notice">{n.render(i18n.cat())}</p>
             })}
             <div class="wb-options">
                 <label>
@@ -445,10 +451,10 @@ pub fn Workbench(
                             bench.check_all();
                         }
                     />
-                    " use the joints' labels (q1, q2, as in the paper's MATLAB)"
+                    " " {tr("workbench.use_labels")}
                 </label>
                 <button type="button" data-testid="wb-start-over" on:click=start_over>
-                    "Start over"
+                    {tr("workbench.start_over")}
                 </button>
             </div>
             <div class="wb-layout">
@@ -457,14 +463,14 @@ pub fn Workbench(
                     {body}
                     <div class="wb-actions">
                         <button type="button" class="primary" data-testid="wb-check" on:click=move |_| bench.check()>
-                            "Check the step"
+                            {tr("workbench.check")}
                         </button>
                         {hint_button}
                         {reveal_buttons}
                     </div>
                     {hints}
                     {move || bench.notice.get().map(|n| view! {
-                        <p class="wb-notice" role="alert" data-testid="wb-notice">{n}</p>
+                        <p class="wb-notice" role="alert" data-testid="wb-notice">{sentence(&n.render(i18n.cat()))}</p>
                     })}
                 </div>
             </div>

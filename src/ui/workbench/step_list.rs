@@ -2,7 +2,9 @@
 
 use leptos::prelude::*;
 
+use super::super::language::{tr, I18n};
 use super::Bench;
+use crate::i18n::Catalogue;
 use crate::workbench::{Progress, StepStatus};
 
 /// The list of steps: click (or Enter on) one to work on it.
@@ -11,6 +13,7 @@ pub(super) fn StepList(
     /// The workbench's state.
     bench: Bench,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let names: Vec<String> = bench
         .exercise
         .with_value(|ex| ex.steps().iter().map(|s| s.name.clone()).collect());
@@ -43,16 +46,16 @@ pub(super) fn StepList(
                     >
                         <span class="wb-icon" aria-hidden="true">{move || s.get().icon()}</span>
                         " " {name.clone()}
-                        <span class="visually-hidden">{move || format!(", {}", s.get().word())}</span>
+                        <span class="visually-hidden">{move || format!(", {}", status_words(i18n.cat(), s.get()))}</span>
                     </button>
                 </li>
             }
         })
         .collect_view();
     view! {
-        <nav class="wb-steps" aria-label="Steps">
+        <nav class="wb-steps" aria-label=tr("workbench.steps")>
             <p class="wb-progress" data-testid="wb-progress" aria-live="polite">
-                {move || progress.get().to_string()}
+                {move || progress.get().message().render(i18n.cat())}
             </p>
             <progress
                 max=move || progress.get().total
@@ -61,5 +64,16 @@ pub(super) fn StepList(
             ></progress>
             <ol>{items}</ol>
         </nav>
+    }
+}
+
+/// The status in words, for screen readers.
+fn status_words(cat: &'static Catalogue, status: StepStatus) -> &'static str {
+    match status {
+        StepStatus::NotStarted => cat.text("workbench.status.not_started"),
+        StepStatus::Started => cat.text("workbench.status.started"),
+        StepStatus::Wrong => cat.text("workbench.status.wrong"),
+        StepStatus::Correct => cat.text("workbench.status.correct"),
+        StepStatus::Revealed => cat.text("workbench.status.revealed"),
     }
 }

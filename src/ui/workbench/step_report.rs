@@ -2,7 +2,9 @@
 
 use leptos::prelude::*;
 
+use super::super::language::I18n;
 use super::Bench;
+use crate::workbench::feedback::sentence;
 
 /// The findings about step `step` as a whole.
 #[component]
@@ -12,20 +14,28 @@ pub(super) fn StepReport(
     /// The step's name.
     step: String,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let name = step.clone();
     let summary = move || {
         bench.checks.with(|c| {
             c.get(&name).map(|check| {
                 let counts = check.counts();
+                let cat = i18n.cat();
+                let total = counts.total() as u64;
                 let text = if check.is_correct() {
-                    format!("✓ Correct: all {} entries.", counts.total())
+                    cat.count("workbench.report.all_correct", total, &[])
                 } else {
-                    format!("{} of {} entries correct.", counts.correct, counts.total())
+                    let correct = counts.correct.to_string();
+                    cat.count(
+                        "workbench.report.some_correct",
+                        total,
+                        &[("correct", &correct)],
+                    )
                 };
                 let findings: Vec<String> = check
                     .diagnoses
                     .iter()
-                    .map(|d| crate::workbench::feedback::sentence(&d.to_string()))
+                    .map(|d| sentence(&d.message().render(cat)))
                     .collect();
                 (check.is_correct(), text, findings)
             })

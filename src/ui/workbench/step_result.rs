@@ -4,6 +4,7 @@
 
 use leptos::prelude::*;
 
+use super::super::language::{tr, I18n};
 use super::Bench;
 use crate::steps::value;
 use crate::ui::format::fixed;
@@ -16,6 +17,7 @@ pub(super) fn StepResult(
     /// The step's name.
     step: String,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     move || {
         let correct = bench
             .checks
@@ -31,7 +33,7 @@ pub(super) fn StepResult(
         // The simplified form only where it reads differently.
         let simplified = simplified.filter(|x| x.matlab != paper.matlab).map(|x| {
             view! {
-                <p class="wb-result-label">"simplified"</p>
+                <p class="wb-result-label">{tr("workbench.result.simplified")}</p>
                 <div class="math" data-testid="wb-result-simplified" inner_html=x.mathml></div>
             }
         });
@@ -42,7 +44,7 @@ pub(super) fn StepResult(
                 now.with(|k| {
                     let k = k.as_ref()?;
                     let entries = value(&s, k)?.entries();
-                    let at = format!("at t = {} s", fixed(k.t));
+                    let caption = i18n.cat().fill("workbench.result.at", &[("step", &s.name), ("t", &fixed(k.t))]);
                     let rows = entries
                         .chunks(columns)
                         .enumerate()
@@ -59,7 +61,7 @@ pub(super) fn StepResult(
                         .collect_view();
                     Some(view! {
                         <table class="matrix wb-now" data-testid="wb-now">
-                            <caption>{format!("{} {at}", s.name)}</caption>
+                            <caption>{caption}</caption>
                             <tbody>{rows}</tbody>
                         </table>
                     })
@@ -68,7 +70,7 @@ pub(super) fn StepResult(
         });
         Some(view! {
             <figure class="wb-result">
-                <figcaption>{format!("{step}, multiplied out")}</figcaption>
+                <figcaption>{i18n.cat().fill("workbench.result.multiplied_out", &[("step", &step)])}</figcaption>
                 <div class="math" data-testid="wb-result" inner_html=paper.mathml></div>
                 {simplified}
                 {numbers}

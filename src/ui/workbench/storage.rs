@@ -1,6 +1,7 @@
 //! The work in the browser's `localStorage` ([`crate::ui::local_store`]).
 
-use crate::ui::local_store::{self, Loaded};
+use crate::i18n::Message;
+use crate::ui::local_store::{self, Kept, Loaded};
 use crate::workbench::Work;
 
 /// The key the work is stored under.
@@ -8,7 +9,7 @@ pub const STORAGE_KEY: &str = "chainlab.workbench";
 
 /// Reads the work stored under `key`.
 pub fn load(key: &str) -> Loaded<Work> {
-    local_store::load(key, "work", |text| {
+    local_store::load(key, Kept::Work, |text| {
         let restored = Work::restore(text);
         (restored.work, restored.error)
     })
@@ -18,6 +19,6 @@ pub fn load(key: &str) -> Loaded<Work> {
 ///
 /// # Errors
 /// A sentence for the student when the browser refuses (storage full, say).
-pub fn save(key: &str, work: &Work) -> Result<(), String> {
-    local_store::save(key, "work", &work.to_json())
+pub fn save(key: &str, work: &Work) -> Result<(), Message> {
+    local_store::save(key, Kept::Work, &work.to_json())
 }
