@@ -7,7 +7,7 @@
 use std::hint::black_box;
 
 use leptos::prelude::*;
-use plotters::prelude::IntoDrawingArea;
+use plotters::prelude::{DrawingBackend, IntoDrawingArea};
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -15,7 +15,9 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 use crate::bench::{cases, measure, Case, Stats};
 use crate::kinematics::{Chain, TimeGrid, Trajectory};
 use crate::model::load_builtin;
-use crate::plot::{draw_figure_thinned, FigureCanvas, FigureSet, Instant, Thinning};
+use crate::plot::{
+    draw_figure_thinned, FigureCanvas, FigureSet, HairlineCanvas, Instant, Shared, Thinning,
+};
 use crate::scene::{Bounds, Camera, Pose, StandardView};
 use crate::ui::{draw_scene, SCENE_SIZE};
 
@@ -44,6 +46,10 @@ enum Redraw {
 /// The figures of a case on offscreen canvases of the page's sizes, with their layers.
 struct Figures {
     canvases: Vec<(FigureSet, HtmlCanvasElement, FigureCanvas)>,
+    /// What the figures compute alike, as the page's `Sampled` holds it: cleared when the
+    /// revision (the samples) changes.
+    shared: Shared,
+    revision: Option<u64>,
 }
 
 impl Figures {
@@ -52,7 +58,11 @@ impl Figures {
             .iter()
             .map(|&set| Some((set, offscreen_canvas(set.size())?, FigureCanvas::new(set))))
             .collect::<Option<_>>()?;
-        Some(Self { canvases })
+        Some(Self {
+            canvases,
+            shared: Shared::new(),
+            revision: None,
+        })
     }
 
     /// Paints the 3D view and every figure (see [`Flush`]).
@@ -63,25 +73,28 @@ impl Figures {
     /// Redraws every figure of `trajectory` (whose samples are named by `revision`) with
     /// markers at `at`.
     fn draw(&mut self, how: Redraw, trajectory: &Trajectory, revision: u64, at: Option<&Instant>) {
+        if self.revision != Some(revision) {
+            self.shared.clear();
+            self.revision = Some(revision);
+        }
         for (set, canvas, layers) in &mut self.canvases {
             match how {
-                Redraw::Whole(thinning) => {
+                // Thinned: the page's backend. Undecimated: plotters' own canvas backend,
+                // every sample a vertex of one 2 px stroke (the naive drawing).
+                Redraw::Whole(Thinning::PerPixel) => {
+                    if let Some(backend) = HairlineCanvas::new(canvas) {
+                        draw_whole(backend, *set, trajectory, at, Thinning::PerPixel);
+                    }
+                }
+                Redraw::Whole(Thinning::None) => {
                     if let Some(backend) = CanvasBackend::with_canvas_object(canvas.clone()) {
-                        let root = backend.into_drawing_area();
-                        let _ = black_box(draw_figure_thinned(
-                            &root,
-                            *set,
-                            trajectory,
-                            at,
-                            thinning,
-                            crate::i18n::english(),
-                        ));
+                        draw_whole(backend, *set, trajectory, at, Thinning::None);
                     }
                 }
                 Redraw::Layered => {
                     let _ = black_box(layers.draw(
                         canvas,
-                        trajectory,
+                        (trajectory, &self.shared),
                         revision,
                         at,
                         Thinning::PerPixel,
@@ -91,6 +104,25 @@ impl Figures {
             }
         }
     }
+}
+
+/// Figure `set` drawn whole onto `backend` (no layers kept).
+fn draw_whole<DB: DrawingBackend>(
+    backend: DB,
+    set: FigureSet,
+    trajectory: &Trajectory,
+    at: Option<&Instant>,
+    thinning: Thinning,
+) {
+    let root = backend.into_drawing_area();
+    let _ = black_box(draw_figure_thinned(
+        &root,
+        set,
+        trajectory,
+        at,
+        thinning,
+        crate::i18n::english(),
+    ));
 }
 
 fn context_2d(canvas: &HtmlCanvasElement) -> Option<CanvasRenderingContext2d> {

@@ -9,14 +9,15 @@
 use chainlab::i18n::english;
 use chainlab::kinematics::{Chain, Trajectory};
 use chainlab::model::load_builtin;
-use chainlab::plot::{draw_figure, FigureCanvas, FigureLayout, FigureSet, Instant, Thinning};
+use chainlab::plot::{
+    draw_figure, FigureCanvas, FigureLayout, FigureSet, HairlineCanvas, Instant, Shared, Thinning,
+};
 use chainlab::scene::joint_ranges;
 use chainlab::ui::format::shortest;
 use chainlab::ui::JointSliders;
 use leptos::mount::mount_to;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{HtmlCanvasElement, HtmlElement, HtmlInputElement};
@@ -43,9 +44,7 @@ fn instant(chain: &Chain, t: f64) -> Instant {
 /// canvas: its pixels (as a PNG) and its layout.
 fn whole(set: FigureSet, trajectory: &Trajectory, at: Option<&Instant>) -> (String, FigureLayout) {
     let c = canvas(set.size());
-    let root = CanvasBackend::with_canvas_object(c.clone())
-        .unwrap()
-        .into_drawing_area();
+    let root = HairlineCanvas::new(&c).unwrap().into_drawing_area();
     let layout = draw_figure(&root, set, trajectory, at, english()).unwrap();
     (c.to_data_url().unwrap(), layout)
 }
@@ -66,12 +65,20 @@ impl Layered {
     fn draw(
         &mut self,
         t: &Trajectory,
+        shared: &Shared,
         revision: u64,
         at: Option<&Instant>,
     ) -> (String, FigureLayout) {
         let layout = self
             .layers
-            .draw(&self.canvas, t, revision, at, Thinning::PerPixel, english())
+            .draw(
+                &self.canvas,
+                (t, shared),
+                revision,
+                at,
+                Thinning::PerPixel,
+                english(),
+            )
             .unwrap();
         (self.canvas.to_data_url().unwrap(), layout)
     }
@@ -83,29 +90,32 @@ fn a_figure_drawn_in_layers_is_the_picture_drawn_whole() {
     let rtt = load_builtin("rtt-paper").unwrap();
     let rr_trajectory = rr.sample(&rr.grid()).unwrap();
     let rtt_trajectory = rtt.sample(&rtt.grid()).unwrap();
+    // One `Shared` per revision for all six figures, as the page gives them: each figure
+    // after the first takes ranges and thinned curves the others computed.
+    let shared: Vec<Shared> = (0..6).map(|_| Shared::new()).collect();
     for set in FigureSet::ALL {
         let mut layered = Layered::new(set);
         let at10 = instant(&rr, 10.0);
         let at20 = instant(&rr, 20.0);
         // First drawing: axes drawn, then kept.
-        let first = layered.draw(&rr_trajectory, 1, Some(&at10));
+        let first = layered.draw(&rr_trajectory, &shared[1], 1, Some(&at10));
         let expected10 = whole(set, &rr_trajectory, Some(&at10));
         assert!(first.0 == expected10.0, "{set:?}: first drawing differs");
         assert_eq!(first.1, expected10.1, "{set:?}");
         // Only t moves: the curves are kept as an image too, the markers move.
-        let moved = layered.draw(&rr_trajectory, 1, Some(&at20));
+        let moved = layered.draw(&rr_trajectory, &shared[1], 1, Some(&at20));
         let expected20 = whole(set, &rr_trajectory, Some(&at20));
         assert!(moved.0 == expected20.0, "{set:?}: after moving t to 20");
         assert_eq!(moved.1, expected20.1, "{set:?}");
         assert!(moved.0 != first.0, "{set:?}: the markers did not move");
         // ... and back: the very first picture, axes and all.
-        let back = layered.draw(&rr_trajectory, 1, Some(&at10));
+        let back = layered.draw(&rr_trajectory, &shared[1], 1, Some(&at10));
         assert!(back.0 == first.0, "{set:?}: moving t back");
         // Re-sampled (a new revision, the same ranges): the kept axes, new curves.
-        let resampled = layered.draw(&rr_trajectory, 2, Some(&at20));
+        let resampled = layered.draw(&rr_trajectory, &shared[2], 2, Some(&at20));
         assert!(resampled.0 == expected20.0, "{set:?}: after re-sampling");
         // No markers (the joints set by hand).
-        let none = layered.draw(&rr_trajectory, 2, None);
+        let none = layered.draw(&rr_trajectory, &shared[2], 2, None);
         assert!(
             none.0 == whole(set, &rr_trajectory, None).0,
             "{set:?}: no markers"
@@ -113,7 +123,7 @@ fn a_figure_drawn_in_layers_is_the_picture_drawn_whole() {
         assert!(none.1.charts.iter().all(|c| c.marker.is_none()));
         // Another trajectory (other ranges): the axes are drawn anew.
         let at_rtt = instant(&rtt, 10.0);
-        let other = layered.draw(&rtt_trajectory, 3, Some(&at_rtt));
+        let other = layered.draw(&rtt_trajectory, &shared[3], 3, Some(&at_rtt));
         let expected = whole(set, &rtt_trajectory, Some(&at_rtt));
         assert!(other.0 == expected.0, "{set:?}: another trajectory");
         assert_eq!(other.1, expected.1, "{set:?}");
@@ -129,14 +139,14 @@ fn a_figure_drawn_in_layers_is_the_picture_drawn_whole() {
         // An empty trajectory is an error, as drawn whole, and the next drawing recovers.
         let c = layered.layers.draw(
             &layered.canvas,
-            &Trajectory::default(),
+            (&Trajectory::default(), &shared[4]),
             4,
             None,
             Thinning::PerPixel,
             english(),
         );
         assert!(c.is_err(), "{set:?}");
-        let again = layered.draw(&rr_trajectory, 5, Some(&at10));
+        let again = layered.draw(&rr_trajectory, &shared[5], 5, Some(&at10));
         assert!(again.0 == first.0, "{set:?}: after an empty trajectory");
     }
 }

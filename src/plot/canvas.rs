@@ -7,15 +7,16 @@
 //! SVG export: the picture is the same, pixel for pixel.
 
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::draw::{
-    draw_axes, draw_curves, draw_figure_thinned, draw_markers, failed, figure_ranges, ChartRanges,
-    FigureAxes, FigureLayout, Instant, PlotError, Thinning,
+    draw_axes, draw_curves, draw_figure_thinned, draw_markers, failed, figure_ranges_with,
+    ChartRanges, FigureAxes, FigureLayout, Instant, PlotError, Thinning,
 };
 use super::figure::FigureSet;
+use super::hairline_canvas::HairlineCanvas;
+use super::shared::Shared;
 use crate::i18n::{Catalogue, Language};
 use crate::kinematics::Trajectory;
 
@@ -64,8 +65,10 @@ impl FigureCanvas {
     /// Draws the figure of `trajectory` with markers at `at` onto `target` (the same
     /// picture as [`draw_figure_thinned`] on it). `revision` names the trajectory: the
     /// caller gives the same number again only for the same samples (then only the
-    /// markers are drawn over the curves kept), another one after any re-sampling. The
-    /// titles are in the language of `cat`; another language redraws the axes.
+    /// markers are drawn over the curves kept), another one after any re-sampling.
+    /// `shared` holds what the figures of this trajectory compute alike (the caller gives
+    /// every figure the same one, cleared when the samples change). The titles are in the
+    /// language of `cat`; another language redraws the axes.
     ///
     /// # Errors
     /// As [`draw_figure_thinned`], and [`PlotError::NoOffscreen`] if an offscreen canvas
@@ -73,7 +76,7 @@ impl FigureCanvas {
     pub fn draw(
         &mut self,
         target: &HtmlCanvasElement,
-        trajectory: &Trajectory,
+        (trajectory, shared): (&Trajectory, &Shared),
         revision: u64,
         at: Option<&Instant>,
         thinning: Thinning,
@@ -95,7 +98,7 @@ impl FigureCanvas {
         let same_curves = self.last.as_ref().is_some_and(wanted);
         let axes_layer = match (&self.axes, same_curves) {
             (Some(layer), true) => layer,
-            _ => axes_for(&mut self.axes, self.set, trajectory, size, cat)?,
+            _ => axes_for(&mut self.axes, self.set, (trajectory, shared), size, cat)?,
         };
         let points = if same_curves {
             // Only the time moved: the curves kept, then the markers.
@@ -108,7 +111,8 @@ impl FigureCanvas {
                     };
                     copy(&canvas, &axes_layer.canvas)?;
                     let layer = backend(&canvas)?.into_drawing_area();
-                    let points = draw_curves(&layer, &axes_layer.axes, trajectory, thinning)?;
+                    let points =
+                        draw_curves(&layer, &axes_layer.axes, trajectory, shared, thinning)?;
                     let c = Curves {
                         revision,
                         language,
@@ -125,7 +129,7 @@ impl FigureCanvas {
             points
         } else {
             copy(target, &axes_layer.canvas)?;
-            draw_curves(&root, &axes_layer.axes, trajectory, thinning)?
+            draw_curves(&root, &axes_layer.axes, trajectory, shared, thinning)?
         };
         let markers = draw_markers(&root, &axes_layer.axes, at)?;
         root.present().map_err(failed)?;
@@ -146,11 +150,11 @@ impl FigureCanvas {
 fn axes_for<'a>(
     layer: &'a mut Option<AxesLayer>,
     set: FigureSet,
-    trajectory: &Trajectory,
+    (trajectory, shared): (&Trajectory, &Shared),
     size: (u32, u32),
     cat: &'static Catalogue,
 ) -> Result<&'a AxesLayer, PlotError> {
-    let ranges = figure_ranges(set, trajectory);
+    let ranges = figure_ranges_with(set, trajectory, shared);
     let fresh = match layer.take() {
         Some(kept)
             if (kept.canvas.width(), kept.canvas.height()) == size
@@ -178,8 +182,8 @@ fn axes_for<'a>(
     Ok(layer.insert(fresh))
 }
 
-fn backend(canvas: &HtmlCanvasElement) -> Result<CanvasBackend, PlotError> {
-    CanvasBackend::with_canvas_object(canvas.clone()).ok_or(PlotError::NoContext)
+fn backend(canvas: &HtmlCanvasElement) -> Result<HairlineCanvas, PlotError> {
+    HairlineCanvas::new(canvas).ok_or(PlotError::NoContext)
 }
 
 /// A canvas of `(width, height)` that is not on the page.

@@ -81,6 +81,92 @@ pub fn min_max_per_column(
     kept.into_iter().map(|k| (x(k), y(k))).collect()
 }
 
+/// [`min_max_per_column`] of `P` series against the same `x` at once: one pass over the
+/// samples (the column of each sample found once) instead of `P`, the same points for
+/// each series as `min_max_per_column` gives it alone.
+///
+/// # Examples
+/// ```
+/// use chainlab::plot::{min_max_per_column, min_max_per_column_parts};
+/// let t: Vec<f64> = (0..=1000).map(|k| k as f64 / 1000.0).collect();
+/// let [s, c] = min_max_per_column_parts(t.len(), |k| t[k], |k| [t[k].sin(), t[k].cos()], (0.0, 1.0), 50);
+/// assert_eq!(c, min_max_per_column(t.len(), |k| t[k], |k| t[k].cos(), (0.0, 1.0), 50));
+/// # let _ = s;
+/// ```
+#[must_use]
+pub fn min_max_per_column_parts<const P: usize>(
+    n: usize,
+    x: impl Fn(usize) -> f64,
+    y: impl Fn(usize) -> [f64; P],
+    x_range: (f64, f64),
+    columns: u32,
+) -> [Vec<(f64, f64)>; P] {
+    /// One series: the samples kept, its column and extremes so far, its last finite
+    /// sample.
+    struct Series {
+        kept: Vec<usize>,
+        current: Option<(u32, Sample, Sample)>,
+        last: Option<usize>,
+    }
+    let push = |kept: &mut Vec<usize>, k: usize| {
+        if kept.last() != Some(&k) {
+            kept.push(k);
+        }
+    };
+    let flush = |kept: &mut Vec<usize>, c: Option<(u32, Sample, Sample)>| {
+        if let Some((_, (a, _), (b, _))) = c {
+            push(kept, a.min(b));
+            push(kept, a.max(b));
+        }
+    };
+    let columns = Columns::new(x_range, columns);
+    let mut series: [Series; P] = std::array::from_fn(|_| Series {
+        kept: Vec::new(),
+        current: None,
+        last: None,
+    });
+    for k in 0..n {
+        let xk = x(k);
+        if !xk.is_finite() {
+            continue;
+        }
+        let col = columns.of(xk);
+        for (s, yk) in series.iter_mut().zip(y(k)) {
+            if !yk.is_finite() {
+                continue;
+            }
+            if s.last.is_none() {
+                push(&mut s.kept, k);
+            }
+            s.last = Some(k);
+            match &mut s.current {
+                Some((c, min, max)) if *c == col => {
+                    if yk < min.1 {
+                        *min = (k, yk);
+                    }
+                    if yk > max.1 {
+                        *max = (k, yk);
+                    }
+                }
+                _ => {
+                    flush(&mut s.kept, s.current);
+                    s.current = Some((col, (k, yk), (k, yk)));
+                }
+            }
+        }
+    }
+    let mut part = 0;
+    series.map(|mut s| {
+        flush(&mut s.kept, s.current);
+        if let Some(k) = s.last {
+            push(&mut s.kept, k);
+        }
+        let p = part;
+        part += 1;
+        s.kept.into_iter().map(|k| (x(k), y(k)[p])).collect()
+    })
+}
+
 /// A sample's index and value.
 type Sample = (usize, f64);
 
@@ -309,6 +395,40 @@ mod tests {
                     here.contains(&max),
                     "column {c} of {columns}: max {max} lost"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn several_series_at_once_keep_what_each_keeps_alone() {
+        let (t, y) = signal(29_001);
+        // A series with holes (not finite) and one that starts late.
+        let holes: Vec<f64> = y
+            .iter()
+            .enumerate()
+            .map(|(k, v)| if k % 101 < 3 { f64::NAN } else { v * 2.0 })
+            .collect();
+        let late: Vec<f64> = (0..t.len())
+            .map(|k| {
+                if k < 5000 {
+                    f64::INFINITY
+                } else {
+                    (k as f64).sqrt()
+                }
+            })
+            .collect();
+        for columns in [1, 283, 1000] {
+            let range = (1.0, 30.0);
+            let [a, b, c] = min_max_per_column_parts(
+                t.len(),
+                |k| t[k],
+                |k| [y[k], holes[k], late[k]],
+                range,
+                columns,
+            );
+            for (got, series) in [(a, &y), (b, &holes), (c, &late)] {
+                let alone = min_max_per_column(t.len(), |k| t[k], |k| series[k], range, columns);
+                assert_eq!(got, alone, "{columns} columns");
             }
         }
     }

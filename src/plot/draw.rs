@@ -13,9 +13,10 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
-use super::decimate::{dedupe_pixels, min_max_per_column, thin_by_distance};
+use super::decimate::{dedupe_pixels, thin_by_distance};
 use super::figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector};
 use super::range::{time_range, Extremes};
+use super::shared::Shared;
 use crate::i18n::{english, Catalogue};
 use crate::kinematics::{PointJet, Trajectory};
 
@@ -193,7 +194,8 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
         root.present().map_err(failed)?;
         return Err(PlotError::NoSamples);
     }
-    let ranges = figure_ranges(set, trajectory);
+    let shared = Shared::new();
+    let ranges = figure_ranges_with(set, trajectory, &shared);
     let mut charts = Vec::new();
     for ((spec, area), ranges) in set
         .charts_in(cat)
@@ -202,7 +204,7 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
         .zip(ranges)
     {
         let axes = draw_chart_axes(&area, spec, ranges)?;
-        let points = draw_chart_curve(root, &axes, trajectory, thinning)?;
+        let points = draw_chart_curve(root, &axes, trajectory, &shared, thinning)?;
         let marker = draw_chart_marker(root, &axes, at)?;
         charts.push(axes.layout(points, marker));
     }
@@ -274,50 +276,35 @@ impl ChartRanges {
 /// vector plotted (r_1M, v_1M, a_1M), all its parts at once.
 #[must_use]
 pub fn figure_ranges(set: FigureSet, trajectory: &Trajectory) -> Vec<ChartRanges> {
+    figure_ranges_with(set, trajectory, &Shared::new())
+}
+
+/// [`figure_ranges`], with the extremes of each vector taken from `shared` (computed
+/// there once for every figure of the trajectory).
+#[must_use]
+pub fn figure_ranges_with(
+    set: FigureSet,
+    trajectory: &Trajectory,
+    shared: &Shared,
+) -> Vec<ChartRanges> {
     let specs = set.charts();
     let quantities = |spec: &ChartSpec| match spec.kind {
         ChartKind::Time(q) => [Some(q), None, None],
         ChartKind::Plane { x, y } => [Some(x), Some(y), None],
         ChartKind::Space => [Part::X, Part::Y, Part::Z].map(|p| Some(Quantity::position(p))),
     };
-    // For each vector: whether it is plotted, and whether its magnitude is.
-    let mut wanted = [(false, false); 3];
+    let mut plotted = [false; 3];
     for q in specs.iter().flat_map(quantities).flatten() {
-        let w = &mut wanted[vector_index(q.vector)];
-        w.0 = true;
-        w.1 |= q.part == Part::Magnitude;
+        plotted[vector_index(q.vector)] = true;
     }
     let n = trajectory.len();
     let extremes = [Vector::Position, Vector::Velocity, Vector::Acceleration].map(|vector| {
-        let (plotted, magnitude) = wanted[vector_index(vector)];
-        let mut e = [Extremes::NONE; 4];
-        if plotted {
-            let list = match vector {
-                Vector::Position => &trajectory.r,
-                Vector::Velocity => &trajectory.v,
-                Vector::Acceleration => &trajectory.a,
-            };
-            let head = &list[..n.min(list.len())];
-            if magnitude {
-                for v in head {
-                    e[0].add(v.x);
-                    e[1].add(v.y);
-                    e[2].add(v.z);
-                    e[3].add(v.length());
-                }
-            } else {
-                for v in head {
-                    e[0].add(v.x);
-                    e[1].add(v.y);
-                    e[2].add(v.z);
-                }
-            }
-            // A list shorter than the times reads as zeros past its end (as Vector::at).
-            if list.len() < n {
-                e.iter_mut().for_each(|e| e.add(0.0));
-            }
+        let index = vector_index(vector);
+        if plotted[index] {
+            shared.extremes(index, vector_list(trajectory, vector), n)
+        } else {
+            [Extremes::NONE; 4]
         }
-        e
     });
     let range = |q: Quantity| {
         let part = match q.part {
@@ -348,6 +335,14 @@ pub fn figure_ranges(set: FigureSet, trajectory: &Trajectory) -> Vec<ChartRanges
             },
         })
         .collect()
+}
+
+fn vector_list(trajectory: &Trajectory, v: Vector) -> &[DVec3] {
+    match v {
+        Vector::Position => &trajectory.r,
+        Vector::Velocity => &trajectory.v,
+        Vector::Acceleration => &trajectory.a,
+    }
 }
 
 fn vector_index(v: Vector) -> usize {
@@ -460,7 +455,8 @@ pub fn draw_axes<DB: DrawingBackend>(
 }
 
 /// Layer 2 of [`draw_figure_thinned`]: the curve of each chart of `axes` onto `root`
-/// (whose pixels are those `axes` were drawn on); the number of vertices of each.
+/// (whose pixels are those `axes` were drawn on); the number of vertices of each. Curves
+/// thinned for another figure of the trajectory are taken from `shared`.
 ///
 /// # Errors
 /// [`PlotError::Drawing`] if the backend fails.
@@ -468,11 +464,12 @@ pub fn draw_curves<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     axes: &FigureAxes,
     trajectory: &Trajectory,
+    shared: &Shared,
     thinning: Thinning,
 ) -> Result<Vec<usize>, PlotError> {
     axes.charts
         .iter()
-        .map(|c| draw_chart_curve(root, c, trajectory, thinning))
+        .map(|c| draw_chart_curve(root, c, trajectory, shared, thinning))
         .collect()
 }
 
@@ -616,6 +613,7 @@ fn draw_chart_curve<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     axes: &ChartAxes,
     trajectory: &Trajectory,
+    shared: &Shared,
     thinning: Thinning,
 ) -> Result<usize, PlotError> {
     let n = trajectory.len();
@@ -626,20 +624,16 @@ fn draw_chart_curve<DB: DrawingBackend>(
             let t = &trajectory.t;
             let points = match thinning {
                 Thinning::PerPixel => {
-                    let list = match q.vector {
-                        Vector::Position => &trajectory.r,
-                        Vector::Velocity => &trajectory.v,
-                        Vector::Acceleration => &trajectory.a,
+                    let part = match q.part {
+                        Part::X => 0,
+                        Part::Y => 1,
+                        Part::Z => 2,
+                        Part::Magnitude => 3,
                     };
-                    // One loop per part, each with its own plain closure (the per-sample
-                    // work of the figures' biggest cost, kept free of matches).
-                    let (xr, c) = (axes.ranges.x, columns);
-                    match q.part {
-                        Part::X => thin_time(t, list, |v| v.x, xr, c),
-                        Part::Y => thin_time(t, list, |v| v.y, xr, c),
-                        Part::Z => thin_time(t, list, |v| v.z, xr, c),
-                        Part::Magnitude => thin_time(t, list, DVec3::length, xr, c),
-                    }
+                    let list = (vector_index(q.vector), vector_list(trajectory, q.vector));
+                    shared
+                        .thinned(trajectory, list, part, axes.ranges.x, columns)
+                        .to_vec()
                 }
                 Thinning::None => (0..n).map(|k| (t[k], q.at(trajectory, k))).collect(),
             };
@@ -675,24 +669,6 @@ fn draw_chart_curve<DB: DrawingBackend>(
         }
         (Coord::Flat(_), ChartKind::Space) => Ok(0),
     }
-}
-
-/// [`min_max_per_column`] of `part` of `list` against the times `t` (a list shorter than
-/// the times reads as zeros past its end, as [`Vector::at`]).
-fn thin_time(
-    t: &[f64],
-    list: &[DVec3],
-    part: impl Fn(DVec3) -> f64,
-    x_range: (f64, f64),
-    columns: u32,
-) -> Vec<(f64, f64)> {
-    min_max_per_column(
-        t.len(),
-        |k| t[k],
-        |k| part(list.get(k).copied().unwrap_or_default()),
-        x_range,
-        columns,
-    )
 }
 
 /// A polyline of `points` in `area`; how many vertices it has.
@@ -951,7 +927,13 @@ mod tests {
                     root.fill(&WHITE).unwrap();
                     let ranges = figure_ranges(set, &trajectory);
                     let axes = draw_axes(&root, set, &ranges, english()).unwrap();
-                    let points = draw_curves(&root, &axes, &trajectory, Thinning::PerPixel);
+                    let points = draw_curves(
+                        &root,
+                        &axes,
+                        &trajectory,
+                        &Shared::new(),
+                        Thinning::PerPixel,
+                    );
                     let markers = draw_markers(&root, &axes, Some(&at)).unwrap();
                     axes.layout(&points.unwrap(), &markers)
                 };

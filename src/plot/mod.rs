@@ -12,20 +12,28 @@ mod canvas;
 mod decimate;
 mod draw;
 mod figure;
+#[cfg(target_arch = "wasm32")]
+mod hairline_canvas;
 mod range;
+mod shared;
 mod workspace;
 
 #[cfg(target_arch = "wasm32")]
 pub use canvas::FigureCanvas;
 pub use decimate::{
-    dedupe_pixels, min_max_per_column, nearest_sample, thin_by_distance, unique_pixels,
+    dedupe_pixels, min_max_per_column, min_max_per_column_parts, nearest_sample, thin_by_distance,
+    unique_pixels,
 };
 pub use draw::{
     draw_axes, draw_curves, draw_figure, draw_figure_thinned, draw_markers, figure_ranges,
-    svg_figure, ChartLayout, ChartRanges, FigureAxes, FigureLayout, Instant, PlotError, Thinning,
+    figure_ranges_with, svg_figure, ChartLayout, ChartRanges, FigureAxes, FigureLayout, Instant,
+    PlotError, Thinning,
 };
 pub use figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector, TIME_LABEL};
+#[cfg(target_arch = "wasm32")]
+pub use hairline_canvas::HairlineCanvas;
 pub use range::{padded_range, time_range};
+pub use shared::Shared;
 pub use workspace::{draw_workspace, svg_workspace, WORKSPACE_SIZE};
 
 use crate::kinematics::{Chain, NotFiniteError, TimeGrid, Trajectory};
@@ -38,6 +46,8 @@ pub struct Sampled {
     pub trajectory: Trajectory,
     /// Why the samples end before the grid does.
     pub error: Option<NotFiniteError>,
+    /// What the figures compute alike from the samples (cleared with each re-sampling).
+    pub shared: Shared,
 }
 
 impl Sampled {
@@ -50,6 +60,7 @@ impl Sampled {
     /// Samples `chain` on `grid` (the one the student typed) into the buffers already held.
     pub fn resample_on(&mut self, chain: &Chain, grid: &TimeGrid) {
         self.error = chain.sample_into(grid, &mut self.trajectory).err();
+        self.shared.clear();
     }
 
     /// No samples (the model cannot be loaded), keeping the buffers.
@@ -60,5 +71,6 @@ impl Sampled {
         t.v.clear();
         t.a.clear();
         self.error = None;
+        self.shared.clear();
     }
 }

@@ -229,7 +229,7 @@ pub fn FigureView(
             layers.try_update_value(|l| {
                 l.draw(
                     &element,
-                    &s.trajectory,
+                    (&s.trajectory, &s.shared),
                     revision,
                     at.as_ref(),
                     Thinning::PerPixel,

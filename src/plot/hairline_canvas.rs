@@ -1,0 +1,158 @@
+//! plotters' canvas backend, except that a polyline 2 px wide is stroked as three
+//! hairlines (1 px, offset by half pixels so that each covers whole pixels): the
+//! browser's software rasteriser strokes hairlines on a fast path, about five times as
+//! fast as a 2 px stroke, and the three together cover the same two rows of a level
+//! line, the same two columns of an upright one, and at least 1.4 px across any other.
+//! Everything else is drawn by [`CanvasBackend`] as it is.
+
+use plotters_backend::{
+    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
+};
+use plotters_canvas::CanvasBackend;
+use wasm_bindgen::JsCast;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, Path2d};
+
+/// The offsets of the three hairlines of a 2 px line drawn through whole-pixel vertices:
+/// a 2 px stroke centred on row y covers rows y − 1 and y, as do hairlines at y − 0.5
+/// and y + 0.5.
+const OFFSETS: [(f64, f64); 3] = [(-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5)];
+
+/// A [`CanvasBackend`] whose 2 px polylines are three hairlines.
+pub struct HairlineCanvas {
+    inner: CanvasBackend,
+    context: CanvasRenderingContext2d,
+}
+
+impl HairlineCanvas {
+    /// The backend for `canvas`, or `None` if it has no 2D context.
+    #[must_use]
+    pub fn new(canvas: &HtmlCanvasElement) -> Option<Self> {
+        let context = canvas
+            .get_context("2d")
+            .ok()
+            .flatten()?
+            .dyn_into::<CanvasRenderingContext2d>()
+            .ok()?;
+        let inner = CanvasBackend::with_canvas_object(canvas.clone())?;
+        Some(Self { inner, context })
+    }
+}
+
+type Failure = DrawingErrorKind<<CanvasBackend as DrawingBackend>::ErrorType>;
+
+impl DrawingBackend for HairlineCanvas {
+    type ErrorType = <CanvasBackend as DrawingBackend>::ErrorType;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.inner.get_size()
+    }
+
+    fn ensure_prepared(&mut self) -> Result<(), Failure> {
+        self.inner.ensure_prepared()
+    }
+
+    fn present(&mut self) -> Result<(), Failure> {
+        self.inner.present()
+    }
+
+    fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), Failure> {
+        self.inner.draw_pixel(point, color)
+    }
+
+    fn draw_line<S: BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Result<(), Failure> {
+        self.inner.draw_line(from, to, style)
+    }
+
+    fn draw_rect<S: BackendStyle>(
+        &mut self,
+        upper_left: BackendCoord,
+        bottom_right: BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), Failure> {
+        self.inner.draw_rect(upper_left, bottom_right, style, fill)
+    }
+
+    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result<(), Failure> {
+        let color = style.color();
+        if style.stroke_width() != 2 || color.alpha == 0.0 {
+            return self.inner.draw_path(path, style);
+        }
+        let Ok(line) = Path2d::new() else {
+            return self.inner.draw_path(path, style);
+        };
+        let mut points = path.into_iter();
+        let Some((x, y)) = points.next() else {
+            return Ok(());
+        };
+        line.move_to(f64::from(x), f64::from(y));
+        for (x, y) in points {
+            line.line_to(f64::from(x), f64::from(y));
+        }
+        let (r, g, b) = color.rgb;
+        // As plotters-canvas writes a colour.
+        self.context
+            .set_stroke_style_str(&format!("rgba({r},{g},{b},{})", color.alpha));
+        self.context.set_line_width(1.0);
+        for (dx, dy) in OFFSETS {
+            self.context.save();
+            let _ = self.context.translate(dx, dy);
+            self.context.stroke_with_path(&line);
+            self.context.restore();
+        }
+        Ok(())
+    }
+
+    fn draw_circle<S: BackendStyle>(
+        &mut self,
+        center: BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), Failure> {
+        self.inner.draw_circle(center, radius, style, fill)
+    }
+
+    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result<(), Failure> {
+        self.inner.fill_polygon(vert, style)
+    }
+
+    fn draw_text<TStyle: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &TStyle,
+        pos: BackendCoord,
+    ) -> Result<(), Failure> {
+        self.inner.draw_text(text, style, pos)
+    }
+
+    fn estimate_text_size<TStyle: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &TStyle,
+    ) -> Result<(u32, u32), Failure> {
+        self.inner.estimate_text_size(text, style)
+    }
+
+    fn blit_bitmap(
+        &mut self,
+        pos: BackendCoord,
+        size: (u32, u32),
+        src: &[u8],
+    ) -> Result<(), Failure> {
+        self.inner.blit_bitmap(pos, size, src)
+    }
+}
