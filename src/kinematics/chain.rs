@@ -15,7 +15,7 @@ use super::motion::MotionLaw;
 use super::program::{Binding, Program};
 use super::units::Unit;
 use crate::expr::{self, Expr, ParseError};
-use crate::i18n::{english, Catalogue};
+use crate::i18n::{english, msg, Catalogue, Message};
 
 /// A named constant of the chain (a length such as `l2`, an offset such as `b`).
 #[derive(Debug, Clone, PartialEq)]
@@ -104,30 +104,28 @@ pub enum Place {
 }
 
 impl Place {
-    /// The place in words, in the language of `cat`: `parameter 1`, `T_12, matrix 2`.
+    /// The place in words, in any language: `parameter 1`, `T_12, matrix 2`.
+    #[must_use]
+    pub fn message(&self) -> Message {
+        match self {
+            Self::Parameter(i) => msg("results.place.parameter").with("n", i + 1),
+            Self::Joint(i) => msg("results.place.joint").with("n", i + 1),
+            Self::Operation { transform, op } => msg("results.place.matrix")
+                .with("transform", transform_label(*transform))
+                .with("n", op + 1),
+            Self::Dh { transform, field } => msg("results.place.dh")
+                .with("transform", transform_label(*transform))
+                .with("field", field),
+            Self::Point(c) => msg("results.place.point").with("axis", ["x", "y", "z"][(*c).min(2)]),
+            Self::Time => msg("results.place.time"),
+            Self::Chain => msg("results.place.chain"),
+        }
+    }
+
+    /// The place in words, in the language of `cat`.
     #[must_use]
     pub fn describe(&self, cat: &'static Catalogue) -> String {
-        match self {
-            Self::Parameter(i) => {
-                cat.fill("results.place.parameter", &[("n", &(i + 1).to_string())])
-            }
-            Self::Joint(i) => cat.fill("results.place.joint", &[("n", &(i + 1).to_string())]),
-            Self::Operation { transform, op } => {
-                let (label, n) = (transform_label(*transform), (op + 1).to_string());
-                cat.fill("results.place.matrix", &[("transform", &label), ("n", &n)])
-            }
-            Self::Dh { transform, field } => {
-                let label = transform_label(*transform);
-                let args = [("transform", label.as_str()), ("field", field)];
-                cat.fill("results.place.dh", &args)
-            }
-            Self::Point(c) => {
-                let axis = ["x", "y", "z"][(*c).min(2)];
-                cat.fill("results.place.point", &[("axis", axis)])
-            }
-            Self::Time => cat.text("results.place.time").to_string(),
-            Self::Chain => cat.text("results.place.chain").to_string(),
-        }
+        self.message().render(cat)
     }
 }
 

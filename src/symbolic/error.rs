@@ -146,7 +146,7 @@ impl SymbolicError {
             Self::Unbound { name } => msg("check.symbolic.unbound").with("name", name),
             Self::NameClash { name } => msg("check.symbolic.name_clash").with("name", name),
             Self::InChain { place, error } => msg("check.symbolic.in_chain")
-                .with("place", place)
+                .with_message("place", place.message())
                 .with_message("error", error.message()),
         }
     }
