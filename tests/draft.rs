@@ -53,6 +53,7 @@ fn the_paper_rr_built_from_nothing_is_the_builtin_rr_paper() {
     let (mut a, b) = (built.spec().clone(), paper.spec().clone());
     a.title.clone_from(&b.title);
     a.description.clone_from(&b.description);
+    a.translations.clone_from(&b.translations);
     assert_eq!(a, b);
     for t in [1.0, 2.5, 17.0, 30.0] {
         let (x, y) = (built.evaluate(t).unwrap(), paper.evaluate(t).unwrap());

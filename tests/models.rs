@@ -90,3 +90,54 @@ fn companions_exist_and_point_at_each_other() {
     }
     assert!(chainlab::model::companion("rr-paper").is_some());
 }
+
+#[test]
+fn titles_and_descriptions_may_come_in_several_languages() {
+    use chainlab::i18n::Language;
+    for b in chainlab::model::BUILTIN {
+        let chain = chainlab::model::load_builtin(b.name).unwrap();
+        let spec = chain.spec();
+        for language in [Language::Slovak, Language::Ukrainian] {
+            let (title, description, written_in) = spec.wording(language);
+            assert_eq!(
+                written_in,
+                Some(language),
+                "{}: no {language} wording",
+                b.name
+            );
+            // A title may be a name ("SCARA (R-R-T-R)"); the description is prose.
+            assert!(!title.is_empty(), "{}: no {language} title", b.name);
+            assert!(
+                description != spec.description,
+                "{}: the {language} description is the English one",
+                b.name
+            );
+        }
+        assert_eq!(spec.wording(Language::English).0, spec.title);
+    }
+    let file = |title: &str| {
+        format!(
+            "chainlab = 1\nname = \"x\"\ntitle = {title}\npoint = [\"1\", \"0\", \"0\"]\n\
+             transforms = [{{ ops = [\"T_Z6(q)\"] }}]\n\
+             joints = [{{ name = \"q\", motion = {{ law = \"linear\", q0 = 0, omega = 1 }} }}]\n"
+        )
+    };
+    let chain = chainlab::model::load(&file("{ en = \"Arm\", sk = \"Rameno\" }")).unwrap();
+    assert_eq!(chain.spec().title, "Arm");
+    assert_eq!(chain.spec().wording(Language::Slovak).0, "Rameno");
+    // Ukrainian not given: the English, marked as English.
+    assert_eq!(
+        chain.spec().wording(Language::Ukrainian),
+        ("Arm", "", Some(Language::English))
+    );
+    let e = chainlab::model::load(&file("{ sk = \"Rameno\" }")).unwrap_err();
+    assert!(
+        e.to_string().contains("English") && e.field == "title",
+        "{e}"
+    );
+    let e = chainlab::model::load(&file("{ en = \"Arm\", de = \"Arm\" }")).unwrap_err();
+    assert!(
+        e.to_string().contains("'de'") && e.field == "title.de",
+        "{e}"
+    );
+}

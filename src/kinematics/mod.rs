@@ -15,7 +15,7 @@ mod units;
 
 pub use chain::{
     member_pair_label, transform_label, Chain, ChainError, ChainSpec, Joint, Kinematics,
-    NotFiniteError, Operation, Parameter, Place, Trajectory, Transform, TransformSpec,
+    NotFiniteError, Operation, Parameter, Place, Trajectory, Transform, TransformSpec, Wording,
 };
 pub use dh::{dh_matrix, DhConvention, DhRow};
 pub use elementary::{parse_operation, Axis, Elementary};

@@ -44,10 +44,10 @@ use serde::{Deserialize, Serialize};
 
 use super::entries::{MotionEntry, ParameterValue, ParameterWithUnit};
 use super::file::MAX_TRANSFORMS;
-use crate::i18n::{english, Catalogue};
+use crate::i18n::{english, Catalogue, Language};
 use crate::kinematics::{
     transform_label, Chain, ChainError, ChainSpec, DhConvention, DhRow, Elementary, GridError,
-    Joint, MotionLaw, Parameter, Place, TimeGrid, TransformSpec, Unit,
+    Joint, MotionLaw, Parameter, Place, TimeGrid, TransformSpec, Unit, Wording,
 };
 
 /// The version of the stored JSON this code writes and reads.
@@ -425,6 +425,21 @@ pub struct Draft {
     pub joints: Vec<JointDraft>,
     /// The time grid t0, dt, t1, as typed.
     pub time: [String; 3],
+    /// The title and description in other languages, carried from the chain file as
+    /// they are (the editor edits the file's own, English ones).
+    #[serde(default)]
+    pub translations: Vec<TranslationDraft>,
+}
+
+/// A title and description in another language (`sk`, `uk`).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TranslationDraft {
+    /// The language's code.
+    pub language: String,
+    /// The title in it.
+    pub title: String,
+    /// The description in it.
+    pub description: String,
 }
 
 /// Where in a [`Draft`] something is: one field the student can type into.
@@ -913,6 +928,7 @@ impl Draft {
             parameters: Vec::new(),
             joints: Vec::new(),
             time: ["0".into(), "0.01".into(), "10".into()],
+            translations: Vec::new(),
         }
     }
 
@@ -1001,6 +1017,15 @@ impl Draft {
             parameters,
             joints,
             time: [plain_text(t0), plain_text(dt), plain_text(t1)],
+            translations: spec
+                .translations
+                .iter()
+                .map(|w| TranslationDraft {
+                    language: w.language.code().to_string(),
+                    title: w.title.clone(),
+                    description: w.description.clone(),
+                })
+                .collect(),
         }
     }
 
@@ -1272,6 +1297,17 @@ impl Draft {
             transforms,
             point: self.point.clone(),
             time: time.unwrap_or((0.0, 0.01, 10.0)),
+            translations: self
+                .translations
+                .iter()
+                .filter_map(|t| {
+                    Some(Wording {
+                        language: Language::from_code(&t.language)?,
+                        title: t.title.clone(),
+                        description: t.description.clone(),
+                    })
+                })
+                .collect(),
         })
     }
 
@@ -1390,14 +1426,35 @@ impl Draft {
         );
         line(&mut out, "chainlab = 1".into());
         line(&mut out, format!("name = {}", quote(self.name.trim())));
-        if !self.title.trim().is_empty() {
-            line(&mut out, format!("title = {}", quote(self.title.trim())));
-        }
-        if !self.description.trim().is_empty() {
+        if self.translations.is_empty() {
+            if !self.title.trim().is_empty() {
+                line(&mut out, format!("title = {}", quote(self.title.trim())));
+            }
+            if !self.description.trim().is_empty() {
+                line(
+                    &mut out,
+                    format!("description = {}", quote(self.description.trim())),
+                );
+            }
+        } else {
+            // Each text per language (`title.en`, `title.sk`); the English one is required.
+            line(&mut out, format!("title.en = {}", quote(self.title.trim())));
+            for t in &self.translations {
+                line(
+                    &mut out,
+                    format!("title.{} = {}", t.language, quote(&t.title)),
+                );
+            }
             line(
                 &mut out,
-                format!("description = {}", quote(self.description.trim())),
+                format!("description.en = {}", quote(self.description.trim())),
             );
+            for t in &self.translations {
+                line(
+                    &mut out,
+                    format!("description.{} = {}", t.language, quote(&t.description)),
+                );
+            }
         }
         let n = self.members.len() + 1;
         line(

@@ -9,9 +9,10 @@ use serde::Deserialize;
 use super::entries::{MotionEntry, ParameterValue};
 use toml::Spanned;
 
-use crate::i18n::{english, Catalogue};
+use crate::i18n::{english, Catalogue, Language};
 use crate::kinematics::{
-    Chain, ChainError, ChainSpec, DhConvention, DhRow, Joint, Parameter, Place, TransformSpec, Unit,
+    Chain, ChainError, ChainSpec, DhConvention, DhRow, Joint, Parameter, Place, TransformSpec,
+    Unit, Wording,
 };
 
 /// The most transforms a chain file may have: a file may come from anyone, and the steps
@@ -81,10 +82,8 @@ impl std::error::Error for ModelError {}
 struct File {
     chainlab: Spanned<i64>,
     name: Spanned<String>,
-    #[serde(default)]
-    title: String,
-    #[serde(default)]
-    description: String,
+    title: Option<Spanned<Worded>>,
+    description: Option<Spanned<Worded>>,
     point: Spanned<Vec<Spanned<Value>>>,
     #[serde(default)]
     parameters: IndexMap<String, Spanned<ParameterValue>>,
@@ -92,6 +91,50 @@ struct File {
     joints: Vec<Spanned<JointEntry>>,
     transforms: Spanned<Vec<Spanned<TransformEntry>>>,
     time: Option<Spanned<TimeEntry>>,
+}
+
+/// A title or description: one text, or one per language (`{ en = "…", sk = "…" }`).
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Worded {
+    One(String),
+    Languages(IndexMap<String, String>),
+}
+
+/// The English text of `worded` and its other languages; a table must give `en` (the
+/// file's own text, what the command line shows) and only languages the page speaks.
+fn worded(
+    src: &Source<'_>,
+    worded: Option<&Spanned<Worded>>,
+    field: &str,
+) -> Result<(String, Vec<(Language, String)>), ModelError> {
+    let Some(w) = worded else {
+        return Ok((String::new(), Vec::new()));
+    };
+    match w.get_ref() {
+        Worded::One(text) => Ok((text.clone(), Vec::new())),
+        Worded::Languages(texts) => {
+            let mut english = None;
+            let mut others = Vec::new();
+            for (code, text) in texts {
+                match Language::from_code(code) {
+                    Some(Language::English) => english = Some(text.clone()),
+                    Some(l) => others.push((l, text.clone())),
+                    None => {
+                        return Err(src.error(
+                            w.span(),
+                            format!("{field}.{code}"),
+                            format!("'{code}' is not a language of Chainlab: use en, sk or uk"),
+                        ))
+                    }
+                }
+            }
+            let english = english.ok_or_else(|| {
+                src.error(w.span(), field, "give the English text too (en = \"…\")")
+            })?;
+            Ok((english, others))
+        }
+    }
 }
 
 /// A number or an expression.
@@ -422,16 +465,35 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
         return Err(src.error(spans.time.clone(), "time", e.to_string()));
     }
 
+    let (title, titles) = worded(&src, file.title.as_ref(), "title")?;
+    let (description, descriptions) = worded(&src, file.description.as_ref(), "description")?;
+    let translations = Language::ALL
+        .into_iter()
+        .filter_map(|language| {
+            let find = |list: &[(Language, String)]| {
+                list.iter()
+                    .find(|(l, _)| *l == language)
+                    .map(|(_, t)| t.clone())
+            };
+            let (t, d) = (find(&titles), find(&descriptions));
+            (t.is_some() || d.is_some()).then(|| Wording {
+                language,
+                title: t.unwrap_or_else(|| title.clone()),
+                description: d.unwrap_or_else(|| description.clone()),
+            })
+        })
+        .collect();
     Ok((
         ChainSpec {
             name: file.name.get_ref().clone(),
-            title: file.title,
-            description: file.description,
+            title,
+            description,
             parameters,
             joints,
             transforms,
             point,
             time,
+            translations,
         },
         spans,
     ))

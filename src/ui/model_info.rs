@@ -53,14 +53,26 @@ pub fn ModelInfo(
         })
         .collect_view();
     let has_parameters = !spec.parameters.is_empty();
-    // The built-in models are written in English (a chain of one's own, in any language).
-    let written_in = crate::model::load_builtin(&spec.name)
-        .is_ok_and(|c| c.spec().title == spec.title && c.spec().description == spec.description)
-        .then_some("en");
+    // The title and description in the reader's language where the chain file gives it
+    // (marked with the language they are written in; a chain of one's own: unknown).
+    let i18n = super::language::I18n::get();
+    let words = StoredValue::new(spec.clone());
+    let wording = move || {
+        words.with_value(|w| {
+            let (title, description, language) = w.wording(i18n.language());
+            (
+                title.to_string(),
+                description.to_string(),
+                language.map(|l| l.code()),
+            )
+        })
+    };
     view! {
         <section class="model-info">
-            <h2 data-testid="model-title" lang=written_in>{spec.title.clone()}</h2>
-            <p class="description" data-testid="model-description" lang=written_in>{spec.description.clone()}</p>
+            <h2 data-testid="model-title" lang=move || wording().2>{move || wording().0}</h2>
+            <p class="description" data-testid="model-description" lang=move || wording().2>
+                {move || wording().1}
+            </p>
             <div class="tables">
                 {has_parameters
                     .then(|| {

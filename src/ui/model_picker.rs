@@ -34,19 +34,23 @@ pub fn ModelPicker(
         .iter()
         .map(|b| {
             let name = b.name;
-            let title = load_builtin(name)
-                .ok()
-                .map(|chain| chain.spec().title.clone());
-            let text = move || match &title {
-                Some(title) => format!("{name}: {title}"),
-                None => i18n
-                    .cat()
-                    .fill("page.picker.cannot_load", &[("name", name)]),
+            let spec = StoredValue::new(load_builtin(name).ok().map(|chain| chain.spec().clone()));
+            let shown = move || {
+                let language = i18n.language();
+                spec.with_value(|spec| match spec {
+                    Some(spec) => {
+                        let (title, _, written_in) = spec.wording(language);
+                        (format!("{name}: {title}"), written_in.map(|l| l.code()))
+                    }
+                    None => (
+                        i18n.cat().fill("page.picker.cannot_load", &[("name", name)]),
+                        None,
+                    ),
+                })
             };
             view! {
-                // The built-in models' titles are written in English.
-                <option value=name lang="en" prop:selected=move || selected.with(|s| s == name)>
-                    {text}
+                <option value=name lang=move || shown().1 prop:selected=move || selected.with(|s| s == name)>
+                    {move || shown().0}
                 </option>
             }
         })

@@ -7,8 +7,9 @@
 // opens the chain editor, checks an empty and a wrong step in the workbench, and scans
 // every text node and every title, aria-label, placeholder and alt of the page for an
 // English text of the catalogue (one whose translation differs) or a bare catalogue key.
-// Content written in another language is marked so (`lang="en"` on the built-in models'
-// titles) and skipped. A reload keeps the language; switching back gives English again.
+// Content written in another language is marked so (a chain file's title and description
+// where it gives none in the page's language: `lang="en"`) and skipped; the built-in
+// models' own Slovak and Ukrainian titles are checked. A reload keeps the language; switching back gives English again.
 // Screenshots go to tests/e2e/artifacts/language-*.png.
 
 import { mkdir } from 'node:fs/promises';
@@ -102,9 +103,9 @@ async function main() {
       }
       const keyPattern = new RegExp(`^(${SECTIONS.join('|')})\\.[a-z0-9_]+(\\.[a-z0-9_]+)*$`);
 
-      for (const [language, heading, check_label] of [
-        ['sk', 'Pracovná plocha', 'Skontrolovať krok'],
-        ['uk', 'Робоче поле', 'Перевірити крок'],
+      for (const [language, heading, check_label, model_title] of [
+        ['sk', 'Pracovná plocha', 'Skontrolovať krok', 'Manipulátor R-R, ako v článku'],
+        ['uk', 'Робоче поле', 'Перевірити крок', 'Маніпулятор R-R, як у статті'],
       ]) {
         await select.selectOption(language);
         await page.waitForFunction((l) => document.documentElement.lang === l, language, { timeout: 5000 });
@@ -132,6 +133,12 @@ async function main() {
         check(
           (await page.locator('#wb-heading').textContent()).trim() === heading,
           `the workbench heading is not "${heading}" in ${language}`,
+        );
+        // The model file's own translation of its title, marked with its language.
+        await waitForText(page, 'model-title', model_title, `the model's title in ${language}`);
+        check(
+          (await page.getByTestId('model-title').getAttribute('lang')) === language,
+          `the model's title is not marked lang="${language}"`,
         );
         console.log(`${language}: no English text of the catalogue on the page (${tells.whole.length + tells.pieces.length} looked for)`);
 

@@ -157,6 +157,7 @@ pub fn spec(
         transforms,
         point: point.map(str::to_string),
         time,
+        translations: Vec::new(),
     }
 }
 
