@@ -4,6 +4,7 @@
 
 use std::f64::consts::PI;
 
+use chainlab::i18n::english;
 use chainlab::kinematics::{DhConvention, Elementary, MotionLaw, TransformSpec, Unit};
 use chainlab::model::draft::{
     elementary_caption, elementary_matrix_text, restore, Coefficient, DhEntry, Draft, Field, Law,
@@ -72,7 +73,7 @@ fn an_empty_draft_says_it_needs_a_member() {
     let errors = Draft::empty().build().unwrap_err();
     assert_eq!(errors.len(), 1);
     assert_eq!(errors[0].field, Field::Members);
-    assert!(errors[0].message.contains("at least one transform"));
+    assert!(errors[0].what(english()).contains("at least one transform"));
 }
 
 #[test]
@@ -183,13 +184,17 @@ fn one_error(edit: impl FnOnce(&mut Draft), field: Field, message: &str, column:
     for later in &errors[1..] {
         assert!(
             matches!(field, Field::ParameterName(_) | Field::JointName(_))
-                && later.message.starts_with("unknown symbol"),
+                && later.what(english()).starts_with("unknown symbol"),
             "{field}: {errors:?}"
         );
-        assert!(!later.message.contains("stand_in"), "{later}");
+        assert!(!later.what(english()).contains("stand_in"), "{later}");
     }
     assert_eq!(e.field, field, "{e}");
-    assert!(e.message.contains(message), "{field}: {}", e.message);
+    assert!(
+        e.what(english()).contains(message),
+        "{field}: {}",
+        e.what(english())
+    );
     assert_eq!(e.column, column, "{field}: {e}");
     assert_eq!(Field::from_path(&field.to_string()), Some(field), "{field}");
 }
@@ -589,7 +594,7 @@ mod properties {
                 prop_assert!(!errors.is_empty());
                 for e in &errors {
                     prop_assert!(exists(&d, e.field), "{e}");
-                    prop_assert!(!e.message.is_empty());
+                    prop_assert!(!e.what(english()).is_empty());
                     prop_assert_eq!(Field::from_path(&e.field.to_string()), Some(e.field));
                 }
             }

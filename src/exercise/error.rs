@@ -16,9 +16,7 @@ pub struct ExerciseError {
     pub column: usize,
     /// The field, as a path: `steps[2]`, `parameters.l2`, `chain.transforms[1].ops[0]`.
     pub field: String,
-    /// What is wrong, in English.
-    pub message: String,
-    /// What is wrong, to be said in any language.
+    /// What is wrong, to be said in any language ([`ExerciseError::what`]).
     pub problem: Problem,
 }
 
@@ -344,9 +342,14 @@ impl ExerciseError {
             line,
             column,
             field: field.into(),
-            message: problem.message(english()),
             problem,
         }
+    }
+
+    /// What is wrong, without the place, in the language of `cat`.
+    #[must_use]
+    pub fn what(&self, cat: &'static Catalogue) -> String {
+        self.problem.message(cat)
     }
 
     /// An error about the file as a whole (its size, say), not at a position.

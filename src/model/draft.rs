@@ -678,9 +678,7 @@ pub struct DraftError {
     pub field: Field,
     /// The 1-based column in the field's text, when the problem is inside an expression.
     pub column: Option<usize>,
-    /// What is wrong, in words (English).
-    pub message: String,
-    /// What is wrong.
+    /// What is wrong ([`DraftError::what`]).
     pub problem: Problem,
 }
 
@@ -691,7 +689,6 @@ impl DraftError {
         Self {
             field,
             column,
-            message: problem.message(english()),
             problem,
         }
     }
