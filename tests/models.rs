@@ -141,3 +141,37 @@ fn titles_and_descriptions_may_come_in_several_languages() {
         "{e}"
     );
 }
+
+/// The fenced TOML blocks of a document that are whole chain files.
+fn chain_examples(doc: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(doc).unwrap();
+    text.split("```toml\n")
+        .skip(1)
+        .filter_map(|block| block.split("\n```").next())
+        .filter(|block| block.starts_with("chainlab = 1"))
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn the_chain_format_example_loads_and_puts_m_where_its_geometry_does() {
+    let examples = chain_examples("docs/chain-format.md");
+    assert_eq!(
+        examples.len(),
+        1,
+        "docs/chain-format.md has one whole chain file"
+    );
+    let chain = chainlab::model::load(&examples[0]).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(chain.spec().name, "rr-dh-example");
+    assert_eq!(chain.grid().len(), 29_001);
+    // By hand: T_23·r_3M = T_Z6(φ23)·T_Z1(a)·[l3 0 b 1]ᵀ, then T_Z6(φ12): one link of
+    // length a + l3 at the angle φ12 + φ23, at the height b.
+    let (a, l3, b) = (0.4318, 0.5, 0.3);
+    for t in [1.0_f64, 2.5, 17.25, 30.0] {
+        let angle = 0.35 * t + (30.0 * (0.5 * t).sin()).to_radians();
+        let r = chain.evaluate(t).unwrap().r_1m();
+        assert!((r.x - (a + l3) * angle.cos()).abs() < 1e-12, "x at t = {t}");
+        assert!((r.y - (a + l3) * angle.sin()).abs() < 1e-12, "y at t = {t}");
+        assert!((r.z - b).abs() < 1e-12, "z at t = {t}");
+    }
+}
