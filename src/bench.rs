@@ -66,6 +66,26 @@ pub fn cases() -> Vec<Case> {
             });
         }
     }
+    if let (Ok(chain), Some(grid)) = (load_builtin("rr-paper"), paper_grid) {
+        // The student's own r_1M (conventional arm for the paper's one) drawn as a curve.
+        let typed: Vec<String> = [
+            "l2*cos(q1) + l3*cos(q1+q2)",
+            "l2*sin(q1) + l3*sin(q1+q2)",
+            "0",
+            "1",
+        ]
+        .map(String::from)
+        .to_vec();
+        let naming = crate::symbolic::check::Naming::labels(&chain);
+        let answer = crate::workbench::DrawnAnswer::compile(&chain, &typed, &naming, false);
+        out.push(Case {
+            name: "student's r_1M drawn: 29,001 samples of 3 typed entries".into(),
+            goal_ms: Some(5.0),
+            run: Box::new(move || {
+                black_box(answer.sample_vector(&chain, &grid));
+            }),
+        });
+    }
     if let Ok(chain) = load_builtin("rr-paper") {
         out.push(Case {
             name: "evaluate rr-paper at one time (every matrix, r v a)".into(),
@@ -145,7 +165,7 @@ mod tests {
         let clock = std::time::Instant::now();
         let now = move || clock.elapsed().as_secs_f64() * 1e3;
         let mut all = cases();
-        assert_eq!(all.len(), 4);
+        assert_eq!(all.len(), 5);
         for case in &mut all {
             let s = measure(case, &now, 3, 0.0);
             assert!(s.runs >= 3, "{s:?}");

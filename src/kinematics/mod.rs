@@ -8,7 +8,7 @@ mod grid;
 mod jet;
 mod matjet;
 mod motion;
-mod program;
+pub(crate) mod program;
 mod sampler;
 mod trig;
 mod units;

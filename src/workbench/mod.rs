@@ -9,6 +9,7 @@
 //! - [`exercise`]: one chain's steps, their checks and their solutions ([`Exercise`], a
 //!   thin adapter over [`Checker`](crate::symbolic::check::Checker) and
 //!   [`SymbolicSteps`](crate::steps::SymbolicSteps));
+//! - [`drawn`]: the student's answer evaluated over time, to draw it ([`DrawnAnswer`]);
 //! - [`feedback`]: one sentence per checked entry ([`CellFeedback`]);
 //! - [`host`]: the messages an embedded page posts to its host ([`HostMessage`]);
 //! - [`progress`]: how far the student is ([`Progress`], [`StepStatus`]);
@@ -32,6 +33,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod drawn;
 pub mod exercise;
 pub mod feedback;
 pub mod host;
@@ -40,6 +42,7 @@ pub mod paste;
 pub mod progress;
 pub mod work;
 
+pub use drawn::{DrawnAnswer, Skipped};
 pub use exercise::{cell_count, Exercise, SolutionForm};
 pub use feedback::{CellFeedback, Verdict};
 pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};

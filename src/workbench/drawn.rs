@@ -1,0 +1,323 @@
+//! The student's answer, drawn: the entries of a step compiled against the chain's names
+//! and evaluated at any time on the chain's motion laws, so that the page can draw what
+//! the student's T_13 or r_1M means beside the truth (a ghost frame, a dashed curve).
+//!
+//! An entry may use what an answer may: the chain's parameters and joints (or their
+//! labels, with [`Naming`]), the rates `q1_dot`, `q1_ddot`, `t`, and with `shorthand` the
+//! textbook's `c1`, `s12`. Entries that are empty, do not parse or name something else
+//! are skipped (each with its reason); the others are compiled once into the same postfix
+//! programs the chain runs on, so a whole time grid costs one pass.
+
+use std::collections::HashMap;
+
+use glam::{DMat4, DVec4};
+
+use crate::expr::{parse, ParseError};
+use crate::kinematics::program::{Binding, Program};
+use crate::kinematics::{Chain, Jet, TimeGrid};
+use crate::symbolic::check::{expand_shorthand, Naming};
+use crate::symbolic::TimeDependence;
+
+/// Why an entry is not drawn.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Skipped {
+    /// Nothing typed.
+    Empty,
+    /// The text does not parse.
+    Unreadable(ParseError),
+    /// A name that is not the chain's, at this column.
+    Unknown {
+        /// the name as typed
+        name: String,
+        /// its column, from 1
+        column: usize,
+    },
+}
+
+/// One entry: compiled, or skipped with its reason.
+#[derive(Debug, Clone, PartialEq)]
+enum Entry {
+    Drawn(Program),
+    Skipped(Skipped),
+}
+
+/// A step's typed entries, compiled for drawing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DrawnAnswer {
+    entries: Vec<Entry>,
+    /// the number of joints n: the program's joint slots are q (0..n), q̇ (n..2n), q̈ (2n..3n)
+    joints: usize,
+}
+
+/// Reusable buffers for [`DrawnAnswer::at`].
+#[derive(Debug, Default)]
+pub struct Scratch {
+    slots: Vec<Jet>,
+    stack: Vec<Jet>,
+}
+
+impl DrawnAnswer {
+    /// Compiles `texts` (row by row, as the workbench keeps them) against `chain`.
+    #[must_use]
+    pub fn compile(chain: &Chain, texts: &[String], naming: &Naming, shorthand: bool) -> Self {
+        let joints = chain.joints();
+        let n = joints.len();
+        let mut names: HashMap<String, Binding> = HashMap::new();
+        for p in &chain.spec().parameters {
+            names.insert(p.name.clone(), Binding::Constant(p.value));
+        }
+        for (j, joint) in joints.iter().enumerate() {
+            for order in 0..3 {
+                let slot = Binding::Joint(order * n + j);
+                names.insert(TimeDependence::derivative_name(&joint.name, order), slot);
+            }
+        }
+        names.insert("t".to_string(), Binding::Time);
+        let joint_names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
+        let defined = |s: &str| names.contains_key(s);
+        let entries = texts
+            .iter()
+            .map(|text| {
+                if text.trim().is_empty() {
+                    return Entry::Skipped(Skipped::Empty);
+                }
+                let expr = match parse(text) {
+                    Ok(e) => naming.to_chain(&e),
+                    Err(e) => return Entry::Skipped(Skipped::Unreadable(e)),
+                };
+                let expr = if shorthand {
+                    expand_shorthand(&expr, &joint_names, &defined)
+                } else {
+                    expr
+                };
+                match Program::compile(&expr, &names) {
+                    Ok(p) => Entry::Drawn(p),
+                    Err(u) => Entry::Skipped(Skipped::Unknown {
+                        name: naming.display(u.name),
+                        column: u.column,
+                    }),
+                }
+            })
+            .collect();
+        Self { entries, joints: n }
+    }
+
+    /// The entries not drawn, with their index and reason.
+    pub fn skipped(&self) -> impl Iterator<Item = (usize, &Skipped)> + '_ {
+        self.entries
+            .iter()
+            .enumerate()
+            .filter_map(|(i, e)| match e {
+                Entry::Skipped(s) => Some((i, s)),
+                Entry::Drawn(_) => None,
+            })
+    }
+
+    /// Whether every entry is drawn.
+    #[must_use]
+    pub fn is_complete(&self) -> bool {
+        self.skipped().next().is_none()
+    }
+
+    /// Every entry's value at `t` on the chain's motion laws (NaN where skipped).
+    pub fn at(&self, chain: &Chain, t: f64, scratch: &mut Scratch) -> Vec<f64> {
+        let mut out = vec![f64::NAN; self.entries.len()];
+        self.at_into(chain, t, scratch, &mut out);
+        out
+    }
+
+    fn at_into(&self, chain: &Chain, t: f64, scratch: &mut Scratch, out: &mut [f64]) {
+        let n = self.joints;
+        scratch.slots.clear();
+        scratch.slots.resize(3 * n, Jet::default());
+        for (j, q) in chain
+            .joints()
+            .iter()
+            .map(|joint| joint.motion.at(t))
+            .enumerate()
+        {
+            scratch.slots[j] = Jet::constant(q.value);
+            scratch.slots[n + j] = Jet::constant(q.d1);
+            scratch.slots[2 * n + j] = Jet::constant(q.d2);
+        }
+        for (entry, value) in self.entries.iter().zip(out.iter_mut()) {
+            *value = match entry {
+                Entry::Drawn(p) => p.eval(&scratch.slots, t, &mut scratch.stack).value,
+                Entry::Skipped(_) => f64::NAN,
+            };
+        }
+    }
+
+    /// A 4×4 answer at `t` as a matrix (rows as typed), when all 16 entries are drawn and
+    /// finite: the frame the student's transform places.
+    #[must_use]
+    pub fn matrix_at(&self, chain: &Chain, t: f64, scratch: &mut Scratch) -> Option<DMat4> {
+        if self.entries.len() != 16 || !self.is_complete() {
+            return None;
+        }
+        let v = self.at(chain, t, scratch);
+        if !v.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        let column = |c: usize| DVec4::new(v[c], v[4 + c], v[8 + c], v[12 + c]);
+        Some(DMat4::from_cols(column(0), column(1), column(2), column(3)))
+    }
+
+    /// The first three entries of a vector answer over `grid`: x, y, z per sample, NaN
+    /// where an entry is skipped or not finite (a drawing leaves a gap there).
+    #[must_use]
+    pub fn sample_vector(&self, chain: &Chain, grid: &TimeGrid) -> Vec<[f64; 3]> {
+        let mut scratch = Scratch::default();
+        let mut row = vec![f64::NAN; self.entries.len()];
+        grid.times()
+            .map(|t| {
+                self.at_into(chain, t, &mut scratch, &mut row);
+                std::array::from_fn(|k| {
+                    let x = row.get(k).copied().unwrap_or(f64::NAN);
+                    if x.is_finite() {
+                        x
+                    } else {
+                        f64::NAN
+                    }
+                })
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::model::load_builtin;
+
+    fn texts(entries: &[&str]) -> Vec<String> {
+        entries.iter().map(|s| (*s).to_string()).collect()
+    }
+
+    #[test]
+    fn a_correct_r_1m_follows_eq_8_over_the_grid() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let naming = Naming::labels(&chain);
+        let answer = DrawnAnswer::compile(
+            &chain,
+            &texts(&["(l2+l3)*cos(q1+q2)", "(l2+l3)*sin(q1+q2)", "0", "1"]),
+            &naming,
+            false,
+        );
+        assert!(answer.is_complete());
+        let grid = TimeGrid::new(1.0, 0.5, 30.0).unwrap();
+        let drawn = answer.sample_vector(&chain, &grid);
+        assert_eq!(drawn.len(), grid.len());
+        for (t, p) in grid.times().zip(&drawn) {
+            let r = chain.evaluate(t).unwrap().r_1m();
+            assert!(
+                (p[0] - r.x).abs() < 1e-12 && (p[1] - r.y).abs() < 1e-12,
+                "t = {t}"
+            );
+            assert_eq!(p[2], 0.0);
+        }
+    }
+
+    #[test]
+    fn rates_and_time_are_the_motion_laws_values() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let answer = DrawnAnswer::compile(
+            &chain,
+            &texts(&["q1_dot", "q2_ddot", "t", "l2"]),
+            &Naming::labels(&chain),
+            false,
+        );
+        let q = chain.joint_positions(2.0);
+        let v = answer.at(&chain, 2.0, &mut Scratch::default());
+        let l2 = chain
+            .spec()
+            .parameters
+            .iter()
+            .find(|p| p.name == "l2")
+            .unwrap();
+        assert_eq!(v, vec![q[0].d1, q[1].d2, 2.0, l2.value]);
+    }
+
+    #[test]
+    fn a_wrong_t_12_places_its_own_frame() {
+        let chain = load_builtin("rr-paper").unwrap();
+        // The rotation's sines swapped: a rotation by -q1.
+        let typed = texts(&[
+            "cos(q1)", "sin(q1)", "0", "0", "-sin(q1)", "cos(q1)", "0", "0", "0", "0", "1", "0",
+            "0", "0", "0", "1",
+        ]);
+        let answer = DrawnAnswer::compile(&chain, &typed, &Naming::labels(&chain), false);
+        let m = answer
+            .matrix_at(&chain, 3.0, &mut Scratch::default())
+            .unwrap();
+        let q1 = chain.joint_positions(3.0)[0].value;
+        assert!(
+            (m.x_axis.y + q1.sin()).abs() < 1e-15,
+            "x axis turned by -q1"
+        );
+        assert_eq!(m.w_axis, DVec4::W);
+    }
+
+    #[test]
+    fn entries_that_cannot_be_drawn_are_skipped_with_their_reason() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let answer = DrawnAnswer::compile(
+            &chain,
+            &texts(&["cos(q1", "l4*cos(q1)", "", "1"]),
+            &Naming::labels(&chain),
+            false,
+        );
+        let skipped: Vec<_> = answer.skipped().collect();
+        assert_eq!(skipped.len(), 3);
+        assert!(matches!(skipped[0], (0, Skipped::Unreadable(_))));
+        assert_eq!(
+            skipped[1],
+            (
+                1,
+                &Skipped::Unknown {
+                    name: "l4".into(),
+                    column: 1
+                }
+            )
+        );
+        assert_eq!(skipped[2], (2, &Skipped::Empty));
+        let grid = TimeGrid::new(0.0, 1.0, 2.0).unwrap();
+        assert!(answer
+            .sample_vector(&chain, &grid)
+            .iter()
+            .all(|p| p.iter().all(|x| x.is_nan())));
+        assert!(answer
+            .matrix_at(&chain, 0.0, &mut Scratch::default())
+            .is_none());
+    }
+
+    #[test]
+    fn shorthand_is_expanded_when_the_exercise_accepts_it() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let typed = texts(&["(l2+l3)*c12", "(l2+l3)*s12", "0", "1"]);
+        let with = DrawnAnswer::compile(&chain, &typed, &Naming::labels(&chain), true);
+        let without = DrawnAnswer::compile(&chain, &typed, &Naming::labels(&chain), false);
+        assert!(with.is_complete());
+        assert!(!without.is_complete());
+        let r = chain.evaluate(4.0).unwrap().r_1m();
+        let v = with.at(&chain, 4.0, &mut Scratch::default());
+        assert!((v[0] - r.x).abs() < 1e-12 && (v[1] - r.y).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_division_by_zero_leaves_a_gap_not_a_panic() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let answer = DrawnAnswer::compile(
+            &chain,
+            &texts(&["1/(t-1)", "0", "0", "1"]),
+            &Naming::names(),
+            false,
+        );
+        let grid = TimeGrid::new(0.0, 1.0, 2.0).unwrap();
+        let drawn = answer.sample_vector(&chain, &grid);
+        assert_eq!(drawn[0][0], -1.0);
+        assert!(drawn[1][0].is_nan());
+        assert_eq!(drawn[2][0], 1.0);
+    }
+}
