@@ -185,6 +185,35 @@ pub enum Problem {
         /// the step
         step: String,
     },
+    /// A numeric step's time is outside the chain's time grid.
+    TimeOutsideGrid {
+        /// the time, in seconds, as written
+        time: String,
+        /// the grid, `t0:dt:t1`
+        grid: String,
+    },
+    /// The text after `@` in a step is neither seconds nor a name.
+    NotATime {
+        /// the text
+        text: String,
+    },
+    /// A step names a time (`@t`) the exercise does not give.
+    UnknownTime {
+        /// the name
+        name: String,
+        /// the exercise's times
+        known: Vec<String>,
+    },
+    /// A tolerance that is not a finite number ≥ 0 (relative below 1).
+    BadTolerance {
+        /// `relative` or `absolute`
+        which: String,
+    },
+    /// A malformed variant: what is wrong (one of the `teach.variant.*` reasons).
+    BadVariant {
+        /// why
+        reason: VariantProblem,
+    },
     /// There is no shipped exercise of that name.
     NoShippedExercise {
         /// the name asked
@@ -192,6 +221,36 @@ pub enum Problem {
         /// the shipped exercises
         known: Vec<String>,
     },
+}
+
+/// What is wrong with a variant of an exercise's `[variants]`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum VariantProblem {
+    /// `step` is 0 or negative, or `to` below `from`, or a value not finite.
+    Range,
+    /// More values than allowed in one range.
+    TooManyValues {
+        /// how many
+        count: usize,
+        /// the most allowed
+        max: usize,
+    },
+    /// Neither `from`/`to`/`step` nor `choices`, or both, or an empty `choices`.
+    Shape,
+    /// A `version` this build does not have.
+    Version {
+        /// the version given
+        found: String,
+    },
+    /// A motion-law value the joint's law does not have.
+    NoLawValue {
+        /// the value's name
+        name: String,
+        /// the law's values
+        known: Vec<String>,
+    },
+    /// A value outside what it may be (a time outside the grid): the reason in words.
+    Outside(String),
 }
 
 /// `list` joined by commas, or "none".
@@ -326,6 +385,35 @@ impl Problem {
             Self::HintNotAStep { step } => {
                 cat.fill("exercise.file.hint_not_a_step", &[("step", step)])
             }
+            Self::TimeOutsideGrid { time, grid } => {
+                let args: [(&str, &str); 2] = [("time", time), ("grid", grid)];
+                cat.fill("teach.file.time_outside_grid", &args)
+            }
+            Self::NotATime { text } => cat.fill("teach.file.not_a_time", &[("text", text)]),
+            Self::UnknownTime { name, known } => {
+                let args: [(&str, &str); 2] = [("name", name), ("known", &names(cat, known))];
+                cat.fill("teach.file.unknown_time", &args)
+            }
+            Self::BadTolerance { which } => {
+                cat.fill("teach.file.bad_tolerance", &[("which", which)])
+            }
+            Self::BadVariant { reason } => match reason {
+                VariantProblem::Range => cat.text("teach.variant.range").to_string(),
+                VariantProblem::TooManyValues { count, max } => {
+                    let args: [(&str, &str); 2] =
+                        [("count", &count.to_string()), ("max", &max.to_string())];
+                    cat.fill("teach.variant.too_many", &args)
+                }
+                VariantProblem::Shape => cat.text("teach.variant.shape").to_string(),
+                VariantProblem::Version { found } => {
+                    cat.fill("teach.variant.version", &[("found", found)])
+                }
+                VariantProblem::NoLawValue { name, known } => {
+                    let args: [(&str, &str); 2] = [("name", name), ("known", &names(cat, known))];
+                    cat.fill("teach.variant.no_law_value", &args)
+                }
+                VariantProblem::Outside(why) => why.clone(),
+            },
             Self::NoShippedExercise { name, known } => {
                 let args: [(&str, &str); 2] = [("name", name), ("known", &known.join(", "))];
                 cat.fill("exercise.file.no_shipped_exercise", &args)

@@ -16,8 +16,8 @@ use super::error::{ExerciseError, Problem, TextField};
 use super::statement::{Language, Statement};
 use crate::kinematics::{Chain, ChainError, Place};
 use crate::model::{builtin, builtin_names, line_column, load as load_chain};
-use crate::steps::{steps as chain_steps, Step};
-use crate::symbolic::check::CheckerOptions;
+use crate::steps::{grid_text, in_grid, steps as chain_steps, NumericStep, Step, StepTime};
+use crate::symbolic::check::{CheckerOptions, Tolerance};
 
 /// The version of the exercise format this build reads (`chainlab-exercise = 1`).
 pub const EXERCISE_FORMAT_VERSION: i64 = 1;
@@ -56,6 +56,10 @@ pub struct ExerciseFile {
     source: ChainSource,
     chain: Chain,
     steps: Vec<Step>,
+    numeric: Vec<NumericStep>,
+    asked: Vec<String>,
+    times: IndexMap<String, f64>,
+    tolerance: Tolerance,
     hints: IndexMap<String, Vec<String>>,
     reveal: bool,
     shorthand: bool,
@@ -63,6 +67,32 @@ pub struct ExerciseFile {
 }
 
 impl ExerciseFile {
+    /// The steps asked as numbers at a time (`r_1M@2.5`, `v_1M@t`), in the order asked.
+    /// They are not among [`steps`](Self::steps).
+    #[must_use]
+    pub fn numeric_steps(&self) -> &[NumericStep] {
+        &self.numeric
+    }
+
+    /// The names of every step asked, symbolic and numeric, in the file's order.
+    #[must_use]
+    pub fn asked(&self) -> &[String] {
+        &self.asked
+    }
+
+    /// The exercise's named times (`t` of `r_1M@t`) and their values in seconds.
+    #[must_use]
+    pub fn times(&self) -> &IndexMap<String, f64> {
+        &self.times
+    }
+
+    /// How close a numeric answer must be (`tolerance`, default: 4 significant digits
+    /// pass, 1% does not).
+    #[must_use]
+    pub fn tolerance(&self) -> Tolerance {
+        self.tolerance
+    }
+
     /// The title.
     #[must_use]
     pub fn title(&self) -> &str {
@@ -162,6 +192,17 @@ struct File {
     shorthand: bool,
     #[serde(default)]
     labels: bool,
+    #[serde(default)]
+    tolerance: Option<Spanned<ToleranceEntry>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ToleranceEntry {
+    #[serde(default)]
+    relative: Option<f64>,
+    #[serde(default)]
+    absolute: Option<f64>,
 }
 
 /// The exercise file's text, for placing errors.
@@ -284,14 +325,20 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
         ));
     }
     let chain = overrides(&src, &file, &chain, chain_span, chain_field)?;
-    let steps = asked_steps(&src, &file, &chain)?;
-    let hints = hints(&src, &file, &chain, &steps)?;
+    let times = IndexMap::new();
+    let (steps, numeric, asked) = asked_steps(&src, &file, &chain, &times)?;
+    let hints = hints(&src, &file, &chain, &asked)?;
+    let tolerance = tolerance(&src, file.tolerance.as_ref())?;
     Ok(ExerciseFile {
         title: file.title.into_inner(),
         statement,
         source,
         chain,
         steps,
+        numeric,
+        asked,
+        times,
+        tolerance,
         hints,
         reveal: file.reveal.unwrap_or(true),
         shorthand: file.shorthand,
@@ -519,10 +566,111 @@ fn overrides(
     })
 }
 
-fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>, ExerciseError> {
+fn tolerance(
+    src: &Source<'_>,
+    entry: Option<&Spanned<ToleranceEntry>>,
+) -> Result<Tolerance, ExerciseError> {
+    let mut out = Tolerance::default();
+    let Some(entry) = entry else {
+        return Ok(out);
+    };
+    let t = entry.get_ref();
+    for (which, value, slot, below) in [
+        ("relative", t.relative, &mut out.relative, 1.0),
+        ("absolute", t.absolute, &mut out.absolute, f64::INFINITY),
+    ] {
+        if let Some(v) = value {
+            if !(v.is_finite() && v >= 0.0 && v < below) {
+                return Err(src.error(
+                    entry.span(),
+                    format!("tolerance.{which}"),
+                    Problem::BadTolerance {
+                        which: which.to_string(),
+                    },
+                ));
+            }
+            *slot = v;
+        }
+    }
+    Ok(out)
+}
+
+type Asked = (Vec<Step>, Vec<NumericStep>, Vec<String>);
+
+/// A numeric step named `name` (`r_1M@2.5`, `v_1M@t`), checked against the grid.
+fn numeric_step(
+    src: &Source<'_>,
+    span: Range<usize>,
+    field: &str,
+    chain: &Chain,
+    all: &[Step],
+    (step, at): (&str, &str),
+    times: &IndexMap<String, f64>,
+) -> Result<NumericStep, ExerciseError> {
+    let Some(found) = all.iter().find(|s| s.name == step) else {
+        let known: Vec<String> = all.iter().map(|s| s.name.clone()).collect();
+        return Err(src.error(
+            span,
+            field,
+            Problem::NotAStep {
+                step: step.to_string(),
+                known,
+            },
+        ));
+    };
+    let Some(time) = StepTime::parse(at) else {
+        return Err(src.error(
+            span,
+            field,
+            Problem::NotATime {
+                text: at.to_string(),
+            },
+        ));
+    };
+    let seconds = match &time {
+        StepTime::Seconds(t, _) => *t,
+        StepTime::Named(name) => match times.get(name) {
+            Some(t) => *t,
+            None => {
+                return Err(src.error(
+                    span,
+                    field,
+                    Problem::UnknownTime {
+                        name: name.clone(),
+                        known: times.keys().cloned().collect(),
+                    },
+                ))
+            }
+        },
+    };
+    let grid = chain.grid();
+    if !in_grid(&grid, seconds) {
+        return Err(src.error(
+            span,
+            field,
+            Problem::TimeOutsideGrid {
+                time: seconds.to_string(),
+                grid: grid_text(&grid),
+            },
+        ));
+    }
+    Ok(NumericStep {
+        step: found.clone(),
+        at: time,
+        time: seconds,
+    })
+}
+
+fn asked_steps(
+    src: &Source<'_>,
+    file: &File,
+    chain: &Chain,
+    times: &IndexMap<String, f64>,
+) -> Result<Asked, ExerciseError> {
     let all = chain_steps(chain);
     let Some(asked) = &file.steps else {
-        return Ok(all);
+        let names = all.iter().map(|s| s.name.clone()).collect();
+        return Ok((all, Vec::new(), names));
     };
     let list = asked.get_ref();
     if list.len() > MAX_STEPS {
@@ -539,10 +687,12 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
         return Err(src.error(asked.span(), "steps", Problem::NoSteps));
     }
     let mut out: Vec<Step> = Vec::new();
+    let mut numeric: Vec<NumericStep> = Vec::new();
+    let mut names: Vec<String> = Vec::new();
     for (k, name) in list.iter().enumerate() {
         let field = format!("steps[{k}]");
         let n = name.get_ref();
-        if let Some(first) = out.iter().position(|s| s.name == *n) {
+        if let Some(first) = names.iter().position(|s| s == n) {
             return Err(src.error(
                 name.span(),
                 field,
@@ -551,6 +701,19 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
                     first,
                 },
             ));
+        }
+        names.push(n.clone());
+        if let Some(parts) = crate::steps::split_time(n) {
+            numeric.push(numeric_step(
+                src,
+                name.span(),
+                &field,
+                chain,
+                &all,
+                parts,
+                times,
+            )?);
+            continue;
         }
         let Some(step) = all.iter().find(|s| s.name == *n) else {
             let known: Vec<String> = all.iter().map(|s| s.name.clone()).collect();
@@ -565,14 +728,14 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
         };
         out.push(step.clone());
     }
-    Ok(out)
+    Ok((out, numeric, names))
 }
 
 fn hints(
     src: &Source<'_>,
     file: &File,
     chain: &Chain,
-    asked: &[Step],
+    asked: &[String],
 ) -> Result<IndexMap<String, Vec<String>>, ExerciseError> {
     let total: usize = file.hints.values().map(|h| h.get_ref().len()).sum();
     if total > MAX_HINTS {
@@ -589,7 +752,7 @@ fn hints(
     let mut out = IndexMap::new();
     for (step, list) in &file.hints {
         let field = format!("hints.{step}");
-        if !asked.iter().any(|s| s.name == *step) {
+        if !asked.iter().any(|s| s == step) {
             let problem = if chain_steps(chain).iter().any(|s| s.name == *step) {
                 Problem::HintNotAsked { step: step.clone() }
             } else {

@@ -3,11 +3,13 @@
 //! v_1M and a_1M. A student works through them on the page; a teacher's exercise picks
 //! and orders them; an answer file names them.
 
+mod numeric;
 mod symbolic;
 mod value;
 
 use std::fmt;
 
+pub use numeric::{grid_text, in_grid, numeric_target, split_time, NumericStep, StepTime};
 pub use symbolic::{Rendering, Shown, SymbolicSteps};
 pub use value::{value, StepValue};
 

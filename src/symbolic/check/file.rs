@@ -9,17 +9,18 @@ use toml::Spanned;
 
 use super::answer::{Answer, AnswerError, Position};
 use super::checker::{Checker, CheckerOptions};
+use super::numeric::{check_numeric, Alternative, NumericCheck, NumericReference, Tolerance};
 use super::verdict::{Counts, StepCheck};
 use crate::expr::ParseError;
 use crate::kinematics::Chain;
-use crate::steps::{self, Shape, Step};
+use crate::steps::{self, grid_text, in_grid, NumericStep, Shape, Step, StepTime};
 use crate::symbolic::{CheckOptions, SymbolicChain};
 
 /// The version of the answer file format this build reads (`chainlab-answers = 1`).
 pub const ANSWERS_FORMAT_VERSION: i64 = 1;
 
 /// A problem in an answer file that keeps it from being checked, and where it is.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct AnswerFileError {
     /// 1-based line.
     pub line: usize,
@@ -52,7 +53,7 @@ impl fmt::Display for AnswerFileError {
 impl std::error::Error for AnswerFileError {}
 
 /// One answer of a file.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct FileAnswer {
     /// The key as written (`T_13`, `T_13(1,4)`, `x1M`).
     pub key: String,
@@ -60,12 +61,38 @@ pub struct FileAnswer {
     pub line: usize,
     /// The step it answers.
     pub step: Step,
+    /// For a numeric answer (`r_1M@2.5`), the time asked, as written and in seconds.
+    pub time: Option<(StepTime, f64)>,
     /// The answer, or why the pasted text could not be split into entries.
     pub answer: Result<Answer, ParseError>,
 }
 
+impl FileAnswer {
+    /// The numeric step it answers, for a key with `@`.
+    #[must_use]
+    pub fn numeric_step(&self) -> Option<NumericStep> {
+        self.time.as_ref().map(|(at, time)| NumericStep {
+            step: self.step.clone(),
+            at: at.clone(),
+            time: *time,
+        })
+    }
+}
+
+/// What the checker of numeric answers compares with, beyond the right numbers.
+#[derive(Debug, Clone, Default)]
+pub struct NumericContext {
+    /// The tolerance (the exercise's, or the default).
+    pub tolerance: Tolerance,
+    /// The times asked, each with the step asked then (for the "another time" diagnosis).
+    pub times: Vec<(f64, Option<String>)>,
+    /// More whole-answer alternatives, for the answers of one step (by name, `r_1M`) at
+    /// one time: another student's numbers.
+    pub extra: Vec<(String, f64, Alternative)>,
+}
+
 /// A student's answer file, read against a chain.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct AnswerFile {
     /// Who answered, if the file says.
     pub student: Option<String>,
@@ -201,6 +228,20 @@ impl AnswerFile {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn parse(text: &str, chain: &Chain) -> Result<Self, AnswerFileError> {
+        Self::parse_with_times(text, chain, &[])
+    }
+
+    /// Reads an answer file for `chain`, where numeric keys may name the exercise's
+    /// `times` (`r_1M@t`) as well as seconds (`r_1M@2.5`).
+    ///
+    /// # Errors
+    /// As [`AnswerFile::parse`], and for a numeric key whose time is not a number nor
+    /// one of `times`, or is outside the chain's time grid.
+    pub fn parse_with_times(
+        text: &str,
+        chain: &Chain,
+        times: &[(String, f64)],
+    ) -> Result<Self, AnswerFileError> {
         let src = Source { text };
         let root = DeTable::parse(text).map_err(|e| {
             let span = e.span().unwrap_or(0..0);
@@ -304,7 +345,7 @@ impl AnswerFile {
         }
         let mut out = Vec::with_capacity(entries.len());
         for (key, value) in entries {
-            out.push(read_answer(&src, chain, key, value)?);
+            out.push(read_answer(&src, chain, key, value, times)?);
         }
         let order = steps::steps(chain);
         let rank = |a: &FileAnswer| {
@@ -313,7 +354,9 @@ impl AnswerFile {
                 Ok(Answer::Scalar { position, .. }) => Some(*position),
                 _ => None,
             };
-            (i, p)
+            // Symbolic answers first, then numeric ones by time.
+            let t = a.time.as_ref().map(|(_, t)| (t * 1e6).round() as i64);
+            (t.is_some(), t, i, p)
         };
         out.sort_by_key(rank);
         Ok(Self {
@@ -333,6 +376,28 @@ impl AnswerFile {
         symbolic: &SymbolicChain,
         numeric: &CheckOptions,
     ) -> FileCheck {
+        let times = self
+            .answers
+            .iter()
+            .filter_map(|a| a.time.as_ref().map(|(_, t)| (*t, Some(a.key.clone()))))
+            .collect();
+        let context = NumericContext {
+            times,
+            ..NumericContext::default()
+        };
+        self.check_with(chain, symbolic, numeric, &context)
+    }
+
+    /// Checks every answer as [`check`](Self::check) does, numeric answers with
+    /// `context`'s tolerance, times and alternatives.
+    #[must_use]
+    pub fn check_with(
+        &self,
+        chain: &Chain,
+        symbolic: &SymbolicChain,
+        numeric: &CheckOptions,
+        context: &NumericContext,
+    ) -> FileCheck {
         let checker = Checker::new(
             chain,
             symbolic,
@@ -346,11 +411,32 @@ impl AnswerFile {
             .answers
             .iter()
             .map(|a| {
-                let outcome = match &a.answer {
-                    Err(e) => Outcome::Unreadable(e.clone()),
+                let outcome = match (&a.answer, a.numeric_step()) {
+                    (Err(e), _) => Outcome::Unreadable(e.clone()),
+                    (Ok(answer), Some(step)) => {
+                        match NumericReference::new(chain, Some(symbolic), &step, &context.times) {
+                            Ok(mut reference) => {
+                                reference.alternatives.extend(
+                                    context
+                                        .extra
+                                        .iter()
+                                        .filter(|(name, t, _)| {
+                                            *name == step.step.name && (t - step.time).abs() < 1e-9
+                                        })
+                                        .map(|(_, _, alt)| alt.clone()),
+                                );
+                                Outcome::Numeric(check_numeric(
+                                    &reference,
+                                    answer,
+                                    context.tolerance,
+                                ))
+                            }
+                            Err(e) => Outcome::NoNumbers(e.to_string()),
+                        }
+                    }
                     // Shapes were checked when reading, so an error here is not expected;
                     // it is still reported, never unwrapped.
-                    Ok(answer) => match checker.check(&a.step, answer) {
+                    (Ok(answer), None) => match checker.check(&a.step, answer) {
                         Ok(c) => Outcome::Checked(c),
                         Err(e) => Outcome::Unreadable(ParseError {
                             column: 1,
@@ -366,6 +452,7 @@ impl AnswerFile {
                     key: a.key.clone(),
                     line: a.line,
                     step: a.step.clone(),
+                    time: a.time.clone(),
                     position,
                     outcome,
                 }
@@ -389,9 +476,53 @@ fn read_answer(
     chain: &Chain,
     key: &Spanned<std::borrow::Cow<'_, str>>,
     value: &Spanned<DeValue<'_>>,
+    times: &[(String, f64)],
 ) -> Result<FileAnswer, AnswerFileError> {
-    let name: &str = key.get_ref();
-    let path = format!("answers.{name}");
+    let full: &str = key.get_ref();
+    let path = format!("answers.{full}");
+    let (name, time) = match steps::split_time(full) {
+        None => (full, None),
+        Some((target, at)) => {
+            let Some(at) = StepTime::parse(at) else {
+                return Err(src.error(
+                    key.span(),
+                    &path,
+                    format!("'{at}' is not a time: write {target}@2.5 (seconds) or the name of a time of the exercise"),
+                ));
+            };
+            let seconds = match &at {
+                StepTime::Seconds(t, _) => *t,
+                StepTime::Named(n) => match times.iter().find(|(m, _)| m == n) {
+                    Some((_, t)) => *t,
+                    None => {
+                        let known: Vec<&str> = times.iter().map(|(m, _)| m.as_str()).collect();
+                        let list = if known.is_empty() {
+                            "there are none here".to_string()
+                        } else {
+                            known.join(", ")
+                        };
+                        return Err(src.error(
+                            key.span(),
+                            &path,
+                            format!("'{n}' is not a time of the exercise ({list}): write the time in seconds, {target}@2.5"),
+                        ));
+                    }
+                },
+            };
+            let grid = chain.grid();
+            if !in_grid(&grid, seconds) {
+                return Err(src.error(
+                    key.span(),
+                    &path,
+                    format!(
+                        "t = {seconds} s is outside the chain's time grid {}",
+                        grid_text(&grid)
+                    ),
+                ));
+            }
+            (target, Some((at, seconds)))
+        }
+    };
     let Some((step, position)) = resolve_target(chain, name) else {
         let names: Vec<String> = steps::steps(chain).into_iter().map(|s| s.name).collect();
         return Err(src.error(
@@ -445,9 +576,10 @@ fn read_answer(
         },
     };
     Ok(FileAnswer {
-        key: name.to_string(),
+        key: full.to_string(),
         line: src.line(&key.span()),
         step,
+        time,
         answer,
     })
 }
@@ -484,6 +616,11 @@ fn array_rows(items: &[Spanned<DeValue<'_>>], shape: Shape) -> Result<Vec<Vec<St
 pub enum Outcome {
     /// Checked entry by entry.
     Checked(StepCheck),
+    /// A numeric answer, checked entry by entry within the tolerance.
+    Numeric(NumericCheck),
+    /// A numeric answer whose right numbers cannot be computed (the chain is not finite
+    /// at that time): why.
+    NoNumbers(String),
     /// The pasted text could not be split into entries.
     Unreadable(ParseError),
 }
@@ -497,6 +634,8 @@ pub struct AnswerCheck {
     pub line: usize,
     /// The step it answers.
     pub step: Step,
+    /// For a numeric answer, the time asked, as written and in seconds.
+    pub time: Option<(StepTime, f64)>,
     /// The entry answered, when the answer is one entry (`x1M`, `T_13(1,4)`).
     pub position: Option<Position>,
     /// The result.
@@ -507,7 +646,11 @@ impl AnswerCheck {
     /// Whether every entry is correct.
     #[must_use]
     pub fn is_correct(&self) -> bool {
-        matches!(&self.outcome, Outcome::Checked(c) if c.is_correct())
+        match &self.outcome {
+            Outcome::Checked(c) => c.is_correct(),
+            Outcome::Numeric(c) => c.is_correct(),
+            Outcome::Unreadable(_) | Outcome::NoNumbers(_) => false,
+        }
     }
 
     /// How many entries have each verdict (an unreadable paste counts as one unreadable
@@ -516,7 +659,18 @@ impl AnswerCheck {
     pub fn counts(&self) -> Counts {
         match &self.outcome {
             Outcome::Checked(c) => c.counts(),
-            Outcome::Unreadable(_) => Counts {
+            Outcome::Numeric(c) => {
+                let mut counts = Counts::default();
+                for e in &c.entries {
+                    match e.verdict {
+                        super::numeric::NumericVerdict::Correct => counts.correct += 1,
+                        super::numeric::NumericVerdict::Wrong(_) => counts.wrong += 1,
+                        super::numeric::NumericVerdict::Unreadable { .. } => counts.unreadable += 1,
+                    }
+                }
+                counts
+            }
+            Outcome::Unreadable(_) | Outcome::NoNumbers(_) => Counts {
                 unreadable: 1,
                 ..Counts::default()
             },

@@ -65,6 +65,7 @@ mod diagnosis;
 mod expansion;
 mod file;
 mod naming;
+mod numeric;
 mod report;
 mod rotation;
 mod shorthand;
@@ -76,10 +77,14 @@ pub use answer::{Answer, AnswerError, Position};
 pub use checker::{CheckError, Checker, CheckerOptions, Reference};
 pub use diagnosis::{DegreeConversion, Diagnosis, StepDiagnosis};
 pub use file::{
-    resolve_target, AnswerCheck, AnswerFile, AnswerFileError, FileAnswer, FileCheck, Outcome,
-    ANSWERS_FORMAT_VERSION,
+    resolve_target, AnswerCheck, AnswerFile, AnswerFileError, FileAnswer, FileCheck,
+    NumericContext, Outcome, ANSWERS_FORMAT_VERSION,
 };
 pub use naming::{rename_symbols, Naming};
+pub use numeric::{
+    check_numeric, read_number, step_values, Alternative, NumericCheck, NumericDiagnosis,
+    NumericEntry, NumericError, NumericReference, NumericVerdict, Tolerance,
+};
 pub use shorthand::expand_shorthand;
 pub use substitute::rename_form;
 pub use verdict::{Counts, EntryCheck, EntryVerdict, StepCheck};

@@ -6,6 +6,7 @@ use serde_json::{json, Value};
 
 use super::answer::Position;
 use super::file::{AnswerCheck, FileCheck, Outcome, ANSWERS_FORMAT_VERSION};
+use super::numeric::{NumericCheck, NumericEntry, NumericVerdict};
 use super::verdict::{Counts, EntryCheck, EntryVerdict, StepCheck};
 use crate::symbolic::DecidedBy;
 
@@ -67,6 +68,12 @@ fn status(c: Counts) -> String {
 
 /// What an answer is about: `T_13 = T_12·T_23`, `x1M (row 1 of r_1M)`.
 fn heading(a: &AnswerCheck) -> String {
+    if let Some((_, t)) = &a.time {
+        return match a.position {
+            Some(p) => format!("{} ({p} of {} at t = {t} s)", a.key, a.step.name),
+            None => format!("{} ({} at t = {t} s, numbers)", a.key, a.step.name),
+        };
+    }
     match a.position {
         Some(p) => format!("{} ({p} of {})", a.key, a.step.name),
         None => {
@@ -109,6 +116,78 @@ fn step_lines(out: &mut String, c: &StepCheck, scalar: bool) {
     for d in &c.diagnoses {
         out.push_str(&format!("  ✗ {d}\n"));
     }
+}
+
+fn numeric_entry_message(e: &NumericEntry) -> String {
+    match &e.verdict {
+        NumericVerdict::Correct => "correct".into(),
+        NumericVerdict::Wrong(d) if d.is_empty() => "this number is not correct".into(),
+        NumericVerdict::Wrong(d) => d
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join("; "),
+        NumericVerdict::Unreadable { message, .. } => format!("unreadable: {message}"),
+    }
+}
+
+fn numeric_lines(out: &mut String, c: &NumericCheck, scalar: bool) {
+    for e in &c.entries {
+        let mark = match e.verdict {
+            NumericVerdict::Correct => '✓',
+            NumericVerdict::Wrong(_) => '✗',
+            NumericVerdict::Unreadable { .. } => '?',
+        };
+        let message = numeric_entry_message(e);
+        if scalar {
+            out.push_str(&format!("  {mark} {message}\n"));
+        } else {
+            out.push_str(&format!("  {mark} {}: {message}\n", e.position));
+        }
+        if e.verdict != NumericVerdict::Correct {
+            out.push_str(&format!("      {}\n", e.text));
+            if let NumericVerdict::Unreadable { column, .. } = e.verdict {
+                if column >= 1 {
+                    out.push_str(&format!("      {}^\n", " ".repeat(column - 1)));
+                }
+            }
+        }
+    }
+    for d in &c.diagnoses {
+        out.push_str(&format!("  ✗ {d}\n"));
+    }
+}
+
+/// A numeric entry as JSON: its row, column, text, value, the right value, the verdict.
+fn numeric_entry_json(e: &NumericEntry) -> Value {
+    let (row, column) = position_json(e.position);
+    let mut v = json!({
+        "row": row,
+        "column": column,
+        "text": e.text,
+        "value": e.value,
+        "expected": e.expected,
+        "verdict": match e.verdict {
+            NumericVerdict::Correct => "correct",
+            NumericVerdict::Wrong(_) => "wrong",
+            NumericVerdict::Unreadable { .. } => "unreadable",
+        },
+        "message": numeric_entry_message(e),
+        "decided_by": "numeric",
+    });
+    let diagnoses = match &e.verdict {
+        NumericVerdict::Wrong(d) => d
+            .iter()
+            .map(|d| json!({ "kind": d.kind(), "message": d.to_string() }))
+            .collect(),
+        NumericVerdict::Unreadable { column, message } => {
+            v["error"] = json!({ "column": column, "message": message });
+            Vec::new()
+        }
+        NumericVerdict::Correct => Vec::new(),
+    };
+    v["diagnoses"] = Value::Array(diagnoses);
+    v
 }
 
 fn decided_json(d: &DecidedBy) -> (Value, Value) {
@@ -206,6 +285,19 @@ impl FileCheck {
                     out.push_str(&format!("{} (line {}): unreadable\n", heading(a), a.line));
                     out.push_str(&format!("  ? cannot split the text into entries: {e}\n"));
                 }
+                Outcome::Numeric(c) => {
+                    out.push_str(&format!(
+                        "{} (line {}): {}\n",
+                        heading(a),
+                        a.line,
+                        status(counts)
+                    ));
+                    numeric_lines(&mut out, c, a.position.is_some());
+                }
+                Outcome::NoNumbers(why) => {
+                    out.push_str(&format!("{} (line {}): not checked\n", heading(a), a.line));
+                    out.push_str(&format!("  ? {why}\n"));
+                }
             }
         }
         let total = self.counts();
@@ -272,6 +364,24 @@ impl FileCheck {
                         v["entries"] = json!([]);
                         v["diagnoses"] = json!([]);
                     }
+                    Outcome::Numeric(c) => {
+                        v["entries"] =
+                            Value::Array(c.entries.iter().map(numeric_entry_json).collect());
+                        v["diagnoses"] = Value::Array(
+                            c.diagnoses
+                                .iter()
+                                .map(|d| json!({ "kind": d.kind(), "message": d.to_string() }))
+                                .collect(),
+                        );
+                    }
+                    Outcome::NoNumbers(why) => {
+                        v["error"] = json!({ "column": 1, "message": why });
+                        v["entries"] = json!([]);
+                        v["diagnoses"] = json!([]);
+                    }
+                }
+                if let Some((_, t)) = &a.time {
+                    v["t"] = json!(t);
                 }
                 v
             })
