@@ -373,8 +373,9 @@ fn every_example_in_the_format_doc_loads() {
             count += 1;
         }
     }
-    // The first example, the inline chain and one per built-in model.
-    assert_eq!(count, 2 + chainlab::model::BUILTIN.len());
+    // The first example, the inline chain, numeric steps, variants and one per built-in
+    // model.
+    assert_eq!(count, 4 + chainlab::model::BUILTIN.len());
 }
 
 #[test]

@@ -12,8 +12,12 @@ use serde::Deserialize;
 use crate::model::entries::{MotionEntry, ParameterValue};
 use toml::Spanned;
 
-use super::error::{ExerciseError, Problem, TextField};
+use super::error::{ExerciseError, Problem, TextField, VariantProblem};
 use super::statement::{Language, Statement};
+use super::variant::{
+    apply, check_student, in_joint_unit, law_values, Values, Variable, VariantError, Variants,
+    Varied, MAX_VARIANT_VALUES, VARIANTS_VERSION,
+};
 use crate::kinematics::{Chain, ChainError, Place};
 use crate::model::{builtin, builtin_names, line_column, load as load_chain};
 use crate::steps::{grid_text, in_grid, steps as chain_steps, NumericStep, Step, StepTime};
@@ -53,6 +57,8 @@ pub enum ChainSource {
 pub struct ExerciseFile {
     title: String,
     statement: Statement,
+    /// The statement as written, with its `{d4}` placeholders.
+    written: Statement,
     source: ChainSource,
     chain: Chain,
     steps: Vec<Step>,
@@ -60,13 +66,86 @@ pub struct ExerciseFile {
     asked: Vec<String>,
     times: IndexMap<String, f64>,
     tolerance: Tolerance,
+    variants: Variants,
     hints: IndexMap<String, Vec<String>>,
     reveal: bool,
     shorthand: bool,
     labels: bool,
 }
 
+/// A student's own exercise: the exercise with the student's values put in.
+#[derive(Debug, Clone)]
+pub struct Variant {
+    /// The student's id.
+    pub student: String,
+    /// The seed the values come from.
+    pub seed: u64,
+    /// Each varied value, by its field (`parameters.d4`, `motion.q1.omega`, `times.t`),
+    /// in SI units, in the file's order.
+    pub values: Vec<(String, f64)>,
+    /// The exercise with them: its chain (parameters, motion) and its numeric steps' times.
+    pub exercise: ExerciseFile,
+}
+
 impl ExerciseFile {
+    /// What varies per student (empty when the file has no `[variants]`).
+    #[must_use]
+    pub fn variants(&self) -> &Variants {
+        &self.variants
+    }
+
+    /// The exercise of the student `id`: the values of `[variants]` drawn from the
+    /// exercise and the id (the same on every build), put into the chain and the times.
+    ///
+    /// # Errors
+    /// [`VariantError`] for an empty or overlong id, or values that make the chain invalid.
+    ///
+    /// # Examples
+    /// ```
+    /// let text = "chainlab-exercise = 1\ntitle = \"R-T-T\"\nstatement = \"Find r_1M at t.\"\nmodel = \"rtt-paper\"\nsteps = [\"r_1M@t\"]\n[variants.parameters]\nd4 = { from = 0.4, to = 0.6, step = 0.05 }\n[variants.times]\nt = { choices = [2, 4] }\n";
+    /// let exercise = chainlab::exercise::load(text)?;
+    /// let v = exercise.for_student("s-001")?;
+    /// let d4 = v.exercise.chain().spec().parameters[0].value;
+    /// assert!([0.4, 0.45, 0.5, 0.55, 0.6].contains(&d4));
+    /// assert_eq!(v.values[0], ("parameters.d4".to_string(), d4));
+    /// assert_eq!(exercise.for_student("s-001")?.seed, v.seed);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn for_student(&self, id: &str) -> Result<Variant, VariantError> {
+        check_student(id)?;
+        let indices = self.variants.indices(id);
+        let mut chain_values = Vec::new();
+        let mut values = Vec::new();
+        let mut exercise = self.clone();
+        for (variable, k) in self.variants.variables.iter().zip(indices) {
+            let x = variable.values.get(k);
+            values.push((variable.field.clone(), x));
+            match &variable.varied {
+                Varied::Time(name) => {
+                    exercise.times.insert(name.clone(), x);
+                }
+                other => chain_values.push((other.clone(), x)),
+            }
+        }
+        if !chain_values.is_empty() {
+            exercise.chain = apply(&self.chain, &chain_values)?;
+        }
+        for step in &mut exercise.numeric {
+            if let StepTime::Named(name) = &step.at {
+                if let Some(t) = exercise.times.get(name) {
+                    step.time = *t;
+                }
+            }
+        }
+        exercise.statement = self.written.with_values(&values);
+        Ok(Variant {
+            student: id.to_string(),
+            seed: self.variants.seed(id),
+            values,
+            exercise,
+        })
+    }
+
     /// The steps asked as numbers at a time (`r_1M@2.5`, `v_1M@t`), in the order asked.
     /// They are not among [`steps`](Self::steps).
     #[must_use]
@@ -194,6 +273,23 @@ struct File {
     labels: bool,
     #[serde(default)]
     tolerance: Option<Spanned<ToleranceEntry>>,
+    #[serde(default)]
+    variants: Option<Spanned<VariantsEntry>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VariantsEntry {
+    #[serde(default)]
+    version: Option<Spanned<i64>>,
+    #[serde(default)]
+    seed: Option<Spanned<String>>,
+    #[serde(default)]
+    parameters: IndexMap<String, Spanned<toml::Value>>,
+    #[serde(default)]
+    motion: IndexMap<String, Spanned<IndexMap<String, Spanned<toml::Value>>>>,
+    #[serde(default)]
+    times: IndexMap<String, Spanned<toml::Value>>,
 }
 
 #[derive(Deserialize)]
@@ -325,13 +421,24 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
         ));
     }
     let chain = overrides(&src, &file, &chain, chain_span, chain_field)?;
-    let times = IndexMap::new();
+    let variants = variants(&src, &file, &chain, super::address::fingerprint(text))?;
+    let times: IndexMap<String, f64> = variants
+        .variables
+        .iter()
+        .filter_map(|v| match &v.varied {
+            Varied::Time(name) => Some((name.clone(), v.values.get(0))),
+            _ => None,
+        })
+        .collect();
     let (steps, numeric, asked) = asked_steps(&src, &file, &chain, &times)?;
+    let written = statement;
+    let statement = written.with_values(&base_values(&variants, &chain));
     let hints = hints(&src, &file, &chain, &asked)?;
     let tolerance = tolerance(&src, file.tolerance.as_ref())?;
     Ok(ExerciseFile {
         title: file.title.into_inner(),
         statement,
+        written,
         source,
         chain,
         steps,
@@ -339,6 +446,7 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
         asked,
         times,
         tolerance,
+        variants,
         hints,
         reveal: file.reveal.unwrap_or(true),
         shorthand: file.shorthand,
@@ -593,6 +701,288 @@ fn tolerance(
         }
     }
     Ok(out)
+}
+
+/// The values of the exercise as written, for each variable of `variants`: the chain's
+/// parameters and motion-law values, a time's first value.
+fn base_values(variants: &Variants, chain: &Chain) -> Vec<(String, f64)> {
+    let spec = chain.spec();
+    variants
+        .variables
+        .iter()
+        .map(|v| {
+            let x = match &v.varied {
+                Varied::Parameter(i) => spec.parameters.get(*i).map_or(0.0, |p| p.value),
+                Varied::Motion { joint, value } => spec.joints.get(*joint).map_or(0.0, |j| {
+                    law_values(&j.motion)
+                        .iter()
+                        .position(|n| n == value)
+                        .and_then(|k| j.motion.coefficients().get(k).copied())
+                        .unwrap_or(0.0)
+                }),
+                Varied::Time(_) => v.values.get(0),
+            };
+            (v.field.clone(), x)
+        })
+        .collect()
+}
+
+/// Reads one variant's values: `{ from, to, step }` or `{ choices }`, with an optional
+/// `unit` where `unit_allowed`; `si` converts a value written in the default unit.
+fn variant_values(
+    src: &Source<'_>,
+    entry: &Spanned<toml::Value>,
+    field: &str,
+    unit_allowed: bool,
+    si: &dyn Fn(f64) -> f64,
+) -> Result<Values, ExerciseError> {
+    let bad =
+        |reason: VariantProblem| src.error(entry.span(), field, Problem::BadVariant { reason });
+    let toml::Value::Table(table) = entry.get_ref() else {
+        return Err(bad(VariantProblem::Shape));
+    };
+    let number = |key: &str| -> Option<Result<f64, ExerciseError>> {
+        table.get(key).map(|v| match v {
+            toml::Value::Float(x) => Ok(*x),
+            #[allow(clippy::cast_precision_loss)]
+            toml::Value::Integer(i) => Ok(*i as f64),
+            _ => Err(bad(VariantProblem::Range)),
+        })
+    };
+    let mut convert: Box<dyn Fn(f64) -> f64 + '_> = Box::new(si);
+    for key in table.keys() {
+        let known = ["from", "to", "step", "choices"].contains(&key.as_str())
+            || (unit_allowed && key == "unit");
+        if !known {
+            return Err(src.error(
+                entry.span(),
+                format!("{field}.{key}"),
+                Problem::BadVariant {
+                    reason: VariantProblem::Shape,
+                },
+            ));
+        }
+    }
+    if let Some(unit) = table.get("unit") {
+        let text = unit.as_str().unwrap_or("");
+        let Some(u) = crate::kinematics::Unit::from_symbol(text) else {
+            return Err(src.error(
+                entry.span(),
+                format!("{field}.unit"),
+                Problem::UnknownUnit {
+                    unit: text.to_string(),
+                },
+            ));
+        };
+        convert = Box::new(move |x| u.to_si(x));
+    }
+    match (
+        table.get("choices"),
+        number("from"),
+        number("to"),
+        number("step"),
+    ) {
+        (Some(choices), None, None, None) => {
+            let toml::Value::Array(items) = choices else {
+                return Err(bad(VariantProblem::Shape));
+            };
+            if items.is_empty() {
+                return Err(bad(VariantProblem::Shape));
+            }
+            if items.len() > MAX_VARIANT_VALUES {
+                return Err(bad(VariantProblem::TooManyValues {
+                    count: items.len(),
+                    max: MAX_VARIANT_VALUES,
+                }));
+            }
+            let mut out = Vec::with_capacity(items.len());
+            for item in items {
+                let x = match item {
+                    toml::Value::Float(x) => *x,
+                    #[allow(clippy::cast_precision_loss)]
+                    toml::Value::Integer(i) => *i as f64,
+                    _ => return Err(bad(VariantProblem::Shape)),
+                };
+                let x = convert(x);
+                if !x.is_finite() {
+                    return Err(bad(VariantProblem::Range));
+                }
+                out.push(x);
+            }
+            Ok(Values::Choices(out))
+        }
+        (None, Some(from), Some(to), Some(step)) => {
+            let (from, to, step) = (from?, to?, step?);
+            if !(from.is_finite() && to.is_finite() && step.is_finite() && step > 0.0 && to >= from)
+            {
+                return Err(bad(VariantProblem::Range));
+            }
+            let n = ((to - from) / step + 1e-9).floor() + 1.0;
+            #[allow(clippy::cast_precision_loss)]
+            if n > MAX_VARIANT_VALUES as f64 {
+                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+                return Err(bad(VariantProblem::TooManyValues {
+                    count: n.min(1e18) as usize,
+                    max: MAX_VARIANT_VALUES,
+                }));
+            }
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let count = n as usize;
+            let (a, b) = (convert(from), convert(from + step));
+            Ok(Values::Range {
+                from: a,
+                step: b - a,
+                count,
+            })
+        }
+        _ => Err(bad(VariantProblem::Shape)),
+    }
+}
+
+fn variants(
+    src: &Source<'_>,
+    file: &File,
+    chain: &Chain,
+    fingerprint: String,
+) -> Result<Variants, ExerciseError> {
+    let Some(entry) = &file.variants else {
+        return Ok(Variants {
+            version: VARIANTS_VERSION,
+            key: fingerprint,
+            variables: Vec::new(),
+        });
+    };
+    let v = entry.get_ref();
+    let version = match &v.version {
+        None => VARIANTS_VERSION,
+        Some(n) if *n.get_ref() == VARIANTS_VERSION => VARIANTS_VERSION,
+        Some(n) => {
+            return Err(src.error(
+                n.span(),
+                "variants.version",
+                Problem::BadVariant {
+                    reason: VariantProblem::Version {
+                        found: n.get_ref().to_string(),
+                    },
+                },
+            ))
+        }
+    };
+    let key = v
+        .seed
+        .as_ref()
+        .map_or(fingerprint, |s| format!("seed:{}", s.get_ref()));
+    let spec = chain.spec();
+    let mut variables = Vec::new();
+    for (name, value) in &v.parameters {
+        let field = format!("variants.parameters.{name}");
+        let Some(i) = spec.parameters.iter().position(|p| p.name == *name) else {
+            return Err(src.error(
+                value.span(),
+                field,
+                Problem::NoParameter {
+                    name: name.clone(),
+                    known: spec.parameters.iter().map(|p| p.name.clone()).collect(),
+                },
+            ));
+        };
+        let values = variant_values(src, value, &field, true, &|x| x)?;
+        variables.push(Variable {
+            varied: Varied::Parameter(i),
+            field: format!("parameters.{name}"),
+            values,
+        });
+    }
+    for (joint, laws) in &v.motion {
+        let found = spec
+            .joints
+            .iter()
+            .position(|j| j.name == *joint || j.label.as_deref() == Some(joint));
+        let Some(i) = found else {
+            return Err(src.error(
+                laws.span(),
+                format!("variants.motion.{joint}"),
+                Problem::NoJoint {
+                    name: joint.clone(),
+                    known: spec.joints.iter().map(|j| j.name.clone()).collect(),
+                },
+            ));
+        };
+        let j = &spec.joints[i];
+        let known = law_values(&j.motion);
+        for (name, value) in laws.get_ref() {
+            let field = format!("variants.motion.{joint}.{name}");
+            if !known.contains(&name.as_str()) {
+                return Err(src.error(
+                    value.span(),
+                    field,
+                    Problem::BadVariant {
+                        reason: VariantProblem::NoLawValue {
+                            name: name.clone(),
+                            known: known.iter().map(ToString::to_string).collect(),
+                        },
+                    },
+                ));
+            }
+            let unit = j.unit;
+            let scaled = in_joint_unit(name);
+            let values = variant_values(src, value, &field, false, &move |x| {
+                if scaled {
+                    unit.to_si(x)
+                } else {
+                    x
+                }
+            })?;
+            variables.push(Variable {
+                varied: Varied::Motion {
+                    joint: i,
+                    value: name.clone(),
+                },
+                field: format!("motion.{joint}.{name}"),
+                values,
+            });
+        }
+    }
+    let grid = chain.grid();
+    for (name, value) in &v.times {
+        let field = format!("variants.times.{name}");
+        if !matches!(StepTime::parse(name), Some(StepTime::Named(_))) {
+            return Err(src.error(
+                value.span(),
+                field,
+                Problem::NotATime { text: name.clone() },
+            ));
+        }
+        let values = variant_values(src, value, &field, false, &|x| x)?;
+        for t in [values.get(0), values.get(values.len().saturating_sub(1))]
+            .into_iter()
+            .chain(match &values {
+                Values::Choices(c) => c.clone(),
+                Values::Range { .. } => Vec::new(),
+            })
+        {
+            if !in_grid(&grid, t) {
+                return Err(src.error(
+                    value.span(),
+                    field,
+                    Problem::TimeOutsideGrid {
+                        time: t.to_string(),
+                        grid: grid_text(&grid),
+                    },
+                ));
+            }
+        }
+        variables.push(Variable {
+            varied: Varied::Time(name.clone()),
+            field: format!("times.{name}"),
+            values,
+        });
+    }
+    Ok(Variants {
+        version,
+        key,
+        variables,
+    })
 }
 
 type Asked = (Vec<Step>, Vec<NumericStep>, Vec<String>);

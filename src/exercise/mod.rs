@@ -16,7 +16,8 @@
 //! - [`share`], the links: [`encode`], [`decode`], [`ShareError`];
 //! - [`address`], what a page address asks for (a link, a file, embed, language);
 //! - [`base64url`], the URL-safe base64 codec the links use;
-//! - [`builtin`], the exercises shipped under `exercises/`.
+//! - [`builtin`], the exercises shipped under `exercises/`;
+//! - [`variant`], each student's own numbers: [`ExerciseFile::for_student`].
 //!
 //! # Examples
 //! ```
@@ -35,13 +36,15 @@ pub mod error;
 pub mod file;
 pub mod share;
 pub mod statement;
+pub mod variant;
 
 pub use builtin::{builtin_exercise, load_builtin_exercise, BuiltinExercise, EXERCISES};
 pub use error::ExerciseError;
 pub use file::{
-    load, ChainSource, ExerciseFile, EXERCISE_FORMAT_VERSION, MAX_FILE_BYTES, MAX_HINTS,
+    load, ChainSource, ExerciseFile, Variant, EXERCISE_FORMAT_VERSION, MAX_FILE_BYTES, MAX_HINTS,
     MAX_HINT_CHARS, MAX_OPERATIONS, MAX_STATEMENT_CHARS, MAX_STEPS, MAX_TITLE_CHARS,
     MAX_TRANSFORMS,
 };
 pub use share::{decode, encode, ShareError, MAX_FRAGMENT_CHARS, SHARE_PREFIX};
 pub use statement::{Language, Statement};
+pub use variant::{VariantError, Variants, VARIANTS_VERSION};

@@ -45,3 +45,28 @@ impl Statement {
         }
     }
 }
+
+impl Statement {
+    /// The statement with each `{name}` of `values` replaced by its value (`{d4}`,
+    /// `{q1.omega}`, `{t}`: the field without `parameters.`, `motion.` or `times.`).
+    /// Other braces stay as written.
+    #[must_use]
+    pub fn with_values(&self, values: &[(String, f64)]) -> Self {
+        let fill = |text: &str| {
+            let mut out = text.to_string();
+            for (field, x) in values {
+                let short = field
+                    .split_once('.')
+                    .map_or(field.as_str(), |(_, rest)| rest);
+                out = out.replace(&format!("{{{short}}}"), &x.to_string());
+            }
+            out
+        };
+        match self {
+            Self::Plain(t) => Self::Plain(fill(t)),
+            Self::Translated(texts) => {
+                Self::Translated(texts.iter().map(|(l, t)| (*l, fill(t))).collect())
+            }
+        }
+    }
+}
