@@ -23,6 +23,9 @@ cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --locked -- -D
 step "native tests and doctests"
 cargo test --locked
 
+step "the shipped exercises' own [[tests]]"
+cargo run --locked --quiet --bin chainlab -- test exercises/*.toml
+
 step "browser tests (wasm-bindgen-test in headless Chromium)"
 cargo test --target wasm32-unknown-unknown --test web --test web_figures --locked
 

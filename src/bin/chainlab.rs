@@ -74,6 +74,80 @@ mod cli {
         /// x1M, y1M, z1M and their plots. Of a model or chain file, or of an exercise file
         /// (its chain with its parameters and motion laws). See docs/export.md.
         Export(ExportArgs),
+        /// Print a student's variant of an exercise and its answer key.
+        ///
+        /// The values drawn for the student (parameters, motion-law values, times), the
+        /// chain's parameters and motion laws with them (SI), and the numbers of every
+        /// numeric step (r_1M@t, ...). The same id always gives the same variant.
+        Variant(VariantArgs),
+        /// Grade a class: every answer file against its student's variant.
+        ///
+        /// Each file's `student` picks the variant. One row per student with the score
+        /// (steps correct ÷ steps asked) and each step's status and diagnoses, then the
+        /// class summary: per step, how many got it right and how often each diagnosis
+        /// occurred. Exit code 0 when every file was graded, 1 when some could not be
+        /// (the others are graded), 2 when the exercise cannot be read.
+        Grade(GradeArgs),
+        /// Run the [[tests]] of exercise files: answers with the verdicts their author
+        /// expects. Exit code 0 when all pass, 1 with what differs when one does not, 2
+        /// when a file cannot be read.
+        Test(TestArgs),
+    }
+
+    /// The arguments of `test`.
+    #[derive(Debug, Args)]
+    struct TestArgs {
+        /// The exercise files.
+        #[arg(value_name = "EXERCISE.toml", required = true)]
+        exercises: Vec<PathBuf>,
+    }
+
+    /// The arguments of `variant`.
+    #[derive(Debug, Args)]
+    struct VariantArgs {
+        /// The exercise file.
+        #[arg(value_name = "EXERCISE.toml")]
+        exercise: PathBuf,
+        /// The student's id (as in their answer file's `student`, or the LMS's).
+        #[arg(long, value_name = "ID")]
+        student: String,
+        /// How to print it.
+        #[arg(long, value_enum, default_value_t = TextOrJson::Text)]
+        format: TextOrJson,
+    }
+
+    /// Text or JSON.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum TextOrJson {
+        /// Plain text for people.
+        Text,
+        /// JSON for programs.
+        Json,
+    }
+
+    /// The arguments of `grade`.
+    #[derive(Debug, Args)]
+    struct GradeArgs {
+        /// The exercise file.
+        #[arg(value_name = "EXERCISE.toml")]
+        exercise: PathBuf,
+        /// The students' answer files.
+        #[arg(value_name = "ANSWERS.toml", required = true)]
+        answers: Vec<PathBuf>,
+        /// How to print the grades.
+        #[arg(long, value_enum, default_value_t = GradeFormat::Text)]
+        format: GradeFormat,
+    }
+
+    /// How `grade` prints.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum GradeFormat {
+        /// One block per student, then the class summary.
+        Text,
+        /// One row per student: score, each step's status and diagnosis kinds.
+        Csv,
+        /// `{"students": [...], "summary": {...}}`.
+        Json,
     }
 
     /// Which model to read.
@@ -524,6 +598,150 @@ mod cli {
         write_stdout(out.as_bytes())
     }
 
+    /// Reads and loads an exercise file.
+    fn load_exercise(path: &Path) -> Result<chainlab::exercise::ExerciseFile, Failure> {
+        let shown = path.display();
+        let text = fs::read_to_string(path)
+            .map_err(|e| Failure::Input(format!("{shown}: cannot read the file: {e}")))?;
+        chainlab::exercise::load(&text).map_err(|e| Failure::Input(format!("{shown}: {e}")))
+    }
+
+    fn json_text(value: &serde_json::Value) -> Result<String, Failure> {
+        let mut json = serde_json::to_string_pretty(value)
+            .map_err(|e| Failure::Output(format!("cannot write JSON: {e}")))?;
+        json.push('\n');
+        Ok(json)
+    }
+
+    fn variant(args: &VariantArgs) -> Result<(), Failure> {
+        use chainlab::exercise::grade::variant_json;
+        let exercise = load_exercise(&args.exercise)?;
+        let v = exercise
+            .for_student(&args.student)
+            .map_err(|e| Failure::Input(format!("{}: {e}", args.exercise.display())))?;
+        let json = variant_json(&v).map_err(Failure::Evaluation)?;
+        let out = match args.format {
+            TextOrJson::Json => json_text(&json)?,
+            TextOrJson::Text => {
+                let mut out = format!(
+                    "{}: the variant of {} (seed {:016x})\n",
+                    exercise.title(),
+                    v.student,
+                    v.seed
+                );
+                if v.values.is_empty() {
+                    out.push_str(
+                        "\nThe exercise has no [variants]: every student has its numbers.\n",
+                    );
+                } else {
+                    out.push_str("\nValues (SI):\n");
+                    for (field, x) in &v.values {
+                        out.push_str(&format!("  {field} = {x}\n"));
+                    }
+                }
+                let key = chainlab::exercise::grade::answer_key(&v.exercise)
+                    .map_err(Failure::Evaluation)?;
+                if !key.is_empty() {
+                    out.push_str("\nAnswer key:\n");
+                    for (step, values) in key {
+                        out.push_str(&format!("  {} (t = {} s):", step.name(), step.time));
+                        if values.len() == 16 {
+                            for row in values.chunks(4) {
+                                let r: Vec<String> =
+                                    row.iter().map(|x| format!("{x:.6}")).collect();
+                                out.push_str(&format!("\n    [{}]", r.join(", ")));
+                            }
+                            out.push('\n');
+                        } else {
+                            let r: Vec<String> = values.iter().map(|x| format!("{x:.6}")).collect();
+                            out.push_str(&format!(" [{}]\n", r.join(", ")));
+                        }
+                    }
+                }
+                out
+            }
+        };
+        write_stdout(out.as_bytes())
+    }
+
+    /// Grades answer files; `Ok(false)` when some file could not be graded.
+    fn grade(args: &GradeArgs) -> Result<bool, Failure> {
+        let exercise = load_exercise(&args.exercise)?;
+        let mut files = Vec::with_capacity(args.answers.len());
+        let mut unread = Vec::new();
+        for path in &args.answers {
+            let name = path.display().to_string();
+            match fs::read_to_string(path) {
+                Ok(text) => files.push((name, text)),
+                Err(e) => unread.push(chainlab::exercise::grade::FileProblem {
+                    file: name,
+                    message: format!("cannot read the file: {e}"),
+                }),
+            }
+        }
+        let mut class = chainlab::exercise::grade::grade_class(&exercise, &files).map_err(|e| {
+            Failure::Input(format!(
+                "{}: the exact matrices cannot be computed, so answers cannot be graded: {e}",
+                args.exercise.display()
+            ))
+        })?;
+        class.problems.splice(0..0, unread);
+        let out = match args.format {
+            GradeFormat::Text => class.to_text(exercise.title()),
+            GradeFormat::Csv => class.to_csv(),
+            GradeFormat::Json => json_text(&class.to_json())?,
+        };
+        write_stdout(out.as_bytes())?;
+        let mut messages = String::new();
+        for p in &class.problems {
+            messages.push_str(&format!("chainlab: {}: {}\n", p.file, p.message));
+        }
+        for (student, files) in &class.repeated {
+            messages.push_str(&format!(
+                "chainlab: student {student} is in {} files: {}\n",
+                files.len(),
+                files.join(", ")
+            ));
+        }
+        report_error(&messages);
+        Ok(class.problems.is_empty())
+    }
+
+    /// Runs exercises' [[tests]]; `Ok(false)` when one differs.
+    fn test(args: &TestArgs) -> Result<bool, Failure> {
+        let mut out = String::new();
+        let mut all = true;
+        let (mut passed, mut failed) = (0, 0);
+        for path in &args.exercises {
+            let shown = path.display();
+            let exercise = load_exercise(path)?;
+            let outcomes = chainlab::exercise::grade::run_tests(&exercise)
+                .map_err(|e| Failure::Input(format!("{shown}: {e}")))?;
+            if outcomes.is_empty() {
+                out.push_str(&format!("{shown}: no [[tests]]\n"));
+                all = false;
+                failed += 1;
+                continue;
+            }
+            for o in outcomes {
+                if o.passed() {
+                    passed += 1;
+                    out.push_str(&format!("ok     {shown}: {} (line {})\n", o.name, o.line));
+                } else {
+                    failed += 1;
+                    all = false;
+                    out.push_str(&format!("FAILED {shown}: {} (line {})\n", o.name, o.line));
+                    for d in o.differences {
+                        out.push_str(&format!("         {d}\n"));
+                    }
+                }
+            }
+        }
+        out.push_str(&format!("\n{passed} passed, {failed} failed\n"));
+        write_stdout(out.as_bytes())?;
+        Ok(all)
+    }
+
     fn report_error(text: &str) {
         let _ = io::stderr().lock().write_all(text.as_bytes());
     }
@@ -553,6 +771,9 @@ mod cli {
             Command::Check(args) => check(args),
             Command::Symbolic(args) => symbolic(args).map(|()| true),
             Command::Export(args) => export(args).map(|()| true),
+            Command::Variant(args) => variant(args).map(|()| true),
+            Command::Grade(args) => grade(args),
+            Command::Test(args) => test(args),
         };
         match result {
             Ok(true) => ExitCode::SUCCESS,

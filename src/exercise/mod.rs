@@ -17,7 +17,8 @@
 //! - [`address`], what a page address asks for (a link, a file, embed, language);
 //! - [`base64url`], the URL-safe base64 codec the links use;
 //! - [`builtin`], the exercises shipped under `exercises/`;
-//! - [`variant`], each student's own numbers: [`ExerciseFile::for_student`].
+//! - [`variant`], each student's own numbers: [`ExerciseFile::for_student`];
+//! - [`grade`], a class graded at once: [`grade_class`](grade::grade_class).
 //!
 //! # Examples
 //! ```
@@ -34,6 +35,7 @@ pub mod base64url;
 pub mod builtin;
 pub mod error;
 pub mod file;
+pub mod grade;
 pub mod share;
 pub mod statement;
 pub mod variant;
@@ -41,9 +43,9 @@ pub mod variant;
 pub use builtin::{builtin_exercise, load_builtin_exercise, BuiltinExercise, EXERCISES};
 pub use error::ExerciseError;
 pub use file::{
-    load, ChainSource, ExerciseFile, Variant, EXERCISE_FORMAT_VERSION, MAX_FILE_BYTES, MAX_HINTS,
-    MAX_HINT_CHARS, MAX_OPERATIONS, MAX_STATEMENT_CHARS, MAX_STEPS, MAX_TITLE_CHARS,
-    MAX_TRANSFORMS,
+    load, ChainSource, ExerciseFile, ExerciseTest, Variant, EXERCISE_FORMAT_VERSION,
+    MAX_FILE_BYTES, MAX_HINTS, MAX_HINT_CHARS, MAX_OPERATIONS, MAX_STATEMENT_CHARS, MAX_STEPS,
+    MAX_TITLE_CHARS, MAX_TRANSFORMS,
 };
 pub use share::{decode, encode, ShareError, MAX_FRAGMENT_CHARS, SHARE_PREFIX};
 pub use statement::{Language, Statement};
