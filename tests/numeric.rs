@@ -185,6 +185,12 @@ fn sign_swap_rounding_and_millimetres_are_each_named_for_the_entry() {
         matches!(&vel.entries[0].verdict, NumericVerdict::Wrong(d) if d.iter().any(|d| matches!(d, NumericDiagnosis::Swapped { .. })))
     );
 
+    // 0.5 for x = 0.53539…: one digit matches a rounding too often to be certain.
+    let result = check("\"x1M@2\" = 0.5\n");
+    assert_eq!(
+        numeric(&result.answers[0]).entries[0].verdict,
+        NumericVerdict::Wrong(vec![])
+    );
     // 0.45 for y = 0.450952…: two significant digits.
     let result = check("\"y1M@2\" = 0.45\n");
     assert_eq!(

@@ -87,7 +87,8 @@ pub enum NumericDiagnosis {
         /// the other entry
         with: Position,
     },
-    /// The right value rounded to too few significant digits.
+    /// The right value rounded to too few significant digits (2 or 3: one digit
+    /// matches a rounding too often to be certain).
     Rounded {
         /// the significant digits given
         digits: usize,
@@ -596,7 +597,7 @@ fn entry_diagnoses(
         out.push(NumericDiagnosis::Millimetres);
     }
     if let Some(digits) = significant_digits(text) {
-        if digits < 4
+        if (2..4).contains(&digits)
             && nonzero(exp)
             && (x - round_significant(exp, digits)).abs() <= 1e-9 * exp.abs()
         {
