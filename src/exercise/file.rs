@@ -12,12 +12,16 @@ use serde::Deserialize;
 use crate::model::entries::{MotionEntry, ParameterValue};
 use toml::Spanned;
 
-use super::error::{ExerciseError, Problem, TextField};
+use super::error::{ExerciseError, Problem, TextField, VariantProblem};
 use super::statement::{Language, Statement};
+use super::variant::{
+    apply, check_student, in_joint_unit, law_values, Values, Variable, VariantError, Variants,
+    Varied, MAX_VARIANT_VALUES, VARIANTS_VERSION,
+};
 use crate::kinematics::{Chain, ChainError, Place};
 use crate::model::{builtin, builtin_names, line_column, load as load_chain};
-use crate::steps::{steps as chain_steps, Step};
-use crate::symbolic::check::CheckerOptions;
+use crate::steps::{grid_text, in_grid, steps as chain_steps, NumericStep, Step, StepTime};
+use crate::symbolic::check::{CheckerOptions, Tolerance};
 
 /// The version of the exercise format this build reads (`chainlab-exercise = 1`).
 pub const EXERCISE_FORMAT_VERSION: i64 = 1;
@@ -53,16 +57,128 @@ pub enum ChainSource {
 pub struct ExerciseFile {
     title: String,
     statement: Statement,
+    /// The statement as written, with its `{d4}` placeholders.
+    written: Statement,
     source: ChainSource,
     chain: Chain,
     steps: Vec<Step>,
+    numeric: Vec<NumericStep>,
+    asked: Vec<String>,
+    times: IndexMap<String, f64>,
+    tolerance: Tolerance,
+    variants: Variants,
+    tests: Vec<ExerciseTest>,
     hints: IndexMap<String, Vec<String>>,
     reveal: bool,
     shorthand: bool,
     labels: bool,
 }
 
+/// A student's own exercise: the exercise with the student's values put in.
+#[derive(Debug, Clone)]
+pub struct Variant {
+    /// The student's id.
+    pub student: String,
+    /// The seed the values come from.
+    pub seed: u64,
+    /// Each varied value, by its field (`parameters.d4`, `motion.q1.omega`, `times.t`),
+    /// in SI units, in the file's order.
+    pub values: Vec<(String, f64)>,
+    /// The exercise with them: its chain (parameters, motion) and its numeric steps' times.
+    pub exercise: ExerciseFile,
+}
+
 impl ExerciseFile {
+    /// The exercise's `[[tests]]`, in order.
+    #[must_use]
+    pub fn tests(&self) -> &[ExerciseTest] {
+        &self.tests
+    }
+
+    /// What varies per student (empty when the file has no `[variants]`).
+    #[must_use]
+    pub fn variants(&self) -> &Variants {
+        &self.variants
+    }
+
+    /// The exercise of the student `id`: the values of `[variants]` drawn from the
+    /// exercise and the id (the same on every build), put into the chain and the times.
+    ///
+    /// # Errors
+    /// [`VariantError`] for an empty or overlong id, or values that make the chain invalid.
+    ///
+    /// # Examples
+    /// ```
+    /// let text = "chainlab-exercise = 1\ntitle = \"R-T-T\"\nstatement = \"Find r_1M at t.\"\nmodel = \"rtt-paper\"\nsteps = [\"r_1M@t\"]\n[variants.parameters]\nd4 = { from = 0.4, to = 0.6, step = 0.05 }\n[variants.times]\nt = { choices = [2, 4] }\n";
+    /// let exercise = chainlab::exercise::load(text)?;
+    /// let v = exercise.for_student("s-001")?;
+    /// let d4 = v.exercise.chain().spec().parameters[0].value;
+    /// assert!([0.4, 0.45, 0.5, 0.55, 0.6].contains(&d4));
+    /// assert_eq!(v.values[0], ("parameters.d4".to_string(), d4));
+    /// assert_eq!(exercise.for_student("s-001")?.seed, v.seed);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn for_student(&self, id: &str) -> Result<Variant, VariantError> {
+        check_student(id)?;
+        let indices = self.variants.indices(id);
+        let mut chain_values = Vec::new();
+        let mut values = Vec::new();
+        let mut exercise = self.clone();
+        for (variable, k) in self.variants.variables.iter().zip(indices) {
+            let x = variable.values.get(k);
+            values.push((variable.field.clone(), x));
+            match &variable.varied {
+                Varied::Time(name) => {
+                    exercise.times.insert(name.clone(), x);
+                }
+                other => chain_values.push((other.clone(), x)),
+            }
+        }
+        if !chain_values.is_empty() {
+            exercise.chain = apply(&self.chain, &chain_values)?;
+        }
+        for step in &mut exercise.numeric {
+            if let StepTime::Named(name) = &step.at {
+                if let Some(t) = exercise.times.get(name) {
+                    step.time = *t;
+                }
+            }
+        }
+        exercise.statement = self.written.with_values(&values);
+        Ok(Variant {
+            student: id.to_string(),
+            seed: self.variants.seed(id),
+            values,
+            exercise,
+        })
+    }
+
+    /// The steps asked as numbers at a time (`r_1M@2.5`, `v_1M@t`), in the order asked.
+    /// They are not among [`steps`](Self::steps).
+    #[must_use]
+    pub fn numeric_steps(&self) -> &[NumericStep] {
+        &self.numeric
+    }
+
+    /// The names of every step asked, symbolic and numeric, in the file's order.
+    #[must_use]
+    pub fn asked(&self) -> &[String] {
+        &self.asked
+    }
+
+    /// The exercise's named times (`t` of `r_1M@t`) and their values in seconds.
+    #[must_use]
+    pub fn times(&self) -> &IndexMap<String, f64> {
+        &self.times
+    }
+
+    /// How close a numeric answer must be (`tolerance`, default: 4 significant digits
+    /// pass, 1% does not).
+    #[must_use]
+    pub fn tolerance(&self) -> Tolerance {
+        self.tolerance
+    }
+
     /// The title.
     #[must_use]
     pub fn title(&self) -> &str {
@@ -162,6 +278,65 @@ struct File {
     shorthand: bool,
     #[serde(default)]
     labels: bool,
+    #[serde(default)]
+    tolerance: Option<Spanned<ToleranceEntry>>,
+    #[serde(default)]
+    variants: Option<Spanned<VariantsEntry>>,
+    #[serde(default)]
+    tests: Vec<Spanned<TestEntry>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TestEntry {
+    name: String,
+    #[serde(default)]
+    student: Option<String>,
+    #[serde(default)]
+    labels: Option<bool>,
+    #[serde(default)]
+    shorthand: Option<bool>,
+    answers: toml::Table,
+    expect: IndexMap<String, Spanned<toml::Value>>,
+}
+
+/// One of an exercise's `[[tests]]`: answers and the verdicts their author expects.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExerciseTest {
+    /// Its name.
+    pub name: String,
+    /// Its line in the exercise file.
+    pub line: usize,
+    /// The variant it answers (none: the exercise as written).
+    pub student: Option<String>,
+    /// The answers, as an answer file's text.
+    pub answers: String,
+    /// For each step named: the status expected, and the diagnosis kinds if given.
+    pub expect: Vec<(String, super::grade::StepStatus, Option<Vec<String>>)>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VariantsEntry {
+    #[serde(default)]
+    version: Option<Spanned<i64>>,
+    #[serde(default)]
+    seed: Option<Spanned<String>>,
+    #[serde(default)]
+    parameters: IndexMap<String, Spanned<toml::Value>>,
+    #[serde(default)]
+    motion: IndexMap<String, Spanned<IndexMap<String, Spanned<toml::Value>>>>,
+    #[serde(default)]
+    times: IndexMap<String, Spanned<toml::Value>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ToleranceEntry {
+    #[serde(default)]
+    relative: Option<f64>,
+    #[serde(default)]
+    absolute: Option<f64>,
 }
 
 /// The exercise file's text, for placing errors.
@@ -284,14 +459,34 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
         ));
     }
     let chain = overrides(&src, &file, &chain, chain_span, chain_field)?;
-    let steps = asked_steps(&src, &file, &chain)?;
-    let hints = hints(&src, &file, &chain, &steps)?;
+    let variants = variants(&src, &file, &chain, super::address::fingerprint(text))?;
+    let times: IndexMap<String, f64> = variants
+        .variables
+        .iter()
+        .filter_map(|v| match &v.varied {
+            Varied::Time(name) => Some((name.clone(), v.values.get(0))),
+            _ => None,
+        })
+        .collect();
+    let (steps, numeric, asked) = asked_steps(&src, &file, &chain, &times)?;
+    let written = statement;
+    let statement = written.with_values(&base_values(&variants, &chain));
+    let hints = hints(&src, &file, &chain, &asked)?;
+    let tolerance = tolerance(&src, file.tolerance.as_ref())?;
+    let tests = tests(&src, &file, &asked)?;
     Ok(ExerciseFile {
         title: file.title.into_inner(),
         statement,
+        written,
         source,
         chain,
         steps,
+        numeric,
+        asked,
+        times,
+        tolerance,
+        variants,
+        tests,
         hints,
         reveal: file.reveal.unwrap_or(true),
         shorthand: file.shorthand,
@@ -519,10 +714,513 @@ fn overrides(
     })
 }
 
-fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>, ExerciseError> {
+fn tolerance(
+    src: &Source<'_>,
+    entry: Option<&Spanned<ToleranceEntry>>,
+) -> Result<Tolerance, ExerciseError> {
+    let mut out = Tolerance::default();
+    let Some(entry) = entry else {
+        return Ok(out);
+    };
+    let t = entry.get_ref();
+    for (which, value, slot, below) in [
+        ("relative", t.relative, &mut out.relative, 1.0),
+        ("absolute", t.absolute, &mut out.absolute, f64::INFINITY),
+    ] {
+        if let Some(v) = value {
+            if !(v.is_finite() && v >= 0.0 && v < below) {
+                return Err(src.error(
+                    entry.span(),
+                    format!("tolerance.{which}"),
+                    Problem::BadTolerance {
+                        which: which.to_string(),
+                    },
+                ));
+            }
+            *slot = v;
+        }
+    }
+    Ok(out)
+}
+
+/// A key as TOML: quoted.
+fn toml_key(key: &str) -> String {
+    serde_json::to_string(key).unwrap_or_default()
+}
+
+/// A value as TOML text (inline), for the answer file of a test.
+fn toml_text(value: &toml::Value) -> String {
+    match value {
+        toml::Value::String(s) => toml_key(s),
+        toml::Value::Integer(i) => i.to_string(),
+        toml::Value::Float(x) if x.is_nan() => "nan".into(),
+        toml::Value::Float(x) => format!("{x:?}"),
+        toml::Value::Boolean(b) => b.to_string(),
+        toml::Value::Datetime(d) => d.to_string(),
+        toml::Value::Array(items) => format!(
+            "[{}]",
+            items.iter().map(toml_text).collect::<Vec<_>>().join(", ")
+        ),
+        toml::Value::Table(t) => format!(
+            "{{ {} }}",
+            t.iter()
+                .map(|(k, v)| format!("{} = {}", toml_key(k), toml_text(v)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+fn tests(
+    src: &Source<'_>,
+    file: &File,
+    asked: &[String],
+) -> Result<Vec<ExerciseTest>, ExerciseError> {
+    use super::grade::StepStatus;
+    let mut out = Vec::new();
+    for (k, entry) in file.tests.iter().enumerate() {
+        let t = entry.get_ref();
+        let (line, _) = line_column(src.text, entry.span().start);
+        let mut head = toml::Table::new();
+        head.insert("chainlab-answers".into(), toml::Value::Integer(1));
+        if let Some(s) = &t.student {
+            head.insert("student".into(), toml::Value::String(s.clone()));
+        }
+        head.insert(
+            "labels".into(),
+            toml::Value::Boolean(t.labels.unwrap_or(file.labels)),
+        );
+        head.insert(
+            "shorthand".into(),
+            toml::Value::Boolean(t.shorthand.unwrap_or(file.shorthand)),
+        );
+        head.insert("answers".into(), toml::Value::Table(t.answers.clone()));
+        let answers: String = head
+            .iter()
+            .map(|(key, value)| format!("{} = {}\n", toml_key(key), toml_text(value)))
+            .collect();
+        let mut expect = Vec::new();
+        for (step, value) in &t.expect {
+            let field = format!("tests[{k}].expect.{step}");
+            if !asked.iter().any(|a| a == step) {
+                return Err(src.error(
+                    value.span(),
+                    field,
+                    Problem::NotAStep {
+                        step: step.clone(),
+                        known: asked.to_vec(),
+                    },
+                ));
+            }
+            let bad = |what: &str| {
+                src.error(
+                    value.span(),
+                    field.clone(),
+                    Problem::Text(format!(
+                        "{what}: expect a status (\"correct\", \"wrong\", \"unreadable\", \"incomplete\", \"missing\") or {{ status = \"wrong\", diagnoses = [\"degrees\"] }}"
+                    )),
+                )
+            };
+            let (status, diagnoses) = match value.get_ref() {
+                toml::Value::String(s) => (s.clone(), None),
+                toml::Value::Table(table) => {
+                    if table.keys().any(|k| k != "status" && k != "diagnoses") {
+                        return Err(bad("unknown key"));
+                    }
+                    let status = table
+                        .get("status")
+                        .and_then(toml::Value::as_str)
+                        .ok_or_else(|| bad("no status"))?
+                        .to_string();
+                    let diagnoses = match table.get("diagnoses") {
+                        None => None,
+                        Some(toml::Value::Array(items)) => Some(
+                            items
+                                .iter()
+                                .map(|d| d.as_str().map(ToString::to_string))
+                                .collect::<Option<Vec<_>>>()
+                                .ok_or_else(|| bad("a diagnosis is a kind's name"))?,
+                        ),
+                        Some(_) => return Err(bad("diagnoses is a list")),
+                    };
+                    (status, diagnoses)
+                }
+                _ => return Err(bad("not a status")),
+            };
+            let Some(status) = StepStatus::from_name(&status) else {
+                return Err(bad(&format!("'{status}' is not a status")));
+            };
+            expect.push((step.clone(), status, diagnoses));
+        }
+        out.push(ExerciseTest {
+            name: t.name.clone(),
+            line,
+            student: t.student.clone(),
+            answers,
+            expect,
+        });
+    }
+    Ok(out)
+}
+
+/// The values of the exercise as written, for each variable of `variants`: the chain's
+/// parameters and motion-law values, a time's first value.
+fn base_values(variants: &Variants, chain: &Chain) -> Vec<(String, f64)> {
+    let spec = chain.spec();
+    variants
+        .variables
+        .iter()
+        .map(|v| {
+            let x = match &v.varied {
+                Varied::Parameter(i) => spec.parameters.get(*i).map_or(0.0, |p| p.value),
+                Varied::Motion { joint, value } => spec.joints.get(*joint).map_or(0.0, |j| {
+                    law_values(&j.motion)
+                        .iter()
+                        .position(|n| n == value)
+                        .and_then(|k| j.motion.coefficients().get(k).copied())
+                        .unwrap_or(0.0)
+                }),
+                Varied::Time(_) => v.values.get(0),
+            };
+            (v.field.clone(), x)
+        })
+        .collect()
+}
+
+/// Reads one variant's values: `{ from, to, step }` or `{ choices }`, with an optional
+/// `unit` where `unit_allowed`; `si` converts a value written in the default unit.
+fn variant_values(
+    src: &Source<'_>,
+    entry: &Spanned<toml::Value>,
+    field: &str,
+    unit_allowed: bool,
+    si: &dyn Fn(f64) -> f64,
+) -> Result<Values, ExerciseError> {
+    let bad =
+        |reason: VariantProblem| src.error(entry.span(), field, Problem::BadVariant { reason });
+    let toml::Value::Table(table) = entry.get_ref() else {
+        return Err(bad(VariantProblem::Shape));
+    };
+    let number = |key: &str| -> Option<Result<f64, ExerciseError>> {
+        table.get(key).map(|v| match v {
+            toml::Value::Float(x) => Ok(*x),
+            #[allow(clippy::cast_precision_loss)]
+            toml::Value::Integer(i) => Ok(*i as f64),
+            _ => Err(bad(VariantProblem::Range)),
+        })
+    };
+    let mut convert: Box<dyn Fn(f64) -> f64 + '_> = Box::new(si);
+    for key in table.keys() {
+        let known = ["from", "to", "step", "choices"].contains(&key.as_str())
+            || (unit_allowed && key == "unit");
+        if !known {
+            return Err(src.error(
+                entry.span(),
+                format!("{field}.{key}"),
+                Problem::BadVariant {
+                    reason: VariantProblem::Shape,
+                },
+            ));
+        }
+    }
+    if let Some(unit) = table.get("unit") {
+        let text = unit.as_str().unwrap_or("");
+        let Some(u) = crate::kinematics::Unit::from_symbol(text) else {
+            return Err(src.error(
+                entry.span(),
+                format!("{field}.unit"),
+                Problem::UnknownUnit {
+                    unit: text.to_string(),
+                },
+            ));
+        };
+        convert = Box::new(move |x| u.to_si(x));
+    }
+    match (
+        table.get("choices"),
+        number("from"),
+        number("to"),
+        number("step"),
+    ) {
+        (Some(choices), None, None, None) => {
+            let toml::Value::Array(items) = choices else {
+                return Err(bad(VariantProblem::Shape));
+            };
+            if items.is_empty() {
+                return Err(bad(VariantProblem::Shape));
+            }
+            if items.len() > MAX_VARIANT_VALUES {
+                return Err(bad(VariantProblem::TooManyValues {
+                    count: items.len(),
+                    max: MAX_VARIANT_VALUES,
+                }));
+            }
+            let mut out = Vec::with_capacity(items.len());
+            for item in items {
+                let x = match item {
+                    toml::Value::Float(x) => *x,
+                    #[allow(clippy::cast_precision_loss)]
+                    toml::Value::Integer(i) => *i as f64,
+                    _ => return Err(bad(VariantProblem::Shape)),
+                };
+                let x = convert(x);
+                if !x.is_finite() {
+                    return Err(bad(VariantProblem::Range));
+                }
+                out.push(x);
+            }
+            Ok(Values::Choices(out))
+        }
+        (None, Some(from), Some(to), Some(step)) => {
+            let (from, to, step) = (from?, to?, step?);
+            if !(from.is_finite() && to.is_finite() && step.is_finite() && step > 0.0 && to >= from)
+            {
+                return Err(bad(VariantProblem::Range));
+            }
+            let n = ((to - from) / step + 1e-9).floor() + 1.0;
+            #[allow(clippy::cast_precision_loss)]
+            if n > MAX_VARIANT_VALUES as f64 {
+                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+                return Err(bad(VariantProblem::TooManyValues {
+                    count: n.min(1e18) as usize,
+                    max: MAX_VARIANT_VALUES,
+                }));
+            }
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let count = n as usize;
+            let (a, b) = (convert(from), convert(from + step));
+            Ok(Values::Range {
+                from: a,
+                step: b - a,
+                count,
+            })
+        }
+        _ => Err(bad(VariantProblem::Shape)),
+    }
+}
+
+fn variants(
+    src: &Source<'_>,
+    file: &File,
+    chain: &Chain,
+    fingerprint: String,
+) -> Result<Variants, ExerciseError> {
+    let Some(entry) = &file.variants else {
+        return Ok(Variants {
+            version: VARIANTS_VERSION,
+            key: fingerprint,
+            variables: Vec::new(),
+        });
+    };
+    let v = entry.get_ref();
+    let version = match &v.version {
+        None => VARIANTS_VERSION,
+        Some(n) if *n.get_ref() == VARIANTS_VERSION => VARIANTS_VERSION,
+        Some(n) => {
+            return Err(src.error(
+                n.span(),
+                "variants.version",
+                Problem::BadVariant {
+                    reason: VariantProblem::Version {
+                        found: n.get_ref().to_string(),
+                    },
+                },
+            ))
+        }
+    };
+    let key = v
+        .seed
+        .as_ref()
+        .map_or(fingerprint, |s| format!("seed:{}", s.get_ref()));
+    let spec = chain.spec();
+    let mut variables = Vec::new();
+    for (name, value) in &v.parameters {
+        let field = format!("variants.parameters.{name}");
+        let Some(i) = spec.parameters.iter().position(|p| p.name == *name) else {
+            return Err(src.error(
+                value.span(),
+                field,
+                Problem::NoParameter {
+                    name: name.clone(),
+                    known: spec.parameters.iter().map(|p| p.name.clone()).collect(),
+                },
+            ));
+        };
+        let values = variant_values(src, value, &field, true, &|x| x)?;
+        variables.push(Variable {
+            varied: Varied::Parameter(i),
+            field: format!("parameters.{name}"),
+            values,
+        });
+    }
+    for (joint, laws) in &v.motion {
+        let found = spec
+            .joints
+            .iter()
+            .position(|j| j.name == *joint || j.label.as_deref() == Some(joint));
+        let Some(i) = found else {
+            return Err(src.error(
+                laws.span(),
+                format!("variants.motion.{joint}"),
+                Problem::NoJoint {
+                    name: joint.clone(),
+                    known: spec.joints.iter().map(|j| j.name.clone()).collect(),
+                },
+            ));
+        };
+        let j = &spec.joints[i];
+        let known = law_values(&j.motion);
+        for (name, value) in laws.get_ref() {
+            let field = format!("variants.motion.{joint}.{name}");
+            if !known.contains(&name.as_str()) {
+                return Err(src.error(
+                    value.span(),
+                    field,
+                    Problem::BadVariant {
+                        reason: VariantProblem::NoLawValue {
+                            name: name.clone(),
+                            known: known.iter().map(ToString::to_string).collect(),
+                        },
+                    },
+                ));
+            }
+            let unit = j.unit;
+            let scaled = in_joint_unit(name);
+            let values = variant_values(src, value, &field, false, &move |x| {
+                if scaled {
+                    unit.to_si(x)
+                } else {
+                    x
+                }
+            })?;
+            variables.push(Variable {
+                varied: Varied::Motion {
+                    joint: i,
+                    value: name.clone(),
+                },
+                field: format!("motion.{joint}.{name}"),
+                values,
+            });
+        }
+    }
+    let grid = chain.grid();
+    for (name, value) in &v.times {
+        let field = format!("variants.times.{name}");
+        if !matches!(StepTime::parse(name), Some(StepTime::Named(_))) {
+            return Err(src.error(
+                value.span(),
+                field,
+                Problem::NotATime { text: name.clone() },
+            ));
+        }
+        let values = variant_values(src, value, &field, false, &|x| x)?;
+        for t in [values.get(0), values.get(values.len().saturating_sub(1))]
+            .into_iter()
+            .chain(match &values {
+                Values::Choices(c) => c.clone(),
+                Values::Range { .. } => Vec::new(),
+            })
+        {
+            if !in_grid(&grid, t) {
+                return Err(src.error(
+                    value.span(),
+                    field,
+                    Problem::TimeOutsideGrid {
+                        time: t.to_string(),
+                        grid: grid_text(&grid),
+                    },
+                ));
+            }
+        }
+        variables.push(Variable {
+            varied: Varied::Time(name.clone()),
+            field: format!("times.{name}"),
+            values,
+        });
+    }
+    Ok(Variants {
+        version,
+        key,
+        variables,
+    })
+}
+
+type Asked = (Vec<Step>, Vec<NumericStep>, Vec<String>);
+
+/// A numeric step named `name` (`r_1M@2.5`, `v_1M@t`), checked against the grid.
+fn numeric_step(
+    src: &Source<'_>,
+    span: Range<usize>,
+    field: &str,
+    chain: &Chain,
+    all: &[Step],
+    (step, at): (&str, &str),
+    times: &IndexMap<String, f64>,
+) -> Result<NumericStep, ExerciseError> {
+    let Some(found) = all.iter().find(|s| s.name == step) else {
+        let known: Vec<String> = all.iter().map(|s| s.name.clone()).collect();
+        return Err(src.error(
+            span,
+            field,
+            Problem::NotAStep {
+                step: step.to_string(),
+                known,
+            },
+        ));
+    };
+    let Some(time) = StepTime::parse(at) else {
+        return Err(src.error(
+            span,
+            field,
+            Problem::NotATime {
+                text: at.to_string(),
+            },
+        ));
+    };
+    let seconds = match &time {
+        StepTime::Seconds(t, _) => *t,
+        StepTime::Named(name) => match times.get(name) {
+            Some(t) => *t,
+            None => {
+                return Err(src.error(
+                    span,
+                    field,
+                    Problem::UnknownTime {
+                        name: name.clone(),
+                        known: times.keys().cloned().collect(),
+                    },
+                ))
+            }
+        },
+    };
+    let grid = chain.grid();
+    if !in_grid(&grid, seconds) {
+        return Err(src.error(
+            span,
+            field,
+            Problem::TimeOutsideGrid {
+                time: seconds.to_string(),
+                grid: grid_text(&grid),
+            },
+        ));
+    }
+    Ok(NumericStep {
+        step: found.clone(),
+        at: time,
+        time: seconds,
+    })
+}
+
+fn asked_steps(
+    src: &Source<'_>,
+    file: &File,
+    chain: &Chain,
+    times: &IndexMap<String, f64>,
+) -> Result<Asked, ExerciseError> {
     let all = chain_steps(chain);
     let Some(asked) = &file.steps else {
-        return Ok(all);
+        let names = all.iter().map(|s| s.name.clone()).collect();
+        return Ok((all, Vec::new(), names));
     };
     let list = asked.get_ref();
     if list.len() > MAX_STEPS {
@@ -539,10 +1237,12 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
         return Err(src.error(asked.span(), "steps", Problem::NoSteps));
     }
     let mut out: Vec<Step> = Vec::new();
+    let mut numeric: Vec<NumericStep> = Vec::new();
+    let mut names: Vec<String> = Vec::new();
     for (k, name) in list.iter().enumerate() {
         let field = format!("steps[{k}]");
         let n = name.get_ref();
-        if let Some(first) = out.iter().position(|s| s.name == *n) {
+        if let Some(first) = names.iter().position(|s| s == n) {
             return Err(src.error(
                 name.span(),
                 field,
@@ -551,6 +1251,19 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
                     first,
                 },
             ));
+        }
+        names.push(n.clone());
+        if let Some(parts) = crate::steps::split_time(n) {
+            numeric.push(numeric_step(
+                src,
+                name.span(),
+                &field,
+                chain,
+                &all,
+                parts,
+                times,
+            )?);
+            continue;
         }
         let Some(step) = all.iter().find(|s| s.name == *n) else {
             let known: Vec<String> = all.iter().map(|s| s.name.clone()).collect();
@@ -565,14 +1278,14 @@ fn asked_steps(src: &Source<'_>, file: &File, chain: &Chain) -> Result<Vec<Step>
         };
         out.push(step.clone());
     }
-    Ok(out)
+    Ok((out, numeric, names))
 }
 
 fn hints(
     src: &Source<'_>,
     file: &File,
     chain: &Chain,
-    asked: &[Step],
+    asked: &[String],
 ) -> Result<IndexMap<String, Vec<String>>, ExerciseError> {
     let total: usize = file.hints.values().map(|h| h.get_ref().len()).sum();
     if total > MAX_HINTS {
@@ -589,7 +1302,7 @@ fn hints(
     let mut out = IndexMap::new();
     for (step, list) in &file.hints {
         let field = format!("hints.{step}");
-        if !asked.iter().any(|s| s.name == *step) {
+        if !asked.iter().any(|s| s == step) {
             let problem = if chain_steps(chain).iter().any(|s| s.name == *step) {
                 Problem::HintNotAsked { step: step.clone() }
             } else {
