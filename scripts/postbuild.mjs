@@ -6,9 +6,17 @@
 //    its SHA-256 (a hash, unlike a nonce, stays valid on a static server).
 // 2. Writes <dist>/chainlab.js, the module course sites import for Chainlab's functions
 //    (docs/javascript.md): a stable name for Trunk's hashed module, and its wasm.
+// 3. Makes the page work offline: a service worker with this build's files and a web
+//    app manifest (scripts/build/offline.mjs).
+// 4. Writes <file>.br and <file>.gz beside every text or wasm file, as real hosts serve
+//    them (nginx's brotli_static/gzip_static, docs/hosting.md); scripts/serve.sh and
+//    the tests' server send them by Accept-Encoding (scripts/build/compress.mjs).
 import { createHash } from 'node:crypto';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+
+import { writeCompressed } from './build/compress.mjs';
+import { writeOffline } from './build/offline.mjs';
 
 function fail(message) {
   console.error(`postbuild.mjs: ${message}`);
@@ -38,6 +46,9 @@ const policy = [
   "style-src-attr 'unsafe-inline'",
   // PNG exports are data: URLs, CSV and SVG exports blob: URLs
   "img-src 'self' data: blob:",
+  // the service worker and the web app manifest (scripts/build/offline.mjs)
+  "worker-src 'self'",
+  "manifest-src 'self'",
   "base-uri 'none'",
   "form-action 'none'",
   "object-src 'none'",
@@ -66,3 +77,7 @@ export default function load() {
 `,
 );
 console.log(`postbuild.mjs: ${join(dist, 'chainlab.js')} loads ${module[1]}`);
+
+writeOffline(dist);
+// Last, once every file is final.
+writeCompressed(dist);

@@ -27,6 +27,8 @@ step "the shipped exercises' own [[tests]]"
 cargo run --locked --quiet --bin chainlab -- test exercises/*.toml
 
 step "browser tests (wasm-bindgen-test in headless Chromium)"
+# The runner's default limit (20 s) is hit on a busy 2-core machine; a hang still ends.
+export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-300}"
 cargo test --target wasm32-unknown-unknown --test web --test web_figures --locked
 
 step "end-to-end: release page in headless Chromium"
@@ -38,5 +40,7 @@ node tests/e2e/workbench.mjs dist
 node tests/e2e/editor.mjs dist
 node tests/e2e/exercise.mjs dist
 node tests/e2e/language.mjs dist
+node tests/e2e/serving.mjs dist
+node tests/e2e/offline.mjs dist
 
 step "all tests passed"

@@ -28,6 +28,7 @@ fn main() {
     } else {
         leptos::mount::mount_to_body(chainlab::ui::App);
     }
+    chainlab::ui::register_offline();
 }
 
 #[cfg(not(target_arch = "wasm32"))]

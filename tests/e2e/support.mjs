@@ -78,9 +78,24 @@ export function serve(root, options = {}) {
         res.writeHead(403).end('forbidden');
         return;
       }
-      const body = await readFile(file);
       const type = MIME[path.extname(file).toLowerCase()] || 'application/octet-stream';
-      res.writeHead(200, { 'content-type': type, 'cache-control': 'no-store' });
+      const headers = { 'content-type': type, 'cache-control': 'no-store', vary: 'Accept-Encoding' };
+      // As nginx's brotli_static/gzip_static: the copy postbuild.mjs wrote, if the
+      // browser takes it (scripts/postbuild.mjs, docs/hosting.md).
+      const accepted = String(req.headers['accept-encoding'] || '')
+        .split(',')
+        .map((e) => e.split(';')[0].trim());
+      for (const [encoding, suffix] of [['br', '.br'], ['gzip', '.gz']]) {
+        if (!accepted.includes(encoding)) continue;
+        const copy = await readFile(file + suffix).catch(() => null);
+        if (copy) {
+          res.writeHead(200, { ...headers, 'content-encoding': encoding });
+          res.end(copy);
+          return;
+        }
+      }
+      const body = await readFile(file);
+      res.writeHead(200, headers);
       res.end(body);
     } catch {
       res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
