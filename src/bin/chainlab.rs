@@ -74,6 +74,13 @@ mod cli {
         /// x1M, y1M, z1M and their plots. Of a model or chain file, or of an exercise file
         /// (its chain with its parameters and motion laws). See docs/export.md.
         Export(ExportArgs),
+        /// Write a SCORM package of an exercise, for an LMS's SCORM activity (Moodle's).
+        ///
+        /// The package holds the built page (from --dist), the exercise and an
+        /// imsmanifest.xml with one SCO that launches the page on the exercise. Inside
+        /// the LMS the page reports the student's score and status and keeps their work
+        /// in the LMS. See docs/lms.md.
+        Scorm(ScormArgs),
     }
 
     /// Which model to read.
@@ -181,6 +188,35 @@ mod cli {
         /// Write the script to this file instead of stdout.
         #[arg(short, long, value_name = "FILE")]
         output: Option<PathBuf>,
+    }
+
+    /// The arguments of `scorm`.
+    #[derive(Debug, Args)]
+    struct ScormArgs {
+        /// An exercise file, or the name of a shipped exercise (rr-paper, rtt-paper, ...).
+        #[arg(value_name = "EXERCISE")]
+        exercise: String,
+        /// The SCORM edition the LMS expects.
+        #[arg(long, value_enum, default_value_t = ScormEdition::V1_2)]
+        version: ScormEdition,
+        /// The built page to put in the package: the folder `trunk build --release &&
+        /// node scripts/postbuild.mjs dist` writes.
+        #[arg(long, value_name = "DIR", default_value = "dist")]
+        dist: PathBuf,
+        /// The package to write (a .zip).
+        #[arg(short, long, value_name = "PACKAGE.zip")]
+        output: PathBuf,
+    }
+
+    /// The edition `scorm` writes.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+    enum ScormEdition {
+        /// SCORM 1.2 (what most LMSs play best; 4,096 characters of saved work).
+        #[value(name = "1.2")]
+        V1_2,
+        /// SCORM 2004 4th Edition (64,000 characters of saved work).
+        #[value(name = "2004")]
+        V2004,
     }
 
     /// The language of `export`.
@@ -450,6 +486,104 @@ mod cli {
         write_output(args.output.as_deref(), &text)
     }
 
+    /// How to build the page `scorm` packages, for its errors.
+    const BUILD_PAGE: &str =
+        "build it with `trunk build --release && node scripts/postbuild.mjs dist` in Chainlab's folder, or give --dist DIR";
+
+    /// Every file under `dir` as (path relative to `dir` with '/', bytes), sorted; hidden
+    /// files (`.name`) left out.
+    fn read_tree(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, Failure> {
+        fn walk(dir: &Path, prefix: &str, out: &mut Vec<(String, Vec<u8>)>) -> Result<(), Failure> {
+            let cannot = |e: io::Error| {
+                Failure::Input(format!("{}: cannot read the folder: {e}", dir.display()))
+            };
+            let mut entries: Vec<_> = fs::read_dir(dir)
+                .map_err(cannot)?
+                .collect::<Result<_, _>>()
+                .map_err(cannot)?;
+            entries.sort_by_key(fs::DirEntry::file_name);
+            for entry in entries {
+                let Some(name) = entry.file_name().to_str().map(str::to_string) else {
+                    return Err(Failure::Input(format!(
+                        "{}: a file's name is not UTF-8",
+                        dir.display()
+                    )));
+                };
+                if name.starts_with('.') {
+                    continue;
+                }
+                let path = entry.path();
+                let relative = format!("{prefix}{name}");
+                if path.is_dir() {
+                    walk(&path, &format!("{relative}/"), out)?;
+                } else {
+                    let bytes = fs::read(&path).map_err(|e| {
+                        Failure::Input(format!("{}: cannot read the file: {e}", path.display()))
+                    })?;
+                    out.push((relative, bytes));
+                }
+            }
+            Ok(())
+        }
+        let mut out = Vec::new();
+        walk(dir, "", &mut out)?;
+        Ok(out)
+    }
+
+    fn scorm(args: &ScormArgs) -> Result<(), Failure> {
+        use chainlab::export::{package, ScormError, ScormVersion, LAUNCH_PAGE};
+        let name = args.exercise.as_str();
+        let (exercise, text) = if looks_like_path(name) {
+            let text = fs::read_to_string(name)
+                .map_err(|e| Failure::Input(format!("{name}: cannot read the file: {e}")))?;
+            let exercise = chainlab::exercise::load(&text)
+                .map_err(|e| Failure::Input(format!("{name}: {e}")))?;
+            (exercise, text)
+        } else {
+            let Some(shipped) = chainlab::exercise::builtin_exercise(name) else {
+                let known: Vec<&str> = chainlab::exercise::EXERCISES
+                    .iter()
+                    .map(|e| e.name)
+                    .collect();
+                return Err(Failure::Input(format!(
+                    "there is no shipped exercise '{name}' (they are: {}); to package an exercise file, give its path",
+                    known.join(", ")
+                )));
+            };
+            let exercise = chainlab::exercise::load(shipped.source)
+                .map_err(|e| Failure::Input(format!("shipped exercise {name}: {e}")))?;
+            (exercise, shipped.source.to_string())
+        };
+        let dist = args.dist.display();
+        if !args.dist.is_dir() {
+            return Err(Failure::Input(format!(
+                "{dist}: there is no built page here (no such folder): {BUILD_PAGE}"
+            )));
+        }
+        if !args.dist.join(LAUNCH_PAGE).is_file() {
+            return Err(Failure::Input(format!(
+                "{dist}: there is no built page here (no {LAUNCH_PAGE}): {BUILD_PAGE}"
+            )));
+        }
+        let site = read_tree(&args.dist)?;
+        let version = match args.version {
+            ScormEdition::V1_2 => ScormVersion::Scorm12,
+            ScormEdition::V2004 => ScormVersion::Scorm2004,
+        };
+        let bytes = package(&exercise, &text, version, &site).map_err(|e| match e {
+            ScormError::NoLaunchPage => Failure::Input(format!(
+                "{dist}: there is no built page here (no {LAUNCH_PAGE}): {BUILD_PAGE}"
+            )),
+            e => Failure::Input(format!("{dist}: {e}")),
+        })?;
+        fs::write(&args.output, bytes).map_err(|e| {
+            Failure::Output(format!(
+                "{}: cannot write the file: {e}",
+                args.output.display()
+            ))
+        })
+    }
+
     /// Writes to stderr, ignoring a failure (there is nowhere left to report it).
     fn symbolic(args: &SymbolicArgs) -> Result<(), Failure> {
         use chainlab::steps::{find, steps, Rendering, SymbolicSteps};
@@ -553,6 +687,7 @@ mod cli {
             Command::Check(args) => check(args),
             Command::Symbolic(args) => symbolic(args).map(|()| true),
             Command::Export(args) => export(args).map(|()| true),
+            Command::Scorm(args) => scorm(args).map(|()| true),
         };
         match result {
             Ok(true) => ExitCode::SUCCESS,

@@ -24,6 +24,9 @@
 //! point (`chainlab_point = struct('q1', 0.1, …)`, `--at q1=0.1 …`). The core makes the
 //! text; nothing here knows about the page or the command line.
 //!
+//! An exercise also exports as a SCORM package for an LMS ([`package`], `docs/lms.md`):
+//! the built page and the exercise, zipped by [`ZipWriter`].
+//!
 //! # Examples
 //! ```
 //! use chainlab::export::{script, Format};
@@ -44,10 +47,17 @@ macro_rules! line {
 }
 
 mod code;
+mod crc32;
 mod matlab;
 mod names;
 mod plan;
 mod python;
+mod scorm;
+mod zip;
+
+pub use crc32::crc32;
+pub use scorm::{manifest, package, ScormError, ScormVersion, EXERCISE_FILE, LAUNCH_PAGE};
+pub use zip::{ZipError, ZipWriter};
 
 use crate::exercise::ExerciseFile;
 use crate::kinematics::Chain;
