@@ -13,6 +13,7 @@ pub mod i18n;
 #[cfg(target_arch = "wasm32")]
 pub mod js_api;
 pub mod kinematics;
+pub mod lms;
 pub mod model;
 pub mod plot;
 pub mod report;

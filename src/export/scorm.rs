@@ -18,45 +18,20 @@ use std::fmt::Write as _;
 use super::zip::{ZipError, ZipWriter};
 use crate::exercise::address::fingerprint;
 use crate::exercise::ExerciseFile;
+pub use crate::lms::ScormVersion;
 
 /// The name the exercise file has in the package, beside `index.html`.
 pub const EXERCISE_FILE: &str = "exercise.toml";
 /// The page the SCO launches.
 pub const LAUNCH_PAGE: &str = "index.html";
 
-/// The SCORM edition a package is written for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum ScormVersion {
-    /// SCORM 1.2 (the run-time's `API` object).
-    Scorm12,
-    /// SCORM 2004 4th Edition (the run-time's `API_1484_11` object).
-    Scorm2004,
-}
-
-impl ScormVersion {
-    /// The value of the page address's `lms` parameter: `scorm12`, `scorm2004`.
-    #[must_use]
-    pub fn parameter(self) -> &'static str {
-        match self {
-            Self::Scorm12 => "scorm12",
-            Self::Scorm2004 => "scorm2004",
-        }
-    }
-
-    /// The query the LMS appends to the launch page.
-    #[must_use]
-    pub fn launch_query(self) -> String {
-        format!("?embed=1&lms={}&exercise={EXERCISE_FILE}", self.parameter())
-    }
-}
-
-impl fmt::Display for ScormVersion {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::Scorm12 => "SCORM 1.2",
-            Self::Scorm2004 => "SCORM 2004 4th Edition",
-        })
-    }
+/// The query the LMS appends to the launch page for `version`.
+#[must_use]
+pub fn launch_query(version: ScormVersion) -> String {
+    format!(
+        "?embed=1&lms={}&exercise={EXERCISE_FILE}",
+        version.parameter()
+    )
 }
 
 /// Why a package cannot be made.
@@ -170,7 +145,7 @@ pub fn manifest(title: &str, key: &str, version: ScormVersion, files: &[&str]) -
     let identifier = format!("chainlab-exercise-{key}");
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     xml.push_str(&manifest_open(version, &identifier));
-    let parameters = xml_escape(&version.launch_query());
+    let parameters = xml_escape(&launch_query(version));
     let _ = writeln!(xml, r#"  <organizations default="ORG-{key}">"#);
     let _ = writeln!(xml, r#"    <organization identifier="ORG-{key}">"#);
     let _ = writeln!(xml, "      <title>{title}</title>");
