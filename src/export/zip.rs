@@ -12,7 +12,6 @@ use super::crc32::crc32;
 
 /// The most entries and bytes a zip without zip64 records can hold.
 const MAX_ENTRIES: usize = 0xFFFF;
-const MAX_BYTES: usize = 0xFFFF_FFFF;
 /// Version needed to extract: 2.0 (deflate, folders).
 const VERSION: u16 = 20;
 /// General purpose flag bit 11: the name is UTF-8.
@@ -92,6 +91,11 @@ fn push32(out: &mut Vec<u8>, v: u32) {
     out.extend_from_slice(&v.to_le_bytes());
 }
 
+/// Whether `n` bytes are more than a zip without zip64 can say (4 GiB).
+fn too_many_bytes(n: Option<usize>) -> bool {
+    n.is_none_or(|n| u32::try_from(n).is_err())
+}
+
 /// Whether `name` is a relative path of non-empty parts, none `.` or `..`.
 fn valid_name(name: &str) -> bool {
     !name.is_empty()
@@ -145,7 +149,12 @@ impl ZipWriter {
             size: too_large(data.len())?,
             offset: too_large(self.out.len())?,
         };
-        if self.out.len() + 30 + name.len() + body.len() > MAX_BYTES {
+        let end = self
+            .out
+            .len()
+            .checked_add(30 + name.len())
+            .and_then(|n| n.checked_add(body.len()));
+        if too_many_bytes(end) {
             return Err(ZipError::TooLarge);
         }
         let out = &mut self.out;
@@ -207,7 +216,7 @@ impl ZipWriter {
         push32(&mut out, directory);
         push32(&mut out, start);
         push16(&mut out, 0);
-        if out.len() > MAX_BYTES {
+        if too_many_bytes(Some(out.len())) {
             return Err(ZipError::TooLarge);
         }
         Ok(out)
