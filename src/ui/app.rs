@@ -39,6 +39,9 @@ pub fn App() -> impl IntoView {
         &location.hash().unwrap_or_default(),
     );
     let embedded = address.embed;
+    // SCORM: inside an LMS (`?lms=scorm12`, `scorm2004`) the page also reports there and
+    // keeps the work there (src/ui/lms.rs). Before the exercise opens.
+    let scorm = super::lms::connect(&location.search().unwrap_or_default());
     let language = RwSignal::new(address.language.unwrap_or_else(remembered_language));
     Effect::new(move |_| remember_language(language.get()));
     provide_context::<Signal<crate::i18n::Language>>(language.into());
@@ -240,6 +243,7 @@ pub fn App() -> impl IntoView {
             reference,
             move |ex| {
                 pending.set(false);
+                super::lms::restore(&ex.key); // SCORM: the LMS's copy of the work first
                 on_open.run(Some(Arc::new(ex)));
             },
             move |e| {
@@ -267,7 +271,14 @@ pub fn App() -> impl IntoView {
             })
         })
     });
-    let on_event = embedded.then(|| Callback::new(move |m: HostMessage| embed::post(&m)));
+    let on_event = (embedded || scorm).then(|| {
+        Callback::new(move |m: HostMessage| {
+            if embedded {
+                embed::post(&m);
+            }
+            super::lms::report(&m); // SCORM
+        })
+    });
     if embedded {
         embed::report_height();
     }
@@ -371,6 +382,7 @@ pub fn App() -> impl IntoView {
                     <LanguageSwitch language=language/>
                 </div>
             })}
+            <super::lms::LmsStatus/>
             {(!embedded).then(|| view! { <ModelPicker selected=model own=own_title on_select=on_select/> })}
             <ExercisePanel
                 open=open_exercise

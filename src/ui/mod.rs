@@ -11,7 +11,7 @@
 //! - [`ExercisePanel`] (`exercise_panel.rs`): the exercise's title, statement and share link;
 //! - [`install_panic_notice`] (`crash.rs`): what the student sees if Chainlab itself fails;
 //! - `embed.rs`: the embed mode's messages to the host page; `language.rs`: the
-//!   reader's language, remembered;
+//!   reader's language, remembered; [`lms`]: the page inside an LMS (SCORM);
 //! - [`ModelPicker`] (`model_picker.rs`): the "Model" select over [`BUILTIN`](crate::model::BUILTIN);
 //! - [`ModelInfo`] (`model_info.rs`): title, description, parameters, joints and motion laws;
 //! - [`ChainOperations`] (`chain_operations.rs`): each T_i,i+1 as elementary matrices, and r_nM;
@@ -50,6 +50,7 @@ mod grid_control;
 mod joint_sliders;
 mod joint_values;
 mod language;
+pub mod lms;
 pub mod local_store;
 mod matrix;
 mod model_info;
