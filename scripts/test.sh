@@ -35,5 +35,6 @@ node tests/e2e/workbench.mjs dist
 node tests/e2e/editor.mjs dist
 node tests/e2e/exercise.mjs dist
 node tests/e2e/language.mjs dist
+node tests/e2e/scorm.mjs dist
 
 step "all tests passed"

@@ -52,6 +52,18 @@ ensure_npm_tools() {
   fi
 }
 
+ensure_scorm_again() {
+  # scorm-again, the SCORM 1.2 / 2004 run-time LMSs embed: the LMS side of
+  # tests/e2e/scorm.mjs. Project-local, as the other npm tools.
+  if ! [ -f .tools/node_modules/scorm-again/dist/scorm12.min.js ] \
+     || ! grep -q '"version": "3\.4\.' .tools/node_modules/scorm-again/package.json 2>/dev/null; then
+    log "installing scorm-again 3.4 into .tools/"
+    mkdir -p .tools
+    (cd .tools && { [ -f package.json ] || echo '{"private":true}' > package.json; } \
+      && npm install --no-audit --no-fund "scorm-again@~3.4.0")
+  fi
+}
+
 ensure_chromium() {
   if ! [ -x /usr/bin/chromium ] || ! [ -x /usr/bin/chromedriver ]; then
     log "installing Debian's chromium and chromium-driver"
@@ -95,7 +107,7 @@ ensure_octave() {
 }
 
 ensure_build_tools() { ensure_rust; ensure_npm_tools; ensure_wasm_bindgen; ensure_trunk; }
-ensure_test_tools() { ensure_build_tools; ensure_chromium; ensure_python_tools; ensure_octave; }
+ensure_test_tools() { ensure_build_tools; ensure_chromium; ensure_python_tools; ensure_octave; ensure_scorm_again; }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
   case "${1:-test}" in
