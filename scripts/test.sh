@@ -42,5 +42,6 @@ node tests/e2e/exercise.mjs dist
 node tests/e2e/language.mjs dist
 node tests/e2e/serving.mjs dist
 node tests/e2e/offline.mjs dist
+node tests/e2e/scorm.mjs dist
 
 step "all tests passed"

@@ -33,7 +33,8 @@ sections!(
     "workbench",
     "check",
     "editor",
-    "teach"
+    "teach",
+    "lms"
 );
 
 /// One message: a text, or one text per plural category for a counted message.
