@@ -9,6 +9,8 @@
 //! - [`exercise`]: one chain's steps, their checks and their solutions ([`Exercise`], a
 //!   thin adapter over [`Checker`](crate::symbolic::check::Checker) and
 //!   [`SymbolicSteps`](crate::steps::SymbolicSteps));
+//! - [`disclosure`]: which steps' solutions the page may show in an exercise that
+//!   forbids revealing ([`Disclosure`]);
 //! - [`feedback`]: one sentence per checked entry ([`CellFeedback`]);
 //! - [`host`]: the messages an embedded page posts to its host ([`HostMessage`]);
 //! - [`progress`]: how far the student is ([`Progress`], [`StepStatus`]);
@@ -32,6 +34,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod disclosure;
 pub mod exercise;
 pub mod feedback;
 pub mod host;
@@ -40,6 +43,7 @@ pub mod paste;
 pub mod progress;
 pub mod work;
 
+pub use disclosure::Disclosure;
 pub use exercise::{cell_count, Exercise, SolutionForm};
 pub use feedback::{CellFeedback, Verdict};
 pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};

@@ -1,0 +1,133 @@
+//! What the page may show of the steps' symbolic solutions while an exercise is open.
+//!
+//! An exercise that forbids revealing (`reveal = false`) is homework: a step it asks is
+//! shown nowhere on the page (the Symbolic section, the companion's lesson, the exported
+//! scripts) until the student has answered it correctly. Numbers at the current time are
+//! not solutions and stay.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use super::exercise::Exercise;
+use crate::symbolic::check::StepCheck;
+
+/// The steps whose symbolic solution the page must not show yet.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Disclosure {
+    hidden: BTreeSet<String>,
+}
+
+impl Disclosure {
+    /// Everything may be shown (free practice, or an exercise that allows revealing).
+    #[must_use]
+    pub fn everything() -> Self {
+        Self::default()
+    }
+
+    /// What `exercise` lets the page show, given the last check of each step (`checks`,
+    /// by step name): with `reveal = false`, every asked step not checked correct is
+    /// hidden; otherwise nothing is (the student may reveal it anyway).
+    ///
+    /// # Examples
+    /// ```
+    /// use std::collections::BTreeMap;
+    /// use chainlab::workbench::{Disclosure, Exercise};
+    /// let text = r#"chainlab-exercise = 1
+    /// title = "Homework"
+    /// model = "rr-paper"
+    /// steps = ["T_13", "r_1M"]
+    /// reveal = false
+    /// statement = "Find T_13 and r_1M."
+    /// "#;
+    /// let file = chainlab::exercise::load(text)?;
+    /// let shown = Disclosure::of(&Exercise::from_file(&file)?, &BTreeMap::new());
+    /// assert!(!shown.may_show("T_13") && !shown.may_show("r_1M"));
+    /// assert!(shown.may_show("T_12") && shown.hides_anything());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[must_use]
+    pub fn of(exercise: &Exercise, checks: &BTreeMap<String, StepCheck>) -> Self {
+        if exercise.reveal_allowed() {
+            return Self::everything();
+        }
+        let hidden = exercise
+            .steps()
+            .iter()
+            .filter(|s| !checks.get(&s.name).is_some_and(StepCheck::is_correct))
+            .map(|s| s.name.clone())
+            .collect();
+        Self { hidden }
+    }
+
+    /// Whether the symbolic solution of the step called `step` may be shown.
+    #[must_use]
+    pub fn may_show(&self, step: &str) -> bool {
+        !self.hidden.contains(step)
+    }
+
+    /// Whether any step is hidden (then exported scripts, which hold every product, are
+    /// not offered).
+    #[must_use]
+    pub fn hides_anything(&self) -> bool {
+        !self.hidden.is_empty()
+    }
+
+    /// The hidden steps, by name, in name order.
+    pub fn hidden(&self) -> impl Iterator<Item = &str> {
+        self.hidden.iter().map(String::as_str)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::workbench::SolutionForm;
+
+    fn homework(reveal: bool) -> Exercise {
+        let text = format!(
+            "chainlab-exercise = 1\ntitle = \"H\"\nmodel = \"rr-paper\"\n\
+             steps = [\"T_12\", \"T_13\", \"r_1M\"]\nreveal = {reveal}\nstatement = \"x\"\n"
+        );
+        Exercise::from_file(&crate::exercise::load(&text).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn free_practice_and_revealable_exercises_hide_nothing() {
+        let free = Exercise::new(crate::model::load_builtin("rr-paper").unwrap()).unwrap();
+        assert_eq!(
+            Disclosure::of(&free, &BTreeMap::new()),
+            Disclosure::everything()
+        );
+        let open = Disclosure::of(&homework(true), &BTreeMap::new());
+        assert!(!open.hides_anything() && open.may_show("T_13"));
+    }
+
+    #[test]
+    fn homework_hides_the_asked_steps_until_each_is_checked_correct() {
+        let ex = homework(false);
+        let mut checks = BTreeMap::new();
+        let shown = Disclosure::of(&ex, &checks);
+        assert_eq!(shown.hidden().collect::<Vec<_>>(), ["T_12", "T_13", "r_1M"]);
+        // Steps the exercise does not ask stay visible.
+        assert!(shown.may_show("T_23") && shown.may_show("v_1M"));
+
+        let t13 = ex.step("T_13").unwrap();
+        let mut wrong = ex.solution(&t13, SolutionForm::Paper, false).unwrap();
+        wrong[4] = format!("-({})", wrong[4]);
+        checks.insert("T_13".to_string(), ex.check(&t13, &wrong, false).unwrap());
+        assert!(!Disclosure::of(&ex, &checks).may_show("T_13"));
+
+        let right = ex.solution(&t13, SolutionForm::Simplified, false).unwrap();
+        checks.insert("T_13".to_string(), ex.check(&t13, &right, false).unwrap());
+        let shown = Disclosure::of(&ex, &checks);
+        assert!(shown.may_show("T_13"));
+        assert!(!shown.may_show("T_12") && !shown.may_show("r_1M"));
+        assert!(shown.hides_anything());
+
+        for name in ["T_12", "r_1M"] {
+            let step = ex.step(name).unwrap();
+            let s = ex.solution(&step, SolutionForm::Simplified, false).unwrap();
+            checks.insert(name.to_string(), ex.check(&step, &s, false).unwrap());
+        }
+        assert!(!Disclosure::of(&ex, &checks).hides_anything());
+    }
+}
