@@ -32,7 +32,8 @@ sections!(
     "results",
     "workbench",
     "check",
-    "editor"
+    "editor",
+    "layout"
 );
 
 /// One message: a text, or one text per plural category for a counted message.

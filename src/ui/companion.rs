@@ -18,6 +18,10 @@ pub fn CompanionNote(
     t: Signal<f64>,
     /// Called with the companion's name when the student switches to it.
     on_select: Callback<String>,
+    /// Whether the lesson may be shown: it writes r_1M out, which an exercise that
+    /// forbids revealing hides until the student has answered it.
+    #[prop(into, default = Signal::stored(true))]
+    lesson_shown: Signal<bool>,
 ) -> impl IntoView {
     let i18n = I18n::get();
     let Some(c) = companion(&model) else {
@@ -47,7 +51,13 @@ pub fn CompanionNote(
     view! {
         <aside class="companion" aria-label=tr("page.companion.label")>
             <h2>{heading}</h2>
-            <p>{move || c.lesson.render(i18n.cat())}</p>
+            <p data-testid="companion-lesson">
+                {move || if lesson_shown.get() {
+                    c.lesson.render(i18n.cat())
+                } else {
+                    i18n.cat().text("layout.hidden.lesson").to_string()
+                }}
+            </p>
             <p>
                 {move || i18n.cat().fill("page.companion.at", &[("t", &fixed(t.get()))])}
                 <b>{name.clone()}</b> " = "

@@ -14,6 +14,10 @@ use crate::kinematics::Chain;
 pub fn ExportScripts(
     /// The chain to export (with an exercise's parameters and motion laws, if any).
     chain: Chain,
+    /// Whether saving is withheld: the scripts multiply the chain out, which an exercise
+    /// that forbids revealing does not allow while any of its steps is unanswered.
+    #[prop(into, default = Signal::stored(false))]
+    withheld: Signal<bool>,
 ) -> impl IntoView {
     let i18n = I18n::get();
     let (error, set_error) = signal(None::<String>);
@@ -30,6 +34,8 @@ pub fn ExportScripts(
                 type="button"
                 data-testid="export-matlab"
                 title=tr("page.export.matlab_title")
+                disabled=move || withheld.get()
+                aria-describedby=move || withheld.get().then_some("export-withheld")
                 on:click=move |_| save(&matlab_chain, Format::Matlab)
             >
                 {tr("page.export.matlab")}
@@ -38,10 +44,15 @@ pub fn ExportScripts(
                 type="button"
                 data-testid="export-python"
                 title=tr("page.export.python_title")
+                disabled=move || withheld.get()
+                aria-describedby=move || withheld.get().then_some("export-withheld")
                 on:click=move |_| save(&python_chain, Format::Python)
             >
                 {tr("page.export.python")}
             </button>
+            {move || withheld.get().then(|| view! {
+                <p class="hidden-note" id="export-withheld" data-testid="export-withheld">{tr("layout.hidden.export")}</p>
+            })}
             {move || {
                 error
                     .get()

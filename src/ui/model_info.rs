@@ -21,6 +21,10 @@ fn si_symbol(unit: Unit) -> &'static str {
 pub fn ModelInfo(
     /// The definition of the chain shown.
     spec: ChainSpec,
+    /// Whether the description may be shown: it may state results (the R-R's circle of
+    /// radius l2 + l3), which an exercise that forbids revealing keeps to its statement.
+    #[prop(into, default = Signal::stored(true))]
+    description_shown: Signal<bool>,
 ) -> impl IntoView {
     let parameters = spec
         .parameters
@@ -70,9 +74,11 @@ pub fn ModelInfo(
     view! {
         <section class="model-info">
             <h2 data-testid="model-title" lang=move || wording().2>{move || wording().0}</h2>
-            <p class="description" data-testid="model-description" lang=move || wording().2>
-                {move || wording().1}
-            </p>
+            {move || description_shown.get().then(|| view! {
+                <p class="description" data-testid="model-description" lang=move || wording().2>
+                    {move || wording().1}
+                </p>
+            })}
             <div class="tables">
                 {has_parameters
                     .then(|| {

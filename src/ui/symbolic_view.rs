@@ -8,6 +8,7 @@ use super::language::{tr, I18n};
 use crate::kinematics::Chain;
 use crate::steps::{steps, Rendering, SymbolicSteps};
 use crate::symbolic::Naming;
+use crate::workbench::Disclosure;
 
 /// Every step of `chain` multiplied out symbolically. The rendering and the names (the
 /// joints' own, or their labels q1, q2 as in Fig. 3) are the student's choice.
@@ -15,6 +16,9 @@ use crate::symbolic::Naming;
 pub fn SymbolicView(
     /// The chain to multiply out.
     chain: Chain,
+    /// Which steps may be shown (an exercise that forbids revealing hides its steps).
+    #[prop(into, default = Signal::stored(Disclosure::everything()))]
+    shown: Signal<Disclosure>,
 ) -> impl IntoView {
     let i18n = I18n::get();
     let rendering = RwSignal::new(Rendering::Expanded);
@@ -37,6 +41,7 @@ pub fn SymbolicView(
             let items = move || {
                 let naming = if labels.get() { &labelled } else { &names };
                 all.iter()
+                    .filter(|step| shown.with(|d| d.may_show(&step.name)))
                     .filter_map(|step| {
                         let shown = sym.show(step, rendering.get(), naming)?;
                         let note = (rendering.get() == Rendering::Expanded
@@ -58,7 +63,19 @@ pub fn SymbolicView(
                     })
                     .collect_view()
             };
-            view! { <div class="symbolic-steps">{items}</div> }.into_any()
+            let hidden_note = move || {
+                shown.with(|d| {
+                    d.hides_anything().then(|| {
+                        let steps = d.hidden().collect::<Vec<_>>().join(", ");
+                        view! {
+                            <p class="hidden-note" data-testid="symbolic-hidden">
+                                {i18n.cat().fill("layout.hidden.symbolic", &[("steps", &steps)])}
+                            </p>
+                        }
+                    })
+                })
+            };
+            view! { {hidden_note} <div class="symbolic-steps">{items}</div> }.into_any()
         }
     };
     view! {

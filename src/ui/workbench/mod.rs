@@ -27,7 +27,7 @@ use crate::kinematics::{Chain, Kinematics};
 use crate::symbolic::check::StepCheck;
 use crate::workbench::feedback::sentence;
 use crate::workbench::{
-    cell_count, Exercise, HostMessage, Progress, SolutionForm, StepStatus, Work,
+    cell_count, Disclosure, Exercise, HostMessage, Progress, SolutionForm, StepStatus, Work,
 };
 use cell_grid::CellGrid;
 use step_list::StepList;
@@ -232,6 +232,10 @@ pub fn Workbench(
     /// step).
     #[prop(default = None)]
     now: Option<Signal<Option<Kinematics>>>,
+    /// Kept up to date with what the page may show of the steps' solutions (an exercise
+    /// that forbids revealing hides its steps until each is answered correctly).
+    #[prop(default = None)]
+    disclosure: Option<RwSignal<Disclosure>>,
     /// Where the work is stored (default [`STORAGE_KEY`]; tests use their own).
     #[prop(optional, into)]
     storage_key: Option<String>,
@@ -289,6 +293,19 @@ pub fn Workbench(
         now,
     };
     bench.check_all();
+    if let Some(out) = disclosure {
+        // Set before the rest of the page is drawn, then after every check.
+        let sync = move || {
+            let d = bench
+                .exercise
+                .with_value(|ex| bench.checks.with(|c| Disclosure::of(ex, c)));
+            if out.with_untracked(|o| *o != d) {
+                out.set(d);
+            }
+        };
+        untrack(sync);
+        Effect::new(move |_| sync());
+    }
     let storage_notice = RwSignal::new(loaded.notice);
     // Saved on every change (and once at the start, which writes nothing new).
     if loaded.can_save {
