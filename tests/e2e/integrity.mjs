@@ -121,7 +121,8 @@ async function main() {
       // The homework.
       await page.goto(`${url}?exercise=homework/rr-paper.toml`, { waitUntil: 'load' });
       await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
-      await page.getByTestId('symbolic-hidden').waitFor({ state: 'attached', timeout: 10000 });
+      // v_1M is not asked: the Symbolic section is drawn when it is there.
+      await page.getByTestId('sym-v_1M').waitFor({ state: 'attached', timeout: 10000 });
       check((await page.getByTestId('wb-reveal-step').count()) === 0, 'the homework offers to reveal a step');
       for (const rendering of RENDERINGS) {
         for (const labels of [false, true]) {
@@ -129,6 +130,8 @@ async function main() {
           await assertHidden(page, truth, ASKED, `homework, ${rendering}, labels ${labels}`);
         }
       }
+      const note = (await page.getByTestId('symbolic-hidden').textContent()).trim();
+      check(ASKED.every((n) => note.includes(n)), `the Symbolic section does not name the steps it holds back: "${note}"`);
       console.log('homework: no asked step in any text, attribute or MathML element, in every rendering');
 
       await showPanel(page, 'exports');
