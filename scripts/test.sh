@@ -35,5 +35,8 @@ node tests/e2e/workbench.mjs dist
 node tests/e2e/editor.mjs dist
 node tests/e2e/exercise.mjs dist
 node tests/e2e/language.mjs dist
+node tests/e2e/integrity.mjs dist
+node tests/e2e/layout.mjs dist
+node tests/e2e/embed.mjs dist
 
 step "all tests passed"

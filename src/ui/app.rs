@@ -9,6 +9,7 @@ use super::format::shortest;
 use super::language::{
     remember_language, remembered_language, set_document_language, tr, I18n, LanguageSwitch,
 };
+use super::panels::{Panel, PanelBox, PanelTabs};
 use super::source::{open_reference, OpenError, OpenExercise, Source};
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
@@ -21,7 +22,7 @@ use crate::kinematics::{Jet, Kinematics, NotFiniteError, TimeGrid};
 use crate::model::load_builtin;
 use crate::plot::{FigureSet, Instant, Sampled};
 use crate::scene::{parse_grid, Pose};
-use crate::workbench::HostMessage;
+use crate::workbench::{Disclosure, HostMessage};
 
 /// The model shown when the page opens: the paper's R-R manipulator.
 pub const DEFAULT_MODEL: &str = "rr-paper";
@@ -248,8 +249,6 @@ pub fn App() -> impl IntoView {
             },
         );
     }
-    // The editor's box stays open while the page switches to the chain built in it.
-    let editor_open = RwSignal::new(false);
     let on_use = Callback::new(move |chain: crate::kinematics::Chain| {
         own.set(Some(chain.clone()));
         show(Source::Own(Box::new(chain)));
@@ -287,62 +286,59 @@ pub fn App() -> impl IntoView {
             .unwrap_or((0.0, 0.01, 10.0))
     });
 
-    let body = move || match (chain.get(), open_exercise.get()) {
+    // What the page may show of the steps' solutions: the workbench keeps it up to date
+    // (an exercise that forbids revealing hides its steps until each is answered).
+    let disclosure = RwSignal::new(Disclosure::everything());
+    let hides = Signal::derive(move || disclosure.with(Disclosure::hides_anything));
+    let r_1m_shown = Signal::derive(move || disclosure.with(|d| d.may_show("r_1M")));
+    // The panel shown beside the view (the workbench first), and whether the view is
+    // open on a narrow screen.
+    let panel = RwSignal::new(Panel::Work);
+    let view_open = RwSignal::new(true);
+    // An embedded page shows the statement, the workbench and the view, and the parts its
+    // host adds (`&show=numbers,symbolic,…`).
+    let parts = if embedded {
+        embed::EmbedParts::from_query(&location.search().unwrap_or_default())
+    } else {
+        embed::EmbedParts::all()
+    };
+    let panels: Vec<Panel> = [
+        (Panel::Work, true),
+        (Panel::Chain, parts.numbers),
+        (Panel::Symbolic, parts.symbolic),
+        (Panel::Workspace, parts.workspace),
+        (Panel::Editor, !embedded),
+        (Panel::Exports, parts.scripts),
+    ]
+    .into_iter()
+    .filter_map(|(p, shown)| shown.then_some(p))
+    .collect();
+    let has = |p: Panel| panels.contains(&p);
+    let tabs =
+        (panels.len() > 1).then(|| view! { <PanelTabs panels=panels.clone() selected=panel/> });
+    // Each part is made again when the chain changes (as the time control and the grid
+    // fields, which start from the chain's grid); the pickers and the tabs stay (and keep
+    // their focus).
+    let shown_chain = move || chain.get().ok();
+    let work = move || match (chain.get(), open_exercise.get()) {
         (Ok(chain), exercise) => {
             if let Some(on_event) = on_event.filter(|_| !pending.get()) {
                 on_event.run(ready_message(&chain, exercise.as_deref()));
             }
-            // With an exercise open, its workbench comes first.
-            let exercising = exercise.is_some();
             // The student's own chain keeps its work apart from a model of the same name.
             let work_key = source.with_untracked(|s| match s {
                 Source::Own(c) => Some(format!("own:{}", c.spec().name)),
                 _ => None,
             });
-            let workbench = view! {
+            view! {
                 <Workbench
-                    chain=chain.clone()
+                    chain=chain
                     exercise=exercise
                     work_key=work_key
                     on_event=on_event
                     now=Some(now.into())
+                    disclosure=Some(disclosure)
                 />
-            };
-            let (first, last) = if exercising {
-                (Some(workbench), None)
-            } else {
-                (None, Some(workbench))
-            };
-            view! {
-                {first}
-                <ModelInfo spec=chain.spec().clone()/>
-                <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select/>
-                <ChainOperations chain=chain.clone()/>
-                <ExportScripts chain=chain.clone()/>
-                {(!embedded).then(|| view! {
-                    <details
-                        class="chain-editor-box"
-                        prop:open=move || editor_open.get()
-                        on:toggle=move |ev| {
-                            use wasm_bindgen::JsCast;
-                            if let Some(d) = ev.target().and_then(|t| t.dyn_into::<web_sys::HtmlDetailsElement>().ok()) {
-                                editor_open.set(d.open());
-                            }
-                        }
-                    >
-                        <summary data-testid="ce-open">{tr("page.open_editor")}</summary>
-                        <ChainEditor start=chain.clone() on_use=on_use/>
-                    </details>
-                })}
-                <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
-                <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>
-                <JointSliders chain=chain.clone() t=t manual=manual playing=playing/>
-                <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
-                <Plots chain=chain.clone() sampled=sampled at=at figures=figures/>
-                <WorkspaceView chain=chain.clone()/>
-                <Results chain=chain.clone() t=t kinematics=kinematics/>
-                {last}
-                <SymbolicView chain=chain/>
             }
             .into_any()
         }
@@ -353,33 +349,93 @@ pub fn App() -> impl IntoView {
         }
         .into_any(),
     };
+    let scene = move || {
+        shown_chain().map(|chain| {
+            view! {
+                <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
+                <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
+                <Plots chain=chain.clone() sampled=sampled at=at figures=figures picker=parts.figures/>
+                {parts.joints.then(|| view! { <JointSliders chain=chain t=t manual=manual playing=playing/> })}
+            }
+        })
+    };
+    let chain_panel = move || {
+        shown_chain().map(|chain| {
+            view! {
+                <ModelInfo spec=chain.spec().clone() description_shown=Signal::derive(move || !hides.get())/>
+                <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select lesson_shown=r_1m_shown/>
+                <ChainOperations chain=chain.clone()/>
+                <Results chain=chain t=t kinematics=kinematics/>
+                <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>
+            }
+        })
+    };
+    let symbolic =
+        move || shown_chain().map(|chain| view! { <SymbolicView chain=chain shown=disclosure/> });
+    let workspace = move || shown_chain().map(|chain| view! { <WorkspaceView chain=chain/> });
+    let editor =
+        move || shown_chain().map(|chain| view! { <ChainEditor start=chain on_use=on_use/> });
+    let exports =
+        move || shown_chain().map(|chain| view! { <ExportScripts chain=chain withheld=hides/> });
 
     let header = (!embedded).then(|| {
         view! {
             <header>
                 <h1>"Chainlab"</h1>
-                <LanguageSwitch language=language/>
                 <p class="subtitle">{tr("page.subtitle")}</p>
+                <LanguageSwitch language=language/>
             </header>
         }
     });
     view! {
         {header}
-        <main class:embedded=embedded>
-            {embedded.then(|| view! {
-                <div class="embed-language">
-                    <LanguageSwitch language=language/>
+        <main class="app" class:embedded=embedded>
+            <div class="app-work">
+                {embedded.then(|| view! {
+                    <div class="embed-language">
+                        <LanguageSwitch language=language/>
+                    </div>
+                })}
+                {tabs}
+                <PanelBox panel=Panel::Work selected=panel>
+                    {(!embedded).then(|| view! { <ModelPicker selected=model own=own_title on_select=on_select/> })}
+                    <ExercisePanel
+                        open=open_exercise
+                        error=exercise_error
+                        language=language
+                        on_open=on_open
+                        on_error=on_exercise_error
+                    />
+                    {work}
+                </PanelBox>
+                {has(Panel::Chain).then(|| view! {
+                    <PanelBox panel=Panel::Chain selected=panel>
+                        {chain_panel}
+                    </PanelBox>
+                })}
+                {has(Panel::Symbolic).then(|| view! { <PanelBox panel=Panel::Symbolic selected=panel>{symbolic}</PanelBox> })}
+                {has(Panel::Workspace).then(|| view! { <PanelBox panel=Panel::Workspace selected=panel>{workspace}</PanelBox> })}
+                {has(Panel::Editor).then(|| view! { <PanelBox panel=Panel::Editor selected=panel>{editor}</PanelBox> })}
+                {has(Panel::Exports).then(|| view! { <PanelBox panel=Panel::Exports selected=panel>{exports}</PanelBox> })}
+            </div>
+            <section class="app-view" aria-labelledby="view-heading">
+                <h2 class="view-heading">
+                    <button
+                        type="button"
+                        id="view-heading"
+                        class="view-toggle"
+                        data-testid="view-toggle"
+                        aria-expanded=move || view_open.get().to_string()
+                        aria-controls="view-body"
+                        on:click=move |_| view_open.update(|o| *o = !*o)
+                    >
+                        {tr("layout.view.heading")}
+                    </button>
+                </h2>
+                <div id="view-body" class="view-body" class:collapsed=move || !view_open.get()>
+                    {scene}
                 </div>
-            })}
-            {(!embedded).then(|| view! { <ModelPicker selected=model own=own_title on_select=on_select/> })}
-            <ExercisePanel
-                open=open_exercise
-                error=exercise_error
-                language=language
-                on_open=on_open
-                on_error=on_exercise_error
-            />
-            {body}
+            </section>
         </main>
     }
 }

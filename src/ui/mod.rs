@@ -26,6 +26,7 @@
 //! - [`JointSliders`] (`joint_sliders.rs`): the joint coordinates set by hand;
 //! - [`Scene`] (`scene.rs`): the chain in 3D on a canvas, with orbit, zoom and standard
 //!   views (the camera is [`crate::scene`]);
+//! - [`panels`]: the tabs over the page's panels (WAI-ARIA tabs, panels kept mounted);
 //! - [`Workbench`] (`workbench/`): the student's step-by-step exercise, checked per entry;
 //! - [`SymbolicView`] (`symbolic_view.rs`): every step multiplied out symbolically (Fig. 3);
 //! - [`Results`] (`results.rs`): everything at the current time;
@@ -54,6 +55,7 @@ pub mod local_store;
 mod matrix;
 mod model_info;
 mod model_picker;
+pub mod panels;
 mod plots;
 mod results;
 mod scene;

@@ -86,6 +86,10 @@ pub fn Plots(
     at: Signal<Option<Instant>>,
     /// Which figures are shown.
     figures: RwSignal<Vec<FigureSet>>,
+    /// Whether the student may choose the figures and save the trajectory (a compact
+    /// embed shows the chosen ones only).
+    #[prop(default = true)]
+    picker: bool,
 ) -> impl IntoView {
     let i18n = I18n::get();
     let model = chain.spec().name.clone();
@@ -166,6 +170,8 @@ pub fn Plots(
     view! {
         <section class="plots">
             <h2>{tr("figures.heading")}</h2>
+            <div class="figures">{shown}</div>
+            {picker.then(|| view! {
             <fieldset class="figure-picker">
                 <legend>{tr("figures.show")}</legend>
                 {boxes}
@@ -185,8 +191,8 @@ pub fn Plots(
                     }}
                 </span>
             </p>
+            })}
             {sample_error}
-            <div class="figures">{shown}</div>
         </section>
     }
 }

@@ -18,6 +18,7 @@ import path from 'node:path';
 
 import { STEPS, assertAccepted, cellLabel, openStep } from './paper_rr.mjs';
 import { check, distFromArgs, repo, run, serve, text, waitForText, withBrowser } from './support.mjs';
+import { showPanel } from './panels.mjs';
 
 const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
 
@@ -68,12 +69,10 @@ async function pageOnOwnChain(page) {
   }, NAME);
 }
 
-/** Opens the editor (the page keeps it folded in a <details> until asked for). */
+/** Opens the editor's tab. */
 async function openEditor(page) {
   await page.getByTestId('chain-editor').waitFor({ state: 'attached', timeout: 20000 });
-  if (!(await page.getByTestId('chain-editor').isVisible())) {
-    await page.getByTestId('ce-open').click();
-  }
+  await showPanel(page, 'editor');
   await page.getByTestId('chain-editor').waitFor({ state: 'visible', timeout: 10000 });
   await page.getByTestId('chain-editor').scrollIntoViewIfNeeded();
 }
@@ -228,6 +227,7 @@ async function main() {
         // "Use this chain": the whole page works on it.
         await useChain(page);
         await waitForText(page, 'wb-progress', '0 of 8 steps correct', 'the workbench on the new chain', 20000);
+        await showPanel(page, 'work');
         await page.getByTestId('wb-labels').check();
         for (const [name, cells] of STEPS) {
           await openStep(page, name);
@@ -260,6 +260,7 @@ async function main() {
         await waitForText(page, 'wb-progress', '6 of 8 steps correct', 'the work after the reload', 20000);
         await openStep(page, 'T_13');
         await assertAccepted(page, 'T_13', 16);
+        await showPanel(page, 'editor');
         await editor.screenshot({ path: path.join(artifacts, 'editor-4-after-reload.png') });
         console.log('reload: the chain as typed and the work on it are still there');
 

@@ -23,6 +23,7 @@ import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
 
 import { check, distFromArgs, repo, run, serve, text, waitForText, withBrowser } from './support.mjs';
+import { showPanel } from './panels.mjs';
 
 const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
 const PREFIX = '/courses/kinematics/';
@@ -115,6 +116,7 @@ async function main() {
 
         // The exercise's chain as a Python script (numpy, sympy) that runs and gives
         // the trajectory on the chain's grid, as Chainlab samples it.
+        await showPanel(page, 'exports');
         const [download] = await Promise.all([
           page.waitForEvent('download'),
           page.getByTestId('export-python').click(),

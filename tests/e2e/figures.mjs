@@ -25,6 +25,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { Failure, check, distFromArgs, serve, withBrowser } from './support.mjs';
+import { showPanel } from './panels.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -425,6 +426,7 @@ async function main() {
 
       // ---- The time grid: an invalid grid keeps the text and says why, beside the field ----
       const summaryBefore = await page.getByTestId('trajectory-summary').textContent();
+      await showPanel(page, 'chain');
       const dtField = page.locator('#grid-dt');
       for (const [text, message] of [
         ['0', 'the time step dt must be positive'],
@@ -446,6 +448,7 @@ async function main() {
       console.log('time grid: dt = 0 and a grid of 10^9 samples are refused beside the field; the figures keep their trajectory');
 
       // ---- The workspace (the paper's "effector handling space") ----
+      await showPanel(page, 'workspace');
       await page.getByTestId('workspace-compute').click();
       await page.waitForFunction(
         () => document.querySelector('[data-testid="workspace-status"]')?.textContent.startsWith('Done'),

@@ -17,6 +17,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { check, distFromArgs, run, serve, waitForText, watchProblems, withBrowser } from './support.mjs';
+import { showPanel } from './panels.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -111,8 +112,8 @@ async function main() {
         await page.waitForFunction((l) => document.documentElement.lang === l, language, { timeout: 5000 });
         await waitForText(page, 'wb-check', check_label, `the workbench's check button in ${language}`);
         // Open the parts that are closed at first, and make the workbench say something.
-        const editor = page.getByTestId('ce-open');
-        if (!(await page.locator('details.chain-editor-box').evaluate((d) => d.open))) await editor.click();
+        await showPanel(page, 'editor');
+        await showPanel(page, 'work');
         await page.getByTestId('wb-check').click();
         await page.getByTestId('wb-summary').waitFor({ timeout: 5000 });
         await page.locator('[data-testid="wb-cell-1"] input').fill('sin(q1');

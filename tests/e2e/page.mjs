@@ -14,6 +14,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { Failure, check, distFromArgs, serve, withBrowser } from './support.mjs';
+import { showPanel } from './panels.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -83,6 +84,8 @@ async function main() {
         { timeout: 5000 },
       );
       console.log(`model: ${await title.textContent()}`);
+      // The numbers are in the chain's panel.
+      await showPanel(page, 'chain');
       for (const label of ['T_12', 'T_23', 'T_34', 'T_13', 'T_14']) {
         check((await page.locator(`table.matrix caption`, { hasText: label }).count()) === 1, `no matrix captioned ${label}`);
       }

@@ -2,6 +2,7 @@
 // steps' shared moves: shared by tests/e2e/workbench.mjs and tests/e2e/editor.mjs.
 
 import { check, text, waitForText } from './support.mjs';
+import { showPanel } from './panels.mjs';
 
 const ROT = (q) => [`cos(${q})`, `-sin(${q})`, '0', '0', `sin(${q})`, `cos(${q})`, '0', '0'];
 const LAST_ROWS = ['0', '0', '1', '0', '0', '0', '0', '1'];
@@ -52,6 +53,7 @@ export function cellLabel(step, count, i) {
 }
 
 export async function openStep(page, name) {
+  await showPanel(page, 'work');
   await page.getByTestId(`wb-go-${name}`).click();
   await page.waitForFunction(
     (n) => document.querySelector(`[data-testid="wb-go-${CSS.escape(n)}"]`)?.getAttribute('aria-current') === 'step',

@@ -1,0 +1,164 @@
+// End-to-end test of the page's layout, in real (headless) Chromium.
+//
+//   trunk build --release && node scripts/postbuild.mjs dist && node tests/e2e/layout.mjs dist
+//
+// At 1280×800 with the paper's R-R exercise open, the first cell of the grid, the 3D view
+// and the trajectory figure are all in sight at once (inside the window, and on top where
+// they are: not clipped by a scrolling column), and stay so while the student types
+// through T_12 and presses Play; the window itself never scrolls. At 390×844 and 360×740
+// nothing is wider than the screen, the workbench comes before the view, and the view
+// folds away. Screenshots: tests/e2e/artifacts/layout-1280x800.png, layout-390x844.png.
+
+import { mkdir } from 'node:fs/promises';
+import path from 'node:path';
+
+import { STEPS, cellLabel, openStep } from './paper_rr.mjs';
+import { check, distFromArgs, repo, run, serve, watchProblems, withBrowser } from './support.mjs';
+
+const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
+const EXERCISE = '?exercise=exercises/rr-paper.toml';
+
+/** Where each part is, and whether it is the topmost thing at its centre. */
+async function inSight(page) {
+  return page.evaluate(() => {
+    const parts = {
+      'first grid cell': document.querySelector('[aria-label="T_12 row 1 column 1"]'),
+      '3D view': document.querySelector('#scene'),
+      'trajectory figure': document.querySelector('canvas[id^="canvas-fig"]'),
+    };
+    const out = {};
+    for (const [name, el] of Object.entries(parts)) {
+      if (!el) {
+        out[name] = 'missing';
+        continue;
+      }
+      const r = el.getBoundingClientRect();
+      const inside = r.width > 0 && r.height > 0 && r.top >= 0 && r.left >= 0 && r.bottom <= innerHeight && r.right <= innerWidth;
+      const hit = document.elementFromPoint(r.left + r.width / 2, r.top + Math.min(r.height / 2, 8));
+      const onTop = hit === el || el.contains(hit);
+      out[name] = inside && onTop ? 'ok' : `at ${Math.round(r.left)},${Math.round(r.top)}–${Math.round(r.right)},${Math.round(r.bottom)}${onTop ? '' : ', covered or clipped'}`;
+    }
+    out.scrolled = document.scrollingElement.scrollTop;
+    return out;
+  });
+}
+
+async function assertInSight(page, when) {
+  const seen = await inSight(page);
+  for (const [name, state] of Object.entries(seen)) {
+    if (name === 'scrolled') continue;
+    check(state === 'ok', `${when}: the ${name} is not in sight at 1280×800 (${state})`);
+  }
+  check(seen.scrolled === 0, `${when}: the window scrolled by ${seen.scrolled} px`);
+}
+
+async function overflow(page) {
+  return page.evaluate(() => {
+    const doc = document.documentElement;
+    const wide = [...document.querySelectorAll('body *')]
+      .filter((el) => el.getBoundingClientRect().right > doc.clientWidth + 1 && el.offsetParent !== null)
+      .slice(0, 5)
+      .map((el) => `${el.tagName.toLowerCase()}${el.id ? '#' + el.id : ''}${el.className ? '.' + String(el.className).split(' ')[0] : ''}`);
+    return { scroll: doc.scrollWidth, client: doc.clientWidth, wide };
+  });
+}
+
+async function main() {
+  const dist = await distFromArgs('node tests/e2e/layout.mjs <dist directory>');
+  await mkdir(artifacts, { recursive: true });
+  const { server, url } = await serve(dist);
+  try {
+    await withBrowser(
+      async (context) => {
+        const page = context.pages()[0] || (await context.newPage());
+        const problems = watchProblems(page);
+        await page.goto(url + EXERCISE, { waitUntil: 'load' });
+        await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+        await page.locator('canvas[id^="canvas-fig"]').first().waitFor({ timeout: 10000 });
+        await assertInSight(page, 'on opening the exercise');
+
+        // Typing through T_12 (Tab from cell to cell), with a typical mistake in cell 2.
+        const [, t12] = STEPS.find(([n]) => n === 'T_12');
+        await openStep(page, 'T_12');
+        await page.getByLabel(cellLabel('T_12', 16, 0), { exact: true }).click();
+        for (let i = 0; i < t12.length; i++) {
+          await page.keyboard.type(i === 1 ? 'sin(q1)' : t12[i]);
+          await page.keyboard.press(i + 1 < t12.length ? 'Tab' : 'Enter');
+          await assertInSight(page, `typing cell ${i + 1} of T_12`);
+        }
+        await page.getByTestId('wb-summary').waitFor({ timeout: 5000 });
+        await assertInSight(page, 'after checking T_12');
+        const before = await page.locator('#t').inputValue();
+        await page.getByTestId('play').click();
+        await page.waitForFunction((b) => document.querySelector('#t').value !== b, before, { timeout: 10000 });
+        await assertInSight(page, 'while playing');
+        await page.getByTestId('play').click();
+        await page.screenshot({ path: path.join(artifacts, 'layout-1280x800.png') });
+
+        // The panels are tabs (WAI-ARIA): → moves to the next tab, selects and focuses it,
+        // End and Home go to the ends; the hidden panels stay on the page with their state.
+        const tabState = () =>
+          page.evaluate(() =>
+            [...document.querySelectorAll('[role=tab]')].map((t) => ({
+              id: t.id,
+              selected: t.getAttribute('aria-selected'),
+              tabindex: t.tabIndex,
+              hidden: document.getElementById(t.getAttribute('aria-controls')).hidden,
+            })),
+          );
+        let tabs = await tabState();
+        check(tabs.length === 6 && tabs[0].id === 'tab-work' && tabs[0].selected === 'true', 'the Workbench tab is not first and selected');
+        check(tabs.every((t, i) => (i === 0) === (t.tabindex === 0) && (i === 0) !== t.hidden), 'only the selected tab is in the Tab order with its panel shown');
+        await page.getByTestId('tab-work').focus();
+        await page.keyboard.press('ArrowRight');
+        tabs = await tabState();
+        const focused = await page.evaluate(() => document.activeElement.id);
+        check(tabs[1].selected === 'true' && !tabs[1].hidden && tabs[0].hidden, '→ does not select the next tab');
+        check(focused === 'tab-chain', `→ leaves the focus on ${focused}`);
+        await page.keyboard.press('End');
+        check((await tabState())[5].selected === 'true', 'End does not select the last tab');
+        await page.keyboard.press('ArrowRight');
+        check((await tabState())[0].selected === 'true', '→ on the last tab does not wrap to the first');
+        await page.keyboard.press('ArrowLeft');
+        await page.keyboard.press('Home');
+        check((await tabState())[0].selected === 'true', 'Home does not select the first tab');
+        const kept = await page.getByLabel(cellLabel('T_12', 16, 1), { exact: true }).inputValue();
+        check(kept === 'sin(q1)', `the workbench lost what was typed across tab switches ("${kept}")`);
+        console.log('tabs: arrows, Home and End move and focus; panels keep their state');
+        console.log('1280×800: grid, 3D view and trajectory in sight while typing T_12 and playing');
+
+        for (const [width, height] of [
+          [390, 844],
+          [360, 740],
+        ]) {
+          await page.setViewportSize({ width, height });
+          await page.goto(url + EXERCISE, { waitUntil: 'load' });
+          await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+          await page.locator('canvas[id^="canvas-fig"]').first().waitFor({ timeout: 10000 });
+          const o = await overflow(page);
+          check(o.scroll <= o.client, `${width} px: the page is ${o.scroll} px wide (wider: ${o.wide.join(', ')})`);
+          const order = await page.evaluate(() => {
+            const top = (s) => document.querySelector(s).getBoundingClientRect().top;
+            return top('[aria-label="T_12 row 1 column 1"]') < top('#scene');
+          });
+          check(order, `${width} px: the view comes before the workbench`);
+          if (width === 390) await page.screenshot({ path: path.join(artifacts, 'layout-390x844.png'), fullPage: true });
+          // The view folds away and comes back.
+          const toggle = page.getByTestId('view-toggle');
+          await toggle.click();
+          await page.locator('#scene').waitFor({ state: 'hidden', timeout: 5000 });
+          check((await toggle.getAttribute('aria-expanded')) === 'false', `${width} px: the view's button is not aria-expanded=false`);
+          await toggle.click();
+          await page.locator('#scene').waitFor({ state: 'visible', timeout: 5000 });
+          console.log(`${width} px: no horizontal scroll, the workbench first, the view folds`);
+        }
+        check(problems.length === 0, `problems:\n  ${problems.join('\n  ')}`);
+      },
+      { viewport: { width: 1280, height: 800 } },
+    );
+  } finally {
+    server.close();
+  }
+}
+
+run(main, 'layout');
