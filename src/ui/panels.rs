@@ -37,21 +37,22 @@ impl Panel {
         }
     }
 
-    fn label(self) -> &'static str {
+    /// Its tab's name, following the language switch.
+    fn label(self) -> impl Fn() -> &'static str + Copy + Send + Sync + 'static {
         match self {
-            Self::Work => "layout.tab.work",
-            Self::Chain => "layout.tab.chain",
-            Self::Symbolic => "layout.tab.symbolic",
-            Self::Workspace => "layout.tab.workspace",
-            Self::Editor => "layout.tab.editor",
-            Self::Exports => "layout.tab.exports",
+            Self::Work => tr("layout.tab.work"),
+            Self::Chain => tr("layout.tab.chain"),
+            Self::Symbolic => tr("layout.tab.symbolic"),
+            Self::Workspace => tr("layout.tab.workspace"),
+            Self::Editor => tr("layout.tab.editor"),
+            Self::Exports => tr("layout.tab.exports"),
         }
     }
 
     /// A longer name, shown on hovering the tab.
-    fn title(self) -> Option<&'static str> {
+    fn title(self) -> Option<impl Fn() -> &'static str + Copy + Send + Sync + 'static> {
         match self {
-            Self::Editor => Some("page.open_editor"),
+            Self::Editor => Some(tr("page.open_editor")),
             _ => None,
         }
     }
@@ -113,11 +114,11 @@ pub fn PanelTabs(
                     aria-controls=format!("panel-{}", p.id())
                     aria-selected=move || (selected.get() == p).to_string()
                     tabindex=move || if selected.get() == p { "0" } else { "-1" }
-                    title=p.title().map(tr)
+                    title=p.title()
                     on:click=move |_| selected.set(p)
                     on:keydown=on_key
                 >
-                    {tr(p.label())}
+                    {p.label()}
                 </button>
             }
         })
