@@ -34,7 +34,8 @@ sections!(
     "check",
     "editor",
     "teach",
-    "lms"
+    "lms",
+    "layout"
 );
 
 /// One message: a text, or one text per plural category for a counted message.

@@ -10,6 +10,8 @@
 //!   thin adapter over [`Checker`](crate::symbolic::check::Checker) and
 //!   [`SymbolicSteps`](crate::steps::SymbolicSteps));
 //! - [`drawn`]: the student's answer evaluated over time, to draw it ([`DrawnAnswer`]);
+//! - [`disclosure`]: which steps' solutions the page may show in an exercise that
+//!   forbids revealing ([`Disclosure`]);
 //! - [`feedback`]: one sentence per checked entry ([`CellFeedback`]);
 //! - [`host`]: the messages an embedded page posts to its host ([`HostMessage`]);
 //! - [`progress`]: how far the student is ([`Progress`], [`StepStatus`]);
@@ -34,6 +36,7 @@
 //! ```
 
 pub mod drawn;
+pub mod disclosure;
 pub mod exercise;
 pub mod feedback;
 pub mod host;
@@ -43,6 +46,7 @@ pub mod progress;
 pub mod work;
 
 pub use drawn::{DrawnAnswer, Skipped};
+pub use disclosure::Disclosure;
 pub use exercise::{cell_count, Exercise, SolutionForm};
 pub use feedback::{CellFeedback, Verdict};
 pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};
