@@ -35,8 +35,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-pub mod drawn;
 pub mod disclosure;
+pub mod drawn;
 pub mod exercise;
 pub mod feedback;
 pub mod host;
@@ -45,8 +45,8 @@ pub mod paste;
 pub mod progress;
 pub mod work;
 
-pub use drawn::{DrawnAnswer, Skipped};
 pub use disclosure::Disclosure;
+pub use drawn::{DrawnAnswer, Skipped};
 pub use exercise::{cell_count, Exercise, SolutionForm};
 pub use feedback::{CellFeedback, Verdict};
 pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};
