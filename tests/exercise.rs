@@ -440,3 +440,25 @@ fn every_asked_step_has_a_solution_the_checker_accepts() {
         }
     }
 }
+
+/// The shipped exercises carry `[[tests]]` since 2026-12-17; the students' work on them
+/// is kept under the keys it had before (the fingerprints of the files as they were).
+#[test]
+fn the_shipped_exercises_keep_their_work_keys_from_before_their_tests() {
+    for (name, key) in [
+        ("planar-3r", "8e4dbfcda74d4c99"),
+        ("puma560", "1434ec45a3aff079"),
+        ("rr-paper", "81e516abae75d47f"),
+        ("rrtr-basket", "43dad01a0223a890"),
+        ("rtt-paper", "3c1cd7f7bea4ec44"),
+        ("scara", "1c3edec3b0dc13f5"),
+    ] {
+        let text = std::fs::read_to_string(format!("exercises/{name}.toml")).unwrap();
+        assert!(text.contains("[[tests]]"), "{name} carries tests");
+        assert_eq!(
+            chainlab::exercise::address::work_fingerprint(&text),
+            key,
+            "{name}"
+        );
+    }
+}

@@ -182,6 +182,35 @@ pub fn fingerprint(text: &str) -> String {
     format!("{h:016x}")
 }
 
+/// The key of the student's work on an exercise: the [`fingerprint`] of its text up to its
+/// first `[[tests]]` table (and the comments and blank lines just before it). The tests
+/// are the author's checks, not what the student does: adding or changing them keeps the
+/// students' work where it was.
+#[must_use]
+pub fn work_fingerprint(text: &str) -> String {
+    let mut end = text.len();
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        if line.trim() == "[[tests]]" {
+            end = offset;
+            break;
+        }
+        offset += line.len();
+    }
+    if end == text.len() {
+        return fingerprint(text);
+    }
+    // Back over the comments and blank lines that introduce the tests.
+    let mut kept: Vec<&str> = text[..end].split_inclusive('\n').collect();
+    while kept
+        .last()
+        .is_some_and(|l| l.trim().is_empty() || l.trim_start().starts_with('#'))
+    {
+        kept.pop();
+    }
+    fingerprint(&kept.concat())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -238,6 +267,16 @@ mod tests {
         ] {
             assert!(!relative(bad), "{bad}");
         }
+    }
+
+    #[test]
+    fn the_work_key_leaves_out_the_tests() {
+        let exercise = "chainlab-exercise = 1\ntitle = \"x\"\n";
+        let with_tests = format!("{exercise}\n# Tests\n[[tests]]\nname = \"a\"\n");
+        assert_eq!(work_fingerprint(exercise), fingerprint(exercise));
+        assert_eq!(work_fingerprint(&with_tests), fingerprint(exercise));
+        let other = format!("{exercise}title2 = 1\n[[tests]]\n");
+        assert_ne!(work_fingerprint(&other), fingerprint(exercise));
     }
 
     #[test]

@@ -8,7 +8,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
-use crate::exercise::address::{fingerprint, AddressError, ExerciseRef};
+use crate::exercise::address::{work_fingerprint, AddressError, ExerciseRef};
 use crate::exercise::{decode, encode, load, ExerciseError, ExerciseFile, ShareError};
 use crate::i18n::Catalogue;
 use crate::kinematics::Chain;
@@ -20,7 +20,8 @@ pub struct OpenExercise {
     pub file: ExerciseFile,
     /// Its text (what a share link carries).
     pub text: String,
-    /// The key of the student's work on it: `exercise:` and the text's fingerprint.
+    /// The key of the student's work on it: `exercise:` and the text's fingerprint
+    /// (without its `[[tests]]`: [`work_fingerprint`]).
     pub key: String,
 }
 
@@ -33,7 +34,7 @@ impl OpenExercise {
         let file = load(&text)?;
         Ok(Self {
             file,
-            key: format!("exercise:{}", fingerprint(&text)),
+            key: format!("exercise:{}", work_fingerprint(&text)),
             text,
         })
     }
