@@ -95,6 +95,53 @@ impl Program {
     }
 }
 
+impl Program {
+    /// The value alone, on plain numbers (`values[j]` for joint slot `j`): a third of the
+    /// work of [`Program::eval`], for drawing a typed answer over a whole time grid.
+    /// A power is `powf` (what [`Jet::pow`] gives for a constant exponent).
+    pub fn eval_value(&self, values: &[f64], t: f64, stack: &mut Vec<f64>) -> f64 {
+        let leaf = |instr: Instr| match instr {
+            Instr::Const(c) => c.value,
+            Instr::Joint(j) => values.get(j).copied().unwrap_or_default(),
+            Instr::Time => t,
+            _ => 0.0,
+        };
+        if let [only] = self.code.as_slice() {
+            return leaf(*only);
+        }
+        stack.clear();
+        for &instr in &self.code {
+            match instr {
+                Instr::Const(_) | Instr::Joint(_) | Instr::Time => stack.push(leaf(instr)),
+                Instr::Neg | Instr::Call(_) => {
+                    let x = stack.pop().unwrap_or_default();
+                    stack.push(match instr {
+                        Instr::Neg => -x,
+                        Instr::Call(Function::Sin) => x.sin(),
+                        Instr::Call(Function::Cos) => x.cos(),
+                        Instr::Call(Function::Tan) => x.tan(),
+                        Instr::Call(Function::Sqrt) => x.sqrt(),
+                        _ => x,
+                    });
+                }
+                _ => {
+                    let b = stack.pop().unwrap_or_default();
+                    let a = stack.pop().unwrap_or_default();
+                    stack.push(match instr {
+                        Instr::Add => a + b,
+                        Instr::Sub => a - b,
+                        Instr::Mul => a * b,
+                        Instr::Div => a / b,
+                        Instr::Pow => a.powf(b),
+                        _ => a,
+                    });
+                }
+            }
+        }
+        stack.pop().unwrap_or_default()
+    }
+}
+
 fn leaf(instr: Instr, joints: &[Jet], t: f64) -> Jet {
     match instr {
         Instr::Const(c) => c,

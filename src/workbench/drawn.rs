@@ -14,7 +14,7 @@ use glam::{DMat4, DVec4};
 
 use crate::expr::{parse, ParseError};
 use crate::kinematics::program::{Binding, Program};
-use crate::kinematics::{Chain, Jet, TimeGrid};
+use crate::kinematics::{Chain, TimeGrid};
 use crate::symbolic::check::{expand_shorthand, Naming};
 use crate::symbolic::TimeDependence;
 
@@ -52,8 +52,8 @@ pub struct DrawnAnswer {
 /// Reusable buffers for [`DrawnAnswer::at`].
 #[derive(Debug, Default)]
 pub struct Scratch {
-    slots: Vec<Jet>,
-    stack: Vec<Jet>,
+    slots: Vec<f64>,
+    stack: Vec<f64>,
 }
 
 impl DrawnAnswer {
@@ -129,20 +129,20 @@ impl DrawnAnswer {
     fn at_into(&self, chain: &Chain, t: f64, scratch: &mut Scratch, out: &mut [f64]) {
         let n = self.joints;
         scratch.slots.clear();
-        scratch.slots.resize(3 * n, Jet::default());
+        scratch.slots.resize(3 * n, 0.0);
         for (j, q) in chain
             .joints()
             .iter()
             .map(|joint| joint.motion.at(t))
             .enumerate()
         {
-            scratch.slots[j] = Jet::constant(q.value);
-            scratch.slots[n + j] = Jet::constant(q.d1);
-            scratch.slots[2 * n + j] = Jet::constant(q.d2);
+            scratch.slots[j] = q.value;
+            scratch.slots[n + j] = q.d1;
+            scratch.slots[2 * n + j] = q.d2;
         }
         for (entry, value) in self.entries.iter().zip(out.iter_mut()) {
             *value = match entry {
-                Entry::Drawn(p) => p.eval(&scratch.slots, t, &mut scratch.stack).value,
+                Entry::Drawn(p) => p.eval_value(&scratch.slots, t, &mut scratch.stack),
                 Entry::Skipped(_) => f64::NAN,
             };
         }
