@@ -1,6 +1,7 @@
 //! Expressions compiled against a chain's names, evaluated on jets.
 
 use std::collections::HashMap;
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use super::jet::Jet;
 use crate::expr::{BinaryOp, Expr, Function};
@@ -71,6 +72,18 @@ impl Program {
 
     #[inline]
     pub fn eval(&self, joints: &[Jet], t: f64, stack: &mut Vec<Jet>) -> Jet {
+        self.run(joints, t, stack)
+    }
+
+    /// The value alone, on plain numbers (`values[j]` for joint slot `j`): a third of the
+    /// work of [`Program::eval`], for drawing a typed answer over a whole time grid.
+    /// A power is `powf` (what [`Jet::pow`] gives for a constant exponent).
+    pub fn eval_value(&self, values: &[f64], t: f64, stack: &mut Vec<f64>) -> f64 {
+        self.run(values, t, stack)
+    }
+
+    #[inline]
+    fn run<V: Value>(&self, joints: &[V], t: f64, stack: &mut Vec<V>) -> V {
         if let [only] = self.code.as_slice() {
             return leaf(*only, joints, t);
         }
@@ -95,63 +108,83 @@ impl Program {
     }
 }
 
-impl Program {
-    /// The value alone, on plain numbers (`values[j]` for joint slot `j`): a third of the
-    /// work of [`Program::eval`], for drawing a typed answer over a whole time grid.
-    /// A power is `powf` (what [`Jet::pow`] gives for a constant exponent).
-    pub fn eval_value(&self, values: &[f64], t: f64, stack: &mut Vec<f64>) -> f64 {
-        let leaf = |instr: Instr| match instr {
-            Instr::Const(c) => c.value,
-            Instr::Joint(j) => values.get(j).copied().unwrap_or_default(),
-            Instr::Time => t,
-            _ => 0.0,
-        };
-        if let [only] = self.code.as_slice() {
-            return leaf(*only);
-        }
-        stack.clear();
-        for &instr in &self.code {
-            match instr {
-                Instr::Const(_) | Instr::Joint(_) | Instr::Time => stack.push(leaf(instr)),
-                Instr::Neg | Instr::Call(_) => {
-                    let x = stack.pop().unwrap_or_default();
-                    stack.push(match instr {
-                        Instr::Neg => -x,
-                        Instr::Call(Function::Sin) => x.sin(),
-                        Instr::Call(Function::Cos) => x.cos(),
-                        Instr::Call(Function::Tan) => x.tan(),
-                        Instr::Call(Function::Sqrt) => x.sqrt(),
-                        _ => x,
-                    });
-                }
-                _ => {
-                    let b = stack.pop().unwrap_or_default();
-                    let a = stack.pop().unwrap_or_default();
-                    stack.push(match instr {
-                        Instr::Add => a + b,
-                        Instr::Sub => a - b,
-                        Instr::Mul => a * b,
-                        Instr::Div => a / b,
-                        Instr::Pow => a.powf(b),
-                        _ => a,
-                    });
-                }
-            }
-        }
-        stack.pop().unwrap_or_default()
+/// What a program computes on: jets (value and derivatives) or plain values.
+trait Value:
+    Copy
+    + Default
+    + Neg<Output = Self>
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+{
+    fn constant(c: Jet) -> Self;
+    fn time(t: f64) -> Self;
+    fn sin(self) -> Self;
+    fn cos(self) -> Self;
+    fn tan(self) -> Self;
+    fn sqrt(self) -> Self;
+    fn pow(self, exponent: Self) -> Self;
+}
+
+impl Value for Jet {
+    fn constant(c: Jet) -> Self {
+        c
+    }
+    fn time(t: f64) -> Self {
+        Jet::new(t, 1.0, 0.0)
+    }
+    fn sin(self) -> Self {
+        Jet::sin(self)
+    }
+    fn cos(self) -> Self {
+        Jet::cos(self)
+    }
+    fn tan(self) -> Self {
+        Jet::tan(self)
+    }
+    fn sqrt(self) -> Self {
+        Jet::sqrt(self)
+    }
+    fn pow(self, exponent: Self) -> Self {
+        Jet::pow(self, exponent)
     }
 }
 
-fn leaf(instr: Instr, joints: &[Jet], t: f64) -> Jet {
+impl Value for f64 {
+    fn constant(c: Jet) -> Self {
+        c.value
+    }
+    fn time(t: f64) -> Self {
+        t
+    }
+    fn sin(self) -> Self {
+        f64::sin(self)
+    }
+    fn cos(self) -> Self {
+        f64::cos(self)
+    }
+    fn tan(self) -> Self {
+        f64::tan(self)
+    }
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    fn pow(self, exponent: Self) -> Self {
+        self.powf(exponent)
+    }
+}
+
+fn leaf<V: Value>(instr: Instr, joints: &[V], t: f64) -> V {
     match instr {
-        Instr::Const(c) => c,
+        Instr::Const(c) => V::constant(c),
         Instr::Joint(j) => joints.get(j).copied().unwrap_or_default(),
-        Instr::Time => Jet::new(t, 1.0, 0.0),
-        _ => Jet::default(),
+        Instr::Time => V::time(t),
+        _ => V::default(),
     }
 }
 
-fn unary(instr: Instr, x: Jet) -> Jet {
+fn unary<V: Value>(instr: Instr, x: V) -> V {
     match instr {
         Instr::Neg => -x,
         Instr::Call(Function::Sin) => x.sin(),
@@ -162,7 +195,7 @@ fn unary(instr: Instr, x: Jet) -> Jet {
     }
 }
 
-fn binary(instr: Instr, a: Jet, b: Jet) -> Jet {
+fn binary<V: Value>(instr: Instr, a: V, b: V) -> V {
     match instr {
         Instr::Add => a + b,
         Instr::Sub => a - b,
