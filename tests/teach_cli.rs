@@ -6,18 +6,15 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
+
+#[allow(unused_macros)]
+mod support;
+use support::chainlab;
 
 use serde_json::Value;
 
 const EXERCISE: &str = "exercises/rtt-variants.toml";
-
-fn chainlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_chainlab"))
-        .args(args)
-        .output()
-        .expect("the chainlab binary runs")
-}
 
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()

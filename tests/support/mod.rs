@@ -373,3 +373,12 @@ where
 {
     (f(x + h) - f(x - h)) / (2.0 * h)
 }
+
+/// Runs the `chainlab` binary of this build with `args`, as a teacher runs it.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn chainlab(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_chainlab"))
+        .args(args)
+        .output()
+        .expect("the chainlab binary runs")
+}
