@@ -764,3 +764,109 @@ fn export_refuses_bad_input_with_the_exit_code() {
     let err = fails(&["export", "rr-paper", "-o", missing.to_str().unwrap()], 1);
     assert!(err.contains("cannot write the file"), "{err}");
 }
+
+/// The CSV's columns by name at its only row.
+fn csv_row(csv: &str) -> std::collections::HashMap<String, f64> {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let row: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(header.len(), row.len());
+    header.iter().map(|h| h.to_string()).zip(row).collect()
+}
+
+#[test]
+fn every_csv_column_of_the_rtt_is_eqs_17_and_18_at_one_time() {
+    // The paper's laws: φ12 = 0.35·t, ξ23 = η34 = 0.1·t; d4 = 0.5 m, b = 0.3 m. By eq. (17)
+    // r = ((d4 + η) cos φ, (d4 + η) sin φ, b + ξ); eq. (18) v = (η̇ cos φ − (d4 + η) φ̇ sin φ,
+    // η̇ sin φ + (d4 + η) φ̇ cos φ, ξ̇); eq. (19) with φ̈ = η̈ = 0:
+    // a = (−2 η̇ φ̇ sin φ − φ̇² (d4 + η) cos φ, 2 η̇ φ̇ cos φ − φ̇² (d4 + η) sin φ, 0).
+    let t = 7.25;
+    let csv = ok(&[
+        "trajectory",
+        "rtt-paper",
+        "--t0",
+        "7.25",
+        "--dt",
+        "1",
+        "--t1",
+        "7.25",
+    ]);
+    let c = csv_row(&csv);
+    let (phi, w, xi, eta, v) = (0.35 * t, 0.35, 0.1 * t, 0.1 * t, 0.1);
+    let arm = 0.5 + eta;
+    let (s, co) = f64::sin_cos(phi);
+    let expected = [
+        ("t", t),
+        ("phi12", phi),
+        ("phi12_dot", w),
+        ("phi12_ddot", 0.0),
+        ("xi23", xi),
+        ("xi23_dot", v),
+        ("xi23_ddot", 0.0),
+        ("eta34", eta),
+        ("eta34_dot", v),
+        ("eta34_ddot", 0.0),
+        ("x1M", arm * co),
+        ("y1M", arm * s),
+        ("z1M", 0.3 + xi),
+        ("vx1M", v * co - arm * w * s),
+        ("vy1M", v * s + arm * w * co),
+        ("vz1M", v),
+        ("ax1M", -2.0 * v * w * s - w * w * arm * co),
+        ("ay1M", 2.0 * v * w * co - w * w * arm * s),
+        ("az1M", 0.0),
+    ];
+    assert_eq!(c.len(), expected.len(), "columns: {csv}");
+    for (name, want) in expected {
+        let got = c[name];
+        assert!((got - want).abs() < 1e-14, "{name}: {got} vs eq. {want}");
+    }
+}
+
+#[test]
+fn every_csv_column_of_the_rr_is_eq_8_and_its_derivatives_at_one_time() {
+    // φ2 = φ3 = 0.35·t, l2 = 0.4 m, l3 = 0.3 m; the paper's arm is one straight link of
+    // l2 + l3 at φ2 + φ3 (eq. 8), turning at 0.7 rad/s: v ⟂ r, a = −ω² r.
+    let t = 3.5;
+    let csv = ok(&[
+        "trajectory",
+        "rr-paper",
+        "--t0",
+        "3.5",
+        "--dt",
+        "1",
+        "--t1",
+        "3.5",
+    ]);
+    let c = csv_row(&csv);
+    let (angle, omega, length) = (0.7 * t, 0.7, 0.7);
+    let (s, co) = f64::sin_cos(angle);
+    let expected = [
+        ("t", t),
+        ("phi2", 0.35 * t),
+        ("phi2_dot", 0.35),
+        ("phi2_ddot", 0.0),
+        ("phi3", 0.35 * t),
+        ("phi3_dot", 0.35),
+        ("phi3_ddot", 0.0),
+        ("x1M", length * co),
+        ("y1M", length * s),
+        ("z1M", 0.0),
+        ("vx1M", -length * omega * s),
+        ("vy1M", length * omega * co),
+        ("vz1M", 0.0),
+        ("ax1M", -length * omega * omega * co),
+        ("ay1M", -length * omega * omega * s),
+        ("az1M", 0.0),
+    ];
+    assert_eq!(c.len(), expected.len(), "columns: {csv}");
+    for (name, want) in expected {
+        let got = c[name];
+        assert!((got - want).abs() < 1e-14, "{name}: {got} vs {want}");
+    }
+}

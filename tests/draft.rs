@@ -390,9 +390,13 @@ fn optional_law_numbers_default_to_zero_and_switching_the_law_keeps_what_was_typ
     assert_eq!(d.joints[0].motion.omega, "0.35");
     assert!(d.build().is_ok());
     // A member switched to a DH row and back keeps its matrices.
+    let before = d.members[1].ops.clone();
+    let r_before = d.build().unwrap().evaluate(2.0).unwrap().r_1m();
     d.members[1].kind = MemberKind::Dh;
     d.members[1].kind = MemberKind::Operations;
-    assert!(d.build().is_ok());
+    assert_eq!(d.members[1].ops, before);
+    let r_after = d.build().unwrap().evaluate(2.0).unwrap().r_1m();
+    assert_eq!(r_before, r_after);
 }
 
 #[test]
@@ -416,7 +420,10 @@ fn members_and_operations_are_added_removed_and_reordered() {
     d.remove_member(7);
     d.remove_operation(0, 0);
     assert!(d.members[0].ops.is_empty());
-    assert!(d.build().is_ok(), "an empty product is the identity");
+    // An empty product is the identity: T_12 = I, so r_1M is r_2M = [l3, 0, 0].
+    let chain = d.build().unwrap();
+    let k = chain.evaluate(1.0).unwrap();
+    assert_eq!(k.r_1m(), glam::DVec4::new(0.3, 0.0, 0.0, 1.0));
     d.remove_parameter(1);
     let e = d.build().unwrap_err();
     assert_eq!(e[0].field, Field::Point(0), "l3 is gone");

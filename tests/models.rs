@@ -175,3 +175,121 @@ fn the_chain_format_example_loads_and_puts_m_where_its_geometry_does() {
         assert!((r.z - b).abs() < 1e-12, "z at t = {t}");
     }
 }
+
+// Outside oracles for the models the paper does not print: each closed form below is
+// typed by hand from the model's geometry (its description), with the motion laws and
+// dimensions copied from the file by hand, so that neither the chain's matrices nor the
+// engine's motion laws are used to compute what they are compared with. Velocity and
+// acceleration are the closed form's own derivatives, taken by a five-point difference
+// (error of order h⁴ ≈ 1e-12 relative).
+
+/// A hand-written position r_1M(t) and its first two derivatives by differences.
+fn differentiate(r: impl Fn(f64) -> [f64; 3], t: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
+    let h = 1e-3;
+    let at = |k: f64| r(t + k * h);
+    let (m2, m1, p0, p1, p2) = (at(-2.0), at(-1.0), at(0.0), at(1.0), at(2.0));
+    let mut v = [0.0; 3];
+    let mut a = [0.0; 3];
+    for i in 0..3 {
+        v[i] = (m2[i] - 8.0 * m1[i] + 8.0 * p1[i] - p2[i]) / (12.0 * h);
+        a[i] = (-m2[i] + 16.0 * m1[i] - 30.0 * p0[i] + 16.0 * p1[i] - p2[i]) / (12.0 * h * h);
+    }
+    (p0, v, a)
+}
+
+/// The model's r, v and a at a few times against the hand-written closed form.
+fn assert_matches_closed_form(name: &str, r: impl Fn(f64) -> [f64; 3], times: &[f64]) {
+    let chain = load_builtin(name).unwrap();
+    for &t in times {
+        let end = chain.evaluate(t).unwrap().end;
+        let (r0, v0, a0) = differentiate(&r, t);
+        for i in 0..3 {
+            assert!(
+                (end.r[i] - r0[i]).abs() < 1e-12,
+                "{name}: r[{i}] at t = {t}: {} vs {}",
+                end.r[i],
+                r0[i]
+            );
+            assert!(
+                (end.v[i] - v0[i]).abs() < 1e-7,
+                "{name}: v[{i}] at t = {t}: {} vs {}",
+                end.v[i],
+                v0[i]
+            );
+            assert!(
+                (end.a[i] - a0[i]).abs() < 1e-5,
+                "{name}: a[{i}] at t = {t}: {} vs {}",
+                end.a[i],
+                a0[i]
+            );
+        }
+    }
+}
+
+const SOME_TIMES: [f64; 5] = [0.0, 0.37, 1.9, 4.25, 9.5];
+
+#[test]
+fn scara_is_a_horizontal_two_link_arm_on_a_column_with_a_quill() {
+    // x = a1 cos θ1 + a2 cos(θ1 + θ2), y likewise with sin, z = d1 − d3 − tool; the wrist
+    // roll θ4 turns the tool about its own axis and moves M not at all.
+    let deg = std::f64::consts::PI / 180.0;
+    let theta1 = |t: f64| 90.0 * (0.6 * t).sin() * deg;
+    let theta2 = |t: f64| (45.0 + 60.0 * (0.9 * t).sin()) * deg;
+    let d3 = |t: f64| (100.0 + 80.0 * (1.2 * t).sin()) / 1000.0;
+    let (d1, a1, a2, tool) = (0.400, 0.325, 0.275, 0.050);
+    let r = |t: f64| {
+        let (q1, q12) = (theta1(t), theta1(t) + theta2(t));
+        [
+            a1 * q1.cos() + a2 * q12.cos(),
+            a1 * q1.sin() + a2 * q12.sin(),
+            d1 - d3(t) - tool,
+        ]
+    };
+    assert_matches_closed_form("scara", r, &SOME_TIMES);
+}
+
+#[test]
+fn planar_3r_is_three_links_at_accumulated_angles() {
+    let phi1 = |t: f64| 0.3 * t;
+    let phi2 = |t: f64| 0.6 + 0.5 * (0.5 * t).sin();
+    let phi3 = |t: f64| -0.4 + 0.6 * (0.8 * t).sin();
+    let (l1, l2, l3) = (0.5, 0.4, 0.2);
+    let r = |t: f64| {
+        let (a, b, c) = (phi1(t), phi1(t) + phi2(t), phi1(t) + phi2(t) + phi3(t));
+        [
+            l1 * a.cos() + l2 * b.cos() + l3 * c.cos(),
+            l1 * a.sin() + l2 * b.sin() + l3 * c.sin(),
+            0.0,
+        ]
+    };
+    assert_matches_closed_form("planar-3r", r, &SOME_TIMES);
+}
+
+#[test]
+fn the_baskets_floor_stays_level_and_hangs_from_the_telescopes_tip() {
+    // In the stand's vertical plane (turned by φ12 about z1): the pivot is the arm's
+    // length l3 + s34 along the arm raised by θ23, h up; M is e forward of and c below the
+    // pivot, in a basket turned by ψ45 − θ23 about the pivot (level, as its hint says, when
+    // ψ45 = θ23: the file gives both the same law).
+    let phi = |t: f64| 0.15 * t;
+    let theta = |t: f64| 0.5 + 0.4 * (0.3 * t).sin();
+    let s = |t: f64| 0.75 + 0.75 * (0.2 * t - std::f64::consts::FRAC_PI_2).sin();
+    let psi = theta;
+    let (h, l3, e, c) = (1.2, 2.0, 0.4, 0.6);
+    let r = |t: f64| {
+        let (th, tilt) = (theta(t), psi(t) - theta(t));
+        let length = l3 + s(t);
+        // Forward (along the stand's x) and up, in the stand's plane.
+        let forward = length * th.cos() + e * tilt.cos() - c * tilt.sin();
+        let up = h + length * th.sin() - e * tilt.sin() - c * tilt.cos();
+        [forward * phi(t).cos(), forward * phi(t).sin(), up]
+    };
+    assert_matches_closed_form("rrtr-basket", r, &SOME_TIMES);
+    // Level: at every time the basket floor's height is the pivot's less c.
+    let chain = load_builtin("rrtr-basket").unwrap();
+    for t in SOME_TIMES {
+        let z = chain.evaluate(t).unwrap().end.r.z;
+        let pivot = h + (l3 + s(t)) * theta(t).sin();
+        assert!((z - (pivot - c)).abs() < 1e-12, "t = {t}");
+    }
+}
