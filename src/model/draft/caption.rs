@@ -1,0 +1,62 @@
+//! The editor's words for the elementary matrices: their captions and their matrices as text.
+
+use super::*;
+
+/// The caption of an elementary matrix in the editor's list: `T_Z1 translate x`,
+/// `T_Z6 rotate z`.
+#[must_use]
+pub fn elementary_caption(kind: Elementary) -> String {
+    elementary_caption_in(kind, english())
+}
+
+/// [`elementary_caption`] in the language of `cat`.
+#[must_use]
+pub fn elementary_caption_in(kind: Elementary, cat: &'static Catalogue) -> String {
+    let name = [("name", kind.name())];
+    match kind {
+        Elementary::Z1 => cat.fill("editor.op.z1", &name),
+        Elementary::Z2 => cat.fill("editor.op.z2", &name),
+        Elementary::Z3 => cat.fill("editor.op.z3", &name),
+        Elementary::Z4 => cat.fill("editor.op.z4", &name),
+        Elementary::Z5 => cat.fill("editor.op.z5", &name),
+        Elementary::Z6 => cat.fill("editor.op.z6", &name),
+    }
+}
+
+/// The matrix of `kind` with the argument `arg` written in (`x` or `φ` when it is
+/// empty), row by row: T_Z6(phi2) has `cos(phi2)`, `-sin(phi2)` in its first row.
+#[must_use]
+pub fn elementary_matrix_text(kind: Elementary, arg: &str) -> [[String; 4]; 4] {
+    let arg = arg.trim();
+    let a = match (arg.is_empty(), kind.is_rotation()) {
+        (true, true) => "φ".to_string(),
+        (true, false) => "x".to_string(),
+        (false, _) => arg.to_string(),
+    };
+    let simple = a
+        .chars()
+        .all(|c| c.is_alphanumeric() || c == '_' || c == '.');
+    let wrapped = if simple { a.clone() } else { format!("({a})") };
+    let (c, s, ms) = (
+        format!("cos({a})"),
+        format!("sin({a})"),
+        format!("-sin({a})"),
+    );
+    let mut m: [[String; 4]; 4] =
+        std::array::from_fn(|i| std::array::from_fn(|j| if i == j { "1" } else { "0" }.into()));
+    match kind {
+        Elementary::Z1 => m[0][3] = wrapped,
+        Elementary::Z2 => m[1][3] = wrapped,
+        Elementary::Z3 => m[2][3] = wrapped,
+        Elementary::Z4 => {
+            (m[1][1], m[1][2], m[2][1], m[2][2]) = (c.clone(), ms, s, c);
+        }
+        Elementary::Z5 => {
+            (m[0][0], m[0][2], m[2][0], m[2][2]) = (c.clone(), s, ms, c);
+        }
+        Elementary::Z6 => {
+            (m[0][0], m[0][1], m[1][0], m[1][1]) = (c.clone(), ms, s, c);
+        }
+    }
+    m
+}

@@ -1,0 +1,356 @@
+//! A draft read into a chain: every number converted ([`Draft::to_spec`]), the chain
+//! built through the core and its errors mapped to the fields they are in ([`Draft::build`]).
+
+use super::field::TIME_FIELDS;
+use super::*;
+
+/// The start of the names that stand in for bad ones while the other problems are looked
+/// for (a name nobody types).
+const STAND_IN: &str = "_draft_stand_in_";
+
+/// A number as typed: trimmed, finite.
+fn number(text: &str, field: Field, errors: &mut Vec<DraftError>) -> Option<f64> {
+    let t = text.trim();
+    let problem = if t.is_empty() {
+        Problem::EnterNumber
+    } else {
+        match t.parse::<f64>() {
+            Ok(v) if v.is_finite() => return Some(v),
+            Ok(_) => Problem::NotFinite,
+            Err(_) => Problem::NotANumber {
+                text: t.to_string(),
+            },
+        }
+    };
+    errors.push(DraftError::new(field, None, problem));
+    None
+}
+
+impl Draft {
+    /// The chain's spec, with every number read and converted to SI units and radians
+    /// (through the chain files' own reading of `{ value, unit }` and motion laws).
+    /// Expressions are not checked here: [`build`](Self::build) does.
+    ///
+    /// # Errors
+    /// Every field that is not a number where one is needed, a range whose min is not
+    /// below its max, a time grid that cannot be made, an empty name, too many members.
+    pub fn to_spec(&self) -> Result<ChainSpec, Vec<DraftError>> {
+        let mut errors = Vec::new();
+        let error = |field, problem: Problem| DraftError::new(field, None, problem);
+        if self.name.trim().is_empty() {
+            let e = error(Field::Name, Problem::NoName);
+            errors.push(e);
+        }
+        if self.members.len() > MAX_TRANSFORMS {
+            let e = error(
+                Field::Members,
+                Problem::TooManyMembers {
+                    count: self.members.len(),
+                },
+            );
+            errors.push(e);
+        }
+        let mut parameters = Vec::new();
+        for (i, p) in self.parameters.iter().enumerate() {
+            let Some(v) = number(&p.value, Field::ParameterValue(i), &mut errors) else {
+                continue;
+            };
+            let written = ParameterValue::WithUnit(ParameterWithUnit {
+                value: v,
+                unit: Some(p.unit.symbol().to_string()),
+            });
+            if let Ok((value, unit)) = written.to_si(Unit::Metre) {
+                parameters.push(Parameter {
+                    name: p.name.trim().to_string(),
+                    value,
+                    unit,
+                });
+            }
+        }
+        let mut joints = Vec::new();
+        for (i, j) in self.joints.iter().enumerate() {
+            let read = |c: Coefficient, required: bool, errors: &mut Vec<DraftError>| {
+                let text = j.motion.text(c);
+                if !required && text.trim().is_empty() {
+                    return Some(0.0);
+                }
+                let field = Field::Motion {
+                    joint: i,
+                    coefficient: c,
+                };
+                number(text, field, errors)
+            };
+            let values: Vec<Option<f64>> = j
+                .motion
+                .law
+                .coefficients()
+                .iter()
+                .map(|&(c, required)| read(c, required, &mut errors))
+                .collect();
+            let range = match [j.range[0].trim(), j.range[1].trim()] {
+                ["", ""] => Some(None),
+                _ => {
+                    let min = number(&j.range[0], Field::Range { joint: i, end: 0 }, &mut errors);
+                    let max = number(&j.range[1], Field::Range { joint: i, end: 1 }, &mut errors);
+                    match (min, max) {
+                        (Some(a), Some(b)) if a < b => {
+                            Some(Some((j.unit.to_si(a), j.unit.to_si(b))))
+                        }
+                        (Some(a), Some(b)) => {
+                            errors.push(error(
+                                Field::Range { joint: i, end: 1 },
+                                Problem::RangeOrder {
+                                    min: a.to_string(),
+                                    max: b.to_string(),
+                                },
+                            ));
+                            None
+                        }
+                        _ => None,
+                    }
+                }
+            };
+            let v: Option<Vec<f64>> = values.into_iter().collect();
+            let (Some(v), Some(range)) = (v, range) else {
+                continue;
+            };
+            let entry = match (j.motion.law, v.as_slice()) {
+                (Law::Constant, &[q0]) => MotionEntry::Constant { q0 },
+                (Law::Linear, &[q0, omega]) => MotionEntry::Linear { q0, omega },
+                (Law::Quadratic, &[q0, omega, epsilon]) => {
+                    MotionEntry::Quadratic { q0, omega, epsilon }
+                }
+                (Law::Harmonic, &[centre, amplitude, frequency, phase]) => MotionEntry::Harmonic {
+                    centre,
+                    amplitude,
+                    frequency,
+                    phase,
+                },
+                _ => continue, // ok-unreachable: one value per coefficient of the law
+            };
+            let label = j.label.trim();
+            joints.push(Joint {
+                name: j.name.trim().to_string(),
+                label: (!label.is_empty()).then(|| label.to_string()),
+                unit: j.unit,
+                motion: entry.to_si(j.unit),
+                range,
+            });
+        }
+        let t: Vec<Option<f64>> = (0..3)
+            .map(|k| number(&self.time[k], Field::Time(k), &mut errors))
+            .collect();
+        let time = match t.as_slice() {
+            &[Some(t0), Some(dt), Some(t1)] => match TimeGrid::new(t0, dt, t1) {
+                Ok(_) => Some((t0, dt, t1)),
+                Err(e) => {
+                    let field = match e {
+                        GridError::NotFinite { field } => TIME_FIELDS
+                            .iter()
+                            .position(|f| *f == field)
+                            .map_or(Field::Time(1), Field::Time),
+                        GridError::StepNotPositive { .. } | GridError::TooManySamples { .. } => {
+                            Field::Time(1)
+                        }
+                        GridError::EndBeforeStart { .. } => Field::Time(2),
+                    };
+                    errors.push(error(field, Problem::Grid(e)));
+                    None
+                }
+            },
+            _ => None,
+        };
+        if !errors.is_empty() {
+            return Err(errors);
+        }
+        let transforms = self
+            .members
+            .iter()
+            .map(|m| match m.kind {
+                MemberKind::Operations => {
+                    TransformSpec::Operations(m.ops.iter().map(OperationDraft::to_text).collect())
+                }
+                MemberKind::Dh => TransformSpec::Dh(DhRow {
+                    convention: m.dh.convention,
+                    theta: m.dh.theta.clone(),
+                    d: m.dh.d.clone(),
+                    a: m.dh.a.clone(),
+                    alpha: m.dh.alpha.clone(),
+                }),
+            })
+            .collect();
+        Ok(ChainSpec {
+            name: self.name.trim().to_string(),
+            title: self.title.trim().to_string(),
+            description: self.description.trim().to_string(),
+            parameters,
+            joints,
+            transforms,
+            point: self.point.clone(),
+            time: time.unwrap_or((0.0, 0.01, 10.0)),
+            translations: self
+                .translations
+                .iter()
+                .filter_map(|t| {
+                    Some(Wording {
+                        language: Language::from_code(&t.language)?,
+                        title: t.title.clone(),
+                        description: t.description.clone(),
+                    })
+                })
+                .collect(),
+        })
+    }
+
+    /// The problem `e` of [`Chain::new`] at the field of this draft it is in, with the
+    /// column in that field's text.
+    fn map_chain_error(&self, e: &ChainError) -> DraftError {
+        let (field, shift) = match e.place() {
+            Place::Parameter(i) => match e {
+                ChainError::NotFinite { .. } => (Field::ParameterValue(i), 0),
+                _ => (Field::ParameterName(i), 0),
+            },
+            Place::Joint(i) => (Field::JointName(i), 0),
+            Place::Operation { transform, op } => {
+                // The argument's text starts after `T_Zk(`.
+                let name = self
+                    .members
+                    .get(transform)
+                    .and_then(|m| m.ops.get(op))
+                    .map_or(4, |o| o.kind.name().chars().count());
+                (
+                    Field::Operation {
+                        member: transform,
+                        op,
+                    },
+                    name + 1,
+                )
+            }
+            Place::Dh { transform, field } => (
+                Field::Dh {
+                    member: transform,
+                    entry: DhEntry::from_name(field).unwrap_or(DhEntry::Theta),
+                },
+                0,
+            ),
+            Place::Point(c) => (Field::Point(c), 0),
+            Place::Time => (Field::Time(1), 0),
+            Place::Chain => (Field::Members, 0),
+        };
+        // The names put in place of bad ones are not the student's: leave them out.
+        let problem = match e {
+            ChainError::UnknownSymbol {
+                place,
+                name,
+                column,
+                known,
+            } => ChainError::UnknownSymbol {
+                place: place.clone(),
+                name: name.clone(),
+                column: *column,
+                known: known
+                    .iter()
+                    .filter(|k| !k.starts_with(STAND_IN))
+                    .cloned()
+                    .collect(),
+            },
+            _ => e.clone(),
+        };
+        DraftError::new(
+            field,
+            e.column().map(|c| c.saturating_sub(shift).max(1)),
+            Problem::Chain(problem),
+        )
+    }
+
+    /// Builds the chain through the core ([`Chain::new`]).
+    ///
+    /// # Errors
+    /// Every problem at its field: all the numbers that cannot be read, or else every
+    /// name that cannot be used and every expression that does not parse or names
+    /// something undefined.
+    pub fn build(&self) -> Result<Chain, Vec<DraftError>> {
+        let mut spec = self.to_spec()?;
+        let mut errors = Vec::new();
+        // Each problem is reported, its place made harmless (an expression set to 0, a
+        // bad name replaced by one nobody types) and the chain built again, so every
+        // problem is found at once. Each round clears one place.
+        let places = spec.parameters.len()
+            + spec.joints.len()
+            + 3
+            + self
+                .members
+                .iter()
+                .map(|m| m.ops.len().max(4))
+                .sum::<usize>();
+        for _ in 0..=places {
+            match Chain::new(spec.clone()) {
+                Ok(chain) if errors.is_empty() => return Ok(chain),
+                Ok(_) => return Err(errors),
+                Err(e) => {
+                    errors.push(self.map_chain_error(&e));
+                    if !blank(&mut spec, &e.place()) {
+                        return Err(errors);
+                    }
+                }
+            }
+        }
+        Err(errors)
+    }
+}
+
+/// Makes `place` harmless: an expression `0`, a name one nobody types; `false` when
+/// nothing can be done there.
+fn blank(spec: &mut ChainSpec, place: &Place) -> bool {
+    match *place {
+        Place::Operation { transform, op } => {
+            match spec.transforms.get_mut(transform) {
+                Some(TransformSpec::Operations(ops)) => match ops.get_mut(op) {
+                    Some(text) => {
+                        // Keep the matrix if its name reads; else a harmless one.
+                        let kind = split_operation(text).kind;
+                        *text = format!("{}(0)", kind.name());
+                        true
+                    }
+                    None => false,
+                },
+                _ => false,
+            }
+        }
+        Place::Dh { transform, field } => match spec.transforms.get_mut(transform) {
+            Some(TransformSpec::Dh(row)) => {
+                let slot = match field {
+                    "theta" => &mut row.theta,
+                    "d" => &mut row.d,
+                    "a" => &mut row.a,
+                    _ => &mut row.alpha,
+                };
+                *slot = "0".into();
+                true
+            }
+            _ => false,
+        },
+        Place::Point(c) => match spec.point.get_mut(c) {
+            Some(p) => {
+                *p = "0".into();
+                true
+            }
+            None => false,
+        },
+        Place::Parameter(i) => match spec.parameters.get_mut(i) {
+            Some(p) => {
+                p.name = format!("{STAND_IN}parameter_{i}");
+                true
+            }
+            None => false,
+        },
+        Place::Joint(i) => match spec.joints.get_mut(i) {
+            Some(j) => {
+                j.name = format!("{STAND_IN}joint_{i}");
+                true
+            }
+            None => false,
+        },
+        Place::Time | Place::Chain => false,
+    }
+}
