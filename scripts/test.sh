@@ -21,6 +21,12 @@ step "clippy (wasm32: library, page, browser tests)"
 cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --locked -- -D warnings
 
 step "native tests and doctests"
+# Property tests draw from a pinned seed, so a failure on CI replays on any machine:
+# PROPTEST_RNG_SEED=<the seed printed here> cargo test --test <file> <test name>.
+# A shrunk failing case is also saved under proptest-regressions/ (commit it).
+export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261217}"
+printf 'proptest seed: %s (replay: PROPTEST_RNG_SEED=%s cargo test ...)\n' \
+  "$PROPTEST_RNG_SEED" "$PROPTEST_RNG_SEED" >&2
 cargo test --locked
 
 step "the shipped exercises' own [[tests]]"
