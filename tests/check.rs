@@ -389,9 +389,13 @@ fn the_sign_of_a_term_is_reversed() {
         v(1),
         "eta34_dot*cos(phi12) + (d4 + eta34)*phi12_dot*sin(phi12)",
     );
+    // In v_1M that term is the derivative of cos, so its sign is said too.
     assert_eq!(
         messages(&d),
-        ["the sign of the term -(d4 + eta34)*phi12_dot*sin(phi12) is reversed"]
+        [
+            "the sign of the term -(d4 + eta34)*phi12_dot*sin(phi12) is reversed",
+            "the derivative of cos has the wrong sign (d/dt cos(x) = −ẋ·sin(x), d/dt sin(x) = ẋ·cos(x))"
+        ]
     );
     let c = checker("rr-paper", true);
     let d = wrong(&c, "T_13", m(1, 1), "cos(q1)*cos(q2)+sin(q1)*sin(q2)");

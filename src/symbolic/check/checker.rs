@@ -8,6 +8,7 @@ use super::alternatives::{self, Alternative, Mistake, Value};
 use super::answer::{Answer, Position};
 use super::degrees;
 use super::diagnosis::{Diagnosis, StepDiagnosis};
+use super::differentiation::{self, Slips};
 use super::naming::Naming;
 use super::rotation;
 use super::substitute::rename_form;
@@ -314,6 +315,18 @@ impl<'a> Checker<'a> {
         if verdicts.iter().any(EntryVerdict::is_wrong) {
             let value = reference.to_value();
             let alts = alternatives::build(self.chain, self.symbolic, step, &value, &self.naming);
+            let slips: Vec<Option<Slips>> = given
+                .iter()
+                .zip(&verdicts)
+                .map(|(&(p, _), verdict)| match (step.kind, p) {
+                    (StepKind::Velocity | StepKind::Acceleration, Position::Vector(row))
+                        if verdict.is_wrong() =>
+                    {
+                        Some(differentiation::slips(self.symbolic, step.kind, row))
+                    }
+                    _ => None,
+                })
+                .collect();
             let context = Context {
                 reference: &value,
                 answer,
@@ -330,6 +343,9 @@ impl<'a> Checker<'a> {
                         .map(|(h, s)| *h && *s)
                         .collect();
                     *diagnoses = self.diagnose(given[i].0, read, refs[i], &context, &explained);
+                    if let Some(Some(slips)) = slips.get(i) {
+                        self.slipped(read, slips, diagnoses);
+                    }
                 }
             }
             if !matches!(answer, Answer::Scalar { .. }) {
@@ -560,6 +576,54 @@ impl<'a> Checker<'a> {
         out
     }
 
+    /// A form in the student's names, read back exactly, in parentheses if it is a sum
+    /// and `parenthesised`.
+    pub(super) fn named(&self, form: &Form, parenthesised: bool) -> Option<String> {
+        let text = self
+            .render_for_student(form)
+            .and_then(|t| self.verified(t, form))?;
+        Some(if parenthesised && form.len() > 1 {
+            format!("({text})")
+        } else {
+            text
+        })
+    }
+
+    /// The slips in differentiating that give the wrong entry `read` of v_1M or a_1M
+    /// (the first of equal wrong references); a named missing product-rule term replaces
+    /// the plain "missing" that says the same.
+    fn slipped(&self, read: &Read, slips: &Slips, out: &mut Vec<Diagnosis>) {
+        let time = self.symbolic.time_dependence();
+        let mut found = false;
+        for (slip, wrong) in &slips.entries {
+            if wrong.as_constant().is_some() || !self.matches(read, wrong) {
+                continue;
+            }
+            let named = differentiation::diagnoses(
+                slip,
+                wrong,
+                slips,
+                time,
+                &|f, p| self.named(f, p),
+                &|s| self.naming.display(s),
+            );
+            for d in named.into_iter().flatten() {
+                if !out.contains(&d) {
+                    out.push(d);
+                    found = true;
+                }
+            }
+            break;
+        }
+        if found
+            && out
+                .iter()
+                .any(|d| matches!(d, Diagnosis::ProductTermMissing { .. }))
+        {
+            out.retain(|d| !matches!(d, Diagnosis::Missing { .. }));
+        }
+    }
+
     /// The entry is another position's reference entry (not a constant: a 0 or a 1
     /// would match everywhere), swapped with it when the student's entry there is this
     /// one's.
@@ -628,6 +692,11 @@ impl<'a> Checker<'a> {
                 .position(|(q, _)| *q == p)
                 .and_then(|i| verdicts.get(i))
         };
+        out.extend(
+            throughout(verdicts)
+                .into_iter()
+                .map(StepDiagnosis::Throughout),
+        );
         match cx.reference {
             Value::Matrix(m) => {
                 let block: Vec<Position> = (0..9).map(|i| Position::Matrix(i / 3, i % 3)).collect();
@@ -730,6 +799,40 @@ fn supported_mistakes(
     }
     (0..alts.len())
         .map(|a| hits.iter().all(|row| row.get(a).copied().unwrap_or(false)))
+        .collect()
+}
+
+/// The slips in differentiating that every wrong entry has, when two or more are wrong
+/// and none is unreadable: a mistake made throughout the vector.
+fn throughout(verdicts: &[EntryVerdict]) -> Vec<Diagnosis> {
+    let is_slip = |d: &Diagnosis| {
+        matches!(
+            d,
+            Diagnosis::ChainFactorMissing { .. }
+                | Diagnosis::DerivativeSign { .. }
+                | Diagnosis::NotDifferentiated { .. }
+                | Diagnosis::VelocityForAcceleration
+                | Diagnosis::NotSquared { .. }
+                | Diagnosis::SumOfSquares { .. }
+                | Diagnosis::RatesConstant { .. }
+        )
+    };
+    let wrong: Vec<&[Diagnosis]> = verdicts
+        .iter()
+        .filter(|v| v.is_wrong())
+        .map(EntryVerdict::diagnoses)
+        .collect();
+    if wrong.len() < 2
+        || verdicts
+            .iter()
+            .any(|v| matches!(v, EntryVerdict::Unreadable { .. }))
+    {
+        return Vec::new();
+    }
+    wrong[0]
+        .iter()
+        .filter(|d| is_slip(d) && wrong[1..].iter().all(|w| w.contains(d)))
+        .cloned()
         .collect()
 }
 

@@ -88,6 +88,48 @@ pub enum Diagnosis {
     },
     /// With sin and cos exchanged everywhere in it, the entry is correct.
     SinCosSwapped,
+    /// A velocity or an acceleration differentiated without the chain rule's factor of
+    /// these angles' rates (`(q1_dot + q2_dot)` for cos(q1 + q2)).
+    ChainFactorMissing {
+        /// The factors, in the input syntax, a sum in parentheses.
+        factors: Vec<String>,
+    },
+    /// One of the product rule's terms is left out (the derivative of a prismatic
+    /// joint's coordinate, or of the trig factor).
+    ProductTermMissing {
+        /// The missing terms, in the input syntax.
+        terms: String,
+    },
+    /// The derivative of cos (or sin) taken with the wrong sign.
+    DerivativeSign {
+        /// `cos`, `sin` or both.
+        functions: Vec<String>,
+    },
+    /// The entry is that of an earlier step, not differentiated (r_1M for v_1M or a_1M).
+    NotDifferentiated {
+        /// That step (`r_1M`).
+        step: String,
+    },
+    /// The entry of a_1M is that of v_1M: the velocity given for the acceleration.
+    VelocityForAcceleration,
+    /// The angle's rate is not squared in the centripetal term (w for w²).
+    NotSquared {
+        /// The rates, in the input syntax.
+        factors: Vec<String>,
+    },
+    /// A square of a sum of rates is written as the sum of their squares.
+    SumOfSquares {
+        /// The square as it should be (`(q1_dot + q2_dot)^2`).
+        square: String,
+        /// As written (`q1_dot^2 + q2_dot^2`).
+        written: String,
+    },
+    /// The terms with the second derivatives are left out: the rates are treated as
+    /// constant.
+    RatesConstant {
+        /// The second derivatives left out (`q1_ddot`, `q2_ddot`).
+        accelerations: Vec<String>,
+    },
     /// The entry uses a symbol the chain does not define.
     UnknownSymbol {
         /// The symbol.
@@ -118,6 +160,14 @@ impl Diagnosis {
             Self::AngleReversed { .. } => "angle-reversed",
             Self::Degrees { .. } => "degrees",
             Self::SinCosSwapped => "sin-cos-swapped",
+            Self::ChainFactorMissing { .. } => "chain-factor-missing",
+            Self::ProductTermMissing { .. } => "product-term-missing",
+            Self::DerivativeSign { .. } => "derivative-sign",
+            Self::NotDifferentiated { .. } => "not-differentiated",
+            Self::VelocityForAcceleration => "velocity-for-acceleration",
+            Self::NotSquared { .. } => "not-squared",
+            Self::SumOfSquares { .. } => "sum-of-squares",
+            Self::RatesConstant { .. } => "rates-constant",
             Self::UnknownSymbol { .. } => "unknown-symbol",
         }
     }
@@ -173,6 +223,26 @@ impl Diagnosis {
                 msg("check.diagnosis.degrees").with_message_list("conversions", parts)
             }
             Self::SinCosSwapped => msg("check.diagnosis.sin_cos_swapped"),
+            Self::ChainFactorMissing { factors } => msg("depth.chain_factor_missing")
+                .counted(factors.len())
+                .with_list("factors", factors),
+            Self::ProductTermMissing { terms } => {
+                msg("depth.product_term_missing").with("terms", terms)
+            }
+            Self::DerivativeSign { functions } => msg("depth.derivative_sign")
+                .counted(functions.len())
+                .with_list("functions", functions),
+            Self::NotDifferentiated { step } => msg("depth.not_differentiated").with("step", step),
+            Self::VelocityForAcceleration => msg("depth.velocity_for_acceleration"),
+            Self::NotSquared { factors } => msg("depth.not_squared")
+                .counted(factors.len())
+                .with_list("factors", factors),
+            Self::SumOfSquares { square, written } => msg("depth.sum_of_squares")
+                .with("square", square)
+                .with("written", written),
+            Self::RatesConstant { accelerations } => msg("depth.rates_constant")
+                .counted(accelerations.len())
+                .with_list("accelerations", accelerations),
             Self::UnknownSymbol {
                 name,
                 label_of: Some(joint),
@@ -229,6 +299,9 @@ pub enum StepDiagnosis {
         /// 1 for a position, 0 for a velocity or an acceleration.
         expected: u8,
     },
+    /// Every wrong entry has this diagnosis, and the correct ones are what the same
+    /// mistake gives there (a slip in differentiating made throughout v_1M or a_1M).
+    Throughout(Diagnosis),
 }
 
 impl StepDiagnosis {
@@ -244,6 +317,7 @@ impl StepDiagnosis {
             Self::Reflection => "reflection",
             Self::LastRow => "last-row",
             Self::LastEntry { .. } => "last-entry",
+            Self::Throughout(d) => d.kind(),
         }
     }
 }
@@ -272,6 +346,7 @@ impl StepDiagnosis {
             Self::LastRow => msg("check.diagnosis.last_row"),
             Self::LastEntry { expected: 1 } => msg("check.diagnosis.last_entry_position"),
             Self::LastEntry { .. } => msg("check.diagnosis.last_entry_rate"),
+            Self::Throughout(d) => d.message(),
         }
     }
 }

@@ -62,6 +62,7 @@ mod answer;
 mod checker;
 mod degrees;
 mod diagnosis;
+mod differentiation;
 mod expansion;
 mod file;
 mod naming;
