@@ -373,3 +373,69 @@ proptest! {
         prop_assert!(kinds(&v).contains(&"chain-factor-missing"), "{}", v.message());
     }
 }
+
+/// The diagnoses (kinds) of entry `row` of `step` given alone, which must be wrong.
+fn said(model: &str, name: &str, row: usize, text: &str) -> Vec<String> {
+    let c = checker(model);
+    let v = entry(&c, name, row, text);
+    assert!(v.is_wrong(), "{text}: {}", v.message());
+    v.diagnoses().iter().map(ToString::to_string).collect()
+}
+
+#[test]
+fn degree_conversion_factors_are_recognised() {
+    for (model, name, row, text) in [
+        ("rr-paper", "r_1M", 1, "(l2+l3)*cos(q1*pi/180 + q2*pi/180)"),
+        ("rr-paper", "r_1M", 2, "(l2+l3)*sin(pi/180*(q1 + q2))"),
+        ("rtt-paper", "r_1M", 1, "(d4 + q3)*cos(57.29578*q1)"),
+        ("rtt-paper", "r_1M", 2, "(d4 + q3)*sin(q1*180/pi)"),
+    ] {
+        let d = said(model, name, row, text);
+        assert!(
+            d.iter()
+                .any(|m| m.starts_with("the angles are already in radians: drop *")),
+            "{text}: {d:?}"
+        );
+    }
+    // A factor that is not a conversion, and a conversion that does not explain the
+    // entry, are not called one.
+    for text in ["(l2+l3)*cos(2*(q1 + q2))", "l2*cos(q1*pi/180 + q2*pi/180)"] {
+        let d = said("rr-paper", "r_1M", 1, text);
+        assert!(!d.iter().any(|m| m.contains("radians")), "{text}: {d:?}");
+    }
+    // A correct entry with a factor that cancels is correct.
+    let c = checker("rr-paper");
+    assert!(entry(&c, "r_1M", 1, "(l2+l3)*cos((q1+q2)*pi/180*180/pi)").is_correct());
+}
+
+#[test]
+fn a_member_angle_not_accumulated_is_said() {
+    let says = "this uses q2 alone: member 3's angle from x1 is q1 + q2";
+    for (name, row, text) in [
+        ("r_1M", 1, "a1*cos(q1)+a2*cos(q2)"),
+        ("r_1M", 2, "a1*sin(q1)+a2*sin(q2)"),
+        ("v_1M", 1, "-a1*q1_dot*sin(q1) - a2*q2_dot*sin(q2)"),
+        (
+            "a_1M",
+            2,
+            "a1*q1_ddot*cos(q1) - a1*q1_dot^2*sin(q1) + a2*q2_ddot*cos(q2) - a2*q2_dot^2*sin(q2)",
+        ),
+    ] {
+        let d = said("scara", name, row, text);
+        assert!(d.contains(&says.to_string()), "{name} {text}: {d:?}");
+    }
+    let d = said("scara", "r_1M", 1, "a1*cos(q1)+a2*cos(q1)");
+    assert!(
+        d.contains(&"this uses q1 alone: member 3's angle from x1 is q1 + q2".to_string()),
+        "{d:?}"
+    );
+    // Another mistake in the same place is not this one.
+    for text in [
+        "a1*cos(q1)+a2*cos(q1-q2)",
+        "a1*cos(q1)+a2*sin(q1+q2)",
+        "a1*cos(q2)",
+    ] {
+        let d = said("scara", "r_1M", 1, text);
+        assert!(!d.iter().any(|m| m.contains("alone")), "{text}: {d:?}");
+    }
+}

@@ -4,6 +4,7 @@
 use std::collections::BTreeSet;
 use std::fmt;
 
+use super::accumulated;
 use super::alternatives::{self, Alternative, Mistake, Value};
 use super::answer::{Answer, Position};
 use super::degrees;
@@ -333,6 +334,7 @@ impl<'a> Checker<'a> {
                 given: &given,
                 reads: &reads,
                 alts: &alts,
+                kind: step.kind,
             };
             let (hits, supported) = self.explained(&context, &refs, &verdicts);
             for (i, verdict) in verdicts.iter_mut().enumerate() {
@@ -534,6 +536,12 @@ impl<'a> Checker<'a> {
             }
         }
 
+        if let Some((fixed, factors)) = degrees::without_conversions(&read.expr) {
+            if self.matches(&Read::new(fixed), r) {
+                push(&mut out, Diagnosis::RadiansAlready { factors });
+            }
+        }
+
         if !r.is_zero() && self.matches(read, &r.negated()) {
             push(&mut out, Diagnosis::SignReversed);
         }
@@ -566,6 +574,40 @@ impl<'a> Checker<'a> {
         }
         for d in terms {
             push(&mut out, d);
+        }
+
+        let row = match p {
+            Position::Vector(row) => Some(row),
+            Position::Matrix(..) => None,
+        };
+        // A wrong product explains more than one angle left unsummed.
+        let product = out.iter().any(|d| {
+            matches!(
+                d,
+                Diagnosis::ReversedOrder { .. } | Diagnosis::FactorMissing { .. }
+            )
+        });
+        if r.as_constant().is_none() && !product {
+            for u in accumulated::unsummed(self.chain, self.symbolic, cx.kind, r, row) {
+                if self.matches(read, &u.wrong) {
+                    let sum = u
+                        .sum
+                        .components()
+                        .iter()
+                        .map(|(s, _)| self.naming.display(s.name()))
+                        .collect::<Vec<_>>()
+                        .join(" + ");
+                    push(
+                        &mut out,
+                        Diagnosis::NotAccumulated {
+                            term: self.naming.display(u.term.name()),
+                            member: u.member,
+                            sum,
+                        },
+                    );
+                    break;
+                }
+            }
         }
 
         if let Some(swapped) = degrees::sin_cos_swapped(&read.expr) {
@@ -850,6 +892,7 @@ struct Context<'c> {
     given: &'c [(Position, &'c str)],
     reads: &'c [Result<Read, ParseError>],
     alts: &'c [Alternative<'c>],
+    kind: StepKind,
 }
 
 impl Context<'_> {

@@ -102,6 +102,119 @@ fn walk(e: &Expr, additive: bool, out: &mut Vec<DegreeConversion>) -> Expr {
     }
 }
 
+/// A degree–radian conversion factor found inside a sine or cosine, as the input syntax
+/// writes it (`*pi/180`, `*180/pi`, `57.29578*`).
+fn conversion(value: f64) -> Option<&'static str> {
+    let close = |x: f64, y: f64| ((x - y) / y).abs() < 2e-4;
+    if close(value, std::f64::consts::PI / 180.0) {
+        Some("*pi/180")
+    } else if close(value, 180.0 / std::f64::consts::PI) {
+        Some("*180/pi")
+    } else {
+        None
+    }
+}
+
+/// A product's factors: (factor, exponent ±1), through `*` and `/`.
+fn factors<'e>(e: &'e Expr, up: bool, out: &mut Vec<(&'e Expr, bool)>) {
+    match e {
+        Expr::Binary(BinaryOp::Mul, a, b) => {
+            factors(a, up, out);
+            factors(b, up, out);
+        }
+        Expr::Binary(BinaryOp::Div, a, b) => {
+            factors(a, up, out);
+            factors(b, !up, out);
+        }
+        _ => out.push((e, up)),
+    }
+}
+
+/// The value of a factor made of numbers and `pi` only.
+fn constant(e: &Expr) -> Option<f64> {
+    match e {
+        Expr::Number { value, .. } => Some(*value),
+        Expr::Pi { .. } => Some(std::f64::consts::PI),
+        _ => None,
+    }
+}
+
+/// The expression with every degree–radian conversion factor inside a sine or cosine
+/// taken out (`cos(q1*pi/180 + q2*pi/180)` → `cos(q1 + q2)`), and the factors as written;
+/// `None` when there is none.
+pub(crate) fn without_conversions(expr: &Expr) -> Option<(Expr, Vec<String>)> {
+    let mut found = Vec::new();
+    let fixed = strip(expr, false, &mut found);
+    (!found.is_empty()).then_some((fixed, found))
+}
+
+fn strip(e: &Expr, inside: bool, found: &mut Vec<String>) -> Expr {
+    match e {
+        Expr::Binary(BinaryOp::Mul | BinaryOp::Div, ..) if inside => {
+            let mut fs = Vec::new();
+            factors(e, true, &mut fs);
+            let value = fs.iter().try_fold(1.0, |acc, (f, up)| {
+                Some(match constant(f) {
+                    Some(c) if *up => acc * c,
+                    Some(c) => acc / c,
+                    None => acc,
+                })
+            });
+            let rest: Vec<&Expr> = fs
+                .iter()
+                .filter(|(f, up)| *up && constant(f).is_none())
+                .map(|(f, _)| *f)
+                .collect();
+            let divides = fs.iter().any(|(f, up)| !*up && constant(f).is_none());
+            if let (Some(name), false, Some(first)) =
+                (value.and_then(conversion), divides, rest.first())
+            {
+                if !found.iter().any(|f| f == name) {
+                    found.push(name.to_string());
+                }
+                let first = strip(first, inside, found);
+                return rest[1..].iter().fold(first, |acc, f| {
+                    Expr::Binary(
+                        BinaryOp::Mul,
+                        Box::new(acc),
+                        Box::new(strip(f, inside, found)),
+                    )
+                });
+            }
+            match e {
+                Expr::Binary(op, a, b) => Expr::Binary(
+                    *op,
+                    Box::new(strip(a, inside, found)),
+                    Box::new(strip(b, inside, found)),
+                ),
+                _ => e.clone(),
+            }
+        }
+        Expr::Number { .. } | Expr::Pi { .. } | Expr::Symbol { .. } => e.clone(),
+        Expr::Neg { arg, column } => Expr::Neg {
+            arg: Box::new(strip(arg, inside, found)),
+            column: *column,
+        },
+        Expr::Call {
+            function,
+            arg,
+            column,
+        } => {
+            let trig = matches!(function, Function::Sin | Function::Cos | Function::Tan);
+            Expr::Call {
+                function: *function,
+                arg: Box::new(strip(arg, inside || trig, found)),
+                column: *column,
+            }
+        }
+        Expr::Binary(op, a, b) => Expr::Binary(
+            *op,
+            Box::new(strip(a, inside, found)),
+            Box::new(strip(b, inside, found)),
+        ),
+    }
+}
+
 /// The expression with every `sin` made `cos` and every `cos` made `sin`; `None` when it
 /// has neither.
 pub(crate) fn sin_cos_swapped(expr: &Expr) -> Option<Expr> {
@@ -175,5 +288,30 @@ mod tests {
             "-cos(q1)*sin(q2)"
         );
         assert!(sin_cos_swapped(&parse("l2").unwrap()).is_none());
+    }
+
+    #[test]
+    fn conversion_factors_inside_trig_are_found() {
+        let strip = |t: &str| {
+            without_conversions(&parse(t).unwrap()).map(|(e, f)| (e.to_string(), f.join(" ")))
+        };
+        assert_eq!(
+            strip("cos(q1*pi/180 + q2*pi/180)"),
+            Some(("cos(q1 + q2)".into(), "*pi/180".into()))
+        );
+        assert_eq!(
+            strip("l2*sin(57.29578*q1)"),
+            Some(("l2*sin(q1)".into(), "*180/pi".into()))
+        );
+        assert_eq!(
+            strip("cos(pi/180*(q1 + q2))"),
+            Some(("cos(q1 + q2)".into(), "*pi/180".into()))
+        );
+        assert_eq!(
+            strip("cos(q1*180/pi)"),
+            Some(("cos(q1)".into(), "*180/pi".into()))
+        );
+        assert_eq!(strip("cos(2*q1) + pi/180*l2"), None);
+        assert_eq!(strip("cos(q1/180) + cos(q1*pi/90)"), None);
     }
 }

@@ -88,6 +88,21 @@ pub enum Diagnosis {
     },
     /// With sin and cos exchanged everywhere in it, the entry is correct.
     SinCosSwapped,
+    /// A member's angle from x1, a sum of joint angles, written as one of its terms.
+    NotAccumulated {
+        /// The term used alone (`q2`).
+        term: String,
+        /// The member whose angle the sum is.
+        member: usize,
+        /// The sum (`q1 + q2`).
+        sum: String,
+    },
+    /// A sine or cosine converts its angle between degrees and radians (`q1*pi/180`,
+    /// `57.29578*q1`): without the factor the entry is correct.
+    RadiansAlready {
+        /// The factors as the message writes them (`*pi/180`, `*180/pi`).
+        factors: Vec<String>,
+    },
     /// A velocity or an acceleration differentiated without the chain rule's factor of
     /// these angles' rates (`(q1_dot + q2_dot)` for cos(q1 + q2)).
     ChainFactorMissing {
@@ -160,6 +175,8 @@ impl Diagnosis {
             Self::AngleReversed { .. } => "angle-reversed",
             Self::Degrees { .. } => "degrees",
             Self::SinCosSwapped => "sin-cos-swapped",
+            Self::RadiansAlready { .. } => "radians-already",
+            Self::NotAccumulated { .. } => "not-accumulated",
             Self::ChainFactorMissing { .. } => "chain-factor-missing",
             Self::ProductTermMissing { .. } => "product-term-missing",
             Self::DerivativeSign { .. } => "derivative-sign",
@@ -223,6 +240,13 @@ impl Diagnosis {
                 msg("check.diagnosis.degrees").with_message_list("conversions", parts)
             }
             Self::SinCosSwapped => msg("check.diagnosis.sin_cos_swapped"),
+            Self::NotAccumulated { term, member, sum } => msg("depth.accumulated")
+                .with("term", term)
+                .with("member", member)
+                .with("sum", sum),
+            Self::RadiansAlready { factors } => {
+                msg("depth.radians_already").with_list("factors", factors)
+            }
             Self::ChainFactorMissing { factors } => msg("depth.chain_factor_missing")
                 .counted(factors.len())
                 .with_list("factors", factors),

@@ -57,6 +57,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod accumulated;
 mod alternatives;
 mod answer;
 mod checker;
