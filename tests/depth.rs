@@ -439,3 +439,116 @@ fn a_member_angle_not_accumulated_is_said() {
         assert!(!d.iter().any(|m| m.contains("alone")), "{text}: {d:?}");
     }
 }
+
+fn checker_with(model_name: &str, options: CheckerOptions) -> Checker<'static> {
+    let (chain, symbolic) = model(model_name);
+    Checker::new(chain, symbolic, options)
+}
+
+#[test]
+fn values_substituted_are_said_and_which() {
+    let said = |text: &str| said("rr-paper", "r_1M", 1, text);
+    assert_eq!(
+        said("0.7*cos(q1+q2)"),
+        ["correct with l2 = 0.4 m and l3 = 0.3 m substituted; this exercise asks for the symbols"]
+    );
+    assert_eq!(
+        said("(0.4 + l3)*cos(q1+q2)"),
+        ["correct with l2 = 0.4 m substituted; this exercise asks for the symbols"]
+    );
+    assert_eq!(
+        said("(l2 + l3)*cos(0.7*t)"),
+        ["correct with the motion laws substituted (q1 = 0.35*t and q2 = 0.35*t); this exercise asks for the symbols"]
+    );
+    // The joints' values at the page's time, only when the checker knows that time.
+    let at = checker_with(
+        "rr-paper",
+        CheckerOptions {
+            labels: true,
+            at: Some(2.0),
+            ..CheckerOptions::default()
+        },
+    );
+    let v = entry(&at, "v_1M", 1, "-0.7*0.7*sin(1.4)");
+    assert_eq!(
+        v.diagnoses()[0].to_string(),
+        "correct with the joint values at t = 2 s substituted (q1 = 0.7, q1_dot = 0.35, q2 = 0.7, q2_dot = 0.35, l2 = 0.4 m and l3 = 0.3 m); this exercise asks for the symbols"
+    );
+    let c = checker("rr-paper");
+    let v = entry(&c, "v_1M", 1, "-0.7*0.7*sin(1.4)");
+    assert!(!kinds(&v).contains(&"substituted"), "{}", v.message());
+    // Wrong values, or values in a wrong entry, are not "substituted".
+    for text in [
+        "0.4*cos(q1+q2)",
+        "0.7*sin(q1+q2)",
+        "0.7*cos(q1-q2)",
+        "(l2 + l3)*cos(0.35*t)",
+        "cos(q1+q2)",
+    ] {
+        let d = said(text);
+        assert!(
+            !d.iter().any(|m| m.contains("substituted")),
+            "{text}: {d:?}"
+        );
+    }
+    assert!(entry(&c, "r_1M", 1, "(l2+l3)*cos(q1+q2)").is_correct());
+}
+
+#[test]
+fn an_exercise_may_accept_values_substituted() {
+    let c = checker_with(
+        "rr-paper",
+        CheckerOptions {
+            labels: true,
+            substituted: Substituted::Accept,
+            ..CheckerOptions::default()
+        },
+    );
+    let answer =
+        Answer::from_text("[0.7*cos(q1+q2); (l2+l3)*sin(q1+q2); 0; 1]", Shape::Vector).unwrap();
+    let r = c.check(&step(&c, "r_1M"), &answer).unwrap();
+    assert!(r.is_correct());
+    assert_eq!(r.substituted.len(), 1);
+    assert_eq!(r.substituted[0].0, Position::Vector(0));
+    assert_eq!(
+        r.substituted[0].1.accepted().to_string(),
+        "correct with l2 = 0.4 m and l3 = 0.3 m substituted"
+    );
+    // A wrong entry stays wrong.
+    let v = entry(&c, "r_1M", 1, "0.4*cos(q1+q2)");
+    assert!(v.is_wrong());
+}
+
+#[test]
+fn the_exercise_options_are_read_and_checked() {
+    use chainlab::exercise::load;
+    let head =
+        "chainlab-exercise = 1\ntitle = \"T\"\nstatement = \"Find r_1M.\"\nmodel = \"rr-paper\"\n";
+    let e = load(head).unwrap();
+    assert_eq!(e.substituted(), Substituted::Reject);
+    assert_eq!(e.follow_through(), None);
+    let e = load(&format!(
+        "{head}substituted = \"accept\"\nfollow_through = 0.5\n"
+    ))
+    .unwrap();
+    assert_eq!(e.substituted(), Substituted::Accept);
+    assert_eq!(e.checker_options().substituted, Substituted::Accept);
+    assert_eq!(e.follow_through(), Some(0.5));
+    assert_eq!(
+        load(&format!("{head}follow_through = 1\n"))
+            .unwrap()
+            .follow_through(),
+        Some(1.0)
+    );
+    let bad = load(&format!("{head}substituted = \"yes\"\n")).unwrap_err();
+    assert_eq!(
+        bad.to_string(),
+        "line 5, column 15 (substituted): substituted is \"accept\" or \"reject\", not \"yes\""
+    );
+    let bad = load(&format!("{head}follow_through = 2\n")).unwrap_err();
+    assert!(
+        bad.to_string()
+            .starts_with("line 5, column 18 (follow_through): follow_through is"),
+        "{bad}"
+    );
+}

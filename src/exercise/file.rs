@@ -21,7 +21,7 @@ use super::variant::{
 use crate::kinematics::{Chain, ChainError, Place};
 use crate::model::{builtin, builtin_names, line_column, load as load_chain};
 use crate::steps::{grid_text, in_grid, steps as chain_steps, NumericStep, Step, StepTime};
-use crate::symbolic::check::{CheckerOptions, Tolerance};
+use crate::symbolic::check::{CheckerOptions, Substituted, Tolerance};
 
 /// The version of the exercise format this build reads (`chainlab-exercise = 1`).
 pub const EXERCISE_FORMAT_VERSION: i64 = 1;
@@ -72,6 +72,8 @@ pub struct ExerciseFile {
     reveal: bool,
     shorthand: bool,
     labels: bool,
+    substituted: Substituted,
+    follow_through: Option<f64>,
 }
 
 /// A student's own exercise: the exercise with the student's values put in.
@@ -248,8 +250,25 @@ impl ExerciseFile {
         CheckerOptions {
             labels: self.labels,
             shorthand: self.shorthand,
+            substituted: self.substituted,
             ..CheckerOptions::default()
         }
+    }
+
+    /// Whether an entry with values substituted for symbols counts as correct
+    /// (`substituted = "accept"`) or is wrong with a diagnosis that says what was
+    /// substituted (`"reject"`, the default).
+    #[must_use]
+    pub fn substituted(&self) -> Substituted {
+        self.substituted
+    }
+
+    /// The credit, 0 to 1 of a step, for a step that follows correctly from the
+    /// student's own wrong earlier answers (`follow_through`); `None` (the default): it
+    /// is shown as consistent, with no credit.
+    #[must_use]
+    pub fn follow_through(&self) -> Option<f64> {
+        self.follow_through
     }
 }
 
@@ -280,6 +299,10 @@ struct File {
     labels: bool,
     #[serde(default)]
     tolerance: Option<Spanned<ToleranceEntry>>,
+    #[serde(default)]
+    substituted: Option<Spanned<String>>,
+    #[serde(default)]
+    follow_through: Option<Spanned<toml::Value>>,
     #[serde(default)]
     variants: Option<Spanned<VariantsEntry>>,
     #[serde(default)]
@@ -473,6 +496,7 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
     let statement = written.with_values(&base_values(&variants, &chain));
     let hints = hints(&src, &file, &chain, &asked)?;
     let tolerance = tolerance(&src, file.tolerance.as_ref())?;
+    let (substituted, follow_through) = credit_options(&src, &file)?;
     let tests = tests(&src, &file, &asked)?;
     Ok(ExerciseFile {
         title: file.title.into_inner(),
@@ -491,7 +515,56 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
         reveal: file.reveal.unwrap_or(true),
         shorthand: file.shorthand,
         labels: file.labels,
+        substituted,
+        follow_through,
     })
+}
+
+/// `substituted = "accept" | "reject"` and `follow_through = 0.5` (0 to 1).
+fn credit_options(
+    src: &Source<'_>,
+    file: &File,
+) -> Result<(Substituted, Option<f64>), ExerciseError> {
+    let substituted = match &file.substituted {
+        None => Substituted::Reject,
+        Some(s) => match s.get_ref().as_str() {
+            "reject" => Substituted::Reject,
+            "accept" => Substituted::Accept,
+            other => {
+                return Err(src.error(
+                    s.span(),
+                    "substituted",
+                    Problem::Text(format!(
+                        "substituted is \"accept\" or \"reject\", not \"{other}\""
+                    )),
+                ))
+            }
+        },
+    };
+    let follow_through = match &file.follow_through {
+        None => None,
+        Some(v) => {
+            #[allow(clippy::cast_precision_loss)]
+            let x = match v.get_ref() {
+                toml::Value::Float(x) => Some(*x),
+                toml::Value::Integer(i) => Some(*i as f64),
+                _ => None,
+            };
+            match x {
+                Some(x) if (0.0..=1.0).contains(&x) => Some(x),
+                _ => {
+                    return Err(src.error(
+                        v.span(),
+                        "follow_through",
+                        Problem::Text(
+                            "follow_through is the credit for a step that follows correctly from the student's own wrong answers: a number from 0 to 1, such as 0.5".into(),
+                        ),
+                    ))
+                }
+            }
+        }
+    };
+    Ok((substituted, follow_through))
 }
 
 fn statement(src: &Source<'_>, entry: &Spanned<toml::Value>) -> Result<Statement, ExerciseError> {

@@ -11,8 +11,8 @@ use super::file::{ExerciseFile, Variant};
 use crate::kinematics::{Chain, MotionLaw};
 use crate::steps::NumericStep;
 use crate::symbolic::check::{
-    step_values, Alternative, AnswerCheck, AnswerFile, FileCheck, NumericContext, NumericDiagnosis,
-    NumericVerdict, Outcome,
+    step_values, Alternative, AnswerCheck, AnswerFile, CheckerOptions, FileCheck, NumericContext,
+    NumericDiagnosis, NumericVerdict, Outcome,
 };
 use crate::symbolic::{CheckOptions, SymbolicChain};
 
@@ -321,12 +321,12 @@ pub fn check_variant(
             .collect(),
         extra,
     };
-    Ok(file.check_with(
-        variant.chain(),
-        symbolic,
-        &CheckOptions::default(),
-        &context,
-    ))
+    let options = CheckerOptions {
+        substituted: variant.substituted(),
+        numeric: CheckOptions::default(),
+        ..CheckerOptions::default()
+    };
+    Ok(file.check_with_options(variant.chain(), symbolic, &options, &context))
 }
 
 /// The student id of an answer file (its `student`), or the problem, with the line.

@@ -35,6 +35,23 @@ pub struct CheckerOptions {
     /// The textbook shorthand is accepted: `c1` for cos(q1), `s12` for sin(q1 + q2)
     /// (see [`expand_shorthand`](super::expand_shorthand)).
     pub shorthand: bool,
+    /// Whether an entry that is the reference with values substituted (parameters, the
+    /// joints at [`at`](Self::at), the motion laws) counts as correct; by default it is
+    /// wrong, with a diagnosis that says what was substituted.
+    pub substituted: Substituted,
+    /// The time (s) whose joint values a student may have substituted (the page's t).
+    pub at: Option<f64>,
+}
+
+/// Whether values substituted for symbols count (the exercise's `substituted` option).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Substituted {
+    /// Wrong, with the diagnosis "correct with … substituted; this exercise asks for the
+    /// symbols".
+    #[default]
+    Reject,
+    /// Correct, with a note of what was substituted.
+    Accept,
 }
 
 /// The exact reference of a step: a matrix or a vector of the symbolic chain.
@@ -312,6 +329,27 @@ impl<'a> Checker<'a> {
             })
             .collect();
 
+        // Values substituted: accepted (correct, with a note) or said first.
+        let mut substituted: Vec<Option<Diagnosis>> = vec![None; verdicts.len()];
+        let mut accepted = Vec::new();
+        for (i, verdict) in verdicts.iter_mut().enumerate() {
+            let (EntryVerdict::Wrong { decided_by, .. }, Ok(read)) = (&*verdict, &reads[i]) else {
+                continue;
+            };
+            let Some(s) = self.substitution(read, refs[i]) else {
+                continue;
+            };
+            match self.options.substituted {
+                Substituted::Accept => {
+                    *verdict = EntryVerdict::Correct {
+                        decided_by: *decided_by,
+                    };
+                    accepted.push((given[i].0, s));
+                }
+                Substituted::Reject => substituted[i] = Some(Diagnosis::Substituted(s)),
+            }
+        }
+
         let mut diagnoses = Vec::new();
         if verdicts.iter().any(EntryVerdict::is_wrong) {
             let value = reference.to_value();
@@ -345,6 +383,9 @@ impl<'a> Checker<'a> {
                         .map(|(h, s)| *h && *s)
                         .collect();
                     *diagnoses = self.diagnose(given[i].0, read, refs[i], &context, &explained);
+                    if let Some(d) = substituted[i].take() {
+                        diagnoses.insert(0, d);
+                    }
                     if let Some(Some(slips)) = slips.get(i) {
                         self.slipped(read, slips, diagnoses);
                     }
@@ -367,6 +408,7 @@ impl<'a> Checker<'a> {
             step: step.clone(),
             entries,
             diagnoses,
+            substituted: accepted,
         })
     }
 

@@ -21,6 +21,45 @@ pub struct DegreeConversion {
     pub radians: String,
 }
 
+/// What a student substituted where the exercise asks for symbols.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Substitution {
+    /// Some parameters' values (`l2 = 0.4 m`).
+    Parameters {
+        /// Each as `name = value unit`.
+        values: Vec<String>,
+    },
+    /// The joints' values (and rates) at the page's time, perhaps with the parameters'.
+    Joints {
+        /// The time, in seconds.
+        t: String,
+        /// Each as `name = value`.
+        values: Vec<String>,
+    },
+    /// The motion laws q(t) (`q1 = 0.35*t`), perhaps with the parameters' values.
+    Laws {
+        /// Each as `name = law`, then any parameters' values.
+        laws: Vec<String>,
+    },
+}
+
+impl Substitution {
+    /// Everything substituted, each as `name = value`.
+    #[must_use]
+    pub fn values(&self) -> &[String] {
+        match self {
+            Self::Parameters { values } | Self::Joints { values, .. } => values,
+            Self::Laws { laws } => laws,
+        }
+    }
+
+    /// "correct with … substituted", for an exercise that accepts it.
+    #[must_use]
+    pub fn accepted(&self) -> Message {
+        msg("depth.substituted_accepted").with_list("values", self.values())
+    }
+}
+
 /// One certain finding about a wrong entry.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Diagnosis {
@@ -88,6 +127,9 @@ pub enum Diagnosis {
     },
     /// With sin and cos exchanged everywhere in it, the entry is correct.
     SinCosSwapped,
+    /// The entry is the reference with values substituted for symbols, which the
+    /// exercise does not accept.
+    Substituted(Substitution),
     /// A member's angle from x1, a sum of joint angles, written as one of its terms.
     NotAccumulated {
         /// The term used alone (`q2`).
@@ -177,6 +219,7 @@ impl Diagnosis {
             Self::SinCosSwapped => "sin-cos-swapped",
             Self::RadiansAlready { .. } => "radians-already",
             Self::NotAccumulated { .. } => "not-accumulated",
+            Self::Substituted(_) => "substituted",
             Self::ChainFactorMissing { .. } => "chain-factor-missing",
             Self::ProductTermMissing { .. } => "product-term-missing",
             Self::DerivativeSign { .. } => "derivative-sign",
@@ -240,6 +283,17 @@ impl Diagnosis {
                 msg("check.diagnosis.degrees").with_message_list("conversions", parts)
             }
             Self::SinCosSwapped => msg("check.diagnosis.sin_cos_swapped"),
+            Self::Substituted(Substitution::Parameters { values }) => {
+                msg("depth.substituted_parameters").with_list("values", values)
+            }
+            Self::Substituted(Substitution::Joints { t, values }) => {
+                msg("depth.substituted_joints")
+                    .with("t", t)
+                    .with_list("values", values)
+            }
+            Self::Substituted(Substitution::Laws { laws }) => {
+                msg("depth.substituted_laws").with_list("laws", laws)
+            }
             Self::NotAccumulated { term, member, sum } => msg("depth.accumulated")
                 .with("term", term)
                 .with("member", member)

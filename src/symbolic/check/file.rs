@@ -398,13 +398,31 @@ impl AnswerFile {
         numeric: &CheckOptions,
         context: &NumericContext,
     ) -> FileCheck {
+        let options = CheckerOptions {
+            numeric: numeric.clone(),
+            ..CheckerOptions::default()
+        };
+        self.check_with_options(chain, symbolic, &options, context)
+    }
+
+    /// [`check_with`](Self::check_with) with the checker's options of an exercise (what
+    /// it accepts, such as values substituted); the file's `labels` and `shorthand`
+    /// still say how its answers are written.
+    #[must_use]
+    pub fn check_with_options(
+        &self,
+        chain: &Chain,
+        symbolic: &SymbolicChain,
+        options: &CheckerOptions,
+        context: &NumericContext,
+    ) -> FileCheck {
         let checker = Checker::new(
             chain,
             symbolic,
             CheckerOptions {
                 labels: self.labels,
-                numeric: numeric.clone(),
                 shorthand: self.shorthand,
+                ..options.clone()
             },
         );
         let answers = self

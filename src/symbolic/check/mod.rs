@@ -72,12 +72,13 @@ mod report;
 mod rotation;
 mod shorthand;
 mod substitute;
+mod substituted;
 mod terms;
 mod verdict;
 
 pub use answer::{Answer, AnswerError, Position};
-pub use checker::{CheckError, Checker, CheckerOptions, Reference};
-pub use diagnosis::{DegreeConversion, Diagnosis, StepDiagnosis};
+pub use checker::{CheckError, Checker, CheckerOptions, Reference, Substituted};
+pub use diagnosis::{DegreeConversion, Diagnosis, StepDiagnosis, Substitution};
 pub use file::{
     resolve_target, AnswerCheck, AnswerFile, AnswerFileError, FileAnswer, FileCheck,
     NumericContext, Outcome, ANSWERS_FORMAT_VERSION,

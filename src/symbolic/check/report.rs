@@ -87,8 +87,8 @@ fn heading(a: &AnswerCheck) -> String {
     }
 }
 
-fn entry_lines(out: &mut String, e: &EntryCheck, scalar: bool) {
-    let message = e.verdict.message();
+fn entry_lines(out: &mut String, e: &EntryCheck, scalar: bool, note: Option<String>) {
+    let message = note.unwrap_or_else(|| e.verdict.message());
     if scalar {
         out.push_str(&format!("  {} {message}\n", mark(&e.verdict)));
     } else {
@@ -109,9 +109,17 @@ fn entry_lines(out: &mut String, e: &EntryCheck, scalar: bool) {
     }
 }
 
+/// "correct with l2 = 0.4 m substituted", for an entry accepted so.
+fn substituted_note(c: &StepCheck, e: &EntryCheck) -> Option<String> {
+    c.substituted
+        .iter()
+        .find(|(p, _)| *p == e.position)
+        .map(|(_, s)| s.accepted().to_string())
+}
+
 fn step_lines(out: &mut String, c: &StepCheck, scalar: bool) {
     for e in &c.entries {
-        entry_lines(out, e, scalar);
+        entry_lines(out, e, scalar, substituted_note(c, e));
     }
     for d in &c.diagnoses {
         out.push_str(&format!("  ✗ {d}\n"));
@@ -205,15 +213,19 @@ fn position_json(p: Position) -> (Value, Value) {
     )
 }
 
-fn entry_json(e: &EntryCheck) -> Value {
+fn entry_json(c: &StepCheck, e: &EntryCheck) -> Value {
     let (row, column) = position_json(e.position);
+    let note = substituted_note(c, e);
     let mut v = json!({
         "row": row,
         "column": column,
         "text": e.text,
         "verdict": verdict_name(&e.verdict),
-        "message": e.verdict.message(),
+        "message": note.clone().unwrap_or_else(|| e.verdict.message()),
     });
+    if let Some(note) = note {
+        v["substituted"] = json!(note);
+    }
     match &e.verdict {
         EntryVerdict::Correct { decided_by } | EntryVerdict::Wrong { decided_by, .. } => {
             let (how, points) = decided_json(decided_by);
@@ -350,7 +362,8 @@ impl FileCheck {
                 });
                 match &a.outcome {
                     Outcome::Checked(c) => {
-                        v["entries"] = Value::Array(c.entries.iter().map(entry_json).collect());
+                        v["entries"] =
+                            Value::Array(c.entries.iter().map(|e| entry_json(c, e)).collect());
                         v["diagnoses"] = Value::Array(
                             c.diagnoses
                                 .iter()

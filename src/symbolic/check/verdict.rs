@@ -1,7 +1,7 @@
 //! The verdicts: on each entry of an answer, and on an answer as a whole.
 
 use super::answer::Position;
-use super::diagnosis::{Diagnosis, StepDiagnosis};
+use super::diagnosis::{Diagnosis, StepDiagnosis, Substitution};
 use crate::expr::ParseError;
 use crate::steps::Step;
 use crate::symbolic::DecidedBy;
@@ -141,6 +141,9 @@ pub struct StepCheck {
     pub entries: Vec<EntryCheck>,
     /// Certain findings about the whole matrix or vector (none for a scalar answer).
     pub diagnoses: Vec<StepDiagnosis>,
+    /// The entries counted correct with values substituted for symbols (when the
+    /// exercise accepts that), and what was substituted.
+    pub substituted: Vec<(Position, Substitution)>,
 }
 
 impl StepCheck {
