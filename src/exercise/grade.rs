@@ -21,6 +21,10 @@ use crate::symbolic::{CheckOptions, SymbolicChain};
 pub enum StepStatus {
     /// Every entry correct.
     Correct,
+    /// Some entry wrong, but the answer follows correctly from the student's own wrong
+    /// earlier answers (error carried forward): credited with the exercise's
+    /// `follow_through`, if any.
+    CarriedForward,
     /// Some entry wrong.
     Wrong,
     /// Some entry unreadable, none wrong.
@@ -32,11 +36,12 @@ pub enum StepStatus {
 }
 
 impl StepStatus {
-    /// `correct`, `wrong`, `unreadable`, `incomplete` or `missing`.
+    /// `correct`, `carried-forward`, `wrong`, `unreadable`, `incomplete` or `missing`.
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Self::Correct => "correct",
+            Self::CarriedForward => "carried-forward",
             Self::Wrong => "wrong",
             Self::Unreadable => "unreadable",
             Self::Incomplete => "incomplete",
@@ -49,6 +54,7 @@ impl StepStatus {
     pub fn from_name(name: &str) -> Option<Self> {
         [
             Self::Correct,
+            Self::CarriedForward,
             Self::Wrong,
             Self::Unreadable,
             Self::Incomplete,
@@ -88,7 +94,7 @@ pub struct StudentGrade {
     pub student: String,
     /// The answer file it came from, as given.
     pub file: String,
-    /// Steps correct ÷ steps asked, 0 to 1.
+    /// (Steps correct + `follow_through` × steps carried forward) ÷ steps asked, 0 to 1.
     pub score: f64,
     /// Each step asked, in the exercise's order.
     pub steps: Vec<StepGrade>,
@@ -264,9 +270,16 @@ pub fn step_grades(exercise: &ExerciseFile, check: &FileCheck) -> Vec<StepGrade>
             for a in &answers {
                 diagnoses_of(a, &mut diagnoses);
             }
+            let carried = |a: &&AnswerCheck| {
+                matches!(&a.outcome, Outcome::Checked(c) if c.carried_forward().is_some())
+            };
+            let wrong: Vec<&&AnswerCheck> =
+                answers.iter().filter(|a| a.counts().wrong > 0).collect();
             let status = if answers.is_empty() {
                 StepStatus::Missing
-            } else if answers.iter().any(|a| a.counts().wrong > 0) {
+            } else if !wrong.is_empty() && wrong.iter().all(|a| carried(a)) {
+                StepStatus::CarriedForward
+            } else if !wrong.is_empty() {
                 StepStatus::Wrong
             } else if answers.iter().any(|a| !a.is_correct()) {
                 StepStatus::Unreadable
@@ -293,6 +306,22 @@ pub fn step_grades(exercise: &ExerciseFile, check: &FileCheck) -> Vec<StepGrade>
             }
         })
         .collect()
+}
+
+/// (Steps correct + `follow_through` × steps carried forward) ÷ steps asked.
+#[must_use]
+pub fn score(steps: &[StepGrade], follow_through: Option<f64>) -> f64 {
+    let count = |status: StepStatus| steps.iter().filter(|s| s.status == status).count();
+    #[allow(clippy::cast_precision_loss)]
+    let credit = count(StepStatus::Correct) as f64
+        + follow_through.unwrap_or(0.0) * count(StepStatus::CarriedForward) as f64;
+    if steps.is_empty() {
+        0.0
+    } else {
+        #[allow(clippy::cast_precision_loss)]
+        let n = steps.len() as f64;
+        credit / n
+    }
 }
 
 /// Checks one answer file's text against a student's variant, with `extra` alternatives
@@ -438,16 +467,7 @@ pub fn grade_class(
         match check_variant(&variant.exercise, &symbolic, text, extra) {
             Ok(check) => {
                 let steps = step_grades(&variant.exercise, &check);
-                let correct = steps
-                    .iter()
-                    .filter(|s| s.status == StepStatus::Correct)
-                    .count();
-                #[allow(clippy::cast_precision_loss)]
-                let score = if steps.is_empty() {
-                    0.0
-                } else {
-                    correct as f64 / steps.len() as f64
-                };
+                let score = score(&steps, variant.exercise.follow_through());
                 students.push(StudentGrade {
                     student: student.clone(),
                     file: name.clone(),
@@ -633,6 +653,7 @@ impl ClassGrade {
             for g in &s.steps {
                 let mark = match g.status {
                     StepStatus::Correct => '✓',
+                    StepStatus::CarriedForward => '~',
                     StepStatus::Wrong => '✗',
                     _ => '?',
                 };

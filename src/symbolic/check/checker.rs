@@ -195,7 +195,7 @@ fn elementwise_operators(text: &str) -> std::borrow::Cow<'_, str> {
 #[derive(Debug, Clone)]
 pub struct Checker<'a> {
     chain: &'a Chain,
-    symbolic: &'a SymbolicChain,
+    pub(super) symbolic: &'a SymbolicChain,
     options: CheckerOptions,
     pub(super) naming: Naming,
     /// The labels, for the hint when answers use labels without saying so.
@@ -264,8 +264,16 @@ impl<'a> Checker<'a> {
     /// # Errors
     /// [`CheckError::UnknownStep`] when the step's indices are not this chain's.
     pub fn reference(&self, step: &Step) -> Result<Reference<'a>, CheckError> {
+        self.reference_of(step.kind)
+            .ok_or_else(|| CheckError::UnknownStep {
+                name: step.name.clone(),
+            })
+    }
+
+    /// The exact reference of a step of this kind, if the chain has it.
+    pub(super) fn reference_of(&self, kind: StepKind) -> Option<Reference<'a>> {
         let s = self.symbolic;
-        let found = match step.kind {
+        match kind {
             StepKind::Elementary { transform, op } => s
                 .elementary()
                 .get(transform)
@@ -276,10 +284,7 @@ impl<'a> Checker<'a> {
             StepKind::Position => Some(Reference::Vector(s.r_1m())),
             StepKind::Velocity => Some(Reference::Vector(s.v_1m())),
             StepKind::Acceleration => Some(Reference::Vector(s.a_1m())),
-        };
-        found.ok_or_else(|| CheckError::UnknownStep {
-            name: step.name.clone(),
-        })
+        }
     }
 
     /// Checks `answer` to `step`: every entry's verdict and, for a whole matrix or
@@ -474,7 +479,7 @@ impl<'a> Checker<'a> {
     }
 
     /// Parses an entry (empty is unreadable) and renames the student's symbols.
-    fn read(&self, text: &str) -> Result<Read, ParseError> {
+    pub(super) fn read(&self, text: &str) -> Result<Read, ParseError> {
         if text.trim().is_empty() {
             return Err(ParseError {
                 column: 1,

@@ -377,9 +377,15 @@ pub enum StepDiagnosis {
         /// 1 for a position, 0 for a velocity or an acceleration.
         expected: u8,
     },
-    /// Every wrong entry has this diagnosis, and the correct ones are what the same
-    /// mistake gives there (a slip in differentiating made throughout v_1M or a_1M).
+    /// Two or more entries are wrong and every wrong one has this diagnosis (a slip in
+    /// differentiating made throughout v_1M or a_1M).
     Throughout(Diagnosis),
+    /// The answer is wrong but follows correctly from the student's own earlier
+    /// answers, these of which are wrong (error carried forward).
+    CarriedForward {
+        /// The wrong earlier steps it follows from (`T_12`).
+        steps: Vec<String>,
+    },
 }
 
 impl StepDiagnosis {
@@ -396,6 +402,7 @@ impl StepDiagnosis {
             Self::LastRow => "last-row",
             Self::LastEntry { .. } => "last-entry",
             Self::Throughout(d) => d.kind(),
+            Self::CarriedForward { .. } => "carried-forward",
         }
     }
 }
@@ -425,6 +432,23 @@ impl StepDiagnosis {
             Self::LastEntry { expected: 1 } => msg("check.diagnosis.last_entry_position"),
             Self::LastEntry { .. } => msg("check.diagnosis.last_entry_rate"),
             Self::Throughout(d) => d.message(),
+            Self::CarriedForward { steps } => msg("depth.carried_forward")
+                .counted(steps.len())
+                .with_list("steps", steps),
+        }
+    }
+}
+
+impl StepDiagnosis {
+    /// For an answer carried forward, the short form the page shows beside it:
+    /// "consistent with your T_12".
+    #[must_use]
+    pub fn consistent(&self) -> Option<Message> {
+        match self {
+            Self::CarriedForward { steps } => {
+                Some(msg("depth.consistent").with_list("steps", steps))
+            }
+            _ => None,
         }
     }
 }

@@ -9,6 +9,7 @@ use toml::Spanned;
 
 use super::answer::{Answer, AnswerError, Position};
 use super::checker::{Checker, CheckerOptions};
+use super::follow::Earlier;
 use super::numeric::{check_numeric, Alternative, NumericCheck, NumericReference, Tolerance};
 use super::verdict::{Counts, StepCheck};
 use crate::expr::ParseError;
@@ -476,6 +477,8 @@ impl AnswerFile {
                 }
             })
             .collect();
+        let mut answers: Vec<AnswerCheck> = answers;
+        self.follow_through(&checker, &mut answers);
         FileCheck {
             student: self.student.clone(),
             labels: self.labels,
@@ -485,6 +488,57 @@ impl AnswerFile {
                 .map(|(l, n)| (l.into(), n.into()))
                 .collect(),
             answers,
+        }
+    }
+}
+
+impl AnswerFile {
+    /// Marks each wrong whole answer that follows correctly from the file's other (wrong)
+    /// whole answers ([`StepDiagnosis::CarriedForward`](super::StepDiagnosis)).
+    fn follow_through(&self, checker: &Checker<'_>, checks: &mut [AnswerCheck]) {
+        let whole: Vec<(usize, &Answer, bool)> = self
+            .answers
+            .iter()
+            .zip(checks.iter())
+            .enumerate()
+            .filter_map(
+                |(i, (a, c))| match (&a.answer, &c.outcome, a.time.is_none()) {
+                    (
+                        Ok(answer @ (Answer::Matrix(_) | Answer::Vector(_))),
+                        Outcome::Checked(sc),
+                        true,
+                    ) => Some((i, answer, sc.is_correct())),
+                    _ => None,
+                },
+            )
+            .collect();
+        let mut found = Vec::new();
+        for &(i, answer, correct) in &whole {
+            if correct {
+                continue;
+            }
+            let earlier: Vec<Earlier<'_>> = whole
+                .iter()
+                .filter(|(j, ..)| *j != i)
+                .map(|&(j, answer, correct)| Earlier {
+                    step: &self.answers[j].step,
+                    answer,
+                    correct,
+                })
+                .collect();
+            if let Some(steps) = checker.carried_forward(&self.answers[i].step, answer, &earlier) {
+                found.push((i, steps));
+            }
+        }
+        for (i, steps) in found {
+            if let Some(AnswerCheck {
+                outcome: Outcome::Checked(c),
+                ..
+            }) = checks.get_mut(i)
+            {
+                c.diagnoses
+                    .insert(0, super::StepDiagnosis::CarriedForward { steps });
+            }
         }
     }
 }

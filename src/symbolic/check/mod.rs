@@ -66,6 +66,7 @@ mod diagnosis;
 mod differentiation;
 mod expansion;
 mod file;
+mod follow;
 mod naming;
 mod numeric;
 mod report;
@@ -83,6 +84,7 @@ pub use file::{
     resolve_target, AnswerCheck, AnswerFile, AnswerFileError, FileAnswer, FileCheck,
     NumericContext, Outcome, ANSWERS_FORMAT_VERSION,
 };
+pub use follow::Earlier;
 pub use naming::{rename_symbols, Naming};
 pub use numeric::{
     check_numeric, read_number, step_values, Alternative, NumericCheck, NumericDiagnosis,

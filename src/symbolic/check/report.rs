@@ -5,6 +5,7 @@
 use serde_json::{json, Value};
 
 use super::answer::Position;
+use super::diagnosis::StepDiagnosis;
 use super::file::{AnswerCheck, FileCheck, Outcome, ANSWERS_FORMAT_VERSION};
 use super::numeric::{NumericCheck, NumericEntry, NumericVerdict};
 use super::verdict::{Counts, EntryCheck, EntryVerdict, StepCheck};
@@ -122,7 +123,11 @@ fn step_lines(out: &mut String, c: &StepCheck, scalar: bool) {
         entry_lines(out, e, scalar, substituted_note(c, e));
     }
     for d in &c.diagnoses {
-        out.push_str(&format!("  ✗ {d}\n"));
+        let mark = match d {
+            StepDiagnosis::CarriedForward { .. } => '~',
+            _ => '✗',
+        };
+        out.push_str(&format!("  {mark} {d}\n"));
     }
 }
 
@@ -285,8 +290,14 @@ impl FileCheck {
             let counts = a.counts();
             match &a.outcome {
                 Outcome::Checked(c) => {
+                    let consistent = c
+                        .diagnoses
+                        .iter()
+                        .find_map(StepDiagnosis::consistent)
+                        .map(|m| format!(" ({m})"))
+                        .unwrap_or_default();
                     out.push_str(&format!(
-                        "{} (line {}): {}\n",
+                        "{} (line {}): {}{consistent}\n",
                         heading(a),
                         a.line,
                         status(counts)
@@ -343,8 +354,12 @@ impl FileCheck {
             .iter()
             .map(|a| {
                 let (row, column) = a.position.map_or((Value::Null, Value::Null), position_json);
+                let carried =
+                    matches!(&a.outcome, Outcome::Checked(c) if c.carried_forward().is_some());
                 let status = if a.is_correct() {
                     "correct"
+                } else if carried {
+                    "carried-forward"
                 } else if a.counts().wrong > 0 {
                     "wrong"
                 } else {

@@ -163,6 +163,16 @@ impl StepCheck {
         c
     }
 
+    /// The wrong earlier steps this wrong answer follows from correctly, if it does
+    /// ([`StepDiagnosis::CarriedForward`]).
+    #[must_use]
+    pub fn carried_forward(&self) -> Option<&[String]> {
+        self.diagnoses.iter().find_map(|d| match d {
+            StepDiagnosis::CarriedForward { steps } => Some(steps.as_slice()),
+            _ => None,
+        })
+    }
+
     /// The entry at `position`.
     #[must_use]
     pub fn entry(&self, position: Position) -> Option<&EntryCheck> {
