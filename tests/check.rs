@@ -686,18 +686,82 @@ fn the_last_row_and_the_last_entry() {
     assert!(r.entries[3].verdict.diagnoses().is_empty());
 }
 
+/// An unknown symbol makes the entry unreadable (neither right nor wrong), at its column,
+/// with how to write it.
+#[track_caller]
+fn unreadable(c: &Checker<'_>, step: &str, p: Position, text: &str) -> (usize, String) {
+    match entry(c, step, p, text) {
+        EntryVerdict::Unreadable { error } => (error.column, error.message.to_string()),
+        other => panic!("{text}: {other:?}"),
+    }
+}
+
 #[test]
 fn unknown_symbols_are_named() {
     let c = checker("rr-paper", false);
-    let d = wrong(&c, "T_12", m(1, 1), "cos(q1)");
     assert_eq!(
-        messages(&d),
-        ["'q1' is not a symbol of this chain: it is the label of the joint phi2, so write phi2 or answer with labels"]
+        unreadable(&c, "T_12", m(1, 1), "cos(q1)"),
+        (5, "'q1' is not a symbol of this chain: it is the label of the joint phi2, so write phi2 or answer with labels".into())
     );
-    let d = wrong(&c, "T_23", m(1, 4), "l4*cos(phi3)");
     assert_eq!(
-        d[0].to_string(),
-        "'l4' is not a symbol of this chain (it has l2, l3, phi2 and phi3, and rates such as q_dot and q_ddot)"
+        unreadable(&c, "T_23", m(1, 4), "l4*cos(phi3)"),
+        (1, "'l4' is not a symbol of this chain (it has l2, l3, phi2 and phi3, and rates such as q_dot and q_ddot)".into())
+    );
+}
+
+#[test]
+fn display_names_are_read_as_the_chains_names() {
+    for labels in [false, true] {
+        let c = checker("rr-paper", labels);
+        for text in ["cos(φ2)", "cos(φ₂)"] {
+            assert!(entry(&c, "T_12", m(1, 1), text).is_correct(), "{text}");
+        }
+        assert!(entry(&c, "T_13", m(1, 4), "l2*cos(φ2 + φ3)").is_correct());
+        assert!(entry(&c, "v_1M", v(1), "-(l2+l3)*(φ2_dot+φ3_dot)*sin(φ2+φ3)").is_correct());
+        assert!(entry(&c, "T_12", m(1, 1), "cos(φ2 + 2*π)").is_correct());
+        // A Greek name the chain does not have is unreadable at its column.
+        let (column, message) = unreadable(&c, "T_12", m(1, 1), "cos(ψ2)");
+        assert_eq!(column, 5);
+        assert!(
+            message.starts_with("'ψ2' is not a symbol of this chain"),
+            "{message}"
+        );
+    }
+    let c = checker("rtt-paper", true);
+    assert!(entry(&c, "T_23", m(3, 4), "ξ23").is_correct());
+}
+
+/// One unknown symbol in a matrix: that entry is unreadable, the rest are checked, and
+/// nothing is claimed about the rotation block that the unread entry belongs to.
+#[test]
+fn an_unknown_symbol_makes_no_claim_about_the_step() {
+    let c = checker("rr-paper", true);
+    let r = run(
+        &c,
+        "T_12",
+        &matrix("[cos(ψ1) -sin(q1) 0 0; sin(q1) cos(q1) 0 0; 0 0 1 0; 0 0 0 1]"),
+    );
+    assert!(matches!(
+        r.entries[0].verdict,
+        EntryVerdict::Unreadable { .. }
+    ));
+    assert_eq!(r.counts().correct, 15);
+    assert!(r.diagnoses.is_empty(), "{:?}", r.diagnoses);
+    // With a wrong entry beside it, still no claim about the block.
+    let r = run(
+        &c,
+        "T_12",
+        &matrix("[cos(ψ1) -sin(q1) 0 0; sin(q1) cos(q2) 0 0; 0 0 1 0; 0 0 0 1]"),
+    );
+    assert!(
+        !r.diagnoses.iter().any(|d| matches!(
+            d,
+            StepDiagnosis::NotOrthonormal
+                | StepDiagnosis::Reflection
+                | StepDiagnosis::RotationTransposed
+        )),
+        "{:?}",
+        r.diagnoses
     );
 }
 
@@ -815,8 +879,27 @@ fn agrees(c: &Checker<'_>, text: &str, expected: &Form, verdict: &EntryVerdict) 
             assert!(equivalent_to_form(&e, expected, &CheckOptions::default()).is_different())
         }
         EntryVerdict::Undecided { .. } => {}
-        EntryVerdict::Unreadable { .. } => assert!(text.trim().is_empty(), "{text}"),
+        // Empty, or a symbol the chain does not have (then neither right nor wrong).
+        EntryVerdict::Unreadable { error } => assert!(
+            text.trim().is_empty()
+                || (error
+                    .message
+                    .to_string()
+                    .contains("is not a symbol of this chain")
+                    && e.symbols().iter().any(|(n, _)| !defined(c, n))),
+            "{text}: {verdict:?}"
+        ),
     }
+}
+
+/// Whether the chain defines `name` (in the chain's names): a parameter, a joint or a
+/// joint's rate, or t.
+fn defined(c: &Checker<'_>, name: &str) -> bool {
+    let chain = c.chain();
+    let base = chainlab::symbolic::TimeDependence::split_derivative(name).0;
+    name == "t"
+        || chain.spec().parameters.iter().any(|p| p.name == name)
+        || chain.joints().iter().any(|j| j.name == base)
 }
 
 fn model_cached() -> &'static (Chain, SymbolicChain) {

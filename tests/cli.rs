@@ -478,7 +478,7 @@ fn check_diagnoses_typical_mistakes() {
         "  ? row 2: cannot read this entry: column 11: missing ')'\n",
         "  ✗ this is the entry in row 2; sin and cos are swapped in this entry\n",
         "'l4' is not a symbol of this chain",
-        "Summary: 1 of 9 answers correct; 52 of 63 entries correct, 10 wrong, 1 unreadable\n",
+        "Summary: 1 of 9 answers correct; 52 of 63 entries correct, 9 wrong, 2 unreadable\n",
     ] {
         assert!(text.contains(expected), "missing {expected:?} in\n{text}");
     }
@@ -488,7 +488,7 @@ fn check_diagnoses_typical_mistakes() {
     assert_eq!(o.status.code(), Some(1));
     let json: Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(json["correct"], false);
-    assert_eq!(json["summary"]["entries"]["wrong"], 10);
+    assert_eq!(json["summary"]["entries"]["wrong"], 9);
     let t13 = json["answers"]
         .as_array()
         .unwrap()

@@ -11,6 +11,7 @@ use super::degrees;
 use super::diagnosis::{Diagnosis, StepDiagnosis};
 use super::differentiation::{self, Slips};
 use super::naming::Naming;
+use super::notation;
 use super::rotation;
 use super::substitute::rename_form;
 use super::verdict::{EntryCheck, EntryVerdict, StepCheck};
@@ -486,13 +487,45 @@ impl<'a> Checker<'a> {
                 message: msg("check.entry_empty"),
             });
         }
-        let expr = self.naming.to_chain(&parse(&elementwise_operators(text))?);
+        let typed = parse(&elementwise_operators(text))?;
+        let typed = notation::read_display_names(&typed, &|n| {
+            self.is_known(n) || self.naming.chain_name(n).is_some_and(|c| self.is_known(&c))
+        });
+        let mut expr = self.naming.to_chain(&typed);
         if self.options.shorthand {
             let joints: Vec<String> = self.chain.joints().iter().map(|j| j.name.clone()).collect();
-            let expanded = super::expand_shorthand(&expr, &joints, &|n| self.is_known(n));
-            return Ok(Read::new(expanded));
+            expr = super::expand_shorthand(&expr, &joints, &|n| self.is_known(n));
+        }
+        if let Some(unknown) = self.unknown_symbol(&expr) {
+            return Err(unknown);
         }
         Ok(Read::new(expr))
+    }
+
+    /// The first symbol the chain does not define, as an unreadable entry's error: its
+    /// column, and how to write it (the joint it is the label of, or the symbols there
+    /// are). An entry that does not read as this chain's symbols is neither right nor
+    /// wrong.
+    fn unknown_symbol(&self, expr: &Expr) -> Option<ParseError> {
+        let (name, column) = expr
+            .symbols()
+            .into_iter()
+            .find(|(n, _)| !self.is_known(n))?;
+        let label_of = if self.options.labels {
+            None
+        } else {
+            self.labels.chain_name(name)
+        };
+        let known = self.known.iter().map(|k| self.naming.display(k)).collect();
+        let d = Diagnosis::UnknownSymbol {
+            name: name.to_string(),
+            label_of,
+            known,
+        };
+        Some(ParseError {
+            column,
+            message: d.message(),
+        })
     }
 
     /// Exactly when the entry has a canonical form, else numerically.
@@ -555,27 +588,6 @@ impl<'a> Checker<'a> {
                 out.push(d);
             }
         };
-
-        let mut seen = BTreeSet::new();
-        for (name, _) in read.expr.symbols() {
-            if self.is_known(name) || !seen.insert(name.to_string()) {
-                continue;
-            }
-            let label_of = if self.options.labels {
-                None
-            } else {
-                self.labels.chain_name(name)
-            };
-            let known = self.known.iter().map(|k| self.naming.display(k)).collect();
-            push(
-                &mut out,
-                Diagnosis::UnknownSymbol {
-                    name: name.to_string(),
-                    label_of,
-                    known,
-                },
-            );
-        }
 
         if let Some((fixed, conversions)) = degrees::in_radians(&read.expr) {
             if self.matches(&Read::new(fixed), r) {

@@ -68,6 +68,7 @@ mod expansion;
 mod file;
 mod follow;
 mod naming;
+mod notation;
 mod numeric;
 mod report;
 mod rotation;

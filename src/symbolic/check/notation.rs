@@ -1,0 +1,110 @@
+//! Names as the statement shows them: `φ2` for `phi2`, `ξ23` for `xi23`, `φ₂` with a
+//! subscript digit, `π` for `pi`. An answer may use them wherever it may use the names.
+
+use crate::expr::Expr;
+
+/// Greek letters and their ASCII spelling, as the chains spell their names.
+const GREEK: [(char, &str); 29] = [
+    ('α', "alpha"),
+    ('β', "beta"),
+    ('γ', "gamma"),
+    ('δ', "delta"),
+    ('ε', "epsilon"),
+    ('ϵ', "epsilon"),
+    ('ζ', "zeta"),
+    ('η', "eta"),
+    ('θ', "theta"),
+    ('ϑ', "theta"),
+    ('ι', "iota"),
+    ('κ', "kappa"),
+    ('λ', "lambda"),
+    ('μ', "mu"),
+    ('ν', "nu"),
+    ('ξ', "xi"),
+    ('ρ', "rho"),
+    ('σ', "sigma"),
+    ('ς', "sigma"),
+    ('τ', "tau"),
+    ('υ', "upsilon"),
+    ('φ', "phi"),
+    ('ϕ', "phi"),
+    ('χ', "chi"),
+    ('ψ', "psi"),
+    ('ω', "omega"),
+    ('Θ', "Theta"),
+    ('Φ', "Phi"),
+    ('Ψ', "Psi"),
+];
+
+/// `name` in ASCII (`φ2` → `phi2`, `φ₂` → `phi2`), or `None` when it has no Greek letter
+/// or subscript digit (or one with no ASCII spelling).
+pub(crate) fn ascii(name: &str) -> Option<String> {
+    let mut out = String::with_capacity(name.len() + 4);
+    let mut changed = false;
+    for c in name.chars() {
+        if c.is_ascii() {
+            out.push(c);
+        } else if let Some((_, s)) = GREEK.iter().find(|(g, _)| *g == c) {
+            out.push_str(s);
+            changed = true;
+        } else if ('₀'..='₉').contains(&c) {
+            out.push(char::from(b'0' + (u32::from(c) - u32::from('₀')) as u8));
+            changed = true;
+        } else {
+            return None;
+        }
+    }
+    changed.then_some(out)
+}
+
+/// The expression with `π` read as pi and every display name that `known` accepts in
+/// ASCII renamed (columns kept); other names are left as typed, for the message.
+pub(crate) fn read_display_names(expr: &Expr, known: &dyn Fn(&str) -> bool) -> Expr {
+    match expr {
+        Expr::Symbol { name, column } if name == "π" => Expr::Pi { column: *column },
+        Expr::Symbol { name, column } => match ascii(name).filter(|a| known(a)) {
+            Some(a) => Expr::Symbol {
+                name: a,
+                column: *column,
+            },
+            None => expr.clone(),
+        },
+        Expr::Number { .. } | Expr::Pi { .. } => expr.clone(),
+        Expr::Neg { arg, column } => Expr::Neg {
+            arg: Box::new(read_display_names(arg, known)),
+            column: *column,
+        },
+        Expr::Call {
+            function,
+            arg,
+            column,
+        } => Expr::Call {
+            function: *function,
+            arg: Box::new(read_display_names(arg, known)),
+            column: *column,
+        },
+        Expr::Binary(op, a, b) => Expr::Binary(
+            *op,
+            Box::new(read_display_names(a, known)),
+            Box::new(read_display_names(b, known)),
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::parse;
+
+    #[test]
+    fn display_names_read_as_the_chains() {
+        assert_eq!(ascii("φ2").as_deref(), Some("phi2"));
+        assert_eq!(ascii("ξ23_dot").as_deref(), Some("xi23_dot"));
+        assert_eq!(ascii("φ₁₂").as_deref(), Some("phi12"));
+        assert_eq!(ascii("q1"), None);
+        assert_eq!(ascii("ж2"), None);
+        let known = |n: &str| matches!(n, "phi2" | "phi3" | "phi2_dot");
+        let e = read_display_names(&parse("cos(φ2 + φ₃)*φ2_dot + ψ4 + π").unwrap(), &known);
+        assert_eq!(e.to_string(), "cos(phi2 + phi3)*phi2_dot + ψ4 + pi");
+    }
+}
