@@ -146,3 +146,46 @@ fn grade_credits_a_step_carried_forward_with_the_exercises_fraction() {
         Some(StepStatus::CarriedForward)
     );
 }
+
+/// The page's workbench: a step checked with the student's other steps beside it.
+#[test]
+fn the_workbench_marks_a_step_consistent_with_the_students_own_steps() {
+    use chainlab::workbench::{Exercise, ModelWork, StepStatus};
+    let ex = Exercise::new(load_builtin("rr-paper").unwrap()).unwrap();
+    let cells = |text: &str, shape| {
+        Answer::from_text(text, shape)
+            .unwrap()
+            .entries()
+            .into_iter()
+            .map(|(_, t)| t.to_string())
+            .collect::<Vec<_>>()
+    };
+    let mut work = ModelWork::default();
+    work.step_mut("T_12").cells = cells(T12_TRANSPOSED, chainlab::steps::Shape::Matrix);
+    let t13 = ex.step("T_13").unwrap();
+    let mine = cells(T13_FROM_WRONG, chainlab::steps::Shape::Matrix);
+    let check = ex.check_in(&t13, &mine, true, None, Some(&work)).unwrap();
+    assert_eq!(check.carried_forward(), Some(&["T_12".to_string()][..]));
+    assert_eq!(
+        check.diagnoses[0].consistent().unwrap().to_string(),
+        "consistent with your T_12"
+    );
+    assert_eq!(StepStatus::of(None, Some(&check)), StepStatus::Consistent);
+    // Without the student's T_12 it is simply wrong.
+    let check = ex.check_in(&t13, &mine, true, None, None).unwrap();
+    assert_eq!(check.carried_forward(), None);
+    assert_eq!(StepStatus::of(None, Some(&check)), StepStatus::Wrong);
+    // The page's time lets joint values substituted be named.
+    let r = ex.step("r_1M").unwrap();
+    let typed = vec![
+        "(l2+l3)*cos(0.7)".into(),
+        "(l2+l3)*sin(0.7)".into(),
+        "0".into(),
+        "1".into(),
+    ];
+    let check = ex.check_in(&r, &typed, true, Some(1.0), None).unwrap();
+    assert_eq!(
+        check.entries[0].verdict.diagnoses()[0].kind(),
+        "substituted"
+    );
+}

@@ -8,7 +8,9 @@ use super::work::ModelWork;
 use crate::exercise::ExerciseFile;
 use crate::kinematics::Chain;
 use crate::steps::{steps, Rendering, Shape, Shown, Step, SymbolicSteps};
-use crate::symbolic::check::{Answer, CheckError, Checker, CheckerOptions, StepCheck};
+use crate::symbolic::check::{
+    Answer, CheckError, Checker, CheckerOptions, Earlier, StepCheck, StepDiagnosis,
+};
 use crate::symbolic::{Naming, SymbolicError};
 
 /// How many cells an answer of `shape` has: 16 for a 4×4 matrix, 4 for a vector.
@@ -17,6 +19,17 @@ pub fn cell_count(shape: Shape) -> usize {
     match shape {
         Shape::Matrix => 16,
         Shape::Vector => 4,
+    }
+}
+
+/// The answer of `step` from its cells, row by row (missing cells are empty).
+fn answer_of(step: &Step, cells: &[String]) -> Answer {
+    let text = |i: usize| cells.get(i).cloned().unwrap_or_default();
+    match step.shape() {
+        Shape::Matrix => Answer::matrix(std::array::from_fn(|r| {
+            std::array::from_fn(|c| text(r * 4 + c))
+        })),
+        Shape::Vector => Answer::vector(std::array::from_fn(text)),
     }
 }
 
@@ -156,6 +169,63 @@ impl Exercise {
             ..self.options.clone()
         };
         Checker::new(&self.chain, self.symbolic.symbolic(), options).check(step, &answer)
+    }
+
+    /// Checks `step` as [`check`](Self::check) does, with the page's time `at` (for
+    /// joint values substituted) and, when the step is wrong, whether it follows
+    /// correctly from the student's own other steps in `work` (every cell filled), some
+    /// of them wrong: then its diagnoses start with
+    /// [`StepDiagnosis::CarriedForward`] ("follows correctly from your T_12, which is
+    /// wrong") and the step list shows it as consistent.
+    ///
+    /// # Errors
+    /// A [`CheckError`] when the step is not this chain's (never for a student's text).
+    pub fn check_in(
+        &self,
+        step: &Step,
+        cells: &[String],
+        labels: bool,
+        at: Option<f64>,
+        work: Option<&ModelWork>,
+    ) -> Result<StepCheck, CheckError> {
+        let options = CheckerOptions {
+            labels,
+            at,
+            ..self.options.clone()
+        };
+        let checker = Checker::new(&self.chain, self.symbolic.symbolic(), options);
+        let answer = answer_of(step, cells);
+        let mut check = checker.check(step, &answer)?;
+        let Some(work) = work.filter(|_| !check.is_correct()) else {
+            return Ok(check);
+        };
+        let mut others: Vec<(Step, Answer, bool)> = Vec::new();
+        for other in self.steps.iter().filter(|s| s.name != step.name) {
+            let Some(w) = work.step(&other.name) else {
+                continue;
+            };
+            let cells = w.texts(cell_count(other.shape()));
+            if cells.iter().any(|c| c.trim().is_empty()) {
+                continue;
+            }
+            let answer = answer_of(other, &cells);
+            let correct = checker.check(other, &answer).is_ok_and(|c| c.is_correct());
+            others.push((other.clone(), answer, correct));
+        }
+        let earlier: Vec<Earlier<'_>> = others
+            .iter()
+            .map(|(step, answer, correct)| Earlier {
+                step,
+                answer,
+                correct: *correct,
+            })
+            .collect();
+        if let Some(steps) = checker.carried_forward(step, &answer, &earlier) {
+            check
+                .diagnoses
+                .insert(0, StepDiagnosis::CarriedForward { steps });
+        }
+        Ok(check)
     }
 
     /// The solution of `step`, one text per cell, in `form`, with the joints' labels

@@ -13,6 +13,9 @@ pub enum StepStatus {
     Started,
     /// Checked, and not every entry is correct.
     Wrong,
+    /// Checked, wrong, but the correct result of the student's own wrong earlier steps
+    /// (error carried forward): neither correct nor simply wrong.
+    Consistent,
     /// Checked, every entry correct, without revealing anything.
     Correct,
     /// A cell or the whole solution was revealed.
@@ -27,6 +30,7 @@ impl StepStatus {
         match (work, check) {
             (Some(w), _) if w.revealed => Self::Revealed,
             (_, Some(c)) if c.is_correct() => Self::Correct,
+            (_, Some(c)) if c.carried_forward().is_some() => Self::Consistent,
             (_, Some(_)) => Self::Wrong,
             (Some(w), None) if !w.is_empty() => Self::Started,
             _ => Self::NotStarted,
@@ -40,6 +44,7 @@ impl StepStatus {
             Self::NotStarted => "not started",
             Self::Started => "not checked",
             Self::Wrong => "not correct yet",
+            Self::Consistent => "consistent",
             Self::Correct => "correct",
             Self::Revealed => "revealed",
         }
@@ -52,6 +57,7 @@ impl StepStatus {
             Self::NotStarted => "○",
             Self::Started => "…",
             Self::Wrong => "✗",
+            Self::Consistent => "≈",
             Self::Correct => "✓",
             Self::Revealed => "👁",
         }

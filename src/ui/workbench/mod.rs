@@ -95,7 +95,13 @@ impl Bench {
                     .map(|s| s.texts(cell_count(step.shape())))
                     .unwrap_or_default()
             });
-            Some(ex.check(&step, &cells, labels))
+            let at = self
+                .now
+                .and_then(|now| now.with_untracked(|k| k.as_ref().map(|k| k.t)));
+            Some(
+                self.work
+                    .with_untracked(|w| ex.check_in(&step, &cells, labels, at, w.model(&model))),
+            )
         });
         match result {
             Some(Ok(check)) => {

@@ -73,6 +73,7 @@ fn status_words(cat: &'static Catalogue, status: StepStatus) -> &'static str {
         StepStatus::NotStarted => cat.text("workbench.status.not_started"),
         StepStatus::Started => cat.text("workbench.status.started"),
         StepStatus::Wrong => cat.text("workbench.status.wrong"),
+        StepStatus::Consistent => cat.text("depth.status_consistent"),
         StepStatus::Correct => cat.text("workbench.status.correct"),
         StepStatus::Revealed => cat.text("workbench.status.revealed"),
     }

@@ -4,6 +4,7 @@ use leptos::prelude::*;
 
 use super::super::language::I18n;
 use super::Bench;
+use crate::symbolic::check::StepDiagnosis;
 use crate::workbench::feedback::sentence;
 
 /// The findings about step `step` as a whole.
@@ -22,8 +23,11 @@ pub(super) fn StepReport(
                 let counts = check.counts();
                 let cat = i18n.cat();
                 let total = counts.total() as u64;
+                let consistent = check.diagnoses.iter().find_map(StepDiagnosis::consistent);
                 let text = if check.is_correct() {
                     cat.count("workbench.report.all_correct", total, &[])
+                } else if let Some(consistent) = &consistent {
+                    sentence(&consistent.render(cat))
                 } else {
                     let correct = counts.correct.to_string();
                     cat.count(
@@ -37,14 +41,21 @@ pub(super) fn StepReport(
                     .iter()
                     .map(|d| sentence(&d.message().render(cat)))
                     .collect();
-                (check.is_correct(), text, findings)
+                let class = if check.is_correct() {
+                    "wb-summary wb-correct"
+                } else if consistent.is_some() {
+                    "wb-summary wb-consistent"
+                } else {
+                    "wb-summary"
+                };
+                (class, text, findings)
             })
         })
     };
     view! {
         <div class="wb-report" aria-live="polite" data-testid="wb-report">
-            {move || summary().map(|(correct, text, findings)| view! {
-                <p class=if correct { "wb-summary wb-correct" } else { "wb-summary" } data-testid="wb-summary">{text}</p>
+            {move || summary().map(|(class, text, findings)| view! {
+                <p class=class data-testid="wb-summary">{text}</p>
                 <ul class="wb-step-diagnoses" data-testid="wb-step-diagnoses">
                     {findings.into_iter().map(|f| view! { <li>{f}</li> }).collect_view()}
                 </ul>
