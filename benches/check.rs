@@ -43,6 +43,28 @@ fn check(c: &mut Criterion) {
             "degrees",
             "[cos(q1) -sin(q1)*cos(90) sin(q1)*sin(90) 0; sin(q1) cos(q1)*cos(90) -cos(q1)*sin(90) 0; 0 sin(90) cos(90) 0; 0 0 0 1]".to_string(),
         ),
+        // The slips in differentiating, looked for in every wrong entry.
+        (
+            "rr-paper",
+            true,
+            "v_1M",
+            "chain-factor-missing",
+            "[-(l2+l3)*sin(q1+q2); (l2+l3)*cos(q1+q2); 0; 0]".to_string(),
+        ),
+        (
+            "rtt-paper",
+            true,
+            "a_1M",
+            "rates-constant",
+            "[(-(d4 + q3)*q1_dot^2)*cos(q1) - 2*q3_dot*q1_dot*sin(q1); 2*q3_dot*q1_dot*cos(q1) - (d4 + q3)*q1_dot^2*sin(q1); 0; 0]".to_string(),
+        ),
+        (
+            "rr-paper",
+            true,
+            "r_1M",
+            "substituted",
+            "[0.7*cos(q1+q2); 0.7*sin(q1+q2); 0; 1]".to_string(),
+        ),
     ];
     for (model, labels, step_name, what, text) in cases {
         let Ok(chain) = load_builtin(model) else {
@@ -59,10 +81,10 @@ fn check(c: &mut Criterion) {
                 ..CheckerOptions::default()
             },
         );
-        let (Some(step), Ok(answer)) = (
-            checker.step(step_name),
-            Answer::from_text(&text, Shape::Matrix),
-        ) else {
+        let Some(step) = checker.step(step_name) else {
+            continue;
+        };
+        let Ok(answer) = Answer::from_text(&text, step.shape()) else {
             continue;
         };
         group.bench_function(format!("{model}/{step_name}/{what}"), |b| {

@@ -552,3 +552,210 @@ fn the_exercise_options_are_read_and_checked() {
         "{bad}"
     );
 }
+
+/// The issue's measurement, re-run: 26 typical mistakes typed as single entries (rr-paper,
+/// rtt-paper, scara), each with the diagnosis it should now get. Before this work 17 got
+/// a specific diagnosis; the nine after the matrices got only "this entry is not
+/// correct".
+#[test]
+fn twenty_six_typical_mistakes_each_get_a_specific_diagnosis() {
+    let mistakes: [(&str, &str, Position, &str, &str); 26] = [
+        // The matrices (specific before).
+        (
+            "rr-paper",
+            "T_12",
+            Position::Matrix(0, 1),
+            "sin(q1)",
+            "sign-reversed",
+        ),
+        ("rr-paper", "T_23", Position::Matrix(1, 3), "0", "missing"),
+        (
+            "rr-paper",
+            "T_13",
+            Position::Matrix(0, 3),
+            "cos(q1)*cos(q2)*l2",
+            "missing",
+        ),
+        (
+            "rr-paper",
+            "T_13",
+            Position::Matrix(1, 0),
+            "cos(q1+q2-90)",
+            "degrees",
+        ),
+        (
+            "rr-paper",
+            "T_13",
+            Position::Matrix(0, 0),
+            "cos(q1)*cos(q2)+sin(q1)*sin(q2)",
+            "term-sign-reversed",
+        ),
+        (
+            "rr-paper",
+            "T_13",
+            Position::Matrix(0, 3),
+            "l2*cos(q2)",
+            "reversed-order",
+        ),
+        (
+            "rr-paper",
+            "T_13",
+            Position::Matrix(0, 0),
+            "sin(q1+q2)",
+            "sin-cos-swapped",
+        ),
+        (
+            "rr-paper",
+            "T_13",
+            Position::Matrix(0, 1),
+            "-sin(q1-q2)",
+            "angle-reversed",
+        ),
+        (
+            "rr-paper",
+            "r_1M",
+            Position::Vector(1),
+            "-(l2 + l3)*sin(q1 + q2)",
+            "sign-reversed",
+        ),
+        (
+            "rr-paper",
+            "r_1M",
+            Position::Vector(0),
+            "(l2 + l3)*sin(q1 + q2)",
+            "belongs-at",
+        ),
+        (
+            "rr-paper",
+            "r_1M",
+            Position::Vector(0),
+            "l2*cos(q1+q2)",
+            "missing",
+        ),
+        (
+            "rr-paper",
+            "r_1M",
+            Position::Vector(0),
+            "(l2+l3)*cos(q1+q2)*l2",
+            "extra-factor",
+        ),
+        (
+            "rtt-paper",
+            "T_12",
+            Position::Matrix(0, 1),
+            "sin(q1)",
+            "sign-reversed",
+        ),
+        (
+            "rtt-paper",
+            "r_1M",
+            Position::Vector(0),
+            "(d4 + q3)*cos(q1) + b",
+            "extra",
+        ),
+        (
+            "rtt-paper",
+            "v_1M",
+            Position::Vector(0),
+            "q3_dot*cos(q1) + (d4 + q3)*q1_dot*sin(q1)",
+            "term-sign-reversed",
+        ),
+        (
+            "rr-paper",
+            "v_1M",
+            Position::Vector(0),
+            "-(l2 + l3)*q1_dot*sin(q1 + q2)",
+            "missing",
+        ),
+        (
+            "scara",
+            "r_1M",
+            Position::Vector(0),
+            "a1*sin(q1)+a2*sin(q1+q2)",
+            "belongs-at",
+        ),
+        // After the matrices (only "not correct" before).
+        (
+            "rr-paper",
+            "v_1M",
+            Position::Vector(0),
+            "-(l2+l3)*sin(q1+q2)",
+            "chain-factor-missing",
+        ),
+        (
+            "rr-paper",
+            "v_1M",
+            Position::Vector(0),
+            "(l2+l3)*cos(q1+q2)",
+            "not-differentiated",
+        ),
+        (
+            "rr-paper",
+            "a_1M",
+            Position::Vector(0),
+            "-(l2+l3)*(q1_dot+q2_dot)*sin(q1+q2)",
+            "velocity-for-acceleration",
+        ),
+        (
+            "rr-paper",
+            "a_1M",
+            Position::Vector(0),
+            "-(l2+l3)*(q1_dot+q2_dot)*cos(q1+q2)",
+            "not-squared",
+        ),
+        (
+            "rtt-paper",
+            "a_1M",
+            Position::Vector(0),
+            "(-(d4 + q3)*q1_dot^2)*cos(q1) - 2*q3_dot*q1_dot*sin(q1)",
+            "rates-constant",
+        ),
+        (
+            "rr-paper",
+            "r_1M",
+            Position::Vector(0),
+            "0.7*cos(q1+q2)",
+            "substituted",
+        ),
+        (
+            "rr-paper",
+            "r_1M",
+            Position::Vector(0),
+            "(l2+l3)*cos(q1*pi/180 + q2*pi/180)",
+            "radians-already",
+        ),
+        (
+            "rtt-paper",
+            "r_1M",
+            Position::Vector(0),
+            "(d4 + q3)*cos(57.29578*q1)",
+            "radians-already",
+        ),
+        (
+            "scara",
+            "r_1M",
+            Position::Vector(0),
+            "a1*cos(q1)+a2*cos(q2)",
+            "not-accumulated",
+        ),
+    ];
+    let mut specific = 0;
+    for (model_name, name, p, text, kind) in mistakes {
+        let c = checker(model_name);
+        let v = c
+            .check(&step(&c, name), &Answer::scalar(p, text))
+            .unwrap()
+            .entries
+            .remove(0)
+            .verdict;
+        assert!(v.is_wrong(), "{model_name} {name} {text}: {}", v.message());
+        assert!(
+            kinds(&v).contains(&kind),
+            "{model_name} {name} {text}: expected {kind}, got {}",
+            v.message()
+        );
+        specific += 1;
+    }
+    println!("{specific} of 26 typical mistakes get a specific diagnosis");
+    assert_eq!(specific, 26);
+}

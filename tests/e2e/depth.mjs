@@ -1,0 +1,110 @@
+// End-to-end test of the checker's deeper feedback on the page, in real (headless) Chromium.
+//
+//   trunk build --release && node tests/e2e/depth.mjs dist
+//
+// On the paper's R-R arm (rr-paper) with the joints' labels: a T_12 with its rotation
+// transposed (wrong), then a T_13 multiplied correctly from it: T_13 is its own state in
+// the list of steps (≈ "consistent", not ✗) and its summary says "Consistent with your
+// T_12."; the finding names T_12. Then T_12 typed with the statement's display name φ2 is
+// accepted; an unknown symbol (ψ1) makes its cell unreadable with how to write it, not ✗,
+// and the step says nothing about the rotation block; the velocity without the chain
+// rule's factor is diagnosed on its cell. Any console or page error fails the test.
+// Screenshots: tests/e2e/artifacts/depth-*.png at 1280×800 and 390×844.
+
+import { mkdir } from 'node:fs/promises';
+import path from 'node:path';
+
+import { STEPS, assertAccepted, cellLabel, openStep } from './paper_rr.mjs';
+import { check, distFromArgs, repo, run, serve, text, waitForText, watchProblems, withBrowser } from './support.mjs';
+
+const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
+
+const LAST_ROWS = ['0', '0', '1', '0', '0', '0', '0', '1'];
+const T12_TRANSPOSED = ['cos(q1)', 'sin(q1)', '0', '0', '-sin(q1)', 'cos(q1)', '0', '0', ...LAST_ROWS];
+// T_13 = (the transposed T_12)·T_23: the angle q1 − q2.
+const T13_FROM_WRONG = [
+  'cos(q1-q2)', 'sin(q1-q2)', '0', 'l2*cos(q1-q2)',
+  '-sin(q1-q2)', 'cos(q1-q2)', '0', '-l2*sin(q1-q2)',
+  ...LAST_ROWS,
+];
+
+async function fill(page, name, cells) {
+  await openStep(page, name);
+  for (let i = 0; i < cells.length; i++) {
+    await page.getByLabel(cellLabel(name, cells.length, i), { exact: true }).fill(cells[i]);
+  }
+  await page.getByLabel(cellLabel(name, cells.length, cells.length - 1), { exact: true }).press('Enter');
+}
+
+async function status(page, name) {
+  return page.getByTestId(`wb-go-${name}`).getAttribute('data-status');
+}
+
+async function main() {
+  const dist = await distFromArgs('node tests/e2e/depth.mjs <dist directory>');
+  await mkdir(artifacts, { recursive: true });
+  const { server, url } = await serve(dist);
+  try {
+    await withBrowser(async (context) => {
+      const page = context.pages()[0] || (await context.newPage());
+      const problems = watchProblems(page);
+      await page.setViewportSize({ width: 1280, height: 800 });
+      await page.goto(url, { waitUntil: 'load' });
+      await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+      await page.getByTestId('wb-labels').check();
+
+      // Error carried forward: T_13 from the student's own wrong T_12.
+      await fill(page, 'T_12', T12_TRANSPOSED);
+      await waitForText(page, 'wb-summary', '14 of 16', 'T_12 with its rotation transposed');
+      check((await status(page, 'T_12')) === 'not correct yet', `T_12 is "${await status(page, 'T_12')}"`);
+      await fill(page, 'T_23', STEPS.find(([n]) => n === 'T_23')[1]);
+      await assertAccepted(page, 'T_23', 16);
+      await fill(page, 'T_13', T13_FROM_WRONG);
+      await waitForText(page, 'wb-summary', 'Consistent with your T_12.', 'T_13 from the wrong T_12');
+      const summaryClass = await page.getByTestId('wb-summary').getAttribute('class');
+      check(summaryClass.includes('wb-consistent'), `T_13's summary is drawn as "${summaryClass}", not as consistent`);
+      await waitForText(page, 'wb-step-diagnoses', 'Follows correctly from your T_12, which is wrong.', 'T_13 names T_12');
+      check((await status(page, 'T_13')) === 'consistent', `T_13 is "${await status(page, 'T_13')}" in the list, not consistent`);
+      const icon = ((await page.getByTestId('wb-go-T_13').locator('.wb-icon').textContent()) || '').trim();
+      check(icon === '≈', `T_13's icon is "${icon}", not ≈`);
+      await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'depth-1-consistent.png') });
+      console.log('T_13 from the wrong T_12: ≈ "Consistent with your T_12."');
+
+      // The statement's names: φ2 is accepted; ψ1 is unreadable, with how to write it.
+      const withPhi = [...STEPS[0][1]];
+      withPhi[0] = 'cos(φ2)';
+      await fill(page, 'T_12', withPhi);
+      await assertAccepted(page, 'T_12', 16);
+      console.log('T_12 with cos(φ2): accepted');
+      const withPsi = [...STEPS[0][1]];
+      withPsi[0] = 'cos(ψ1)';
+      await fill(page, 'T_12', withPsi);
+      await waitForText(page, 'wb-message-0', "'ψ1' is not a symbol of this chain", 'the cell with ψ1');
+      const mark = await text(page, 'wb-mark-0');
+      check(mark !== '✗' && mark !== '✓', `the cell with ψ1 is marked "${mark}", as if it were read`);
+      const findings = await text(page, 'wb-step-diagnoses');
+      check(!findings.includes('rotation'), `with ψ1 unread the step still claims "${findings}"`);
+      console.log(`cos(ψ1): "${await text(page, 'wb-message-0')}", no claim about the rotation block`);
+
+      // The velocity without the chain rule's factor, on its cell.
+      await fill(page, 'v_1M', ['-(l2+l3)*sin(q1+q2)', '(l2+l3)*(q1_dot+q2_dot)*cos(q1+q2)', '0', '0']);
+      await waitForText(
+        page,
+        'wb-message-0',
+        'The factor (q1_dot + q2_dot) of the chain rule is missing',
+        'v_1M without the chain rule',
+      );
+      await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'depth-2-chain-rule.png') });
+      await page.setViewportSize({ width: 390, height: 844 });
+      await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'depth-3-phone.png') });
+      console.log('v_1M without (q1_dot + q2_dot): said on its cell');
+
+      check(problems.length === 0, `during the test:\n  ${problems.join('\n  ')}`);
+      console.log('depth e2e: all checks passed');
+    });
+  } finally {
+    server.close();
+  }
+}
+
+run(main, 'depth e2e');
