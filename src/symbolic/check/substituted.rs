@@ -53,7 +53,6 @@ impl Checker<'_> {
         let written: BTreeSet<&str> = read.expr.symbols().into_iter().map(|(n, _)| n).collect();
         let in_reference: BTreeSet<String> =
             r.symbols().iter().map(|s| s.name().to_string()).collect();
-        let reference = parse(&render(r)).ok()?;
         let joint_of = |name: &str| {
             let base = TimeDependence::split_derivative(name).0;
             chain.joints().iter().find(|j| j.name == base)
@@ -68,6 +67,14 @@ impl Checker<'_> {
             .filter(|p| p.value != 0.0 && p.value != 1.0 && p.unit.from_si(p.value) != 1.0)
             .collect();
         let n = params.len();
+        let joints_written = r
+            .symbols()
+            .iter()
+            .any(|s| joint_of(s.name()).is_some() && written.contains(s.name()));
+        if n == 0 && joints_written {
+            return None;
+        }
+        let reference = parse(&render(r)).ok()?;
         let subsets: Vec<Vec<usize>> = if n == 0 {
             Vec::new()
         } else if n <= MAX_SUBSET_PARAMETERS {
@@ -115,10 +122,6 @@ impl Checker<'_> {
         }
 
         // The motion laws q(t), with or without the parameters' values.
-        let joints_written = r
-            .symbols()
-            .iter()
-            .any(|s| joint_of(s.name()).is_some() && written.contains(s.name()));
         let joints: Vec<_> = chain
             .joints()
             .iter()
