@@ -4,11 +4,14 @@
 use std::collections::BTreeSet;
 use std::fmt;
 
+use super::accumulated;
 use super::alternatives::{self, Alternative, Mistake, Value};
 use super::answer::{Answer, Position};
 use super::degrees;
 use super::diagnosis::{Diagnosis, StepDiagnosis};
+use super::differentiation::{self, Slips};
 use super::naming::Naming;
+use super::notation;
 use super::rotation;
 use super::substitute::rename_form;
 use super::verdict::{EntryCheck, EntryVerdict, StepCheck};
@@ -33,6 +36,23 @@ pub struct CheckerOptions {
     /// The textbook shorthand is accepted: `c1` for cos(q1), `s12` for sin(q1 + q2)
     /// (see [`expand_shorthand`](super::expand_shorthand)).
     pub shorthand: bool,
+    /// Whether an entry that is the reference with values substituted (parameters, the
+    /// joints at [`at`](Self::at), the motion laws) counts as correct; by default it is
+    /// wrong, with a diagnosis that says what was substituted.
+    pub substituted: Substituted,
+    /// The time (s) whose joint values a student may have substituted (the page's t).
+    pub at: Option<f64>,
+}
+
+/// Whether values substituted for symbols count (the exercise's `substituted` option).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Substituted {
+    /// Wrong, with the diagnosis "correct with … substituted; this exercise asks for the
+    /// symbols".
+    #[default]
+    Reject,
+    /// Correct, with a note of what was substituted.
+    Accept,
 }
 
 /// The exact reference of a step: a matrix or a vector of the symbolic chain.
@@ -176,7 +196,7 @@ fn elementwise_operators(text: &str) -> std::borrow::Cow<'_, str> {
 #[derive(Debug, Clone)]
 pub struct Checker<'a> {
     chain: &'a Chain,
-    symbolic: &'a SymbolicChain,
+    pub(super) symbolic: &'a SymbolicChain,
     options: CheckerOptions,
     pub(super) naming: Naming,
     /// The labels, for the hint when answers use labels without saying so.
@@ -245,8 +265,16 @@ impl<'a> Checker<'a> {
     /// # Errors
     /// [`CheckError::UnknownStep`] when the step's indices are not this chain's.
     pub fn reference(&self, step: &Step) -> Result<Reference<'a>, CheckError> {
+        self.reference_of(step.kind)
+            .ok_or_else(|| CheckError::UnknownStep {
+                name: step.name.clone(),
+            })
+    }
+
+    /// The exact reference of a step of this kind, if the chain has it.
+    pub(super) fn reference_of(&self, kind: StepKind) -> Option<Reference<'a>> {
         let s = self.symbolic;
-        let found = match step.kind {
+        match kind {
             StepKind::Elementary { transform, op } => s
                 .elementary()
                 .get(transform)
@@ -257,10 +285,7 @@ impl<'a> Checker<'a> {
             StepKind::Position => Some(Reference::Vector(s.r_1m())),
             StepKind::Velocity => Some(Reference::Vector(s.v_1m())),
             StepKind::Acceleration => Some(Reference::Vector(s.a_1m())),
-        };
-        found.ok_or_else(|| CheckError::UnknownStep {
-            name: step.name.clone(),
-        })
+        }
     }
 
     /// Checks `answer` to `step`: every entry's verdict and, for a whole matrix or
@@ -310,16 +335,50 @@ impl<'a> Checker<'a> {
             })
             .collect();
 
+        // Values substituted: accepted (correct, with a note) or said first.
+        let mut substituted: Vec<Option<Diagnosis>> = vec![None; verdicts.len()];
+        let mut accepted = Vec::new();
+        for (i, verdict) in verdicts.iter_mut().enumerate() {
+            let (EntryVerdict::Wrong { decided_by, .. }, Ok(read)) = (&*verdict, &reads[i]) else {
+                continue;
+            };
+            let Some(s) = self.substitution(read, refs[i]) else {
+                continue;
+            };
+            match self.options.substituted {
+                Substituted::Accept => {
+                    *verdict = EntryVerdict::Correct {
+                        decided_by: *decided_by,
+                    };
+                    accepted.push((given[i].0, s));
+                }
+                Substituted::Reject => substituted[i] = Some(Diagnosis::Substituted(s)),
+            }
+        }
+
         let mut diagnoses = Vec::new();
         if verdicts.iter().any(EntryVerdict::is_wrong) {
             let value = reference.to_value();
             let alts = alternatives::build(self.chain, self.symbolic, step, &value, &self.naming);
+            let slips: Vec<Option<Slips>> = given
+                .iter()
+                .zip(&verdicts)
+                .map(|(&(p, _), verdict)| match (step.kind, p) {
+                    (StepKind::Velocity | StepKind::Acceleration, Position::Vector(row))
+                        if verdict.is_wrong() =>
+                    {
+                        Some(differentiation::slips(self.symbolic, step.kind, row))
+                    }
+                    _ => None,
+                })
+                .collect();
             let context = Context {
                 reference: &value,
                 answer,
                 given: &given,
                 reads: &reads,
                 alts: &alts,
+                kind: step.kind,
             };
             let (hits, supported) = self.explained(&context, &refs, &verdicts);
             for (i, verdict) in verdicts.iter_mut().enumerate() {
@@ -330,6 +389,12 @@ impl<'a> Checker<'a> {
                         .map(|(h, s)| *h && *s)
                         .collect();
                     *diagnoses = self.diagnose(given[i].0, read, refs[i], &context, &explained);
+                    if let Some(d) = substituted[i].take() {
+                        diagnoses.insert(0, d);
+                    }
+                    if let Some(Some(slips)) = slips.get(i) {
+                        self.slipped(read, slips, diagnoses);
+                    }
                 }
             }
             if !matches!(answer, Answer::Scalar { .. }) {
@@ -349,6 +414,7 @@ impl<'a> Checker<'a> {
             step: step.clone(),
             entries,
             diagnoses,
+            substituted: accepted,
         })
     }
 
@@ -414,20 +480,52 @@ impl<'a> Checker<'a> {
     }
 
     /// Parses an entry (empty is unreadable) and renames the student's symbols.
-    fn read(&self, text: &str) -> Result<Read, ParseError> {
+    pub(super) fn read(&self, text: &str) -> Result<Read, ParseError> {
         if text.trim().is_empty() {
             return Err(ParseError {
                 column: 1,
                 message: msg("check.entry_empty"),
             });
         }
-        let expr = self.naming.to_chain(&parse(&elementwise_operators(text))?);
+        let typed = parse(&elementwise_operators(text))?;
+        let typed = notation::read_display_names(&typed, &|n| {
+            self.is_known(n) || self.naming.chain_name(n).is_some_and(|c| self.is_known(&c))
+        });
+        let mut expr = self.naming.to_chain(&typed);
         if self.options.shorthand {
             let joints: Vec<String> = self.chain.joints().iter().map(|j| j.name.clone()).collect();
-            let expanded = super::expand_shorthand(&expr, &joints, &|n| self.is_known(n));
-            return Ok(Read::new(expanded));
+            expr = super::expand_shorthand(&expr, &joints, &|n| self.is_known(n));
+        }
+        if let Some(unknown) = self.unknown_symbol(&expr) {
+            return Err(unknown);
         }
         Ok(Read::new(expr))
+    }
+
+    /// The first symbol the chain does not define, as an unreadable entry's error: its
+    /// column, and how to write it (the joint it is the label of, or the symbols there
+    /// are). An entry that does not read as this chain's symbols is neither right nor
+    /// wrong.
+    fn unknown_symbol(&self, expr: &Expr) -> Option<ParseError> {
+        let (name, column) = expr
+            .symbols()
+            .into_iter()
+            .find(|(n, _)| !self.is_known(n))?;
+        let label_of = if self.options.labels {
+            None
+        } else {
+            self.labels.chain_name(name)
+        };
+        let known = self.known.iter().map(|k| self.naming.display(k)).collect();
+        let d = Diagnosis::UnknownSymbol {
+            name: name.to_string(),
+            label_of,
+            known,
+        };
+        Some(ParseError {
+            column,
+            message: d.message(),
+        })
     }
 
     /// Exactly when the entry has a canonical form, else numerically.
@@ -491,30 +589,15 @@ impl<'a> Checker<'a> {
             }
         };
 
-        let mut seen = BTreeSet::new();
-        for (name, _) in read.expr.symbols() {
-            if self.is_known(name) || !seen.insert(name.to_string()) {
-                continue;
-            }
-            let label_of = if self.options.labels {
-                None
-            } else {
-                self.labels.chain_name(name)
-            };
-            let known = self.known.iter().map(|k| self.naming.display(k)).collect();
-            push(
-                &mut out,
-                Diagnosis::UnknownSymbol {
-                    name: name.to_string(),
-                    label_of,
-                    known,
-                },
-            );
-        }
-
         if let Some((fixed, conversions)) = degrees::in_radians(&read.expr) {
             if self.matches(&Read::new(fixed), r) {
                 push(&mut out, Diagnosis::Degrees { conversions });
+            }
+        }
+
+        if let Some((fixed, factors)) = degrees::without_conversions(&read.expr) {
+            if self.matches(&Read::new(fixed), r) {
+                push(&mut out, Diagnosis::RadiansAlready { factors });
             }
         }
 
@@ -552,12 +635,94 @@ impl<'a> Checker<'a> {
             push(&mut out, d);
         }
 
+        let row = match p {
+            Position::Vector(row) => Some(row),
+            Position::Matrix(..) => None,
+        };
+        // A wrong product explains more than one angle left unsummed.
+        let product = out.iter().any(|d| {
+            matches!(
+                d,
+                Diagnosis::ReversedOrder { .. } | Diagnosis::FactorMissing { .. }
+            )
+        });
+        if r.as_constant().is_none() && !product {
+            for u in accumulated::unsummed(self.chain, self.symbolic, cx.kind, r, row) {
+                if self.matches(read, &u.wrong) {
+                    let sum = u
+                        .sum
+                        .components()
+                        .iter()
+                        .map(|(s, _)| self.naming.display(s.name()))
+                        .collect::<Vec<_>>()
+                        .join(" + ");
+                    push(
+                        &mut out,
+                        Diagnosis::NotAccumulated {
+                            term: self.naming.display(u.term.name()),
+                            member: u.member,
+                            sum,
+                        },
+                    );
+                    break;
+                }
+            }
+        }
+
         if let Some(swapped) = degrees::sin_cos_swapped(&read.expr) {
             if self.matches(&Read::new(swapped), r) {
                 push(&mut out, Diagnosis::SinCosSwapped);
             }
         }
         out
+    }
+
+    /// A form in the student's names, read back exactly, in parentheses if it is a sum
+    /// and `parenthesised`.
+    pub(super) fn named(&self, form: &Form, parenthesised: bool) -> Option<String> {
+        let text = self
+            .render_for_student(form)
+            .and_then(|t| self.verified(t, form))?;
+        Some(if parenthesised && form.len() > 1 {
+            format!("({text})")
+        } else {
+            text
+        })
+    }
+
+    /// The slips in differentiating that give the wrong entry `read` of v_1M or a_1M
+    /// (the first of equal wrong references); a named missing product-rule term replaces
+    /// the plain "missing" that says the same.
+    fn slipped(&self, read: &Read, slips: &Slips, out: &mut Vec<Diagnosis>) {
+        let time = self.symbolic.time_dependence();
+        let mut found = false;
+        for (slip, wrong) in &slips.entries {
+            if wrong.as_constant().is_some() || !self.matches(read, wrong) {
+                continue;
+            }
+            let named = differentiation::diagnoses(
+                slip,
+                wrong,
+                slips,
+                time,
+                &|f, p| self.named(f, p),
+                &|s| self.naming.display(s),
+            );
+            for d in named.into_iter().flatten() {
+                if !out.contains(&d) {
+                    out.push(d);
+                    found = true;
+                }
+            }
+            break;
+        }
+        if found
+            && out
+                .iter()
+                .any(|d| matches!(d, Diagnosis::ProductTermMissing { .. }))
+        {
+            out.retain(|d| !matches!(d, Diagnosis::Missing { .. }));
+        }
     }
 
     /// The entry is another position's reference entry (not a constant: a 0 or a 1
@@ -628,6 +793,11 @@ impl<'a> Checker<'a> {
                 .position(|(q, _)| *q == p)
                 .and_then(|i| verdicts.get(i))
         };
+        out.extend(
+            throughout(verdicts)
+                .into_iter()
+                .map(StepDiagnosis::Throughout),
+        );
         match cx.reference {
             Value::Matrix(m) => {
                 let block: Vec<Position> = (0..9).map(|i| Position::Matrix(i / 3, i % 3)).collect();
@@ -733,6 +903,40 @@ fn supported_mistakes(
         .collect()
 }
 
+/// The slips in differentiating that every wrong entry has, when two or more are wrong
+/// and none is unreadable: a mistake made throughout the vector.
+fn throughout(verdicts: &[EntryVerdict]) -> Vec<Diagnosis> {
+    let is_slip = |d: &Diagnosis| {
+        matches!(
+            d,
+            Diagnosis::ChainFactorMissing { .. }
+                | Diagnosis::DerivativeSign { .. }
+                | Diagnosis::NotDifferentiated { .. }
+                | Diagnosis::VelocityForAcceleration
+                | Diagnosis::NotSquared { .. }
+                | Diagnosis::SumOfSquares { .. }
+                | Diagnosis::RatesConstant { .. }
+        )
+    };
+    let wrong: Vec<&[Diagnosis]> = verdicts
+        .iter()
+        .filter(|v| v.is_wrong())
+        .map(EntryVerdict::diagnoses)
+        .collect();
+    if wrong.len() < 2
+        || verdicts
+            .iter()
+            .any(|v| matches!(v, EntryVerdict::Unreadable { .. }))
+    {
+        return Vec::new();
+    }
+    wrong[0]
+        .iter()
+        .filter(|d| is_slip(d) && wrong[1..].iter().all(|w| w.contains(d)))
+        .cloned()
+        .collect()
+}
+
 fn p_shape(p: Position) -> Shape {
     match p {
         Position::Vector(_) => Shape::Vector,
@@ -747,6 +951,7 @@ struct Context<'c> {
     given: &'c [(Position, &'c str)],
     reads: &'c [Result<Read, ParseError>],
     alts: &'c [Alternative<'c>],
+    kind: StepKind,
 }
 
 impl Context<'_> {

@@ -21,6 +21,45 @@ pub struct DegreeConversion {
     pub radians: String,
 }
 
+/// What a student substituted where the exercise asks for symbols.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Substitution {
+    /// Some parameters' values (`l2 = 0.4 m`).
+    Parameters {
+        /// Each as `name = value unit`.
+        values: Vec<String>,
+    },
+    /// The joints' values (and rates) at the page's time, perhaps with the parameters'.
+    Joints {
+        /// The time, in seconds.
+        t: String,
+        /// Each as `name = value`.
+        values: Vec<String>,
+    },
+    /// The motion laws q(t) (`q1 = 0.35*t`), perhaps with the parameters' values.
+    Laws {
+        /// Each as `name = law`, then any parameters' values.
+        laws: Vec<String>,
+    },
+}
+
+impl Substitution {
+    /// Everything substituted, each as `name = value`.
+    #[must_use]
+    pub fn values(&self) -> &[String] {
+        match self {
+            Self::Parameters { values } | Self::Joints { values, .. } => values,
+            Self::Laws { laws } => laws,
+        }
+    }
+
+    /// "correct with … substituted", for an exercise that accepts it.
+    #[must_use]
+    pub fn accepted(&self) -> Message {
+        msg("depth.substituted_accepted").with_list("values", self.values())
+    }
+}
+
 /// One certain finding about a wrong entry.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Diagnosis {
@@ -88,6 +127,66 @@ pub enum Diagnosis {
     },
     /// With sin and cos exchanged everywhere in it, the entry is correct.
     SinCosSwapped,
+    /// The entry is the reference with values substituted for symbols, which the
+    /// exercise does not accept.
+    Substituted(Substitution),
+    /// A member's angle from x1, a sum of joint angles, written as one of its terms.
+    NotAccumulated {
+        /// The term used alone (`q2`).
+        term: String,
+        /// The member whose angle the sum is.
+        member: usize,
+        /// The sum (`q1 + q2`).
+        sum: String,
+    },
+    /// A sine or cosine converts its angle between degrees and radians (`q1*pi/180`,
+    /// `57.29578*q1`): without the factor the entry is correct.
+    RadiansAlready {
+        /// The factors as the message writes them (`*pi/180`, `*180/pi`).
+        factors: Vec<String>,
+    },
+    /// A velocity or an acceleration differentiated without the chain rule's factor of
+    /// these angles' rates (`(q1_dot + q2_dot)` for cos(q1 + q2)).
+    ChainFactorMissing {
+        /// The factors, in the input syntax, a sum in parentheses.
+        factors: Vec<String>,
+    },
+    /// One of the product rule's terms is left out (the derivative of a prismatic
+    /// joint's coordinate, or of the trig factor).
+    ProductTermMissing {
+        /// The missing terms, in the input syntax.
+        terms: String,
+    },
+    /// The derivative of cos (or sin) taken with the wrong sign.
+    DerivativeSign {
+        /// `cos`, `sin` or both.
+        functions: Vec<String>,
+    },
+    /// The entry is that of an earlier step, not differentiated (r_1M for v_1M or a_1M).
+    NotDifferentiated {
+        /// That step (`r_1M`).
+        step: String,
+    },
+    /// The entry of a_1M is that of v_1M: the velocity given for the acceleration.
+    VelocityForAcceleration,
+    /// The angle's rate is not squared in the centripetal term (w for w²).
+    NotSquared {
+        /// The rates, in the input syntax.
+        factors: Vec<String>,
+    },
+    /// A square of a sum of rates is written as the sum of their squares.
+    SumOfSquares {
+        /// The square as it should be (`(q1_dot + q2_dot)^2`).
+        square: String,
+        /// As written (`q1_dot^2 + q2_dot^2`).
+        written: String,
+    },
+    /// The terms with the second derivatives are left out: the rates are treated as
+    /// constant.
+    RatesConstant {
+        /// The second derivatives left out (`q1_ddot`, `q2_ddot`).
+        accelerations: Vec<String>,
+    },
     /// The entry uses a symbol the chain does not define.
     UnknownSymbol {
         /// The symbol.
@@ -118,6 +217,17 @@ impl Diagnosis {
             Self::AngleReversed { .. } => "angle-reversed",
             Self::Degrees { .. } => "degrees",
             Self::SinCosSwapped => "sin-cos-swapped",
+            Self::RadiansAlready { .. } => "radians-already",
+            Self::NotAccumulated { .. } => "not-accumulated",
+            Self::Substituted(_) => "substituted",
+            Self::ChainFactorMissing { .. } => "chain-factor-missing",
+            Self::ProductTermMissing { .. } => "product-term-missing",
+            Self::DerivativeSign { .. } => "derivative-sign",
+            Self::NotDifferentiated { .. } => "not-differentiated",
+            Self::VelocityForAcceleration => "velocity-for-acceleration",
+            Self::NotSquared { .. } => "not-squared",
+            Self::SumOfSquares { .. } => "sum-of-squares",
+            Self::RatesConstant { .. } => "rates-constant",
             Self::UnknownSymbol { .. } => "unknown-symbol",
         }
     }
@@ -173,6 +283,44 @@ impl Diagnosis {
                 msg("check.diagnosis.degrees").with_message_list("conversions", parts)
             }
             Self::SinCosSwapped => msg("check.diagnosis.sin_cos_swapped"),
+            Self::Substituted(Substitution::Parameters { values }) => {
+                msg("depth.substituted_parameters").with_list("values", values)
+            }
+            Self::Substituted(Substitution::Joints { t, values }) => {
+                msg("depth.substituted_joints")
+                    .with("t", t)
+                    .with_list("values", values)
+            }
+            Self::Substituted(Substitution::Laws { laws }) => {
+                msg("depth.substituted_laws").with_list("laws", laws)
+            }
+            Self::NotAccumulated { term, member, sum } => msg("depth.accumulated")
+                .with("term", term)
+                .with("member", member)
+                .with("sum", sum),
+            Self::RadiansAlready { factors } => {
+                msg("depth.radians_already").with_list("factors", factors)
+            }
+            Self::ChainFactorMissing { factors } => msg("depth.chain_factor_missing")
+                .counted(factors.len())
+                .with_list("factors", factors),
+            Self::ProductTermMissing { terms } => {
+                msg("depth.product_term_missing").with("terms", terms)
+            }
+            Self::DerivativeSign { functions } => msg("depth.derivative_sign")
+                .counted(functions.len())
+                .with_list("functions", functions),
+            Self::NotDifferentiated { step } => msg("depth.not_differentiated").with("step", step),
+            Self::VelocityForAcceleration => msg("depth.velocity_for_acceleration"),
+            Self::NotSquared { factors } => msg("depth.not_squared")
+                .counted(factors.len())
+                .with_list("factors", factors),
+            Self::SumOfSquares { square, written } => msg("depth.sum_of_squares")
+                .with("square", square)
+                .with("written", written),
+            Self::RatesConstant { accelerations } => msg("depth.rates_constant")
+                .counted(accelerations.len())
+                .with_list("accelerations", accelerations),
             Self::UnknownSymbol {
                 name,
                 label_of: Some(joint),
@@ -229,6 +377,15 @@ pub enum StepDiagnosis {
         /// 1 for a position, 0 for a velocity or an acceleration.
         expected: u8,
     },
+    /// Two or more entries are wrong and every wrong one has this diagnosis (a slip in
+    /// differentiating made throughout v_1M or a_1M).
+    Throughout(Diagnosis),
+    /// The answer is wrong but follows correctly from the student's own earlier
+    /// answers, these of which are wrong (error carried forward).
+    CarriedForward {
+        /// The wrong earlier steps it follows from (`T_12`).
+        steps: Vec<String>,
+    },
 }
 
 impl StepDiagnosis {
@@ -244,6 +401,8 @@ impl StepDiagnosis {
             Self::Reflection => "reflection",
             Self::LastRow => "last-row",
             Self::LastEntry { .. } => "last-entry",
+            Self::Throughout(d) => d.kind(),
+            Self::CarriedForward { .. } => "carried-forward",
         }
     }
 }
@@ -272,6 +431,24 @@ impl StepDiagnosis {
             Self::LastRow => msg("check.diagnosis.last_row"),
             Self::LastEntry { expected: 1 } => msg("check.diagnosis.last_entry_position"),
             Self::LastEntry { .. } => msg("check.diagnosis.last_entry_rate"),
+            Self::Throughout(d) => d.message(),
+            Self::CarriedForward { steps } => msg("depth.carried_forward")
+                .counted(steps.len())
+                .with_list("steps", steps),
+        }
+    }
+}
+
+impl StepDiagnosis {
+    /// For an answer carried forward, the short form the page shows beside it:
+    /// "consistent with your T_12".
+    #[must_use]
+    pub fn consistent(&self) -> Option<Message> {
+        match self {
+            Self::CarriedForward { steps } => {
+                Some(msg("depth.consistent").with_list("steps", steps))
+            }
+            _ => None,
         }
     }
 }

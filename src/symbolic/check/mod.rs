@@ -57,29 +57,35 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod accumulated;
 mod alternatives;
 mod answer;
 mod checker;
 mod degrees;
 mod diagnosis;
+mod differentiation;
 mod expansion;
 mod file;
+mod follow;
 mod naming;
+mod notation;
 mod numeric;
 mod report;
 mod rotation;
 mod shorthand;
 mod substitute;
+mod substituted;
 mod terms;
 mod verdict;
 
 pub use answer::{Answer, AnswerError, Position};
-pub use checker::{CheckError, Checker, CheckerOptions, Reference};
-pub use diagnosis::{DegreeConversion, Diagnosis, StepDiagnosis};
+pub use checker::{CheckError, Checker, CheckerOptions, Reference, Substituted};
+pub use diagnosis::{DegreeConversion, Diagnosis, StepDiagnosis, Substitution};
 pub use file::{
     resolve_target, AnswerCheck, AnswerFile, AnswerFileError, FileAnswer, FileCheck,
     NumericContext, Outcome, ANSWERS_FORMAT_VERSION,
 };
+pub use follow::Earlier;
 pub use naming::{rename_symbols, Naming};
 pub use numeric::{
     check_numeric, read_number, step_values, Alternative, NumericCheck, NumericDiagnosis,

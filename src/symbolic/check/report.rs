@@ -5,6 +5,7 @@
 use serde_json::{json, Value};
 
 use super::answer::Position;
+use super::diagnosis::StepDiagnosis;
 use super::file::{AnswerCheck, FileCheck, Outcome, ANSWERS_FORMAT_VERSION};
 use super::numeric::{NumericCheck, NumericEntry, NumericVerdict};
 use super::verdict::{Counts, EntryCheck, EntryVerdict, StepCheck};
@@ -87,8 +88,8 @@ fn heading(a: &AnswerCheck) -> String {
     }
 }
 
-fn entry_lines(out: &mut String, e: &EntryCheck, scalar: bool) {
-    let message = e.verdict.message();
+fn entry_lines(out: &mut String, e: &EntryCheck, scalar: bool, note: Option<String>) {
+    let message = note.unwrap_or_else(|| e.verdict.message());
     if scalar {
         out.push_str(&format!("  {} {message}\n", mark(&e.verdict)));
     } else {
@@ -109,12 +110,24 @@ fn entry_lines(out: &mut String, e: &EntryCheck, scalar: bool) {
     }
 }
 
+/// "correct with l2 = 0.4 m substituted", for an entry accepted so.
+fn substituted_note(c: &StepCheck, e: &EntryCheck) -> Option<String> {
+    c.substituted
+        .iter()
+        .find(|(p, _)| *p == e.position)
+        .map(|(_, s)| s.accepted().to_string())
+}
+
 fn step_lines(out: &mut String, c: &StepCheck, scalar: bool) {
     for e in &c.entries {
-        entry_lines(out, e, scalar);
+        entry_lines(out, e, scalar, substituted_note(c, e));
     }
     for d in &c.diagnoses {
-        out.push_str(&format!("  ✗ {d}\n"));
+        let mark = match d {
+            StepDiagnosis::CarriedForward { .. } => '~',
+            _ => '✗',
+        };
+        out.push_str(&format!("  {mark} {d}\n"));
     }
 }
 
@@ -205,15 +218,19 @@ fn position_json(p: Position) -> (Value, Value) {
     )
 }
 
-fn entry_json(e: &EntryCheck) -> Value {
+fn entry_json(c: &StepCheck, e: &EntryCheck) -> Value {
     let (row, column) = position_json(e.position);
+    let note = substituted_note(c, e);
     let mut v = json!({
         "row": row,
         "column": column,
         "text": e.text,
         "verdict": verdict_name(&e.verdict),
-        "message": e.verdict.message(),
+        "message": note.clone().unwrap_or_else(|| e.verdict.message()),
     });
+    if let Some(note) = note {
+        v["substituted"] = json!(note);
+    }
     match &e.verdict {
         EntryVerdict::Correct { decided_by } | EntryVerdict::Wrong { decided_by, .. } => {
             let (how, points) = decided_json(decided_by);
@@ -273,8 +290,14 @@ impl FileCheck {
             let counts = a.counts();
             match &a.outcome {
                 Outcome::Checked(c) => {
+                    let consistent = c
+                        .diagnoses
+                        .iter()
+                        .find_map(StepDiagnosis::consistent)
+                        .map(|m| format!(" ({m})"))
+                        .unwrap_or_default();
                     out.push_str(&format!(
-                        "{} (line {}): {}\n",
+                        "{} (line {}): {}{consistent}\n",
                         heading(a),
                         a.line,
                         status(counts)
@@ -331,8 +354,12 @@ impl FileCheck {
             .iter()
             .map(|a| {
                 let (row, column) = a.position.map_or((Value::Null, Value::Null), position_json);
+                let carried =
+                    matches!(&a.outcome, Outcome::Checked(c) if c.carried_forward().is_some());
                 let status = if a.is_correct() {
                     "correct"
+                } else if carried {
+                    "carried-forward"
                 } else if a.counts().wrong > 0 {
                     "wrong"
                 } else {
@@ -350,7 +377,8 @@ impl FileCheck {
                 });
                 match &a.outcome {
                     Outcome::Checked(c) => {
-                        v["entries"] = Value::Array(c.entries.iter().map(entry_json).collect());
+                        v["entries"] =
+                            Value::Array(c.entries.iter().map(|e| entry_json(c, e)).collect());
                         v["diagnoses"] = Value::Array(
                             c.diagnoses
                                 .iter()
