@@ -43,6 +43,7 @@ node tests/e2e/language.mjs dist
 node tests/e2e/serving.mjs dist
 node tests/e2e/offline.mjs dist
 node tests/e2e/scorm.mjs dist
+node tests/e2e/variants.mjs dist
 node tests/e2e/integrity.mjs dist
 node tests/e2e/layout.mjs dist
 node tests/e2e/embed.mjs dist

@@ -28,6 +28,9 @@ pub struct Address {
     pub embed: bool,
     /// `?lang=sk`: the language asked (else the one remembered, else the browser's).
     pub language: Option<Language>,
+    /// `?student=ana`: whose variant of the exercise to show (an exercise with
+    /// `[variants]`), as a teacher's link gives it.
+    pub student: Option<String>,
 }
 
 /// Why an address's `exercise` cannot be followed.
@@ -48,6 +51,8 @@ pub enum AddressError {
         /// the code given
         code: String,
     },
+    /// `?student=` is not a student id (empty, too long, a control character).
+    BadStudent(super::VariantError),
 }
 
 impl AddressError {
@@ -66,6 +71,9 @@ impl AddressError {
                 let args: [(&str, &str); 1] = [("code", &code.escape_debug().to_string())];
                 cat.fill("exercise.address.unknown_language", &args)
             }
+            Self::BadStudent(e) => crate::i18n::msg("variants.student.address")
+                .with_message("error", e.message())
+                .render(cat),
         }
     }
 }
@@ -108,6 +116,10 @@ pub fn read(search: &str, hash: &str) -> (Address, Vec<AddressError>) {
             "exercise" if relative(&value) => address.exercise = Some(ExerciseRef::File(value)),
             "exercise" => errors.push(AddressError::NotRelative { url: value }),
             "embed" => address.embed = !matches!(value.as_str(), "0" | "false" | "no"),
+            "student" => match super::variant::check_student(&value) {
+                Ok(()) => address.student = Some(value),
+                Err(e) => errors.push(AddressError::BadStudent(e)),
+            },
             "lang" => match Language::from_code(&value) {
                 Some(l) => address.language = Some(l),
                 None => errors.push(AddressError::UnknownLanguage { code: value }),
@@ -243,6 +255,18 @@ mod tests {
         );
         assert_eq!(read("", "#section").0.exercise, None);
         assert_eq!(read("", "#example.1").0.exercise, None);
+        // The student of a teacher's link, checked as the command checks ids.
+        let (a, e) = read("?exercise=x.toml&student=Jana%20Nov%C3%A1kov%C3%A1", "");
+        assert_eq!((a.student.as_deref(), e.len()), (Some("Jana Nováková"), 0));
+        let (a, e) = read("?student=%20&lang=sk", "");
+        assert_eq!(a.student, None);
+        assert_eq!(
+            e,
+            [AddressError::BadStudent(
+                super::super::VariantError::NoStudent
+            )]
+        );
+        assert_eq!(a.language, Some(Language::Slovak));
     }
 
     #[test]

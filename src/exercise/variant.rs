@@ -12,6 +12,7 @@
 
 use std::fmt;
 
+use crate::i18n::{msg, Message};
 use crate::kinematics::{Chain, MotionLaw, Unit};
 
 /// The version of the variant generator this build makes (`[variants] version = 1`).
@@ -193,20 +194,41 @@ impl Variants {
 pub enum VariantError {
     /// The id is empty or only spaces.
     NoStudent,
-    /// The id is longer than allowed or has a control character.
-    BadStudent {
-        /// why
-        reason: String,
+    /// The id is longer than [`MAX_STUDENT_CHARS`].
+    TooLong {
+        /// its length, in characters
+        count: usize,
     },
+    /// The id has a control character.
+    Control,
     /// The chain with the student's values is not valid (a degenerate value).
     Chain(String),
+}
+
+impl VariantError {
+    /// What is wrong, in any language.
+    #[must_use]
+    pub fn message(&self) -> Message {
+        match self {
+            Self::NoStudent => msg("variants.student.empty"),
+            Self::TooLong { count } => msg("variants.student.too_long")
+                .with("count", count)
+                .with("max", MAX_STUDENT_CHARS),
+            Self::Control => msg("variants.student.control"),
+            Self::Chain(e) => msg("variants.student.chain").with("error", e),
+        }
+    }
 }
 
 impl fmt::Display for VariantError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::NoStudent => f.write_str("no student id: a variant is made for a student"),
-            Self::BadStudent { reason } => write!(f, "the student id {reason}"),
+            Self::TooLong { count } => write!(
+                f,
+                "the student id is {count} characters long; at most {MAX_STUDENT_CHARS} are allowed"
+            ),
+            Self::Control => f.write_str("the student id has a control character"),
             Self::Chain(e) => write!(f, "the chain with this student's values is not valid: {e}"),
         }
     }
@@ -217,21 +239,17 @@ impl std::error::Error for VariantError {}
 /// Checks a student id: not empty, at most [`MAX_STUDENT_CHARS`], no control characters.
 ///
 /// # Errors
-/// [`VariantError::NoStudent`] or [`VariantError::BadStudent`].
+/// [`VariantError::NoStudent`], [`VariantError::TooLong`] or [`VariantError::Control`].
 pub fn check_student(id: &str) -> Result<(), VariantError> {
     if id.trim().is_empty() {
         return Err(VariantError::NoStudent);
     }
-    let n = id.chars().count();
-    if n > MAX_STUDENT_CHARS {
-        return Err(VariantError::BadStudent {
-            reason: format!("is {n} characters long; at most {MAX_STUDENT_CHARS} are allowed"),
-        });
+    let count = id.chars().count();
+    if count > MAX_STUDENT_CHARS {
+        return Err(VariantError::TooLong { count });
     }
     if id.chars().any(char::is_control) {
-        return Err(VariantError::BadStudent {
-            reason: "has a control character".into(),
-        });
+        return Err(VariantError::Control);
     }
     Ok(())
 }
@@ -340,8 +358,15 @@ mod tests {
     #[test]
     fn student_ids_are_checked() {
         assert_eq!(check_student("  "), Err(VariantError::NoStudent));
-        assert!(check_student("a\u{7}").is_err());
-        assert!(check_student(&"x".repeat(201)).is_err());
+        assert_eq!(check_student("a\u{7}"), Err(VariantError::Control));
+        let long = check_student(&"x".repeat(201)).unwrap_err();
+        assert_eq!(long, VariantError::TooLong { count: 201 });
+        // The page's words are the command's.
+        for e in [VariantError::NoStudent, VariantError::Control, long] {
+            if e != VariantError::NoStudent {
+                assert_eq!(e.message().render(crate::i18n::english()), e.to_string());
+            }
+        }
         assert!(check_student("Jana Nováková").is_ok());
     }
 }

@@ -40,6 +40,8 @@ pub fn App() -> impl IntoView {
         &location.hash().unwrap_or_default(),
     );
     let embedded = address.embed;
+    // The student whose variant an exercise with `[variants]` shows (src/ui/student.rs).
+    let link_student = address.student.clone();
     // SCORM: inside an LMS (`?lms=scorm12`, `scorm2004`) the page also reports there and
     // keeps the work there (src/ui/lms.rs). Before the exercise opens.
     let scorm = super::lms::connect(&location.search().unwrap_or_default());
@@ -219,10 +221,14 @@ pub fn App() -> impl IntoView {
             show(Source::Model(name));
         }
     });
+    let link = link_student.clone();
     let on_open = Callback::new(move |ex: Option<Arc<OpenExercise>>| {
         exercise_error.set(None);
         match ex {
-            Some(ex) => show(Source::Exercise(ex)),
+            Some(ex) => show(Source::Exercise(super::student::resolve(
+                ex,
+                link.as_deref(),
+            ))),
             None => {
                 let name = chain.with_untracked(|c| {
                     c.as_ref()
@@ -244,8 +250,11 @@ pub fn App() -> impl IntoView {
             reference,
             move |ex| {
                 pending.set(false);
-                super::lms::restore(&ex.key); // SCORM: the LMS's copy of the work first
-                on_open.run(Some(Arc::new(ex)));
+                let ex = super::student::resolve(Arc::new(ex), link_student.as_deref());
+                if !ex.needs_student() {
+                    super::lms::restore(&ex.key); // SCORM: the LMS's copy of the work first
+                }
+                on_open.run(Some(ex));
             },
             move |e| {
                 pending.set(false);
@@ -331,7 +340,12 @@ pub fn App() -> impl IntoView {
     // fields, which start from the chain's grid); the pickers and the tabs stay (and keep
     // their focus).
     let shown_chain = move || chain.get().ok();
+    let asking_link = address.student.clone();
     let work = move || match (chain.get(), open_exercise.get()) {
+        (Ok(_), Some(ex)) if ex.needs_student() => view! {
+            <super::student::StudentPrompt exercise=ex link=asking_link.clone() on_open=on_open/>
+        }
+        .into_any(),
         (Ok(chain), exercise) => {
             if let Some(on_event) = on_event.filter(|_| !pending.get()) {
                 on_event.run(ready_message(&chain, exercise.as_deref()));
@@ -341,7 +355,11 @@ pub fn App() -> impl IntoView {
                 Source::Own(c) => Some(format!("own:{}", c.spec().name)),
                 _ => None,
             });
+            let whose = exercise
+                .clone()
+                .map(|ex| view! { <super::student::StudentLine exercise=ex on_open=on_open/> });
             view! {
+                {whose}
                 <Workbench
                     chain=chain
                     exercise=exercise
@@ -376,7 +394,7 @@ pub fn App() -> impl IntoView {
                 <ModelInfo spec=chain.spec().clone() description_shown=Signal::derive(move || !hides.get())/>
                 <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select lesson_shown=r_1m_shown/>
                 <ChainOperations chain=chain.clone()/>
-                <Results chain=chain t=t kinematics=kinematics/>
+                <Results chain=chain t=t kinematics=kinematics withheld=Signal::from(disclosure)/>
                 <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>
             }
         })

@@ -62,6 +62,7 @@ mod plots;
 mod results;
 mod scene;
 mod source;
+mod student;
 mod symbolic_view;
 mod time_control;
 pub mod time_input;

@@ -5,8 +5,9 @@ use leptos::prelude::*;
 use super::format::fixed;
 use super::language::{tr, I18n};
 use super::{ColumnVector, JointValues, Matrix};
-use crate::i18n::Catalogue;
+use crate::i18n::{msg, Catalogue};
 use crate::kinematics::{member_pair_label, transform_label, Chain, Kinematics, NotFiniteError};
+use crate::workbench::Disclosure;
 
 /// The joint values, each T_i,i+1, the partial products T_13, ..., T_1n, and r_nM, r_1M,
 /// v_1M, a_1M, all at the current time, or the error in words.
@@ -20,8 +21,15 @@ pub fn Results(
     /// What [`Chain::evaluate`] returned at `t` (`None` while no chain is loaded).
     #[prop(into)]
     kinematics: Signal<Option<Result<Kinematics, NotFiniteError>>>,
+    /// What the page may show: the steps of an exercise's unanswered numeric steps
+    /// (`r_1M@t`) are kept back (dashes) while it forbids revealing.
+    #[prop(optional, into)]
+    withheld: Option<Signal<Disclosure>>,
 ) -> impl IntoView {
     let i18n = I18n::get();
+    let kept_back = move |label: &str| {
+        withheld.and_then(|d| d.with(|d| d.numbers_withheld(label).map(<[String]>::to_vec)))
+    };
     let n = chain.transforms().len();
     let members = chain.members();
     let error = move || {
@@ -33,7 +41,15 @@ pub fn Results(
         })
     };
     let single = move |i: usize, partial: bool| {
+        let label = if partial {
+            member_pair_label("T", 1, i + 2)
+        } else {
+            transform_label(i)
+        };
         Signal::derive(move || {
+            if kept_back(&label).is_some() {
+                return None;
+            }
             kinematics.with(|k| {
                 let k = k.as_ref()?.as_ref().ok()?;
                 let list = if partial { &k.partial } else { &k.transforms };
@@ -62,13 +78,44 @@ pub fn Results(
         let args = [("t_1n", t_1n.as_str()), ("members", &members.to_string())];
         i18n.cat().fill("results.point_note", &args)
     };
-    let vector = move |f: fn(&Kinematics) -> glam::DVec4| {
-        Signal::derive(move || kinematics.with(|k| k.as_ref().and_then(|k| k.as_ref().ok()).map(f)))
+    let vector = move |label: &'static str, f: fn(&Kinematics) -> glam::DVec4| {
+        Signal::derive(move || {
+            if kept_back(label).is_some() {
+                return None;
+            }
+            kinematics.with(|k| k.as_ref().and_then(|k| k.as_ref().ok()).map(f))
+        })
+    };
+    // Which numbers are kept back, and until what is answered.
+    let withheld_note = move || {
+        let d = withheld?.get();
+        let mut names: Vec<String> = (0..n).map(transform_label).collect();
+        names.extend((1..n).map(|k| member_pair_label("T", 1, k + 2)));
+        names.extend(["r_1M", "v_1M", "a_1M"].map(String::from));
+        let notes: Vec<String> = names
+            .iter()
+            .filter_map(|name| {
+                d.numbers_withheld(name).map(|asked| {
+                    msg("variants.numeric.withheld")
+                        .with("step", name)
+                        .with_list("asked", asked)
+                        .render(i18n.cat())
+                })
+            })
+            .collect();
+        (!notes.is_empty()).then(|| {
+            view! {
+                <ul class="wb-withheld" data-testid="results-withheld">
+                    {notes.into_iter().map(|t| view! { <li>{t}</li> }).collect_view()}
+                </ul>
+            }
+        })
     };
     view! {
         <section class="results">
             <h2>{tr("results.at")} <span data-testid="results-t">{move || fixed(t.get())}</span> " s"</h2>
             {error}
+            {withheld_note}
             <JointValues
                 joints=chain.joints().to_vec()
                 values=Signal::derive(move || {
@@ -83,10 +130,10 @@ pub fn Results(
             <h3>{tr("results.point")}</h3>
             <p>{point_note}</p>
             <div class="vectors">
-                <ColumnVector label=format!("r_{members}M") note=|c: &'static Catalogue| c.text("results.r_nm_note") value=vector(Kinematics::r_nm)/>
-                <ColumnVector label="r_1M".to_string() note=|c: &'static Catalogue| c.text("results.r_1m_note") value=vector(Kinematics::r_1m)/>
-                <ColumnVector label="v_1M".to_string() note=|c: &'static Catalogue| c.text("results.v_1m_note") value=vector(Kinematics::v_1m)/>
-                <ColumnVector label="a_1M".to_string() note=|c: &'static Catalogue| c.text("results.a_1m_note") value=vector(Kinematics::a_1m)/>
+                <ColumnVector label=format!("r_{members}M") note=|c: &'static Catalogue| c.text("results.r_nm_note") value=vector("r_nM", Kinematics::r_nm)/>
+                <ColumnVector label="r_1M".to_string() note=|c: &'static Catalogue| c.text("results.r_1m_note") value=vector("r_1M", Kinematics::r_1m)/>
+                <ColumnVector label="v_1M".to_string() note=|c: &'static Catalogue| c.text("results.v_1m_note") value=vector("v_1M", Kinematics::v_1m)/>
+                <ColumnVector label="a_1M".to_string() note=|c: &'static Catalogue| c.text("results.a_1m_note") value=vector("a_1M", Kinematics::a_1m)/>
             </div>
         </section>
     }

@@ -9,20 +9,47 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
 use crate::exercise::address::{work_fingerprint, AddressError, ExerciseRef};
-use crate::exercise::{decode, encode, load, ExerciseError, ExerciseFile, ShareError};
+use crate::exercise::{
+    decode, encode, load, ExerciseError, ExerciseFile, ShareError, VariantError,
+};
 use crate::i18n::Catalogue;
 use crate::kinematics::Chain;
 
 /// An exercise open on the page.
 #[derive(Debug, Clone)]
 pub struct OpenExercise {
-    /// The file, read and checked.
+    /// The file, read and checked: the student's variant once `student` is set.
     pub file: ExerciseFile,
     /// Its text (what a share link carries).
     pub text: String,
     /// The key of the student's work on it: `exercise:` and the text's fingerprint
-    /// (without its `[[tests]]`: [`work_fingerprint`]).
+    /// (without its `[[tests]]`: [`work_fingerprint`]), then `@` and the student's id
+    /// for a student's variant (two students on one browser keep their work apart).
     pub key: String,
+    /// Whose variant `file` is (an exercise with `[variants]`); `None`: as written.
+    pub student: Option<Student>,
+    /// The exercise as written, for another student's variant.
+    written: Arc<ExerciseFile>,
+}
+
+/// The student whose variant the page shows.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Student {
+    /// The id, as the LMS, the link or the student gives it.
+    pub id: String,
+    /// Where it comes from.
+    pub from: StudentFrom,
+}
+
+/// Where the student's id comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StudentFrom {
+    /// The LMS's learner id (SCORM).
+    Lms,
+    /// The page address's `?student=`.
+    Link,
+    /// Typed on the page (and remembered by the browser).
+    Typed,
 }
 
 impl OpenExercise {
@@ -33,10 +60,57 @@ impl OpenExercise {
     pub fn read(text: String) -> Result<Self, ExerciseError> {
         let file = load(&text)?;
         Ok(Self {
+            written: Arc::new(file.clone()),
             file,
             key: format!("exercise:{}", work_fingerprint(&text)),
             text,
+            student: None,
         })
+    }
+
+    /// Whether the exercise gives each student their own numbers (`[variants]`).
+    #[must_use]
+    pub fn varies(&self) -> bool {
+        !self.written.variants().is_empty()
+    }
+
+    /// Whether the page must know the student before the work starts.
+    #[must_use]
+    pub fn needs_student(&self) -> bool {
+        self.varies() && self.student.is_none()
+    }
+
+    /// The exercise of `student`: their variant (the same numbers as `chainlab variant
+    /// EXERCISE --student ID`), and their own work key. An exercise without
+    /// `[variants]` is the same for everyone and keeps its key.
+    ///
+    /// # Errors
+    /// An empty or overlong id, or values that make the chain invalid.
+    pub fn for_student(&self, student: Student) -> Result<Self, VariantError> {
+        if !self.varies() {
+            return Ok(self.clone());
+        }
+        let variant = self.written.for_student(&student.id)?;
+        let base = format!("exercise:{}", work_fingerprint(&self.text));
+        Ok(Self {
+            file: variant.exercise,
+            text: self.text.clone(),
+            key: format!("{base}@{}", student.id),
+            student: Some(student),
+            written: Arc::clone(&self.written),
+        })
+    }
+
+    /// The exercise as written, for no student in particular.
+    #[must_use]
+    pub fn as_written(&self) -> Self {
+        Self {
+            file: (*self.written).clone(),
+            key: format!("exercise:{}", work_fingerprint(&self.text)),
+            text: self.text.clone(),
+            student: None,
+            written: Arc::clone(&self.written),
+        }
     }
 
     /// The share link's fragment data (`e1.…`) of this exercise.

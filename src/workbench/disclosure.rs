@@ -3,17 +3,21 @@
 //! An exercise that forbids revealing (`reveal = false`) is homework: a step it asks is
 //! shown nowhere on the page (the Symbolic section, the companion's lesson, the exported
 //! scripts) until the student has answered it correctly. Numbers at the current time are
-//! not solutions and stay.
+//! not solutions and stay, but for the steps asked as numbers (`r_1M@t`): until the
+//! student has answered one, the numbers of its step (r_1M) are kept back at every time
+//! (the numbers at a time near t would give the answer away).
 
 use std::collections::{BTreeMap, BTreeSet};
 
 use super::exercise::Exercise;
-use crate::symbolic::check::StepCheck;
+use crate::symbolic::check::{NumericCheck, StepCheck};
 
 /// The steps whose symbolic solution the page must not show yet.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct Disclosure {
     hidden: BTreeSet<String>,
+    /// The steps whose numbers are kept back, each with the numeric steps asking them.
+    numbers: BTreeMap<String, Vec<String>>,
 }
 
 impl Disclosure {
@@ -55,7 +59,36 @@ impl Disclosure {
             .filter(|s| !checks.get(&s.name).is_some_and(StepCheck::is_correct))
             .map(|s| s.name.clone())
             .collect();
-        Self { hidden }
+        Self {
+            hidden,
+            numbers: BTreeMap::new(),
+        }
+    }
+
+    /// This disclosure with the numbers of `exercise`'s numeric steps kept back while
+    /// they are not checked correct (`checks`, by step name), when it forbids revealing.
+    #[must_use]
+    pub fn with_numbers(
+        mut self,
+        exercise: &Exercise,
+        checks: &BTreeMap<String, NumericCheck>,
+    ) -> Self {
+        if exercise.reveal_allowed() {
+            return self;
+        }
+        for asked in exercise.numeric().unanswered(checks) {
+            self.numbers
+                .entry(asked.step.step.name.clone())
+                .or_default()
+                .push(asked.name.clone());
+        }
+        self
+    }
+
+    /// The numeric steps that keep the numbers of `step` (`r_1M`) back, if any.
+    #[must_use]
+    pub fn numbers_withheld(&self, step: &str) -> Option<&[String]> {
+        self.numbers.get(step).map(Vec::as_slice)
     }
 
     /// Whether the symbolic solution of the step called `step` may be shown.
@@ -68,7 +101,7 @@ impl Disclosure {
     /// not offered).
     #[must_use]
     pub fn hides_anything(&self) -> bool {
-        !self.hidden.is_empty()
+        !self.hidden.is_empty() || !self.numbers.is_empty()
     }
 
     /// The hidden steps, by name, in name order.
@@ -129,5 +162,34 @@ mod tests {
             checks.insert(name.to_string(), ex.check(&step, &s, false).unwrap());
         }
         assert!(!Disclosure::of(&ex, &checks).hides_anything());
+    }
+
+    #[test]
+    fn unanswered_numeric_steps_keep_their_numbers_back() {
+        let file =
+            crate::exercise::load(include_str!("../../exercises/rtt-variants.toml")).unwrap();
+        let ex = Exercise::from_file(&file).unwrap();
+        let mut numeric = BTreeMap::new();
+        let shown = Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &numeric);
+        assert_eq!(
+            shown.numbers_withheld("r_1M"),
+            Some(&["r_1M@t".to_string()][..])
+        );
+        assert_eq!(
+            shown.numbers_withheld("v_1M"),
+            Some(&["v_1M@t".to_string()][..])
+        );
+        assert_eq!(shown.numbers_withheld("a_1M"), None);
+        let right = ex.numeric().solution("r_1M@t").unwrap();
+        let check = ex.numeric().check("r_1M@t", &right).unwrap().unwrap();
+        numeric.insert("r_1M@t".to_string(), check);
+        let shown = Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &numeric);
+        assert_eq!(shown.numbers_withheld("r_1M"), None);
+        assert!(shown.numbers_withheld("v_1M").is_some());
+        // An exercise that allows revealing keeps nothing back.
+        let open = homework(true);
+        assert!(!Disclosure::of(&open, &BTreeMap::new())
+            .with_numbers(&open, &BTreeMap::new())
+            .hides_anything());
     }
 }

@@ -4,6 +4,7 @@
 
 use std::collections::BTreeMap;
 
+use super::numeric::NumericSteps;
 use super::work::ModelWork;
 use crate::exercise::ExerciseFile;
 use crate::kinematics::Chain;
@@ -43,6 +44,10 @@ pub struct Exercise {
     reveal: bool,
     hints: BTreeMap<String, Vec<String>>,
     labels: bool,
+    /// The steps asked as numbers at a time (`r_1M@t`).
+    numeric: NumericSteps,
+    /// Every step's name, symbolic and numeric, in the order asked.
+    asked: Vec<String>,
 }
 
 impl Exercise {
@@ -53,8 +58,11 @@ impl Exercise {
     /// A [`SymbolicError`] when the chain is outside the exact class or too large.
     pub fn new(chain: Chain) -> Result<Self, SymbolicError> {
         let symbolic = SymbolicSteps::new(&chain)?;
+        let steps = steps(&chain);
         Ok(Self {
-            steps: steps(&chain),
+            asked: steps.iter().map(|s| s.name.clone()).collect(),
+            numeric: NumericSteps::default(),
+            steps,
             chain,
             symbolic,
             options: CheckerOptions::default(),
@@ -74,6 +82,8 @@ impl Exercise {
         let chain = file.chain().clone();
         let symbolic = SymbolicSteps::new(&chain)?;
         Ok(Self {
+            numeric: NumericSteps::new(file, symbolic.symbolic()),
+            asked: file.asked().to_vec(),
             steps: file.steps().to_vec(),
             chain,
             symbolic,
@@ -86,6 +96,18 @@ impl Exercise {
                 .collect(),
             labels: file.labels(),
         })
+    }
+
+    /// The steps asked as numbers at a time (`r_1M@t`), in the order asked.
+    #[must_use]
+    pub fn numeric(&self) -> &NumericSteps {
+        &self.numeric
+    }
+
+    /// Every step's name, symbolic and numeric (`r_1M@t`), in the order asked.
+    #[must_use]
+    pub fn asked(&self) -> &[String] {
+        &self.asked
     }
 
     /// Whether the student may have solutions revealed.

@@ -15,6 +15,7 @@
 //! - [`feedback`]: one sentence per checked entry ([`CellFeedback`]);
 //! - [`host`]: the messages an embedded page posts to its host ([`HostMessage`]);
 //! - [`progress`]: how far the student is ([`Progress`], [`StepStatus`]);
+//! - [`numeric`]: steps asked as numbers at a time, checked ([`NumericSteps`]);
 //! - [`navigation`]: which cell an arrow key moves to ([`Move`]);
 //! - [`paste`]: what pasting a whole matrix into a cell does ([`Paste`]).
 //!
@@ -41,6 +42,7 @@ pub mod exercise;
 pub mod feedback;
 pub mod host;
 pub mod navigation;
+pub mod numeric;
 pub mod paste;
 pub mod progress;
 pub mod work;
@@ -51,6 +53,7 @@ pub use exercise::{cell_count, Exercise, SolutionForm};
 pub use feedback::{CellFeedback, Verdict};
 pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};
 pub use navigation::{arrow_move, Direction, Move};
+pub use numeric::NumericSteps;
 pub use paste::Paste;
 pub use progress::{Progress, StepStatus};
 pub use work::{ModelWork, Restored, StepWork, Work, WorkError, WORK_FORMAT_VERSION};

@@ -2,7 +2,7 @@
 
 use super::work::StepWork;
 use crate::i18n::{msg, Message};
-use crate::symbolic::check::StepCheck;
+use crate::symbolic::check::{NumericCheck, StepCheck};
 
 /// Where a step stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -24,6 +24,18 @@ impl StepStatus {
     /// the last change).
     #[must_use]
     pub fn of(work: Option<&StepWork>, check: Option<&StepCheck>) -> Self {
+        match (work, check) {
+            (Some(w), _) if w.revealed => Self::Revealed,
+            (_, Some(c)) if c.is_correct() => Self::Correct,
+            (_, Some(_)) => Self::Wrong,
+            (Some(w), None) if !w.is_empty() => Self::Started,
+            _ => Self::NotStarted,
+        }
+    }
+
+    /// The status of a numeric step (`r_1M@t`) from its work and its last check.
+    #[must_use]
+    pub fn of_numeric(work: Option<&StepWork>, check: Option<&NumericCheck>) -> Self {
         match (work, check) {
             (Some(w), _) if w.revealed => Self::Revealed,
             (_, Some(c)) if c.is_correct() => Self::Correct,

@@ -10,6 +10,7 @@
 //! `localStorage`.
 
 mod cell_grid;
+mod numeric_step;
 mod step_list;
 mod step_report;
 mod step_result;
@@ -24,7 +25,7 @@ use super::language::{tr, I18n};
 use super::source::OpenExercise;
 use crate::i18n::{msg, Message};
 use crate::kinematics::{Chain, Kinematics};
-use crate::symbolic::check::StepCheck;
+use crate::symbolic::check::{NumericCheck, StepCheck};
 use crate::workbench::feedback::sentence;
 use crate::workbench::{
     cell_count, Disclosure, Exercise, HostMessage, Progress, SolutionForm, StepStatus, Work,
@@ -57,6 +58,8 @@ struct Bench {
     /// The chain at the page's current time and joint values, for the numbers beside a
     /// correct step.
     now: Option<Signal<Option<Kinematics>>>,
+    /// The last check of each numeric step (`r_1M@t`) since its last change.
+    numeric: RwSignal<BTreeMap<String, NumericCheck>, LocalStorage>,
 }
 
 impl Bench {
@@ -73,8 +76,25 @@ impl Bench {
         self.work.update(|w| f(w.model_mut(&model)));
     }
 
+    /// The status of the step `name`, symbolic or numeric (tracked).
+    fn status(self, name: &str) -> StepStatus {
+        if let Some(s) = numeric_step::status(self, name) {
+            return s;
+        }
+        let model = self.model.get_value();
+        self.work.with(|w| {
+            self.checks
+                .with(|c| StepStatus::of(w.model(&model).and_then(|m| m.step(name)), c.get(name)))
+        })
+    }
+
     /// Forgets the check of `step` (its cells changed).
     fn stale(self, step: &str) {
+        if self.numeric.with_untracked(|c| c.contains_key(step)) {
+            self.numeric.update(|c| {
+                c.remove(step);
+            });
+        }
         if self.checks.with_untracked(|c| c.contains_key(step)) {
             self.checks.update(|c| {
                 c.remove(step);
@@ -85,6 +105,9 @@ impl Bench {
     /// Checks the current step.
     fn check(self) {
         let name = self.current.get_untracked();
+        if numeric_step::check(self, &name) {
+            return;
+        }
         let model = self.model.get_value();
         let labels = untrack(|| self.labels());
         let result = self.exercise.with_value(|ex| {
@@ -117,19 +140,15 @@ impl Bench {
 
     /// The status of every step, in the exercise's order (untracked).
     fn statuses(self) -> Vec<(String, StepStatus)> {
-        let model = self.model.get_value();
-        self.exercise.with_value(|ex| {
-            self.work.with_untracked(|w| {
-                self.checks.with_untracked(|c| {
-                    ex.steps()
-                        .iter()
-                        .map(|s| {
-                            let work = w.model(&model).and_then(|m| m.step(&s.name));
-                            (s.name.clone(), StepStatus::of(work, c.get(&s.name)))
-                        })
-                        .collect()
+        let names: Vec<String> = self.exercise.with_value(|ex| ex.asked().to_vec());
+        untrack(|| {
+            names
+                .into_iter()
+                .map(|n| {
+                    let s = self.status(&n);
+                    (n, s)
                 })
-            })
+                .collect()
         })
     }
 
@@ -175,6 +194,7 @@ impl Bench {
                 .with_untracked(|w| ex.check_filled(w.model(&model), labels))
         });
         self.checks.set(checks);
+        numeric_step::check_all(self);
     }
 
     /// Fills in the solution of the focused cell (or of every cell) of the current
@@ -186,9 +206,11 @@ impl Bench {
             return;
         }
         let labels = untrack(|| self.labels());
-        let solution = self
-            .exercise
-            .with_value(|ex| ex.step(&name).and_then(|s| ex.solution(&s, form, labels)));
+        let solution = self.exercise.with_value(|ex| {
+            ex.step(&name)
+                .and_then(|s| ex.solution(&s, form, labels))
+                .or_else(|| ex.numeric().solution(&name))
+        });
         let Some(solution) = solution else {
             self.notice
                 .set(Some(msg("workbench.no_solution").with("name", name)));
@@ -266,11 +288,7 @@ pub fn Workbench(
             }
             .into_any(),
         };
-    let first = exercise
-        .steps()
-        .first()
-        .map(|s| s.name.clone())
-        .unwrap_or_default();
+    let first = exercise.asked().first().cloned().unwrap_or_default();
     let mut loaded = storage::load(&key);
     if exercise.labels_by_default() && loaded.value.model(&model).is_none() {
         loaded.value.model_mut(&model).labels = true;
@@ -279,7 +297,7 @@ pub fn Workbench(
         .value
         .model(&model)
         .and_then(|m| m.current.clone())
-        .filter(|c| exercise.step(c).is_some())
+        .filter(|c| exercise.step(c).is_some() || exercise.numeric().get(c).is_some())
         .unwrap_or_else(|| first.clone());
     let bench = Bench {
         work: RwSignal::new(loaded.value),
@@ -291,14 +309,16 @@ pub fn Workbench(
         model: StoredValue::new(model.clone()),
         on_event,
         now,
+        numeric: RwSignal::new_local(BTreeMap::new()),
     };
     bench.check_all();
     if let Some(out) = disclosure {
         // Set before the rest of the page is drawn, then after every check.
         let sync = move || {
-            let d = bench
-                .exercise
-                .with_value(|ex| bench.checks.with(|c| Disclosure::of(ex, c)));
+            let d = bench.exercise.with_value(|ex| {
+                let d = bench.checks.with(|c| Disclosure::of(ex, c));
+                bench.numeric.with(|n| d.with_numbers(ex, n))
+            });
             if out.with_untracked(|o| *o != d) {
                 out.set(d);
             }
@@ -340,6 +360,7 @@ pub fn Workbench(
             let model = bench.model.get_value();
             bench.work.update(|w| w.start_over(&model));
             bench.checks.set(BTreeMap::new());
+            bench.numeric.set(BTreeMap::new());
             bench.notice.set(None);
             bench.current.set(first.clone());
         }
@@ -349,6 +370,15 @@ pub fn Workbench(
         bench.exercise.with_value(|ex| ex.step(&name))
     };
     let body = move || {
+        let name = bench.current.get();
+        if bench
+            .exercise
+            .with_value(|ex| ex.numeric().get(&name).is_some())
+        {
+            return Some(
+                view! { <numeric_step::NumericStepView bench=bench name=name/> }.into_any(),
+            );
+        }
         current_step().map(|step| {
             view! {
                 <div class="wb-step" data-testid="wb-step">
@@ -360,6 +390,7 @@ pub fn Workbench(
                     </div>
                 </div>
             }
+            .into_any()
         })
     };
 
@@ -368,7 +399,9 @@ pub fn Workbench(
                         <button type="button" data-testid="wb-reveal-cell" on:click=move |_| bench.reveal(false, form.get_untracked())>
                             {move || {
                                 let i = bench.focused.get();
-                                let vector = current_step().is_some_and(|s| s.shape() == crate::steps::Shape::Vector);
+                                let name = bench.current.get();
+                                let shape = bench.exercise.with_value(|ex| ex.numeric().get(&name).map(|a| a.shape()));
+                                let vector = shape.or_else(|| current_step().map(|s| s.shape())) == Some(crate::steps::Shape::Vector);
                                 let position = if vector {
                                     crate::symbolic::check::Position::Vector(i)
                                 } else {

@@ -14,17 +14,8 @@ pub(super) fn StepList(
     bench: Bench,
 ) -> impl IntoView {
     let i18n = I18n::get();
-    let names: Vec<String> = bench
-        .exercise
-        .with_value(|ex| ex.steps().iter().map(|s| s.name.clone()).collect());
-    let status = move |name: &str| {
-        let model = bench.model.get_value();
-        bench.work.with(|w| {
-            bench
-                .checks
-                .with(|c| StepStatus::of(w.model(&model).and_then(|m| m.step(name)), c.get(name)))
-        })
-    };
+    let names: Vec<String> = bench.exercise.with_value(|ex| ex.asked().to_vec());
+    let status = move |name: &str| bench.status(name);
     let all = names.clone();
     let progress = Memo::new(move |_| Progress::of(all.iter().map(|n| status(n))));
     let items = names

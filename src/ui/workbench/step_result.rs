@@ -41,6 +41,14 @@ pub(super) fn StepResult(
             let s = s.clone();
             let columns = if s.shape() == crate::steps::Shape::Matrix { 4 } else { 1 };
             move || {
+                // A numeric step of this step not answered yet keeps its numbers back.
+                if let Some(asked) = super::numeric_step::withheld(bench, &s.name) {
+                    let text = crate::i18n::msg("variants.numeric.withheld")
+                        .with("step", s.name.clone())
+                        .with_list("asked", &asked)
+                        .render(i18n.cat());
+                    return Some(view! { <p class="wb-withheld" data-testid="wb-now-withheld">{text}</p> }.into_any());
+                }
                 now.with(|k| {
                     let k = k.as_ref()?;
                     let entries = value(&s, k)?.entries();
@@ -64,7 +72,7 @@ pub(super) fn StepResult(
                             <caption>{caption}</caption>
                             <tbody>{rows}</tbody>
                         </table>
-                    })
+                    }.into_any())
                 })
             }
         });

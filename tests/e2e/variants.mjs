@@ -1,0 +1,197 @@
+// End-to-end test of each student's own numbers (issue 12), in real (headless)
+// Chromium, against the command line's answer key.
+//
+//   trunk build --release && node scripts/postbuild.mjs dist && node tests/e2e/variants.mjs dist
+//
+// `chainlab variant exercises/rtt-variants.toml --student ID --format json` gives two
+// students' variants. The page opens the same exercise (`?exercise=`): before it knows
+// the student it asks for the id, and shows no workbench. Ana types hers: the statement,
+// the parameter table and the motion laws show exactly the command's values; the numbers
+// panel keeps r_1M and v_1M back (the exercise forbids revealing). In the numeric step
+// r_1M@t she types the numbers with the calculator in degrees (computed here from her
+// values: d4 + q3 = d4 + v34·t, q1 = ω·t taken as degrees), which the page says, then
+// the command's key, which is correct; r_1M is no longer kept back. A reload remembers
+// her id and her work. "Another student" asks again: s-002 gets their own values and an
+// empty workbench, and Ana's numbers are wrong for them; back to Ana, her work is there.
+// A link with `&student=s-002` opens s-002's numbers without asking. Screenshots:
+// tests/e2e/artifacts/variants-*.png at 1280×800 and 390×844.
+
+import { execFileSync } from 'node:child_process';
+import { mkdir } from 'node:fs/promises';
+import path from 'node:path';
+
+import { check, distFromArgs, repo, run, serve, text, waitForText, watchProblems, withBrowser } from './support.mjs';
+import { showPanel } from './panels.mjs';
+
+const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
+const EXERCISE = 'exercises/rtt-variants.toml';
+
+/** The command's variant of `student`, as JSON. */
+function variant(student) {
+  const out = execFileSync(
+    'cargo',
+    ['run', '--quiet', '--bin', 'chainlab', '--', 'variant', EXERCISE, '--student', student, '--format', 'json'],
+    { cwd: repo, encoding: 'utf8' },
+  );
+  return JSON.parse(out);
+}
+
+/** r_1M at t (eq. 17) with every angle's radian value taken as degrees. */
+function inDegrees(v) {
+  const t = v.values['times.t'];
+  const q1 = v.values['motion.q1.omega'] * t;
+  const q2 = v.values['motion.q2.omega'] * t;
+  const q3 = v.values['motion.q3.omega'] * t;
+  const a = (q1 * Math.PI) / 180;
+  const reach = v.values['parameters.d4'] + q3;
+  return [reach * Math.cos(a), reach * Math.sin(a), v.values['parameters.b'] + q2, 1];
+}
+
+const digits6 = (x) => String(Number(x.toPrecision(6)));
+
+/** Types `numbers` into the grid of the step shown and checks it. */
+async function typeNumbers(page, numbers) {
+  for (let i = 0; i < numbers.length; i++) {
+    await page.getByTestId(`wb-cell-${i}`).locator('input').fill(String(numbers[i]));
+  }
+  await page.getByTestId('wb-check').click();
+}
+
+async function openStep(page, name) {
+  await showPanel(page, 'work');
+  await page.getByTestId(`wb-go-${name}`).click();
+  await page.waitForFunction(
+    (n) => document.querySelector(`[data-testid="wb-go-${CSS.escape(n)}"]`)?.getAttribute('aria-current') === 'step',
+    name,
+    { timeout: 5000 },
+  );
+}
+
+async function status(page, name) {
+  return page.getByTestId(`wb-go-${name}`).getAttribute('data-status');
+}
+
+/** The page shows exactly `v`'s values: statement, parameter table, motion laws. */
+async function assertValues(page, v, who) {
+  await waitForText(page, 'student-line', v.student, `${who}: whose numbers`);
+  const statement = await text(page, 'ex-statement');
+  const shown = {
+    d4: `d4 = ${v.values['parameters.d4']} m`,
+    b: `b = ${v.values['parameters.b']} m`,
+    q1: `q1 = ${v.values['motion.q1.omega']}·t rad`,
+    q2: `q2 = ${v.values['motion.q2.omega']}·t m`,
+    q3: `q3 = ${v.values['motion.q3.omega']}·t m`,
+    t: `at t = ${v.values['times.t']} s`,
+  };
+  for (const [name, want] of Object.entries(shown)) {
+    check(statement.includes(want), `${who}: the statement does not say "${want}" (${name}): ${statement}`);
+  }
+  await showPanel(page, 'chain');
+  for (const [name, value] of Object.entries(v.parameters)) {
+    const cell = await text(page, `param-${name}`);
+    check(cell === `${value} m`, `${who}: the parameter table shows ${name} = "${cell}", not "${value} m"`);
+  }
+  const laws = [];
+  for (let i = 0; i < 3; i++) laws.push(await text(page, `law-${i}`));
+  for (const q of ['q1', 'q2', 'q3']) {
+    const omega = String(v.values[`motion.${q}.omega`]);
+    check(laws.some((l) => l.includes(`${omega}·t`)), `${who}: no motion law shows ${q}'s rate ${omega}: ${laws.join(' | ')}`);
+  }
+  return laws;
+}
+
+async function main() {
+  const dist = await distFromArgs('node tests/e2e/variants.mjs <dist>');
+  await mkdir(artifacts, { recursive: true });
+  const ana = variant('ana');
+  const other = variant('s-002');
+  check(
+    JSON.stringify(ana.values) !== JSON.stringify(other.values),
+    'the two students have the same values: pick other ids',
+  );
+  const { server, url } = await serve(dist);
+  try {
+    await withBrowser(async (context) => {
+      const page = await context.newPage();
+      const problems = watchProblems(page);
+      await page.goto(`${url}?exercise=${EXERCISE}`);
+
+      // Asked before any work.
+      await page.getByTestId('student-ask').waitFor({ timeout: 60000 });
+      check((await page.getByTestId('wb-check').count()) === 0, 'the workbench is shown before the student is known');
+      await page.getByTestId('student-use').click();
+      await page.getByTestId('student-error').waitFor();
+      await page.getByTestId('student-id').fill('ana');
+      await page.getByTestId('student-use').click();
+      await page.getByTestId('wb-check').waitFor();
+      await assertValues(page, ana, 'ana');
+
+      // The numbers panel keeps r_1M and v_1M back, not r_4M.
+      await page.getByTestId('results-withheld').waitFor();
+      check((await text(page, 'r_1M-0')) === '—', 'the numbers panel shows r_1M while r_1M@t is unanswered');
+      check((await text(page, 'v_1M-0')) === '—', 'the numbers panel shows v_1M while v_1M@t is unanswered');
+      check((await text(page, 'r_4M-0')) !== '—', 'the numbers panel keeps r_4M back too');
+      await page.setViewportSize({ width: 1280, height: 800 });
+      await showPanel(page, 'work');
+      await openStep(page, 'r_1M@t');
+      await waitForText(page, 'wb-step-title', `r_1M at t = ${ana.values['times.t']} s`, 'the numeric step title');
+
+      // A calculator in degrees, then the command's key.
+      await typeNumbers(page, inDegrees(ana).map(digits6));
+      await waitForText(page, 'wb-step-diagnoses', 'calculator in degrees', 'the degrees mistake');
+      check((await status(page, 'r_1M@t')) === 'not correct yet', 'r_1M@t in degrees is not marked wrong');
+      await page.screenshot({ path: path.join(artifacts, 'variants-degrees-1280x800.png') });
+      await typeNumbers(page, ana.key['r_1M@t'].map(digits6));
+      await waitForText(page, 'wb-summary', 'Correct: all 4 entries', "the command's key for ana is not accepted");
+      check((await status(page, 'r_1M@t')) === 'correct', 'r_1M@t is not marked correct');
+      await showPanel(page, 'chain');
+      await page.waitForFunction(() => document.querySelector('[data-testid="r_1M-0"]')?.textContent.trim() !== '—');
+      check((await text(page, 'v_1M-0')) === '—', 'v_1M is shown once r_1M@t is answered');
+
+      // Remembered: the id and the work.
+      await page.reload();
+      await page.getByTestId('student-line').waitFor({ timeout: 60000 });
+      check((await page.getByTestId('student-ask').count()) === 0, 'the page asks again after a reload');
+      await waitForText(page, 'student-line', 'ana', 'the remembered id');
+      await page.waitForFunction(() => document.querySelector('[data-testid="wb-go-r_1M@t"]')?.dataset.status === 'correct');
+
+      // Another student on the same browser: own numbers, own work.
+      await page.getByTestId('student-change').click();
+      await page.getByTestId('student-id').fill('s-002');
+      await page.getByTestId('student-use').click();
+      await page.getByTestId('wb-check').waitFor();
+      await assertValues(page, other, 's-002');
+      check((await status(page, 'r_1M@t')) === 'not started', "s-002 sees ana's work");
+      await openStep(page, 'r_1M@t');
+      await typeNumbers(page, ana.key['r_1M@t'].map(digits6));
+      await page.waitForFunction(() => document.querySelector('[data-testid="wb-go-r_1M@t"]')?.dataset.status === 'not correct yet');
+      await typeNumbers(page, other.key['r_1M@t'].map(digits6));
+      await waitForText(page, 'wb-summary', 'Correct: all 4 entries', "the command's key for s-002 is not accepted");
+      await openStep(page, 'v_1M@t');
+      await typeNumbers(page, other.key['v_1M@t'].map(digits6));
+      await waitForText(page, 'wb-summary', 'Correct: all 4 entries', "the command's v_1M key for s-002 is not accepted");
+      await page.getByTestId('student-change').click();
+      await page.getByTestId('student-id').fill('ana');
+      await page.getByTestId('student-use').click();
+      await page.waitForFunction(() => document.querySelector('[data-testid="wb-go-r_1M@t"]')?.dataset.status === 'correct');
+      check((await status(page, 'v_1M@t')) === 'not started', "ana's v_1M@t has s-002's work");
+      check(problems.length === 0, `problems on the page: ${problems.join('; ')}`);
+
+      // A teacher's link names the student.
+      const linked = await context.newPage();
+      await linked.setViewportSize({ width: 390, height: 844 });
+      await linked.goto(`${url}?exercise=${EXERCISE}&student=s-002`);
+      await linked.getByTestId('student-line').waitFor({ timeout: 60000 });
+      await waitForText(linked, 'student-line', 'the link gives', 'the id from the link');
+      check((await linked.getByTestId('student-change').count()) === 0, "a link's id offers another student");
+      await assertValues(linked, other, 's-002 by link');
+      await showPanel(linked, 'work');
+      await linked.screenshot({ path: path.join(artifacts, 'variants-link-390x844.png'), fullPage: true });
+    });
+  } finally {
+    server.close();
+  }
+  console.log('variants.mjs: each student sees their own numbers, checked against chainlab variant');
+}
+
+run(main, 'variants.mjs');
