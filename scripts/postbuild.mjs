@@ -8,14 +8,17 @@
 //    (docs/javascript.md): a stable name for Trunk's hashed module, and its wasm.
 // 3. Makes the page work offline: a service worker with this build's files and a web
 //    app manifest (scripts/build/offline.mjs).
-// 4. Writes <file>.br and <file>.gz beside every text or wasm file, as real hosts serve
+// 4. Writes <dist>/chainlab-files.json, the list of the page's files (itself among
+//    them; the compressed copies are not), from which the page packages itself for an
+//    LMS (src/ui/scorm_download.rs) as `chainlab scorm` packages dist/.
+// 5. Writes <file>.br and <file>.gz beside every text or wasm file, as real hosts serve
 //    them (nginx's brotli_static/gzip_static, docs/hosting.md); scripts/serve.sh and
 //    the tests' server send them by Accept-Encoding (scripts/build/compress.mjs).
 import { createHash } from 'node:crypto';
 import { readFileSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { join, relative, sep } from 'node:path';
 
-import { writeCompressed } from './build/compress.mjs';
+import { files, writeCompressed } from './build/compress.mjs';
 import { writeOffline } from './build/offline.mjs';
 
 function fail(message) {
@@ -79,5 +82,16 @@ export default function load() {
 console.log(`postbuild.mjs: ${join(dist, 'chainlab.js')} loads ${module[1]}`);
 
 writeOffline(dist);
+const FILE_LIST = 'chainlab-files.json';
+const listed = [
+  ...new Set([
+    FILE_LIST,
+    ...files(dist)
+      .map((f) => relative(dist, f).split(sep).join('/'))
+      .filter((p) => !p.split('/').some((part) => part.startsWith('.')) && !/\.(br|gz)$/.test(p)),
+  ]),
+].sort();
+writeFileSync(join(dist, FILE_LIST), JSON.stringify({ files: listed }, null, 1) + '\n');
+console.log(`postbuild.mjs: ${join(dist, FILE_LIST)} lists ${listed.length} files`);
 // Last, once every file is final.
 writeCompressed(dist);

@@ -56,7 +56,10 @@ mod scorm;
 mod zip;
 
 pub use crc32::crc32;
-pub use scorm::{manifest, package, ScormError, ScormVersion, EXERCISE_FILE, LAUNCH_PAGE};
+pub use scorm::{
+    manifest, package, package_name, packaged, read_file_list, ScormError, ScormVersion,
+    EXERCISE_FILE, FILE_LIST, LAUNCH_PAGE,
+};
 pub use zip::{ZipError, ZipWriter};
 
 use crate::exercise::ExerciseFile;

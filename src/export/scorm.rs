@@ -24,6 +24,78 @@ pub use crate::lms::ScormVersion;
 pub const EXERCISE_FILE: &str = "exercise.toml";
 /// The page the SCO launches.
 pub const LAUNCH_PAGE: &str = "index.html";
+/// The list of a built page's files, written beside it by `scripts/postbuild.mjs`
+/// (`{"files": ["index.html", …]}`, itself among them): the page packages itself from it.
+pub const FILE_LIST: &str = "chainlab-files.json";
+
+/// Whether `name` is a compressed copy (`.br`, `.gz`) of another of `names`: a host
+/// sends those by `Accept-Encoding`, an LMS serves files as they are, so a package
+/// leaves them out.
+fn compressed_copy(name: &str, names: &[&str]) -> bool {
+    [".br", ".gz"].iter().any(|suffix| {
+        name.strip_suffix(suffix)
+            .is_some_and(|base| names.contains(&base))
+    })
+}
+
+/// The files a package holds of a built page's `names`: all but the compressed copies.
+#[must_use]
+pub fn packaged<'a>(names: &[&'a str]) -> Vec<&'a str> {
+    names
+        .iter()
+        .copied()
+        .filter(|n| !compressed_copy(n, names))
+        .collect()
+}
+
+/// Reads a [`FILE_LIST`]: the relative paths of the page's files.
+///
+/// # Errors
+/// What is wrong: not the list's JSON, or a name that is not a relative path with `/`
+/// between its parts.
+pub fn read_file_list(text: &str) -> Result<Vec<String>, String> {
+    #[derive(serde::Deserialize)]
+    struct List {
+        files: Vec<String>,
+    }
+    let list: List = serde_json::from_str(text).map_err(|e| format!("{FILE_LIST}: {e}"))?;
+    for name in &list.files {
+        let bad = name.is_empty()
+            || name.starts_with('/')
+            || name.contains('\\')
+            || name
+                .split('/')
+                .any(|p| p.is_empty() || p == "." || p == "..")
+            || name.chars().any(char::is_control);
+        if bad {
+            return Err(format!(
+                "{FILE_LIST}: '{}' is not a relative path of the page's files",
+                name.escape_debug()
+            ));
+        }
+    }
+    Ok(list.files)
+}
+
+/// The name a package of the exercise titled `title` is saved as:
+/// `r-t-t-manipulator-scorm12.zip` (letters and digits of the title, at most 40).
+#[must_use]
+pub fn package_name(title: &str, version: ScormVersion) -> String {
+    let mut slug = String::new();
+    for c in title.chars().flat_map(char::to_lowercase) {
+        if c.is_ascii_alphanumeric() {
+            slug.push(c);
+        } else if !slug.ends_with('-') && !slug.is_empty() {
+            slug.push('-');
+        }
+        if slug.len() >= 40 {
+            break;
+        }
+    }
+    let slug = slug.trim_end_matches('-');
+    let slug = if slug.is_empty() { "exercise" } else { slug };
+    format!("{slug}-{}.zip", version.parameter())
+}
 
 /// The query the LMS appends to the launch page for `version`.
 #[must_use]
@@ -178,7 +250,8 @@ pub fn manifest(title: &str, key: &str, version: ScormVersion, files: &[&str]) -
 
 /// The SCORM package (a zip's bytes) of `exercise`, whose file's text is
 /// `exercise_text`: `site`'s files (the built page: `index.html` and its assets, by
-/// their paths relative to it), the exercise as [`EXERCISE_FILE`] and the manifest.
+/// their paths relative to it; not their compressed copies, [`packaged`]) in name
+/// order, the exercise as [`EXERCISE_FILE`] and the manifest.
 ///
 /// # Errors
 /// [`ScormError::NoLaunchPage`] without an `index.html` in `site`,
@@ -200,8 +273,16 @@ pub fn package(
             });
         }
     }
+    let names: Vec<&str> = site.iter().map(|(n, _)| n.as_str()).collect();
+    let kept = packaged(&names);
+    // In name order, whatever order the files come in: the same files, the same bytes.
+    let mut files: Vec<&(String, Vec<u8>)> = site
+        .iter()
+        .filter(|(n, _)| kept.contains(&n.as_str()))
+        .collect();
+    files.sort_by(|a, b| a.0.cmp(&b.0));
     let mut zip = ZipWriter::new();
-    for (name, bytes) in site {
+    for (name, bytes) in files {
         zip.add(name, bytes)?;
     }
     zip.add(EXERCISE_FILE, exercise_text.as_bytes())?;
@@ -257,6 +338,39 @@ mod tests {
         );
         let zip = package(&ex, text, ScormVersion::Scorm2004, &page(&["index.html"])).unwrap();
         assert_eq!(&zip[..4], b"PK\x03\x04");
+    }
+
+    #[test]
+    fn compressed_copies_stay_out_and_the_file_list_is_checked() {
+        let names = [
+            "index.html",
+            "index.html.br",
+            "a.js.gz",
+            "a.js",
+            "b.wasm.br",
+            "x.gz",
+        ];
+        assert_eq!(
+            packaged(&names),
+            ["index.html", "a.js", "b.wasm.br", "x.gz"]
+        );
+        assert_eq!(
+            read_file_list(r#"{"files": ["index.html", "exercises/rr.toml"]}"#).unwrap(),
+            ["index.html", "exercises/rr.toml"]
+        );
+        for bad in ["/etc/passwd", "../x", "a//b", "", "a\\b"] {
+            let text = serde_json::json!({ "files": [bad] }).to_string();
+            assert!(read_file_list(&text).is_err(), "{bad}");
+        }
+        assert!(read_file_list("<html>").is_err());
+        assert_eq!(
+            package_name("R-T-T manipulator: your own numbers", ScormVersion::Scorm12),
+            "r-t-t-manipulator-your-own-numbers-scorm12.zip"
+        );
+        assert_eq!(
+            package_name("Ω", ScormVersion::Scorm2004),
+            "exercise-scorm2004.zip"
+        );
     }
 
     #[test]

@@ -1,5 +1,5 @@
-//! Saving a file the page made: a text (SVG, CSV) as a Blob, or a data URL (PNG), through
-//! a temporary `<a download>`.
+//! Saving a file the page made: a text (SVG, CSV) or bytes (a zip) as a Blob, or a data
+//! URL (PNG), through a temporary `<a download>`.
 
 use std::time::Duration;
 
@@ -53,6 +53,28 @@ pub fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
     let url = Url::create_object_url_with_blob(&blob).map_err(|e| describe(&e))?;
     let result = download_url(name, &url);
     // Revoked later, not at once: the download reads the URL after the click.
+    set_timeout(
+        move || {
+            let _ = Url::revoke_object_url(&url);
+        },
+        Duration::from_secs(30),
+    );
+    result
+}
+
+/// Starts the download of `bytes` as a file `name` of type `mime` (a zip, say).
+///
+/// # Errors
+/// The browser's reason, in words.
+pub fn download_bytes(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+    let array = web_sys::js_sys::Uint8Array::from(bytes);
+    let parts = Array::of1(&array);
+    let options = BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob =
+        Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(|e| describe(&e))?;
+    let url = Url::create_object_url_with_blob(&blob).map_err(|e| describe(&e))?;
+    let result = download_url(name, &url);
     set_timeout(
         move || {
             let _ = Url::revoke_object_url(&url);

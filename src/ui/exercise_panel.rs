@@ -147,6 +147,7 @@ pub fn ExercisePanel(
                             }}
                         </span>
                     </p>
+                    <super::scorm_download::ScormDownload exercise=ex.clone()/>
                     <button type="button" data-testid="ex-leave" on:click=move |_| on_open.run(None)>
                         {i18n.tr("exercise.panel.leave")}
                     </button>

@@ -61,6 +61,7 @@ pub mod panels;
 mod plots;
 mod results;
 mod scene;
+mod scorm_download;
 mod source;
 mod student;
 mod symbolic_view;

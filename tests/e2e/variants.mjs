@@ -13,11 +13,18 @@
 // the command's key, which is correct; r_1M is no longer kept back. A reload remembers
 // her id and her work. "Another student" asks again: s-002 gets their own values and an
 // empty workbench, and Ana's numbers are wrong for them; back to Ana, her work is there.
-// A link with `&student=s-002` opens s-002's numbers without asking. Screenshots:
-// tests/e2e/artifacts/variants-*.png at 1280×800 and 390×844.
+// A link with `&student=s-002` opens s-002's numbers without asking.
+// Then "Download as SCORM package": the page packages itself (its files fetched from
+// its site by chainlab-files.json), and the zip must be byte for byte the one
+// `chainlab scorm` makes of the same dist/ and exercise; its manifest lists every file
+// of the zip. Played in scorm-again as the LMS with the learner id "ana", the package
+// shows Ana's numbers, the id named as the LMS's. A copy of the page without its list of
+// files disables the button and says why. Screenshots: tests/e2e/artifacts/variants-*.png
+// at 1280×800 and 390×844.
 
 import { execFileSync } from 'node:child_process';
-import { mkdir } from 'node:fs/promises';
+import { copyFile, cp, mkdir, mkdtemp, readFile, readdir, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
 
 import { check, distFromArgs, repo, run, serve, text, waitForText, watchProblems, withBrowser } from './support.mjs';
@@ -25,6 +32,7 @@ import { showPanel } from './panels.mjs';
 
 const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
 const EXERCISE = 'exercises/rtt-variants.toml';
+const scormAgain = path.join(process.env.CHAINLAB_TOOLS || path.join(repo, '.tools'), 'node_modules', 'scorm-again', 'dist');
 
 /** The command's variant of `student`, as JSON. */
 function variant(student) {
@@ -98,6 +106,112 @@ async function assertValues(page, v, who) {
     check(laws.some((l) => l.includes(`${omega}·t`)), `${who}: no motion law shows ${q}'s rate ${omega}: ${laws.join(' | ')}`);
   }
   return laws;
+}
+
+/** Every file under `dir`, relative, with '/'. */
+async function tree(dir, prefix = '') {
+  const out = [];
+  for (const e of await readdir(dir, { withFileTypes: true })) {
+    const rel = prefix + e.name;
+    if (e.isDirectory()) out.push(...(await tree(path.join(dir, e.name), rel + '/')));
+    else out.push(rel);
+  }
+  return out.sort();
+}
+
+/** The page's own SCORM package, compared with the command's, then played in an LMS. */
+async function scorm(dist, url, root, ana) {
+  const saved = await withBrowser(
+    async (context) => {
+      const page = await context.newPage();
+      const problems = watchProblems(page);
+      await page.goto(`${url}?exercise=${EXERCISE}&student=ana`);
+      await page.getByTestId('ex-scorm').waitFor({ timeout: 60000 });
+      await page.waitForFunction(() => !document.querySelector('[data-testid="ex-scorm"]').disabled);
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('ex-scorm').click()]);
+      const file = path.join(root, 'page.zip');
+      await download.saveAs(file);
+      check(download.suggestedFilename() === 'r-t-t-manipulator-your-own-numbers-scorm12.zip', `the package is saved as ${download.suggestedFilename()}`);
+      await waitForText(page, 'ex-scorm-status', 'Saved', 'the package is not said to be saved');
+      check(problems.length === 0, `problems while packaging: ${problems.join('; ')}`);
+      return file;
+    },
+    { launch: { acceptDownloads: true } },
+  );
+  const cli = path.join(root, 'cli.zip');
+  execFileSync('cargo', ['run', '--quiet', '--bin', 'chainlab', '--', 'scorm', EXERCISE, '--dist', dist, '-o', cli], {
+    cwd: repo,
+    stdio: ['ignore', 'inherit', 'inherit'],
+  });
+  const [mine, theirs] = [await readFile(saved), await readFile(cli)];
+  check(mine.equals(theirs), `the page's package (${mine.length} B) is not the command's (${theirs.length} B)`);
+
+  const unpacked = path.join(root, 'pkg');
+  execFileSync('python3', ['-m', 'zipfile', '-e', saved, unpacked]);
+  const files = await tree(unpacked);
+  const xml = await readFile(path.join(unpacked, 'imsmanifest.xml'), 'utf8');
+  check(xml.includes('<schemaversion>1.2</schemaversion>'), 'the manifest is not SCORM 1.2');
+  const listed = [...xml.matchAll(/<file href="([^"]+)"\/>/g)].map((m) => m[1]).sort();
+  const packaged = files.filter((f) => f !== 'imsmanifest.xml');
+  check(JSON.stringify(listed) === JSON.stringify(packaged), `the manifest lists ${listed.length} files, the zip has ${packaged.length}`);
+  check(files.includes('exercise.toml') && files.includes('index.html'), 'no exercise.toml or index.html in the package');
+  check(!files.some((f) => /\.(br|gz)$/.test(f)), 'compressed copies in the package');
+  check(
+    (await readFile(path.join(unpacked, 'exercise.toml'), 'utf8')) === (await readFile(path.join(repo, EXERCISE), 'utf8')),
+    "the package's exercise.toml is not the exercise file",
+  );
+
+  // Played in an LMS whose learner is ana.
+  await copyFile(path.join(scormAgain, 'scorm12.min.js'), path.join(root, 'scorm12.min.js'));
+  const launch = xml.match(/<resource [^>]*href="([^"]+)"/)[1] + xml.match(/<item [^>]*parameters="([^"]+)"/)[1].replaceAll('&amp;', '&');
+  await writeFile(
+    path.join(root, 'host.html'),
+    `<!doctype html><html><head><meta charset="utf-8"><title>LMS</title><link rel="icon" href="data:,">
+<script src="scorm12.min.js"></script></head><body>
+<script>
+  const api = new Scorm12API({ autocommit: false, logLevel: 5 });
+  api.loadFromJSON({ core: { student_id: 'ana', student_name: 'Ana' } });
+  window.API = api;
+</script>
+<iframe name="sco" id="sco" src="pkg/${launch}" style="width:1200px;height:1400px;border:0"></iframe>
+</body></html>`,
+  );
+  const lms = await serve(root);
+  try {
+    await withBrowser(async (context) => {
+      const page = await context.newPage();
+      await page.goto(`${lms.url}host.html`);
+      await page.waitForFunction(() => document.getElementById('sco')?.contentDocument?.readyState === 'complete');
+      const frame = page.frame({ name: 'sco' });
+      await frame.getByTestId('student-line').waitFor({ timeout: 60000 });
+      await waitForText(frame, 'student-line', "LMS", 'the id from the LMS');
+      await waitForText(frame, 'student-line', 'ana', "the LMS's learner id");
+      const statement = await text(frame, 'ex-statement');
+      check(statement.includes(`d4 = ${ana.values['parameters.d4']} m`), `the package shows not Ana's d4: ${statement}`);
+      check(statement.includes(`t = ${ana.values['times.t']} s`), `the package shows not Ana's t: ${statement}`);
+    });
+  } finally {
+    lms.server.close();
+  }
+
+  // A copy of the page without its list of files cannot package itself, and says so.
+  const bare = path.join(root, 'bare');
+  await cp(dist, bare, { recursive: true });
+  await rm(path.join(bare, 'chainlab-files.json'));
+  await rm(path.join(bare, 'chainlab-files.json.br'), { force: true });
+  await rm(path.join(bare, 'chainlab-files.json.gz'), { force: true });
+  const site = await serve(bare);
+  try {
+    await withBrowser(async (context) => {
+      const page = await context.newPage();
+      await page.goto(`${site.url}?exercise=${EXERCISE}&student=ana`);
+      await page.getByTestId('ex-scorm').waitFor({ timeout: 60000 });
+      await page.waitForFunction(() => document.querySelector('[data-testid="ex-scorm"]').disabled);
+      await waitForText(page, 'ex-scorm-status', 'cannot package itself', 'the reason the button is disabled');
+    });
+  } finally {
+    site.server.close();
+  }
 }
 
 async function main() {
@@ -190,6 +304,17 @@ async function main() {
     });
   } finally {
     server.close();
+  }
+  const root = await mkdtemp(path.join(tmpdir(), 'chainlab-variants-'));
+  try {
+    const again = await serve(dist);
+    try {
+      await scorm(dist, again.url, root, ana);
+    } finally {
+      again.server.close();
+    }
+  } finally {
+    await rm(root, { recursive: true, force: true });
   }
   console.log('variants.mjs: each student sees their own numbers, checked against chainlab variant');
 }
