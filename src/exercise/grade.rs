@@ -27,6 +27,9 @@ pub enum StepStatus {
     Unreadable,
     /// Single entries answered, all correct, but not all of them.
     Incomplete,
+    /// Its solution was shown to the student (the answer file's `revealed`): not
+    /// counted as correct, whatever the answer.
+    Revealed,
     /// Not answered.
     Missing,
 }
@@ -40,6 +43,7 @@ impl StepStatus {
             Self::Wrong => "wrong",
             Self::Unreadable => "unreadable",
             Self::Incomplete => "incomplete",
+            Self::Revealed => "revealed",
             Self::Missing => "missing",
         }
     }
@@ -52,6 +56,7 @@ impl StepStatus {
             Self::Wrong,
             Self::Unreadable,
             Self::Incomplete,
+            Self::Revealed,
             Self::Missing,
         ]
         .into_iter()
@@ -264,7 +269,9 @@ pub fn step_grades(exercise: &ExerciseFile, check: &FileCheck) -> Vec<StepGrade>
             for a in &answers {
                 diagnoses_of(a, &mut diagnoses);
             }
-            let status = if answers.is_empty() {
+            let status = if check.revealed.iter().any(|r| r == name) {
+                StepStatus::Revealed
+            } else if answers.is_empty() {
                 StepStatus::Missing
             } else if answers.iter().any(|a| a.counts().wrong > 0) {
                 StepStatus::Wrong
@@ -634,6 +641,7 @@ impl ClassGrade {
                 let mark = match g.status {
                     StepStatus::Correct => '✓',
                     StepStatus::Wrong => '✗',
+                    StepStatus::Revealed => '·',
                     _ => '?',
                 };
                 out.push_str(&format!("  {mark} {} {}", g.step, g.status.name()));
@@ -762,4 +770,57 @@ pub fn run_tests(exercise: &ExerciseFile) -> Result<Vec<TestOutcome>, String> {
         });
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_revealed_step_is_never_counted_correct() {
+        let exercise =
+            crate::exercise::load(include_str!("../../exercises/rtt-variants.toml")).unwrap();
+        let key = answer_key(&exercise.for_student("ana").unwrap().exercise).unwrap();
+        let numbers = |k: usize| {
+            let v: Vec<String> = key[k].1.iter().map(|x| format!("{x}")).collect();
+            format!("[{}]", v.join(", "))
+        };
+        let file = |revealed: &str| {
+            format!(
+                "chainlab-answers = 1\nstudent = \"ana\"\n{revealed}\n[answers]\n\"r_1M@t\" = {}\n\"v_1M@t\" = {}\n",
+                numbers(0),
+                numbers(1)
+            )
+        };
+        let files = vec![
+            ("plain.toml".to_string(), file("")),
+            ("shown.toml".to_string(), file("revealed = [\"r_1M@t\"]")),
+        ];
+        let class = grade_class(&exercise, &files).unwrap();
+        let [plain, shown] = &class.students[..] else {
+            panic!("{class:?}")
+        };
+        let status = |s: &StudentGrade, step: &str| {
+            s.steps.iter().find(|g| g.step == step).map(|g| g.status)
+        };
+        assert_eq!(status(plain, "r_1M@t"), Some(StepStatus::Correct));
+        assert_eq!(status(shown, "r_1M@t"), Some(StepStatus::Revealed));
+        assert_eq!(status(shown, "v_1M@t"), Some(StepStatus::Correct));
+        assert!((plain.score - 2.0 / 8.0).abs() < 1e-12, "{}", plain.score);
+        assert!((shown.score - 1.0 / 8.0).abs() < 1e-12, "{}", shown.score);
+        let summary = class.summary();
+        assert_eq!(summary[6].statuses.get("revealed"), Some(&1));
+        assert!(class.to_csv().contains(",revealed,"));
+
+        let bad = vec![("bad.toml".to_string(), file("revealed = \"r_1M@t\""))];
+        let class = grade_class(&exercise, &bad).unwrap();
+        assert!(class.students.is_empty());
+        assert!(
+            class.problems[0]
+                .message
+                .contains("revealed is a list of step names"),
+            "{:?}",
+            class.problems
+        );
+    }
 }

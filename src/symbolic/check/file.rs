@@ -100,6 +100,9 @@ pub struct AnswerFile {
     pub labels: bool,
     /// Whether the answers use the textbook shorthand (`c1`, `s12`).
     pub shorthand: bool,
+    /// The steps whose solution the student had shown (`revealed = ["r_1M", "r_1M@t"]`):
+    /// `chainlab grade` counts none of them as correct.
+    pub revealed: Vec<String>,
     /// The answers, in the paper's order of the steps (then by entry).
     pub answers: Vec<FileAnswer>,
 }
@@ -194,6 +197,30 @@ fn scalar_text(value: &DeValue<'_>) -> Option<String> {
     }
 }
 
+/// `revealed = ["r_1M", "r_1M@t"]`: the names of the steps whose solution was shown.
+fn read_revealed(
+    src: &Source<'_>,
+    value: &Spanned<DeValue<'_>>,
+) -> Result<Vec<String>, AnswerFileError> {
+    let not_a_list = |span: Range<usize>| {
+        src.error(
+            span,
+            "revealed",
+            "revealed is a list of step names, as revealed = [\"r_1M\", \"r_1M@t\"]",
+        )
+    };
+    let DeValue::Array(items) = value.get_ref() else {
+        return Err(not_a_list(value.span()));
+    };
+    items
+        .iter()
+        .map(|item| match item.get_ref() {
+            DeValue::String(s) if !s.trim().is_empty() => Ok(s.trim().to_string()),
+            _ => Err(not_a_list(item.span())),
+        })
+        .collect()
+}
+
 fn type_name(value: &DeValue<'_>) -> &'static str {
     match value {
         DeValue::String(_) => "a string",
@@ -251,6 +278,7 @@ impl AnswerFile {
         let mut student = None;
         let mut labels = false;
         let mut shorthand = false;
+        let mut revealed = Vec::new();
         let mut table: Option<(&Spanned<DeValue<'_>>, Range<usize>)> = None;
         for (key, value) in root.get_ref() {
             let name: &str = key.get_ref();
@@ -286,12 +314,13 @@ impl AnswerFile {
                         ))
                     }
                 },
+                "revealed" => revealed = read_revealed(&src, value)?,
                 "answers" => table = Some((value, key.span())),
                 _ => {
                     return Err(src.error(
                         key.span(),
                         name,
-                        "unknown key: an answer file has chainlab-answers, student, labels, shorthand and [answers]",
+                        "unknown key: an answer file has chainlab-answers, student, labels, shorthand, revealed and [answers]",
                     ))
                 }
             }
@@ -363,6 +392,7 @@ impl AnswerFile {
             student,
             labels,
             shorthand,
+            revealed,
             answers: out,
         })
     }
@@ -466,6 +496,7 @@ impl AnswerFile {
                 .pairs()
                 .map(|(l, n)| (l.into(), n.into()))
                 .collect(),
+            revealed: self.revealed.clone(),
             answers,
         }
     }
@@ -687,6 +718,8 @@ pub struct FileCheck {
     pub labels: bool,
     /// The labels used and the names they stand for (empty without labels).
     pub naming: Vec<(String, String)>,
+    /// The steps whose solution the student had shown, as the file names them.
+    pub revealed: Vec<String>,
     /// Each answer, in the paper's order.
     pub answers: Vec<AnswerCheck>,
 }
