@@ -341,9 +341,10 @@ pub fn App() -> impl IntoView {
     // their focus).
     let shown_chain = move || chain.get().ok();
     let asking_link = address.student.clone();
-    let work = move || match (chain.get(), open_exercise.get()) {
+    let work = move || {
+        match (chain.get(), open_exercise.get()) {
         (Ok(_), Some(ex)) if ex.needs_student() => view! {
-            <super::student::StudentPrompt exercise=ex link=asking_link.clone() on_open=on_open/>
+            <super::student::StudentPrompt exercise=ex link=asking_link.clone() on_open=on_open disclosure=Some(disclosure)/>
         }
         .into_any(),
         (Ok(chain), exercise) => {
@@ -377,6 +378,7 @@ pub fn App() -> impl IntoView {
             </p>
         }
         .into_any(),
+    }
     };
     let scene = move || {
         shown_chain().map(|chain| {
@@ -501,7 +503,7 @@ fn ready_message(chain: &crate::kinematics::Chain, exercise: Option<&OpenExercis
         Some(ex) => HostMessage::Ready {
             title: ex.file.title().to_string(),
             exercise: ex.key.clone(),
-            steps: ex.file.steps().len(),
+            steps: ex.file.asked().len(),
         },
         None => HostMessage::Ready {
             title: chain.spec().title.clone(),

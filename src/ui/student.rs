@@ -3,6 +3,7 @@
 //! once on the page, which the browser remembers. Without one the page asks before the
 //! work starts, so nobody works on numbers that are not theirs.
 
+use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use leptos::prelude::*;
@@ -11,6 +12,7 @@ use super::language::{tr, I18n};
 use super::source::{OpenExercise, Student, StudentFrom};
 use crate::i18n::msg;
 use crate::workbench::feedback::sentence;
+use crate::workbench::{Disclosure, Exercise};
 
 /// Where the browser keeps the id the student typed.
 const STUDENT_KEY: &str = "chainlab.student";
@@ -81,8 +83,17 @@ pub fn StudentPrompt(
     link: Option<String>,
     /// Called with the student's variant.
     on_open: Callback<Option<Arc<OpenExercise>>>,
+    /// What the rest of the page may show: while the page asks, as little as the
+    /// exercise's workbench will let it (no solution of an asked step, no numbers of a
+    /// numeric step).
+    #[prop(default = None)]
+    disclosure: Option<RwSignal<Disclosure>>,
 ) -> impl IntoView {
     let i18n = I18n::get();
+    if let (Some(out), Ok(ex)) = (disclosure, Exercise::from_file(&exercise.file)) {
+        let none = BTreeMap::new();
+        out.set(Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &none));
+    }
     let text = RwSignal::new(String::new());
     // A known id that cannot be used (its values make the chain invalid) is said.
     let error = RwSignal::new(known(link.as_deref()).and_then(|s| exercise.for_student(s).err()));

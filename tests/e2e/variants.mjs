@@ -233,6 +233,11 @@ async function main() {
       // Asked before any work.
       await page.getByTestId('student-ask').waitFor({ timeout: 60000 });
       check((await page.getByTestId('wb-check').count()) === 0, 'the workbench is shown before the student is known');
+      // Asking reveals nothing the workbench would not: no asked step multiplied out.
+      await showPanel(page, 'symbolic');
+      await page.getByTestId('symbolic-hidden').waitFor();
+      check((await page.getByTestId('sym-T_14').count()) === 0, 'the Symbolic section shows T_14 while the page asks');
+      await showPanel(page, 'work');
       await page.getByTestId('student-use').click();
       await page.getByTestId('student-error').waitFor();
       await page.getByTestId('student-id').fill('ana');
