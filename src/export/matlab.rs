@@ -6,8 +6,8 @@
 use std::fmt::Write as _;
 
 use super::code::{elementary_rows, float, operand, Dialect};
-use super::plan::{Plan, Position};
-use crate::expr::Expr;
+use super::plan::Plan;
+use super::walk::{self, Target};
 use crate::kinematics::{Elementary, MotionLaw};
 
 /// The rows of `kind(arg)` with `a` the argument's code, in MATLAB's literal syntax.
@@ -50,96 +50,99 @@ fn law(l: &MotionLaw) -> String {
     }
 }
 
-/// What a law is, for its comment.
-pub(super) fn law_comment(l: &MotionLaw, unit: &str) -> String {
-    match *l {
-        MotionLaw::Constant { q0 } => format!("constant, q0 = {} {unit}", float(q0)),
-        MotionLaw::Linear { q0, omega } => {
-            format!("linear, q0 + omega*t: q0 = {} {unit}, omega = {} {unit}/s", float(q0), float(omega))
-        }
-        MotionLaw::Quadratic { q0, omega, epsilon } => format!(
-            "quadratic, q0 + omega*t + epsilon*t^2/2: q0 = {} {unit}, omega = {} {unit}/s, epsilon = {} {unit}/s^2",
-            float(q0),
-            float(omega),
-            float(epsilon)
-        ),
-        MotionLaw::Harmonic {
-            centre,
-            amplitude,
-            frequency,
-            phase,
-        } => format!(
-            "harmonic, c + A*sin(W*t + p): c = {} {unit}, A = {} {unit}, W = {} rad/s, p = {} rad",
-            float(centre),
-            float(amplitude),
-            float(frequency),
-            float(phase)
-        ),
-    }
-}
+/// The MATLAB/Octave m-file as a [`Target`] of the walk over the plan.
+pub(super) struct Matlab;
 
-/// `e` on the grid: an array the size of `t` even when `e` is one number.
-fn on_grid(plan: &Plan, e: &Expr) -> String {
-    let code = Dialect::MatlabNumeric.expr(e, &plan.names);
-    if plan.moves(e) {
-        code
-    } else if code == "0" {
-        "zeros(size(t))".into()
-    } else {
-        format!("({code})*ones(size(t))")
+impl Target for Matlab {
+    fn symbolic(&self) -> Dialect {
+        Dialect::MatlabSym
     }
-}
 
-fn position(out: &mut String, plan: &Plan) {
-    match &plan.position {
-        Position::Formula(r) => {
-            line!(
-                out,
-                "% r_1M as part 1 multiplies it out, every time at once"
-            );
-            for (v, e) in ["x1M", "y1M", "z1M"].iter().zip(r) {
-                line!(out, "{v}={};", on_grid(plan, e));
-            }
+    fn numeric(&self) -> Dialect {
+        Dialect::MatlabNumeric
+    }
+
+    fn comment(&self, out: &mut String, text: &str) {
+        line!(out, "% {text}");
+    }
+
+    fn elementary(&self, kind: Elementary, a: &str) -> String {
+        elementary(kind, a)
+    }
+
+    fn matrix(&self, out: &mut String, var: &str, matrix: &str, written: Option<&str>) {
+        match written {
+            Some(w) => line!(out, "{var}={matrix} % {w}"),
+            None => line!(out, "{var}={matrix}"),
         }
-        Position::Product => {
-            line!(
-                out,
-                "% r_1M = {}*{}: each elementary matrix applied to the point, the last first,",
-                plan.t_1n,
-                plan.r_nm
-            );
-            line!(out, "% every time at once");
-            let [px, py, pz] = &plan.point;
-            line!(
-                out,
-                "x={}+zeros(size(t)); y={}+zeros(size(t)); z={}+zeros(size(t)); % {}",
-                Dialect::MatlabNumeric.expr(px, &plan.names),
-                Dialect::MatlabNumeric.expr(py, &plan.names),
-                Dialect::MatlabNumeric.expr(pz, &plan.names),
-                plan.r_nm
-            );
-            for tr in plan.transforms.iter().rev() {
-                for op in tr.ops.iter().rev() {
-                    let a = Dialect::MatlabNumeric.expr(&op.arg, &plan.names);
-                    let code = match op.kind {
-                        Elementary::Z1 => format!("x=x+({a});"),
-                        Elementary::Z2 => format!("y=y+({a});"),
-                        Elementary::Z3 => format!("z=z+({a});"),
-                        Elementary::Z4 => {
-                            format!("u={a}; [y,z]=deal(cos(u).*y-sin(u).*z, sin(u).*y+cos(u).*z);")
-                        }
-                        Elementary::Z5 => {
-                            format!("u={a}; [z,x]=deal(cos(u).*z-sin(u).*x, sin(u).*z+cos(u).*x);")
-                        }
-                        Elementary::Z6 => {
-                            format!("u={a}; [x,y]=deal(cos(u).*x-sin(u).*y, sin(u).*x+cos(u).*y);")
-                        }
-                    };
-                    line!(out, "{code} % {} = {}", op.var, op.written);
-                }
-            }
-            line!(out, "x1M=x; y1M=y; z1M=z;");
+    }
+
+    fn product(&self, out: &mut String, var: &str, factors: &[&str]) {
+        line!(out, "{var}={}", factors.join("*"));
+    }
+
+    fn identity(&self, out: &mut String, var: &str) {
+        line!(out, "{var}=sym(eye(4))");
+    }
+
+    fn point(&self, out: &mut String, var: &str, [x, y, z]: [String; 3]) {
+        line!(out, "{var}=[{x};{y};{z};1]");
+    }
+
+    fn assign(&self, out: &mut String, id: &str, code: &str, comment: Option<&str>) {
+        match comment {
+            Some(c) => line!(out, "{id}={code}; % {c}"),
+            None => line!(out, "{id}={code};"),
         }
+    }
+
+    fn law(&self, l: &MotionLaw) -> String {
+        law(l)
+    }
+
+    fn constant_on_grid(&self, code: &str) -> String {
+        if code == "0" {
+            "zeros(size(t))".into()
+        } else {
+            format!("({code})*ones(size(t))")
+        }
+    }
+
+    fn product_intro(&self, out: &mut String, t_1n: &str, r_nm: &str) {
+        line!(
+            out,
+            "% r_1M = {t_1n}*{r_nm}: each elementary matrix applied to the point, the last first,"
+        );
+        line!(out, "% every time at once");
+    }
+
+    fn product_start(&self, out: &mut String, [x, y, z]: [String; 3], r_nm: &str) {
+        line!(
+            out,
+            "x={x}+zeros(size(t)); y={y}+zeros(size(t)); z={z}+zeros(size(t)); % {r_nm}"
+        );
+    }
+
+    fn apply(&self, out: &mut String, kind: Elementary, a: &str, var: &str, written: &str) {
+        let code = match kind {
+            Elementary::Z1 => format!("x=x+({a});"),
+            Elementary::Z2 => format!("y=y+({a});"),
+            Elementary::Z3 => format!("z=z+({a});"),
+            Elementary::Z4 => {
+                format!("u={a}; [y,z]=deal(cos(u).*y-sin(u).*z, sin(u).*y+cos(u).*z);")
+            }
+            Elementary::Z5 => {
+                format!("u={a}; [z,x]=deal(cos(u).*z-sin(u).*x, sin(u).*z+cos(u).*x);")
+            }
+            Elementary::Z6 => {
+                format!("u={a}; [x,y]=deal(cos(u).*x-sin(u).*y, sin(u).*x+cos(u).*y);")
+            }
+        };
+        line!(out, "{code} % {var} = {written}");
+    }
+
+    fn product_end(&self, out: &mut String) {
+        line!(out, "x1M=x; y1M=y; z1M=z;");
     }
 }
 
@@ -232,7 +235,6 @@ fn plots(out: &mut String, plan: &Plan) {
 /// The whole m-file.
 pub(super) fn script(plan: &Plan, file: &str) -> String {
     let mut out = String::new();
-    let sym = |e: &Expr| Dialect::MatlabSym.expr(e, &plan.names);
     line!(
         out,
         "% {file}: exported by Chainlab {}",
@@ -318,29 +320,7 @@ pub(super) fn script(plan: &Plan, file: &str) -> String {
     if !plan.syms.is_empty() {
         line!(out, "syms {}", plan.syms.join(" "));
     }
-    for tr in &plan.transforms {
-        let written: Vec<&str> = tr.ops.iter().map(|o| o.written.as_str()).collect();
-        line!(out, "% {} = {}", tr.label, written.join("*"));
-        for op in &tr.ops {
-            let m = elementary(op.kind, &sym(&op.arg));
-            if tr.ops.len() > 1 {
-                line!(out, "{}={m} % {}", op.var, op.written);
-            } else {
-                line!(out, "{}={m}", op.var);
-            }
-        }
-        if tr.ops.len() > 1 {
-            let vars: Vec<&str> = tr.ops.iter().map(|o| o.var.as_str()).collect();
-            line!(out, "{}={}", tr.var, vars.join("*"));
-        } else if tr.ops.is_empty() {
-            line!(out, "{}=sym(eye(4))", tr.var);
-        }
-    }
-    for (v, l, r) in &plan.partials {
-        line!(out, "{v}={l}*{r}");
-    }
-    let [px, py, pz] = &plan.point;
-    line!(out, "{}=[{};{};{};1]", plan.r_nm, sym(px), sym(py), sym(pz));
+    walk::products(&mut out, plan, &Matlab);
     line!(out, "% r1M: the position vector of M");
     line!(out, "r1M={}*{}", plan.t_1n, plan.r_nm);
     line!(out, "r1M=simplify(r1M)");
@@ -382,9 +362,7 @@ pub(super) fn script(plan: &Plan, file: &str) -> String {
     line!(out);
     let figure = if plan.planar { "Fig. 2b" } else { "Fig. 6" };
     line!(out, "%% Part 2 ({figure}): the trajectory of M");
-    for (id, value, unit) in &plan.parameters {
-        line!(out, "{id}={}; % {unit}", float(*value));
-    }
+    walk::parameters(&mut out, plan, &Matlab);
     let (t0, dt, t1, n, _) = plan.grid;
     line!(
         out,
@@ -397,21 +375,8 @@ pub(super) fn script(plan: &Plan, file: &str) -> String {
         out,
         "if numel(t) ~= {n}, warning('t has %d times, Chainlab''s grid {n}', numel(t)); end"
     );
-    if !plan.joints.is_empty() {
-        line!(out, "% the motion laws");
-    }
-    for j in &plan.joints {
-        line!(
-            out,
-            "{}={}; % {} [{}]: {}",
-            j.id,
-            law(&j.law),
-            j.name,
-            j.unit,
-            law_comment(&j.law, j.unit)
-        );
-    }
-    position(&mut out, plan);
+    walk::laws(&mut out, plan, &Matlab);
+    walk::position(&mut out, plan, &Matlab);
     line!(out);
     plots(&mut out, plan);
     line!(out);

@@ -19,6 +19,11 @@
 //!    elementary matrices applied to the point), and the figures: Fig. 2b's three panels
 //!    for a chain whose M stays in the plane z1 = 0, Fig. 6a and 6b for a spatial one.
 //!
+//! Both are written by one walk over the same plan (`walk.rs`: the products, the
+//! parameters, the motion laws, x1M, y1M, z1M), each language a small `Target` that says
+//! how one item is written (`matlab.rs`, `python.rs`); the rest of each file is its own
+//! language's text (the head, the echo, the plots).
+//!
 //! Each script can write its numbers for comparison: the m-file when `chainlab_csv` is
 //! set before it runs, the Python script with `--csv FILE`; both print part 1's r1M at a
 //! point (`chainlab_point = struct('q1', 0.1, …)`, `--at q1=0.1 …`). The core makes the
@@ -53,6 +58,7 @@ mod names;
 mod plan;
 mod python;
 mod scorm;
+mod walk;
 mod zip;
 
 pub use crc32::crc32;

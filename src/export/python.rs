@@ -6,9 +6,8 @@
 use std::fmt::Write as _;
 
 use super::code::{elementary_rows, float, operand, Dialect};
-use super::matlab::law_comment;
-use super::plan::{Plan, Position};
-use crate::expr::Expr;
+use super::plan::Plan;
+use super::walk::{self, Target};
 use crate::kinematics::{Elementary, MotionLaw};
 
 /// `kind(arg)` as a sympy matrix, `a` the argument's code.
@@ -49,72 +48,114 @@ fn law(l: &MotionLaw) -> String {
     }
 }
 
-/// `e` on the grid: an array the size of `t` even when `e` is one number.
-fn on_grid(plan: &Plan, e: &Expr) -> String {
-    let code = Dialect::Numpy.expr(e, &plan.names);
-    if plan.moves(e) {
-        code
-    } else if code == "0" {
-        "np.zeros_like(t)".into()
-    } else {
-        format!("np.full_like(t, {code})")
-    }
-}
+/// The Python script as a [`Target`] of the walk over the plan: its items inside the
+/// functions `symbolic_product` and `trajectory`, indented by four spaces.
+pub(super) struct Python;
 
-fn position(out: &mut String, plan: &Plan) {
-    let np = |e: &Expr| Dialect::Numpy.expr(e, &plan.names);
-    match &plan.position {
-        Position::Formula(r) => {
-            line!(
-                out,
-                "    # r_1M as part 1 multiplies it out, every time at once"
-            );
-            for (v, e) in ["x1M", "y1M", "z1M"].iter().zip(r) {
-                line!(out, "    {v} = {}", on_grid(plan, e));
+impl Target for Python {
+    fn symbolic(&self) -> Dialect {
+        Dialect::Sympy
+    }
+
+    fn numeric(&self) -> Dialect {
+        Dialect::Numpy
+    }
+
+    fn comment(&self, out: &mut String, text: &str) {
+        line!(out, "    # {text}");
+    }
+
+    fn elementary(&self, kind: Elementary, a: &str) -> String {
+        elementary(kind, a)
+    }
+
+    fn matrix(&self, out: &mut String, var: &str, matrix: &str, written: Option<&str>) {
+        if let Some(w) = written {
+            line!(out, "    # {w}");
+        }
+        line!(out, "    {var} = {matrix}");
+        line!(out, "    show(\"{var}\", {var}, echo)");
+    }
+
+    fn product(&self, out: &mut String, var: &str, factors: &[&str]) {
+        line!(out, "    {var} = {}", factors.join(" * "));
+        line!(out, "    show(\"{var}\", {var}, echo)");
+    }
+
+    fn identity(&self, out: &mut String, var: &str) {
+        line!(out, "    {var} = sp.eye(4)");
+    }
+
+    fn point(&self, out: &mut String, var: &str, [x, y, z]: [String; 3]) {
+        line!(out, "    {var} = sp.Matrix([{x}, {y}, {z}, 1])");
+        line!(out, "    show(\"{var}\", {var}, echo)");
+    }
+
+    fn assign(&self, out: &mut String, id: &str, code: &str, comment: Option<&str>) {
+        match comment {
+            Some(c) => line!(out, "    {id} = {code}  # {c}"),
+            None => line!(out, "    {id} = {code}"),
+        }
+    }
+
+    fn law(&self, l: &MotionLaw) -> String {
+        law(l)
+    }
+
+    fn constant_on_grid(&self, code: &str) -> String {
+        if code == "0" {
+            "np.zeros_like(t)".into()
+        } else {
+            format!("np.full_like(t, {code})")
+        }
+    }
+
+    fn product_intro(&self, out: &mut String, t_1n: &str, r_nm: &str) {
+        line!(
+            out,
+            "    # r_1M = {t_1n}*{r_nm}: each elementary matrix applied to the point, the last"
+        );
+        line!(out, "    # first, every time at once");
+    }
+
+    fn product_start(&self, out: &mut String, [x, y, z]: [String; 3], r_nm: &str) {
+        line!(out, "    x = {x} + np.zeros_like(t)  # {r_nm}");
+        line!(out, "    y = {y} + np.zeros_like(t)");
+        line!(out, "    z = {z} + np.zeros_like(t)");
+    }
+
+    fn apply(&self, out: &mut String, kind: Elementary, a: &str, var: &str, written: &str) {
+        line!(out, "    # {var} = {written}");
+        match kind {
+            Elementary::Z1 => line!(out, "    x = x + ({a})"),
+            Elementary::Z2 => line!(out, "    y = y + ({a})"),
+            Elementary::Z3 => line!(out, "    z = z + ({a})"),
+            Elementary::Z4 => {
+                line!(out, "    u = {a}");
+                line!(
+                    out,
+                    "    y, z = np.cos(u) * y - np.sin(u) * z, np.sin(u) * y + np.cos(u) * z"
+                );
+            }
+            Elementary::Z5 => {
+                line!(out, "    u = {a}");
+                line!(
+                    out,
+                    "    z, x = np.cos(u) * z - np.sin(u) * x, np.sin(u) * z + np.cos(u) * x"
+                );
+            }
+            Elementary::Z6 => {
+                line!(out, "    u = {a}");
+                line!(
+                    out,
+                    "    x, y = np.cos(u) * x - np.sin(u) * y, np.sin(u) * x + np.cos(u) * y"
+                );
             }
         }
-        Position::Product => {
-            line!(
-                out,
-                "    # r_1M = {}*{}: each elementary matrix applied to the point, the last",
-                plan.t_1n,
-                plan.r_nm
-            );
-            line!(out, "    # first, every time at once");
-            let [px, py, pz] = &plan.point;
-            line!(
-                out,
-                "    x = {} + np.zeros_like(t)  # {}",
-                np(px),
-                plan.r_nm
-            );
-            line!(out, "    y = {} + np.zeros_like(t)", np(py));
-            line!(out, "    z = {} + np.zeros_like(t)", np(pz));
-            for tr in plan.transforms.iter().rev() {
-                for op in tr.ops.iter().rev() {
-                    let a = np(&op.arg);
-                    line!(out, "    # {} = {}", op.var, op.written);
-                    match op.kind {
-                        Elementary::Z1 => line!(out, "    x = x + ({a})"),
-                        Elementary::Z2 => line!(out, "    y = y + ({a})"),
-                        Elementary::Z3 => line!(out, "    z = z + ({a})"),
-                        Elementary::Z4 => {
-                            line!(out, "    u = {a}");
-                            line!(out, "    y, z = np.cos(u) * y - np.sin(u) * z, np.sin(u) * y + np.cos(u) * z");
-                        }
-                        Elementary::Z5 => {
-                            line!(out, "    u = {a}");
-                            line!(out, "    z, x = np.cos(u) * z - np.sin(u) * x, np.sin(u) * z + np.cos(u) * x");
-                        }
-                        Elementary::Z6 => {
-                            line!(out, "    u = {a}");
-                            line!(out, "    x, y = np.cos(u) * x - np.sin(u) * y, np.sin(u) * x + np.cos(u) * y");
-                        }
-                    }
-                }
-            }
-            line!(out, "    x1M, y1M, z1M = x, y, z");
-        }
+    }
+
+    fn product_end(&self, out: &mut String) {
+        line!(out, "    x1M, y1M, z1M = x, y, z");
     }
 }
 
@@ -270,7 +311,6 @@ fn plots(out: &mut String, plan: &Plan) {
 /// The whole Python script.
 pub(super) fn script(plan: &Plan, file: &str) -> String {
     let mut out = String::new();
-    let sym = |e: &Expr| Dialect::Sympy.expr(e, &plan.names);
     line!(out, "#!/usr/bin/env python3");
     line!(
         out,
@@ -382,43 +422,7 @@ pub(super) fn script(plan: &Plan, file: &str) -> String {
         let pairs: Vec<String> = plan.syms.iter().map(|s| format!("\"{s}\": {s}")).collect();
         line!(out, "    symbols = {{{}}}", pairs.join(", "));
     }
-    for tr in &plan.transforms {
-        let written: Vec<&str> = tr.ops.iter().map(|o| o.written.as_str()).collect();
-        line!(out, "    # {} = {}", tr.label, written.join("*"));
-        for op in &tr.ops {
-            if tr.ops.len() > 1 {
-                line!(out, "    # {}", op.written);
-            }
-            line!(
-                out,
-                "    {} = {}",
-                op.var,
-                elementary(op.kind, &sym(&op.arg))
-            );
-            line!(out, "    show(\"{}\", {}, echo)", op.var, op.var);
-        }
-        if tr.ops.len() > 1 {
-            let vars: Vec<&str> = tr.ops.iter().map(|o| o.var.as_str()).collect();
-            line!(out, "    {} = {}", tr.var, vars.join(" * "));
-            line!(out, "    show(\"{}\", {}, echo)", tr.var, tr.var);
-        } else if tr.ops.is_empty() {
-            line!(out, "    {} = sp.eye(4)", tr.var);
-        }
-    }
-    for (v, l, r) in &plan.partials {
-        line!(out, "    {v} = {l} * {r}");
-        line!(out, "    show(\"{v}\", {v}, echo)");
-    }
-    let [px, py, pz] = &plan.point;
-    line!(
-        out,
-        "    {} = sp.Matrix([{}, {}, {}, 1])",
-        plan.r_nm,
-        sym(px),
-        sym(py),
-        sym(pz)
-    );
-    line!(out, "    show(\"{}\", {}, echo)", plan.r_nm, plan.r_nm);
+    walk::products(&mut out, plan, &Python);
     line!(out, "    # r1M: the position vector of M");
     line!(out, "    r1M = {} * {}", plan.t_1n, plan.r_nm);
     line!(out, "    show(\"r1M\", r1M, echo)");
@@ -478,9 +482,7 @@ pub(super) fn script(plan: &Plan, file: &str) -> String {
         out,
         "    \"\"\"Part 2 ({figure}): t, x1M, y1M, z1M on the time grid.\"\"\""
     );
-    for (id, value, unit) in &plan.parameters {
-        line!(out, "    {id} = {}  # {unit}", float(*value));
-    }
+    walk::parameters(&mut out, plan, &Python);
     let (t0, dt, t1, n, last) = plan.grid;
     line!(
         out,
@@ -503,21 +505,8 @@ pub(super) fn script(plan: &Plan, file: &str) -> String {
         float(last),
         float(dt)
     );
-    if !plan.joints.is_empty() {
-        line!(out, "    # the motion laws");
-    }
-    for j in &plan.joints {
-        line!(
-            out,
-            "    {} = {}  # {} [{}]: {}",
-            j.id,
-            law(&j.law),
-            j.name,
-            j.unit,
-            law_comment(&j.law, j.unit)
-        );
-    }
-    position(&mut out, plan);
+    walk::laws(&mut out, plan, &Python);
+    walk::position(&mut out, plan, &Python);
     line!(out, "    return t, x1M, y1M, z1M");
     line!(out);
     line!(out);

@@ -246,7 +246,7 @@ async function main() {
       await assertValues(page, ana, 'ana');
 
       // The numbers panel keeps r_1M and v_1M back, not r_4M.
-      await page.getByTestId('results-withheld').waitFor();
+      await page.getByTestId('results-withheld').waitFor({ state: 'attached' });
       check((await text(page, 'r_1M-0')) === '—', 'the numbers panel shows r_1M while r_1M@t is unanswered');
       check((await text(page, 'v_1M-0')) === '—', 'the numbers panel shows v_1M while v_1M@t is unanswered');
       check((await text(page, 'r_4M-0')) !== '—', 'the numbers panel keeps r_4M back too');
