@@ -321,6 +321,31 @@ mod tests {
     }
 
     #[test]
+    fn a_students_numbers_are_the_commands_answer_key() {
+        let (file, _) = rtt();
+        for id in ["ana", "s-002", "Jana Nováková"] {
+            let variant = file.for_student(id).unwrap().exercise;
+            let symbolic = SymbolicChain::new(variant.chain()).unwrap();
+            let page = NumericSteps::new(&variant, &symbolic);
+            let key = crate::exercise::grade::answer_key(&variant).unwrap();
+            assert_eq!(page.all().len(), key.len());
+            for (asked, (step, values)) in page.all().iter().zip(&key) {
+                assert_eq!(asked.name, step.name());
+                assert_eq!(asked.step.time, step.time, "{id} {}", asked.name);
+                assert_eq!(
+                    asked.values(),
+                    Some(values.as_slice()),
+                    "{id} {}",
+                    asked.name
+                );
+            }
+            // And they differ from the exercise as written.
+            let written = NumericSteps::new(&file, &symbolic);
+            assert_ne!(written.all()[0].values(), page.all()[0].values(), "{id}");
+        }
+    }
+
+    #[test]
     fn every_solution_checks_correct_and_unreadable_entries_say_where() {
         let (_, steps) = rtt();
         for a in steps.all() {
