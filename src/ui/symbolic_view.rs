@@ -65,7 +65,8 @@ pub fn SymbolicView(
             };
             let hidden_note = move || {
                 shown.with(|d| {
-                    d.hides_anything().then(|| {
+                    // The steps hidden here (not the numbers a numeric step keeps back).
+                    d.hidden().next().is_some().then(|| {
                         let steps = d.hidden().collect::<Vec<_>>().join(", ");
                         view! {
                             <p class="hidden-note" data-testid="symbolic-hidden">
