@@ -4,7 +4,7 @@
 //
 // Every shipped exercise (exercises/*.toml), opened with `?embed=1` in a 1000 px wide
 // frame, shows its statement, the workbench, the 3D view and the trajectory figure, and is
-// at most 1,400 px tall; `&show=numbers,figures` adds the numbers' tab and the figure
+// at most 1,400 px tall (an exercise with [variants] for the student of the link); `&show=numbers,figures` adds the numbers' tab and the figure
 // picker. Screenshot: tests/e2e/artifacts/embed-rr-paper.png.
 
 import { mkdir, readdir } from 'node:fs/promises';
@@ -35,7 +35,8 @@ async function main() {
         const page = context.pages()[0] || (await context.newPage());
         const problems = watchProblems(page);
         for (const name of names) {
-          await open(page, url, `exercise=exercises/${name}`);
+          // The student's id from the link: an exercise with [variants] asks for it otherwise.
+          await open(page, url, `exercise=exercises/${name}&student=embed-test`);
           const height = await page.evaluate(() => document.documentElement.scrollHeight);
           check(height <= MAX_HEIGHT, `embedded ${name} is ${height} px tall at 1000 px wide (at most ${MAX_HEIGHT})`);
           check((await page.locator('[role=tablist]').count()) === 0, `embedded ${name} shows tabs nobody asked for`);
