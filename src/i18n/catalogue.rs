@@ -36,7 +36,8 @@ sections!(
     "teach",
     "lms",
     "layout",
-    "depth"
+    "depth",
+    "variants"
 );
 
 /// One message: a text, or one text per plural category for a counted message.
