@@ -37,6 +37,7 @@ node scripts/postbuild.mjs dist
 node tests/e2e/page.mjs dist
 node tests/e2e/figures.mjs dist
 node tests/e2e/workbench.mjs dist
+node tests/e2e/steps.mjs dist
 node tests/e2e/editor.mjs dist
 node tests/e2e/exercise.mjs dist
 node tests/e2e/language.mjs dist

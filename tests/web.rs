@@ -1325,8 +1325,16 @@ mod workbench {
                     self.cell_class(i)
                 );
                 assert_eq!(self.text(&format!("wb-mark-{i}")), "✓", "cell {i}");
-                assert_eq!(self.text(&format!("wb-message-{i}")), "correct", "cell {i}");
+                assert_eq!(self.text(&format!("wb-verdict-{i}")), "correct", "cell {i}");
             }
+        }
+
+        /// The line under the grid about cell `i`, if there is one.
+        fn line(&self, i: usize) -> Option<String> {
+            self.root
+                .query_selector(&format!("[data-testid=\"wb-message-{i}\"]"))
+                .unwrap()
+                .map(|e| e.text_content().unwrap_or_default().trim().to_string())
         }
     }
 
@@ -1378,20 +1386,28 @@ mod workbench {
         // Enter in any cell checks the step.
         desk.key(9, "Enter").await;
         for i in 0..16 {
-            let message = desk.text(&format!("wb-message-{i}"));
             if i == 4 {
+                let message = desk.line(4).unwrap_or_default();
                 assert!(desk.cell_class(i).contains("wb-wrong"));
                 assert_eq!(desk.text("wb-mark-4"), "✗");
                 assert!(
-                    message.contains("The sign of this entry is reversed"),
+                    message.starts_with("row 2, column 1")
+                        && message.contains("The sign of this entry is reversed"),
                     "{message}"
                 );
                 assert_eq!(
                     desk.cell(4).get_attribute("aria-invalid").as_deref(),
                     Some("true")
                 );
+                // The field is described by its verdict and that line.
+                assert_eq!(
+                    desk.cell(4).get_attribute("aria-describedby").as_deref(),
+                    Some("wb-v-4 wb-msg-4")
+                );
+                assert_eq!(desk.text("wb-verdict-4"), "wrong");
             } else {
-                assert_eq!(message, "correct", "cell {i}");
+                assert_eq!(desk.line(i), None, "cell {i}");
+                assert_eq!(desk.text(&format!("wb-verdict-{i}")), "correct", "cell {i}");
             }
         }
         assert_eq!(desk.text("wb-summary"), "15 of 16 entries correct.");
@@ -1428,6 +1444,12 @@ mod workbench {
         );
         assert!(desk.cell_class(3).contains("wb-wrong"));
         assert!(desk.cell_class(0).contains("wb-correct"));
+        // The wrong entries refer to the step's finding instead of repeating it.
+        let line = desk.line(3).unwrap_or_default();
+        assert!(
+            line.contains("Explained by the finding about the whole step."),
+            "{line}"
+        );
     }
 
     #[wasm_bindgen_test]
@@ -1438,7 +1460,7 @@ mod workbench {
         desk.type_cells(&texts).await;
         desk.click("wb-check").await;
         assert!(desk.cell_class(0).contains("wb-unreadable"));
-        let message = desk.text("wb-message-0");
+        let message = desk.line(0).unwrap_or_default();
         assert!(message.contains("Column "), "{message}");
     }
 
@@ -1488,6 +1510,16 @@ mod workbench {
         assert_eq!(active().as_deref(), Some("1"));
     }
 
+    /// Answers every `window.confirm` with `answer` (the reveal buttons ask first).
+    fn answer_confirms(answer: bool) {
+        let f = js_sys::Function::new_no_args(if answer {
+            "return true"
+        } else {
+            "return false"
+        });
+        js_sys::Reflect::set(&web_sys::window().unwrap(), &"confirm".into(), &f).unwrap();
+    }
+
     #[wasm_bindgen_test]
     async fn revealing_fills_the_solution_and_marks_the_step_revealed() {
         let desk = Desk::fresh("wb-test-reveal").await;
@@ -1496,16 +1528,23 @@ mod workbench {
             desk.cell(0).get_attribute("aria-label").as_deref(),
             Some("r_1M row 1")
         );
-        // One cell: the focused one.
+        // Declined: nothing revealed.
         desk.cell(3).focus().unwrap();
         tick().await;
+        answer_confirms(false);
+        desk.click("wb-reveal-cell").await;
+        assert_eq!(desk.cell(3).value(), "");
+        // One cell: the focused one, marked with an eye; the step is not done by it.
+        answer_confirms(true);
         desk.click("wb-reveal-cell").await;
         assert_eq!(desk.cell(3).value(), "1");
         assert_eq!(desk.cell(0).value(), "");
+        assert!(desk.cell_class(3).contains("wb-revealed"));
+        assert!(desk.line(3).unwrap_or_default().contains("Revealed"));
         let link: HtmlElement = desk.by_id("wb-go-r_1M");
         assert_eq!(
             link.get_attribute("data-status").as_deref(),
-            Some("revealed")
+            Some("not checked")
         );
         desk.click("wb-reveal-step").await;
         assert_eq!(desk.cell(0).value(), "(l2+l3)*cos(q1+q2)");
@@ -1517,6 +1556,46 @@ mod workbench {
         desk.click("wb-reveal-step").await;
         assert_eq!(desk.cell(0).value(), T13[0]);
         assert_eq!(desk.text("wb-progress"), "0 of 8 steps correct, 2 revealed");
+    }
+
+    #[wasm_bindgen_test]
+    async fn revealing_one_cell_keeps_the_other_cells_marks_and_the_rest_still_counts() {
+        let desk = Desk::fresh("wb-test-reveal-one").await;
+        let mut texts = T12;
+        texts[1] = "sin(q1)";
+        texts[4] = "cos(q1)*0";
+        desk.type_cells(&texts).await;
+        desk.click("wb-check").await;
+        assert_eq!(desk.text("wb-mark-1"), "✗");
+        assert_eq!(desk.text("wb-mark-4"), "✗");
+        let before = desk.line(4).unwrap_or_default();
+        // Reveal row 1, column 2: cell 4 keeps its ✗ and its line, the others their ✓.
+        answer_confirms(true);
+        desk.cell(1).focus().unwrap();
+        tick().await;
+        desk.click("wb-reveal-cell").await;
+        assert_eq!(desk.cell(1).value(), "-sin(q1)");
+        assert_eq!(desk.text("wb-mark-1"), "✓");
+        assert_eq!(desk.text("wb-mark-4"), "✗");
+        assert_eq!(desk.line(4).unwrap_or_default(), before);
+        for i in [0, 2, 3, 5, 15] {
+            assert_eq!(desk.text(&format!("wb-mark-{i}")), "✓", "cell {i}");
+        }
+        let link: HtmlElement = desk.by_id("wb-go-T_12");
+        assert_eq!(
+            link.get_attribute("data-status").as_deref(),
+            Some("not correct yet")
+        );
+        // The student fixes the rest: the step is done, with the revealed cell noted.
+        desk.type_cells(&T12[..5]).await;
+        desk.click("wb-check").await;
+        assert_eq!(
+            link.get_attribute("data-status").as_deref(),
+            Some("correct with revealed cells")
+        );
+        assert_eq!(desk.text("wb-progress"), "0 of 8 steps correct, 1 revealed");
+        assert!(desk.cell_class(1).contains("wb-revealed"));
+        assert!(!desk.cell_class(0).contains("wb-revealed"));
     }
 
     #[wasm_bindgen_test]

@@ -1,8 +1,14 @@
-//! What a checked cell shows: a verdict (drawn as an icon and a colour) and at most one
-//! sentence.
+//! What a checked cell shows: a verdict (drawn as an icon and a colour), at most one
+//! sentence (the most specific diagnosis), and the other diagnoses on request.
+//!
+//! The step's own findings come first: where one explains a cell (the whole answer is
+//! the product in the reversed order, the rotation block is transposed, …), that cell
+//! refers to it instead of repeating what follows from it ([`CellFeedback::of_step`]).
 
 use crate::i18n::{msg, Catalogue, Message};
-use crate::symbolic::check::{Diagnosis, EntryCheck, EntryVerdict};
+use crate::symbolic::check::{
+    Diagnosis, EntryCheck, EntryVerdict, Position, StepCheck, StepDiagnosis,
+};
 
 /// A checked cell's verdict, as the page marks it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -39,6 +45,75 @@ impl Verdict {
             Self::Undecided => "undecided",
         }
     }
+
+    /// The verdict in a word, in any language, for screen readers.
+    #[must_use]
+    pub fn spoken(self) -> Message {
+        match self {
+            Self::Correct => msg("workbench.verdict.correct"),
+            Self::Wrong => msg("workbench.verdict.wrong"),
+            Self::Unreadable => msg("workbench.verdict.unreadable"),
+            Self::Undecided => msg("workbench.verdict.undecided"),
+        }
+    }
+}
+
+/// How specific a diagnosis of an entry is: the lower, the more it pins down (an exact
+/// relation to the right entry before terms that differ; notation before either, since
+/// nothing else can be trusted until the entry reads as meant).
+#[must_use]
+pub fn specificity(d: &Diagnosis) -> u8 {
+    match d {
+        Diagnosis::UnknownSymbol { .. } => 0,
+        Diagnosis::Degrees { .. } => 1,
+        Diagnosis::SignReversed => 2,
+        Diagnosis::SinCosSwapped => 3,
+        Diagnosis::Swapped { .. } => 4,
+        Diagnosis::BelongsAt { .. } => 5,
+        Diagnosis::AngleReversed { .. } => 6,
+        Diagnosis::ReversedOrder { .. } => 7,
+        Diagnosis::FactorMissing { .. } => 8,
+        Diagnosis::TermSignReversed { .. } => 9,
+        Diagnosis::MissingFactor { .. } | Diagnosis::ExtraFactor { .. } => 10,
+        Diagnosis::Missing { .. } | Diagnosis::Extra { .. } => 11,
+    }
+}
+
+/// Whether the step's finding `d` explains what is wrong at `position`: a mistake of
+/// method the whole answer shows (every entry is that of the wrong product), the
+/// transposed rotation block for its entries, the last row or entry for those.
+#[must_use]
+pub fn explains(d: &StepDiagnosis, position: Position) -> bool {
+    match d {
+        StepDiagnosis::ReversedOrder { .. }
+        | StepDiagnosis::FactorMissing { .. }
+        | StepDiagnosis::AngleReversed { .. } => true,
+        StepDiagnosis::RotationTransposed => {
+            matches!(position, Position::Matrix(r, c) if r < 3 && c < 3)
+        }
+        StepDiagnosis::LastRow => matches!(position, Position::Matrix(3, _)),
+        StepDiagnosis::LastEntry { .. } => position == Position::Vector(3),
+        StepDiagnosis::NotOrthonormal | StepDiagnosis::Reflection => false,
+    }
+}
+
+/// The step's findings in the order to show them, the one to show first first: a
+/// mistake of method the whole answer shows, then what explains a part of it (the
+/// rotation block transposed, the last row), then what only describes it (not a
+/// rotation, a reflection).
+#[must_use]
+pub fn step_findings(check: &StepCheck) -> Vec<&StepDiagnosis> {
+    let rank = |d: &StepDiagnosis| match d {
+        StepDiagnosis::ReversedOrder { .. } => 0,
+        StepDiagnosis::FactorMissing { .. } => 1,
+        StepDiagnosis::AngleReversed { .. } => 2,
+        StepDiagnosis::RotationTransposed => 3,
+        StepDiagnosis::LastRow | StepDiagnosis::LastEntry { .. } => 4,
+        StepDiagnosis::NotOrthonormal | StepDiagnosis::Reflection => 5,
+    };
+    let mut out: Vec<&StepDiagnosis> = check.diagnoses.iter().collect();
+    out.sort_by_key(|d| rank(d));
+    out
 }
 
 /// What one checked cell shows.
@@ -49,12 +124,17 @@ pub struct CellFeedback {
     /// One sentence for a cell that is not correct (`None` for a correct one), in any
     /// language: [`CellFeedback::sentence`].
     pub message: Option<Message>,
+    /// The other certain findings about the entry, for the student who asks for more.
+    pub more: Vec<Message>,
+    /// Whether a finding about the whole step explains this entry (then `message` refers
+    /// to it and the entry's own findings are in `more`).
+    pub explained: bool,
 }
 
 impl CellFeedback {
-    /// The feedback for a checked entry: a wrong entry's certain diagnoses in one
-    /// sentence (or "this entry is not correct" when nothing is certain), an unreadable
-    /// entry's parse message with its column.
+    /// The feedback for a checked entry: a wrong entry's most specific diagnosis (the
+    /// others in `more`; "this entry is not correct" when nothing is certain), an
+    /// unreadable entry's parse message with its column.
     ///
     /// # Examples
     /// ```
@@ -73,29 +153,79 @@ impl CellFeedback {
     /// ```
     #[must_use]
     pub fn of(entry: &EntryCheck) -> Self {
+        let plain = |verdict, message| Self {
+            verdict,
+            message,
+            more: Vec::new(),
+            explained: false,
+        };
         match &entry.verdict {
-            EntryVerdict::Correct { .. } => Self {
-                verdict: Verdict::Correct,
-                message: None,
-            },
-            EntryVerdict::Wrong { diagnoses, .. } => Self {
-                verdict: Verdict::Wrong,
-                message: Some(if diagnoses.is_empty() {
-                    msg("workbench.feedback.not_correct")
-                } else {
-                    let all = diagnoses.iter().map(Diagnosis::message).collect();
-                    msg("workbench.feedback.diagnoses").with_joined("diagnoses", all, "; ")
-                }),
-            },
-            EntryVerdict::Unreadable { error } => Self {
-                verdict: Verdict::Unreadable,
-                message: Some(error.to_message()),
-            },
-            EntryVerdict::Undecided { .. } => Self {
-                verdict: Verdict::Undecided,
-                message: Some(msg("workbench.feedback.undecided")),
-            },
+            EntryVerdict::Correct { .. } => plain(Verdict::Correct, None),
+            EntryVerdict::Wrong { diagnoses, .. } => {
+                let mut ranked: Vec<&Diagnosis> = diagnoses.iter().collect();
+                ranked.sort_by_key(|d| specificity(d));
+                let mut messages = ranked.into_iter().map(Diagnosis::message);
+                let best = messages
+                    .next()
+                    .unwrap_or_else(|| msg("workbench.feedback.not_correct"));
+                Self {
+                    more: messages.collect(),
+                    ..plain(Verdict::Wrong, Some(best))
+                }
+            }
+            EntryVerdict::Unreadable { error } => {
+                plain(Verdict::Unreadable, Some(error.to_message()))
+            }
+            EntryVerdict::Undecided { .. } => plain(
+                Verdict::Undecided,
+                Some(msg("workbench.feedback.undecided")),
+            ),
         }
+    }
+
+    /// The feedback for every entry of `check`, row by row: as [`CellFeedback::of`], but
+    /// a wrong entry that one of the step's findings explains refers to that finding,
+    /// with its own diagnoses in `more`.
+    ///
+    /// # Examples
+    /// T_23·T_12 typed for the R-R arm's T_13: one finding for the step, and the wrong
+    /// entries refer to it.
+    /// ```
+    /// use chainlab::i18n::english;
+    /// use chainlab::workbench::{CellFeedback, Exercise, Verdict};
+    /// let exercise = Exercise::new(chainlab::model::load_builtin("rr-paper")?)?;
+    /// let t13 = exercise.step("T_13").ok_or("no T_13")?;
+    /// let typed: Vec<String> = ["cos(q1+q2)", "-sin(q1+q2)", "0", "l2*cos(q2)",
+    ///     "sin(q1+q2)", "cos(q1+q2)", "0", "l2*sin(q2)", "0", "0", "1", "0", "0", "0", "0", "1"]
+    ///     .map(String::from).to_vec();
+    /// let check = exercise.check(&t13, &typed, true)?;
+    /// let cells = CellFeedback::of_step(&check);
+    /// assert_eq!(cells[3].verdict, Verdict::Wrong);
+    /// assert!(cells[3].explained);
+    /// assert_eq!(cells[3].sentence(english()).as_deref(), Some("Explained by the finding about the whole step."));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[must_use]
+    pub fn of_step(check: &StepCheck) -> Vec<Self> {
+        check
+            .entries
+            .iter()
+            .map(|entry| {
+                let mut f = Self::of(entry);
+                let explained = f.verdict == Verdict::Wrong
+                    && check.diagnoses.iter().any(|d| explains(d, entry.position));
+                if explained {
+                    if !entry.verdict.diagnoses().is_empty() {
+                        if let Some(own) = f.message.take() {
+                            f.more.insert(0, own);
+                        }
+                    }
+                    f.message = Some(msg("steps.feedback.explained_by_step"));
+                    f.explained = true;
+                }
+                f
+            })
+            .collect()
     }
 
     /// The message as a sentence in the language of `cat`.
@@ -145,14 +275,30 @@ mod tests {
             f.sentence(english()).as_deref(),
             Some("The sign of this entry is reversed.")
         );
+        // The most specific first, whatever order the checker found them in; the rest
+        // on request.
         let f = CellFeedback::of(&wrong(vec![
+            Diagnosis::Missing {
+                terms: "l2*cos(q1)".into(),
+            },
+            Diagnosis::Swapped {
+                other: Position::Matrix(1, 0),
+            },
             Diagnosis::SignReversed,
-            Diagnosis::SinCosSwapped,
         ]));
         assert_eq!(
             f.sentence(english()).as_deref(),
-            Some("The sign of this entry is reversed; sin and cos are swapped in this entry.")
+            Some("The sign of this entry is reversed.")
         );
+        let more: Vec<String> = f.more.iter().map(|m| m.render(english())).collect();
+        assert_eq!(
+            more,
+            [
+                "this entry and the entry in row 2, column 1 are swapped",
+                "missing: l2*cos(q1)"
+            ]
+        );
+        assert!(!f.explained);
         let f = CellFeedback::of(&wrong(vec![]));
         assert_eq!(
             f.sentence(english()).as_deref(),
@@ -161,5 +307,45 @@ mod tests {
         assert_eq!(Verdict::Correct.icon(), "✓");
         assert_eq!(sentence(""), "");
         assert_eq!(sentence("done?"), "Done?");
+    }
+
+    #[test]
+    fn a_transposed_rotation_gives_one_finding_for_the_step_not_one_per_cell() {
+        let ex = crate::workbench::Exercise::new(crate::model::load_builtin("rr-paper").unwrap())
+            .unwrap();
+        let t12 = ex.step("T_12").unwrap();
+        let typed: Vec<String> = [
+            "cos(q1)", "sin(q1)", "0", "0", "-sin(q1)", "cos(q1)", "0", "0", "0", "0", "1", "0",
+            "0", "0", "0", "1",
+        ]
+        .map(String::from)
+        .to_vec();
+        let check = ex.check(&t12, &typed, true).unwrap();
+        // For one rotation the transpose is the angle reversed: both are true, the more
+        // concrete one is said first (the page shows the others on request).
+        let findings: Vec<&str> = step_findings(&check).iter().map(|d| d.kind()).collect();
+        assert_eq!(findings, ["angle-reversed", "rotation-transposed"]);
+        let cells = CellFeedback::of_step(&check);
+        for (i, f) in cells.iter().enumerate() {
+            if i == 1 || i == 4 {
+                assert_eq!(f.verdict, Verdict::Wrong, "cell {i}");
+                assert!(f.explained, "cell {i}");
+                // The cell's own diagnoses are still there, on request.
+                assert!(!f.more.is_empty(), "cell {i}");
+            } else {
+                assert_eq!(
+                    (f.verdict, f.message.is_none()),
+                    (Verdict::Correct, true),
+                    "cell {i}"
+                );
+            }
+        }
+        // A wrong entry outside the rotation block keeps its own sentence.
+        let mut also = typed.clone();
+        also[3] = "l2".into();
+        let check = ex.check(&t12, &also, true).unwrap();
+        let cells = CellFeedback::of_step(&check);
+        assert!(cells[1].explained && !cells[3].explained);
+        assert_eq!(cells[3].verdict, Verdict::Wrong);
     }
 }

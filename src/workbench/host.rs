@@ -53,7 +53,8 @@ pub enum HostMessage {
         correct: usize,
         /// All the steps.
         total: usize,
-        /// The names of the steps whose solutions were revealed, in the exercise's order.
+        /// The names of the steps whose solutions were revealed (in part or whole), in the
+        /// exercise's order.
         revealed: Vec<String>,
     },
 }

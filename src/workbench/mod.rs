@@ -53,4 +53,4 @@ pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};
 pub use navigation::{arrow_move, Direction, Move};
 pub use paste::Paste;
 pub use progress::{Progress, StepStatus};
-pub use work::{ModelWork, Restored, StepWork, Work, WorkError, WORK_FORMAT_VERSION};
+pub use work::{ModelWork, Restored, Reveal, StepWork, Work, WorkError, WORK_FORMAT_VERSION};

@@ -1,6 +1,13 @@
 //! How far the student is: each step's status, and the count over the steps.
+//!
+//! How a step with revealed cells counts: a revealed cell is not the student's work, the
+//! other cells still are. Such a step is done once every entry checks correct
+//! ([`StepStatus::CorrectWithReveal`]); until then it is wrong or unchecked like any
+//! other. In [`Progress`] (and so in the score a host or an LMS receives) it counts among
+//! the revealed steps, as a step revealed whole does: the score is the share of steps done
+//! wholly by the student.
 
-use super::work::StepWork;
+use super::work::{Reveal, StepWork};
 use crate::i18n::{msg, Message};
 use crate::symbolic::check::StepCheck;
 
@@ -15,7 +22,10 @@ pub enum StepStatus {
     Wrong,
     /// Checked, every entry correct, without revealing anything.
     Correct,
-    /// A cell or the whole solution was revealed.
+    /// Checked, every entry correct, and some of its cells (not all) were revealed: the
+    /// others are the student's.
+    CorrectWithReveal,
+    /// The whole solution was revealed (or every cell of it).
     Revealed,
 }
 
@@ -24,13 +34,36 @@ impl StepStatus {
     /// the last change).
     #[must_use]
     pub fn of(work: Option<&StepWork>, check: Option<&StepCheck>) -> Self {
-        match (work, check) {
-            (Some(w), _) if w.revealed => Self::Revealed,
+        let reveal = work.map_or(Reveal::Nothing, StepWork::reveal);
+        match (reveal, check) {
+            (Reveal::Whole, _) => Self::Revealed,
+            (Reveal::Cells(cells), Some(c)) if c.is_correct() => {
+                if (0..c.entries.len()).all(|i| cells.contains(&i)) {
+                    Self::Revealed
+                } else {
+                    Self::CorrectWithReveal
+                }
+            }
             (_, Some(c)) if c.is_correct() => Self::Correct,
             (_, Some(_)) => Self::Wrong,
-            (Some(w), None) if !w.is_empty() => Self::Started,
+            _ if work.is_some_and(|w| !w.is_empty()) => Self::Started,
             _ => Self::NotStarted,
         }
+    }
+
+    /// Whether the step is done: correct, correct with revealed cells, or revealed.
+    #[must_use]
+    pub fn is_done(self) -> bool {
+        matches!(
+            self,
+            Self::Correct | Self::CorrectWithReveal | Self::Revealed
+        )
+    }
+
+    /// Whether the step is done with help (some or all of its solution revealed).
+    #[must_use]
+    pub fn is_revealed(self) -> bool {
+        matches!(self, Self::CorrectWithReveal | Self::Revealed)
     }
 
     /// The status in words, for the list of steps.
@@ -41,6 +74,7 @@ impl StepStatus {
             Self::Started => "not checked",
             Self::Wrong => "not correct yet",
             Self::Correct => "correct",
+            Self::CorrectWithReveal => "correct with revealed cells",
             Self::Revealed => "revealed",
         }
     }
@@ -52,8 +86,9 @@ impl StepStatus {
             Self::NotStarted => "○",
             Self::Started => "…",
             Self::Wrong => "✗",
-            Self::Correct => "✓",
-            Self::Revealed => "👁",
+            Self::Correct | Self::CorrectWithReveal => "✓",
+            // The page draws an eye beside these two (no emoji font is needed).
+            Self::Revealed => "◉",
         }
     }
 }
@@ -63,7 +98,7 @@ impl StepStatus {
 pub struct Progress {
     /// Checked correct without a reveal.
     pub correct: usize,
-    /// With a revealed solution.
+    /// Done with help: revealed whole, or correct with revealed cells.
     pub revealed: usize,
     /// All the steps.
     pub total: usize,
@@ -85,7 +120,7 @@ impl Progress {
             p.total += 1;
             match s {
                 StepStatus::Correct => p.correct += 1,
-                StepStatus::Revealed => p.revealed += 1,
+                StepStatus::CorrectWithReveal | StepStatus::Revealed => p.revealed += 1,
                 _ => {}
             }
         }
@@ -156,5 +191,43 @@ mod tests {
             }
         );
         assert_eq!(p.to_string(), "1 of 3 steps correct");
+    }
+
+    #[test]
+    fn a_step_with_a_revealed_cell_counts_once_the_other_cells_are_right() {
+        let ex = Exercise::new(load_builtin("rr-paper").unwrap()).unwrap();
+        let step = ex.step("T_12").unwrap();
+        let solution = ex
+            .solution(&step, crate::workbench::SolutionForm::Simplified, false)
+            .unwrap();
+        let mut w = StepWork::default();
+        for (i, t) in solution.iter().enumerate() {
+            w.set_cell(i, t.clone());
+        }
+        w.set_cell(1, "sin(phi2)");
+        w.reveal_cell(4);
+        // Revealed cells alone do not make the step done: the wrong cell keeps it wrong.
+        let wrong = ex.check(&step, &w.cells, false).unwrap();
+        assert_eq!(StepStatus::of(Some(&w), Some(&wrong)), StepStatus::Wrong);
+        assert_eq!(StepStatus::of(Some(&w), None), StepStatus::Started);
+        // The rest fixed: done, with help.
+        w.set_cell(1, solution[1].clone());
+        let right = ex.check(&step, &w.cells, false).unwrap();
+        let status = StepStatus::of(Some(&w), Some(&right));
+        assert_eq!(status, StepStatus::CorrectWithReveal);
+        assert!(status.is_done() && status.is_revealed());
+        // Every cell revealed one by one is the whole step revealed.
+        for i in 0..16 {
+            w.reveal_cell(i);
+        }
+        assert_eq!(StepStatus::of(Some(&w), Some(&right)), StepStatus::Revealed);
+        let p = Progress::of([
+            StepStatus::Correct,
+            StepStatus::CorrectWithReveal,
+            StepStatus::Revealed,
+            StepStatus::Wrong,
+        ]);
+        assert_eq!((p.correct, p.revealed, p.total), (1, 2, 4));
+        assert!(!StepStatus::Wrong.is_done() && !StepStatus::Correct.is_revealed());
     }
 }

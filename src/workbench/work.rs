@@ -1,7 +1,11 @@
 //! What the student typed: per model, per step, the texts of the cells and whether the
 //! solution was revealed. Stored as versioned JSON (`{"version": 1, "models": {...}}`).
+//!
+//! Fields added since version 1 was first written (the cells revealed one by one, the
+//! hints opened) are optional: work stored before reads as it was, and an older page
+//! reading newer work ignores them.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
@@ -18,6 +22,22 @@ pub struct StepWork {
     pub cells: Vec<String>,
     /// Whether the solution of a cell or of the whole step was revealed.
     pub revealed: bool,
+    /// The cells (row by row) whose solutions were revealed one by one. Empty while
+    /// `revealed` is set: the whole step was revealed (as work stored before cells were
+    /// recorded reads too).
+    #[serde(skip_serializing_if = "BTreeSet::is_empty")]
+    pub revealed_cells: BTreeSet<usize>,
+}
+
+/// What of a step's solution was revealed: [`StepWork::reveal`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reveal<'a> {
+    /// Nothing: every cell is the student's.
+    Nothing,
+    /// These cells (row by row); the others are the student's.
+    Cells(&'a BTreeSet<usize>),
+    /// The whole step.
+    Whole,
 }
 
 impl StepWork {
@@ -33,6 +53,41 @@ impl StepWork {
             self.cells.resize(index + 1, String::new());
         }
         self.cells[index] = text.into();
+    }
+
+    /// What of the solution was revealed.
+    #[must_use]
+    pub fn reveal(&self) -> Reveal<'_> {
+        match (self.revealed, self.revealed_cells.is_empty()) {
+            (false, _) => Reveal::Nothing,
+            (true, true) => Reveal::Whole,
+            (true, false) => Reveal::Cells(&self.revealed_cells),
+        }
+    }
+
+    /// Whether the solution of cell `index` was revealed (alone or with the whole step).
+    #[must_use]
+    pub fn is_revealed(&self, index: usize) -> bool {
+        match self.reveal() {
+            Reveal::Nothing => false,
+            Reveal::Cells(cells) => cells.contains(&index),
+            Reveal::Whole => true,
+        }
+    }
+
+    /// Records that the solution of cell `index` was revealed (nothing changes when the
+    /// whole step was).
+    pub fn reveal_cell(&mut self, index: usize) {
+        if self.reveal() != Reveal::Whole {
+            self.revealed = true;
+            self.revealed_cells.insert(index);
+        }
+    }
+
+    /// Records that the whole step's solution was revealed.
+    pub fn reveal_whole(&mut self) {
+        self.revealed = true;
+        self.revealed_cells.clear();
     }
 
     /// Whether nothing was typed and nothing revealed.
@@ -58,6 +113,9 @@ pub struct ModelWork {
     pub current: Option<String>,
     /// Whether the answers use the joints' labels (q1, q2, as in the paper's MATLAB).
     pub labels: bool,
+    /// How many of its hints the student opened, per step name.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub hints: BTreeMap<String, usize>,
 }
 
 impl ModelWork {
@@ -286,6 +344,38 @@ mod tests {
                 .cell(0),
             "y"
         );
+    }
+
+    #[test]
+    fn cells_revealed_one_by_one_are_recorded_and_a_whole_reveal_covers_them() {
+        let mut s = StepWork::default();
+        assert_eq!(s.reveal(), Reveal::Nothing);
+        s.reveal_cell(4);
+        s.reveal_cell(6);
+        assert!(s.is_revealed(4) && s.is_revealed(6) && !s.is_revealed(5));
+        assert_eq!(s.reveal(), Reveal::Cells(&BTreeSet::from([4, 6])));
+        let json = serde_json::to_string(&s).unwrap();
+        assert_eq!(serde_json::from_str::<StepWork>(&json).unwrap(), s);
+        s.reveal_whole();
+        assert_eq!(s.reveal(), Reveal::Whole);
+        assert!(s.is_revealed(5));
+        // A cell revealed after the whole step changes nothing.
+        s.reveal_cell(1);
+        assert_eq!(s.reveal(), Reveal::Whole);
+        // Work stored before cells were recorded: `revealed` alone is the whole step.
+        let old: StepWork = serde_json::from_str(r#"{"cells": ["1"], "revealed": true}"#).unwrap();
+        assert_eq!(old.reveal(), Reveal::Whole);
+        // Nothing new is written for work without reveals or hints.
+        let plain = Work::default();
+        let mut w = plain.clone();
+        w.model_mut("rr-paper").step_mut("T_12").set_cell(0, "x");
+        let json = w.to_json();
+        assert!(
+            !json.contains("revealed_cells") && !json.contains("hints"),
+            "{json}"
+        );
+        w.model_mut("rr-paper").hints.insert("T_12".into(), 2);
+        assert_eq!(Work::from_json(&w.to_json()).unwrap(), w);
     }
 
     #[test]

@@ -1,19 +1,32 @@
 //! The cells of one step: a 4×4 grid (a column of 4 for r, v, a), each an expression
-//! field labelled for screen readers, with its verdict (an icon and a colour) and its
-//! one-sentence message after a check.
+//! field labelled for screen readers, with its verdict (an icon inside the field and a
+//! colour) after a check, and an eye when its solution was revealed. What the check says
+//! about each cell is under the grid (`step_report.rs`), tied to the field by
+//! `aria-describedby`.
 //!
 //! The fields are created once per step: typing updates the stored text and never
 //! re-renders a field (the value is bound with `prop:value`), so the caret never jumps.
+//! The focused field shows its whole text: it is told its length (`--wb-chars`), and
+//! the style sheet widens it over its neighbours.
 
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlElement, HtmlInputElement};
 
 use super::super::language::I18n;
-use super::Bench;
+use super::{eye_icon, Bench};
 use crate::steps::{Shape, Step};
-use crate::symbolic::check::Position;
+use crate::symbolic::check::{Position, StepCheck};
 use crate::workbench::{arrow_move, cell_count, CellFeedback, Move, Paste, Verdict};
+
+/// Tells the field how long its text is, for the style sheet to widen it when focused.
+fn tell_length(input: &HtmlInputElement) {
+    let chars = input.value().chars().count() + 1;
+    let _ = input
+        .unchecked_ref::<HtmlElement>()
+        .style()
+        .set_property("--wb-chars", &chars.to_string());
+}
 
 /// The cells of `step`.
 #[component]
@@ -70,7 +83,11 @@ pub(super) fn CellGrid(
                     ),
                 }
             };
-            let message_id = format!("wb-msg-{i}");
+            let describedby = format!("wb-v-{i} wb-msg-{i}");
+            let column = match position {
+                Position::Matrix(_, c) => c,
+                Position::Vector(_) => 0,
+            };
             let value = move || {
                 let model = bench.model.get_value();
                 name.with_value(|n| {
@@ -82,23 +99,40 @@ pub(super) fn CellGrid(
                     })
                 })
             };
-            let feedback = move || {
+            let feedback = Memo::new(move |_| {
                 name.with_value(|n| {
                     bench.checks.with(|c| {
-                        c.get(n)
-                            .and_then(|check| check.entries.get(i))
-                            .map(CellFeedback::of)
+                        c.get(n).and_then(|check: &StepCheck| {
+                            CellFeedback::of_step(check).into_iter().nth(i)
+                        })
                     })
                 })
-            };
+            });
+            let feedback = move || feedback.get();
+            let revealed = Memo::new(move |_| {
+                let model = bench.model.get_value();
+                name.with_value(|n| {
+                    bench.work.with(|w| {
+                        w.model(&model)
+                            .and_then(|m| m.step(n))
+                            .is_some_and(|s| s.is_revealed(i))
+                    })
+                })
+            });
+            let revealed = move || revealed.get();
             let verdict_class = move || {
-                let base = "wb-cell";
-                match feedback() {
-                    Some(f) => format!("{base} wb-{}", f.verdict.word()),
-                    None => base.to_string(),
+                let mut class = format!("wb-cell wb-col-{column}");
+                if let Some(f) = feedback() {
+                    class.push_str(" wb-");
+                    class.push_str(f.verdict.word());
                 }
+                if revealed() {
+                    class.push_str(" wb-revealed");
+                }
+                class
             };
             let on_input = move |ev: leptos::ev::Event| {
+                tell_length(&event_target::<HtmlInputElement>(&ev));
                 let text = event_target_value(&ev);
                 name.with_value(|n| {
                     bench.update(|m| m.step_mut(n).set_cell(i, text));
@@ -112,7 +146,12 @@ pub(super) fn CellGrid(
                 }
                 if key == "Enter" {
                     ev.prevent_default();
-                    bench.check();
+                    // On a step already checked correct, Enter moves on.
+                    if untrack(|| bench.current_correct() && bench.next_step().is_some()) {
+                        bench.go_next();
+                    } else {
+                        bench.check();
+                    }
                     return;
                 }
                 if ev.alt_key() || ev.ctrl_key() || ev.meta_key() || ev.shift_key() {
@@ -157,21 +196,17 @@ pub(super) fn CellGrid(
             };
             let icon = move || feedback().map(|f| f.verdict.icon());
             let spoken = move || {
-                feedback().map(|f| {
-                    let cat = i18n.cat();
-                    let word = match f.verdict {
-                        Verdict::Correct => cat.text("workbench.verdict.correct"),
-                        Verdict::Wrong => cat.text("workbench.verdict.wrong"),
-                        Verdict::Unreadable => cat.text("workbench.verdict.unreadable"),
-                        Verdict::Undecided => cat.text("workbench.verdict.undecided"),
-                    };
-                    match f.message {
-                        Some(_) => format!("{word}: "),
-                        None => word.to_string(),
-                    }
-                })
+                let cat = i18n.cat();
+                let mut words = Vec::new();
+                if let Some(f) = feedback() {
+                    words.push(f.verdict.spoken().render(cat));
+                }
+                if revealed() {
+                    words.push(cat.text("workbench.status.revealed").to_string());
+                }
+                words.join(", ")
             };
-            let message = move || feedback().and_then(|f| f.sentence(i18n.cat()));
+            let short_position = move || position.message().render(i18n.cat());
             let invalid = move || {
                 feedback().map(|f| {
                     if f.verdict == Verdict::Correct {
@@ -183,12 +218,13 @@ pub(super) fn CellGrid(
             };
             view! {
                 <div class=verdict_class data-testid=format!("wb-cell-{i}")>
+                    <span class="wb-pos" aria-hidden="true">{short_position}</span>
                     <div class="wb-field">
                         <input
                             type="text"
                             data-cell=i
                             aria-label=label
-                            aria-describedby=message_id.clone()
+                            aria-describedby=describedby
                             aria-invalid=invalid
                             autocomplete="off"
                             autocapitalize="off"
@@ -198,16 +234,15 @@ pub(super) fn CellGrid(
                             on:input=on_input
                             on:keydown=on_keydown
                             on:paste=on_paste
-                            on:focus=move |_| bench.focused.set(i)
+                            on:focus=move |ev| {
+                                tell_length(&event_target::<HtmlInputElement>(&ev));
+                                bench.focused.set(i);
+                            }
                         />
-                        <span class="wb-mark" data-testid=format!("wb-mark-{i}")>
-                            <span aria-hidden="true">{icon}</span>
-                        </span>
+                        <span class="wb-mark" data-testid=format!("wb-mark-{i}") aria-hidden="true">{icon}</span>
+                        {move || revealed().then(|| view! { <span class="wb-cell-eye" data-testid=format!("wb-eye-{i}")>{eye_icon()}</span> })}
                     </div>
-                    <span class="wb-message" id=message_id data-testid=format!("wb-message-{i}")>
-                        <span class="visually-hidden">{spoken}</span>
-                        {message}
-                    </span>
+                    <span class="visually-hidden" id=format!("wb-v-{i}") data-testid=format!("wb-verdict-{i}")>{spoken}</span>
                 </div>
             }
         })

@@ -24,10 +24,11 @@ use super::language::{tr, I18n};
 use super::source::OpenExercise;
 use crate::i18n::{msg, Message};
 use crate::kinematics::{Chain, Kinematics};
-use crate::symbolic::check::StepCheck;
+use crate::steps::Shape;
+use crate::symbolic::check::{Position, StepCheck};
 use crate::workbench::feedback::sentence;
 use crate::workbench::{
-    cell_count, Disclosure, Exercise, HostMessage, Progress, SolutionForm, StepStatus, Work,
+    cell_count, Disclosure, Exercise, HostMessage, Progress, Reveal, SolutionForm, StepStatus, Work,
 };
 use cell_grid::CellGrid;
 use step_list::StepList;
@@ -82,8 +83,13 @@ impl Bench {
         }
     }
 
-    /// Checks the current step.
+    /// Checks the current step (the student pressed Check or Enter: the host is told).
     fn check(self) {
+        self.check_step(true);
+    }
+
+    /// Checks the current step; tells the host when `tell`.
+    fn check_step(self, tell: bool) {
         let name = self.current.get_untracked();
         let model = self.model.get_value();
         let labels = untrack(|| self.labels());
@@ -104,7 +110,9 @@ impl Bench {
                 self.checks.update(|c| {
                     c.insert(name.clone(), check);
                 });
-                self.tell(&name, correct);
+                if tell {
+                    self.tell(&name, correct);
+                }
             }
             Some(Err(e)) => self.notice.set(Some(
                 msg("workbench.cannot_check").with_message("error", e.message()),
@@ -117,10 +125,15 @@ impl Bench {
 
     /// The status of every step, in the exercise's order (untracked).
     fn statuses(self) -> Vec<(String, StepStatus)> {
+        untrack(|| self.statuses_tracked())
+    }
+
+    /// The status of every step, in the exercise's order (tracked).
+    fn statuses_tracked(self) -> Vec<(String, StepStatus)> {
         let model = self.model.get_value();
         self.exercise.with_value(|ex| {
-            self.work.with_untracked(|w| {
-                self.checks.with_untracked(|c| {
+            self.work.with(|w| {
+                self.checks.with(|c| {
                     ex.steps()
                         .iter()
                         .map(|s| {
@@ -131,6 +144,48 @@ impl Bench {
                 })
             })
         })
+    }
+
+    /// Whether the current step's last check found every entry correct (tracked).
+    fn current_correct(self) -> bool {
+        let name = self.current.get();
+        self.checks
+            .with(|c| c.get(&name).is_some_and(StepCheck::is_correct))
+    }
+
+    /// The step to go on to from the current one: the next in order that is not done,
+    /// else the first not done before it (`None`: every other step is done). Tracked.
+    fn next_step(self) -> Option<String> {
+        let name = self.current.get();
+        let statuses = self.statuses_tracked();
+        let here = statuses.iter().position(|(n, _)| *n == name)?;
+        let (before, after) = statuses.split_at(here);
+        after
+            .iter()
+            .skip(1)
+            .chain(before)
+            .find(|(_, s)| !s.is_done())
+            .map(|(n, _)| n.clone())
+    }
+
+    /// Moves on to the next step not done, with the focus in its first cell.
+    fn go_next(self) {
+        if let Some(next) = untrack(|| self.next_step()) {
+            self.current.set(next);
+            // The new step's cells are drawn after this turn of the event loop.
+            set_timeout(move || self.focus_cell(0), std::time::Duration::ZERO);
+        }
+    }
+
+    /// Puts the focus in cell `index` of the step shown.
+    fn focus_cell(self, index: usize) {
+        use wasm_bindgen::JsCast;
+        let selector = format!("section.workbench input[data-cell=\"{index}\"]");
+        if let Ok(Some(el)) = document().query_selector(&selector) {
+            if let Ok(input) = el.dyn_into::<web_sys::HtmlElement>() {
+                let _ = input.focus();
+            }
+        }
     }
 
     /// Tells the host that `step` was checked, and that the exercise is complete when
@@ -156,7 +211,7 @@ impl Bench {
         });
         let revealed_steps = statuses
             .into_iter()
-            .filter(|(_, s)| *s == StepStatus::Revealed)
+            .filter(|(_, s)| s.is_revealed())
             .map(|(n, _)| n)
             .collect();
         if correct {
@@ -178,12 +233,40 @@ impl Bench {
     }
 
     /// Fills in the solution of the focused cell (or of every cell) of the current
-    /// step, and marks the step revealed.
-    fn reveal(self, whole: bool, form: SolutionForm) {
+    /// step, after asking, and records what was revealed. The other cells keep their
+    /// text and, when the step was checked, their marks (the step is checked again).
+    fn reveal(self, whole: bool, form: SolutionForm, cat: &'static crate::i18n::Catalogue) {
         let name = self.current.get_untracked();
         if !self.exercise.with_value(Exercise::reveal_allowed) {
             self.notice.set(Some(msg("workbench.no_reveal")));
             return;
+        }
+        let focused = self.focused.get_untracked();
+        let model = self.model.get_value();
+        let already = self.work.with_untracked(|w| {
+            let s = w.model(&model).and_then(|m| m.step(&name));
+            if whole {
+                s.is_some_and(|s| s.reveal() == Reveal::Whole)
+            } else {
+                s.is_some_and(|s| s.is_revealed(focused))
+            }
+        });
+        if !already {
+            let question = if whole {
+                msg("steps.reveal.step_question").with("step", &name)
+            } else {
+                let shape = self
+                    .exercise
+                    .with_value(|ex| ex.step(&name).map(|s| s.shape()));
+                msg("steps.reveal.cell_question")
+                    .with_message("position", position(shape, focused).message())
+            };
+            let yes = window()
+                .confirm_with_message(&question.render(cat))
+                .unwrap_or(false);
+            if !yes {
+                return;
+            }
         }
         let labels = untrack(|| self.labels());
         let solution = self
@@ -194,10 +277,14 @@ impl Bench {
                 .set(Some(msg("workbench.no_solution").with("name", name)));
             return;
         };
-        let focused = self.focused.get_untracked();
+        let was_checked = self.checks.with_untracked(|c| c.contains_key(&name));
         self.update(|m| {
             let s = m.step_mut(&name);
-            s.revealed = true;
+            if whole {
+                s.reveal_whole();
+            } else {
+                s.reveal_cell(focused);
+            }
             for (i, text) in solution.into_iter().enumerate() {
                 if whole || i == focused {
                     s.set_cell(i, text);
@@ -206,9 +293,29 @@ impl Bench {
         });
         if whole {
             self.check();
-        } else {
-            self.stale(&name);
+        } else if was_checked {
+            self.check_step(false);
         }
+    }
+}
+
+/// The position of cell `index` (row by row) in an answer of `shape` (a matrix when not
+/// known).
+fn position(shape: Option<Shape>, index: usize) -> Position {
+    match shape {
+        Some(Shape::Vector) => Position::Vector(index),
+        _ => Position::Matrix(index / 4, index % 4),
+    }
+}
+
+/// The icon of a revealed solution: an eye, drawn (no emoji font needed).
+fn eye_icon() -> impl IntoView {
+    view! {
+        <svg class="wb-eye" viewBox="0 0 24 16" width="16" height="11" aria-hidden="true" focusable="false">
+            <path d="M1.5 8C4.5 3.2 8 1 12 1s7.5 2.2 10.5 7c-3 4.8-6.5 7-10.5 7S4.5 12.8 1.5 8z"
+                fill="none" stroke="currentColor" stroke-width="2"/>
+            <circle cx="12" cy="8" r="3.3" fill="currentColor"/>
+        </svg>
     }
 }
 
@@ -348,36 +455,33 @@ pub fn Workbench(
         let name = bench.current.get();
         bench.exercise.with_value(|ex| ex.step(&name))
     };
+    // The grid, then what the check found under it (never squeezed beside the cells).
     let body = move || {
         current_step().map(|step| {
             view! {
                 <div class="wb-step" data-testid="wb-step">
                     <h3 data-testid="wb-step-title">{step.title.render(i18n.cat())}</h3>
-                    <StepReport bench=bench step=step.name.clone()/>
-                    <div class="wb-work">
-                        <CellGrid bench=bench step=step.clone()/>
-                        <StepResult bench=bench step=step.name.clone()/>
-                    </div>
+                    <CellGrid bench=bench step=step.clone()/>
+                    <StepReport bench=bench step=step.clone()/>
                 </div>
             }
         })
     };
+    let result = move || {
+        let name = bench.current.get();
+        view! { <StepResult bench=bench step=name/> }
+    };
 
     let reveal_buttons = bench.exercise.with_value(Exercise::reveal_allowed).then(|| {
         view! {
-                        <button type="button" data-testid="wb-reveal-cell" on:click=move |_| bench.reveal(false, form.get_untracked())>
+                        <button type="button" data-testid="wb-reveal-cell" on:click=move |_| bench.reveal(false, form.get_untracked(), i18n.cat())>
                             {move || {
                                 let i = bench.focused.get();
-                                let vector = current_step().is_some_and(|s| s.shape() == crate::steps::Shape::Vector);
-                                let position = if vector {
-                                    crate::symbolic::check::Position::Vector(i)
-                                } else {
-                                    crate::symbolic::check::Position::Matrix(i / 4, i % 4)
-                                };
-                                i18n.cat().fill("workbench.reveal_cell", &[("position", &position.message().render(i18n.cat()))])
+                                let shape = current_step().map(|s| s.shape());
+                                i18n.cat().fill("workbench.reveal_cell", &[("position", &position(shape, i).message().render(i18n.cat()))])
                             }}
                         </button>
-                        <button type="button" data-testid="wb-reveal-step" on:click=move |_| bench.reveal(true, form.get_untracked())>
+                        <button type="button" data-testid="wb-reveal-step" on:click=move |_| bench.reveal(true, form.get_untracked(), i18n.cat())>
                             {tr("workbench.reveal_step")}
                         </button>
                         <span class="wb-form">
@@ -398,15 +502,34 @@ pub fn Workbench(
                         </span>
         }
     });
-    // Hints shown so far, per step (one more at each press).
-    let hints_shown = RwSignal::new(BTreeMap::<String, usize>::new());
+    // "Next" once the step is correct (Enter in a cell does the same).
+    let next_button = move || {
+        if !bench.current_correct() {
+            return None;
+        }
+        bench.next_step().map(|next| {
+            let label = msg("steps.next").with("step", &next);
+            view! {
+                <button type="button" class="primary wb-next" data-testid="wb-next" on:click=move |_| bench.go_next()>
+                    {move || label.render(i18n.cat())}
+                </button>
+            }
+        })
+    };
+    // Hints opened so far, per step (one more at each press), kept with the work.
     let hint_count = move || {
         let name = bench.current.get();
         bench.exercise.with_value(|ex| ex.hints(&name).len())
     };
     let shown_count = move || {
         let name = bench.current.get();
-        hints_shown.with(|h| h.get(&name).copied().unwrap_or(0))
+        let model = bench.model.get_value();
+        bench.work.with(|w| {
+            w.model(&model)
+                .and_then(|m| m.hints.get(&name))
+                .copied()
+                .unwrap_or(0)
+        })
     };
     let hint_button = move || {
         let total = hint_count();
@@ -419,8 +542,8 @@ pub fn Workbench(
                     disabled={shown >= total}
                     on:click=move |_| {
                         let name = bench.current.get_untracked();
-                        hints_shown.update(|h| {
-                            let n = h.entry(name).or_insert(0);
+                        bench.update(|m| {
+                            let n = m.hints.entry(name).or_insert(0);
                             *n = (*n + 1).min(total);
                         });
                     }
@@ -447,6 +570,16 @@ pub fn Workbench(
                 </ol>
             }
         })
+    };
+    let complete = move || {
+        completion(bench).map(|m| {
+        view! {
+            <div class="wb-complete" data-testid="wb-complete">
+                <p class="wb-complete-heading">{move || i18n.cat().text("steps.complete.heading")}</p>
+                {m.into_iter().map(|line| view! { <p>{move || sentence(&line.render(i18n.cat()))}</p> }).collect_view()}
+            </div>
+        }
+    })
     };
 
     view! {
@@ -482,16 +615,66 @@ pub fn Workbench(
                         <button type="button" class="primary" data-testid="wb-check" on:click=move |_| bench.check()>
                             {tr("workbench.check")}
                         </button>
+                        {next_button}
                         {hint_button}
                         {reveal_buttons}
                     </div>
+                    <div role="status" class="wb-complete-live">{complete}</div>
                     {hints}
                     {move || bench.notice.get().map(|n| view! {
                         <p class="wb-notice" role="alert" data-testid="wb-notice">{sentence(&n.render(i18n.cat()))}</p>
                     })}
+                    {result}
                 </div>
             </div>
         </section>
     }
     .into_any()
+}
+
+/// What to say when every step is done: the score and what was revealed (`None` while
+/// a step is not done). Tracked.
+fn completion(bench: Bench) -> Option<Vec<Message>> {
+    let statuses = bench.statuses_tracked();
+    if statuses.is_empty() || !statuses.iter().all(|(_, s)| s.is_done()) {
+        return None;
+    }
+    let progress = Progress::of(statuses.iter().map(|(_, s)| *s));
+    let percent = (100 * progress.correct + progress.total / 2) / progress.total.max(1);
+    let score = msg("steps.complete.score")
+        .counted(progress.total)
+        .with("correct", progress.correct)
+        .with("percent", percent);
+    let model = bench.model.get_value();
+    let revealed: Vec<Message> = bench.exercise.with_value(|ex| {
+        bench.work.with(|w| {
+            statuses
+                .iter()
+                .filter(|(_, s)| s.is_revealed())
+                .map(|(name, status)| {
+                    let work = w.model(&model).and_then(|m| m.step(name));
+                    match (status, work.map(|s| s.reveal())) {
+                        (StepStatus::CorrectWithReveal, Some(Reveal::Cells(cells))) => {
+                            let shape = ex.step(name).map(|s| s.shape());
+                            let positions = cells
+                                .iter()
+                                .map(|&i| position(shape, i).message())
+                                .collect();
+                            msg("steps.complete.cells")
+                                .counted(cells.len())
+                                .with("step", name)
+                                .with_message_list("positions", positions)
+                        }
+                        _ => msg("steps.complete.whole").with("step", name),
+                    }
+                })
+                .collect()
+        })
+    });
+    let what = if revealed.is_empty() {
+        msg("steps.complete.none_revealed")
+    } else {
+        msg("steps.complete.revealed").with_message_list("steps", revealed)
+    };
+    Some(vec![score, what])
 }

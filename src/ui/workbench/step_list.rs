@@ -3,7 +3,7 @@
 use leptos::prelude::*;
 
 use super::super::language::{tr, I18n};
-use super::Bench;
+use super::{eye_icon, Bench};
 use crate::i18n::Catalogue;
 use crate::workbench::{Progress, StepStatus};
 
@@ -44,7 +44,13 @@ pub(super) fn StepList(
                         aria-current=move || (bench.current.get() == here).then_some("step")
                         on:click=move |_| bench.current.set(go.clone())
                     >
-                        <span class="wb-icon" aria-hidden="true">{move || s.get().icon()}</span>
+                        <span class="wb-icon" aria-hidden="true">
+                            {move || match s.get() {
+                                StepStatus::Revealed => eye_icon().into_any(),
+                                StepStatus::CorrectWithReveal => view! { "✓" {eye_icon()} }.into_any(),
+                                other => other.icon().into_any(),
+                            }}
+                        </span>
                         " " {name.clone()}
                         <span class="visually-hidden">{move || format!(", {}", status_words(i18n.cat(), s.get()))}</span>
                     </button>
@@ -74,6 +80,7 @@ fn status_words(cat: &'static Catalogue, status: StepStatus) -> &'static str {
         StepStatus::Started => cat.text("workbench.status.started"),
         StepStatus::Wrong => cat.text("workbench.status.wrong"),
         StepStatus::Correct => cat.text("workbench.status.correct"),
+        StepStatus::CorrectWithReveal => cat.text("steps.status.correct_with_reveal"),
         StepStatus::Revealed => cat.text("workbench.status.revealed"),
     }
 }

@@ -1,54 +1,139 @@
-//! What the check found about the whole step, above its grid.
+//! What the check found, under the grid: the step's summary and its own findings first
+//! (announced), then one line per entry that is not correct or was revealed: where it
+//! is (a button that goes to the cell), its most specific diagnosis, and the others
+//! behind "more".
 
 use leptos::prelude::*;
 
 use super::super::language::I18n;
-use super::Bench;
-use crate::workbench::feedback::sentence;
+use super::{eye_icon, position, Bench};
+use crate::steps::{Shape, Step};
+use crate::workbench::feedback::{sentence, step_findings};
+use crate::workbench::{cell_count, CellFeedback};
 
-/// The findings about step `step` as a whole.
+/// The findings about step `step`, as a whole and entry by entry.
 #[component]
 pub(super) fn StepReport(
     /// The workbench's state.
     bench: Bench,
-    /// The step's name.
-    step: String,
+    /// The step.
+    step: Step,
 ) -> impl IntoView {
     let i18n = I18n::get();
-    let name = step.clone();
+    let name = StoredValue::new(step.name.clone());
+    let shape: Shape = step.shape();
     let summary = move || {
-        bench.checks.with(|c| {
-            c.get(&name).map(|check| {
-                let counts = check.counts();
-                let cat = i18n.cat();
-                let total = counts.total() as u64;
-                let text = if check.is_correct() {
-                    cat.count("workbench.report.all_correct", total, &[])
-                } else {
-                    let correct = counts.correct.to_string();
-                    cat.count(
-                        "workbench.report.some_correct",
-                        total,
-                        &[("correct", &correct)],
-                    )
-                };
-                let findings: Vec<String> = check
-                    .diagnoses
-                    .iter()
-                    .map(|d| sentence(&d.message().render(cat)))
-                    .collect();
-                (check.is_correct(), text, findings)
+        name.with_value(|name| {
+            bench.checks.with(|c| {
+                c.get(name).map(|check| {
+                    let counts = check.counts();
+                    let cat = i18n.cat();
+                    let total = counts.total() as u64;
+                    let text = if check.is_correct() {
+                        cat.count("workbench.report.all_correct", total, &[])
+                    } else {
+                        let correct = counts.correct.to_string();
+                        cat.count(
+                            "workbench.report.some_correct",
+                            total,
+                            &[("correct", &correct)],
+                        )
+                    };
+                    let findings: Vec<String> = step_findings(check)
+                        .into_iter()
+                        .map(|d| sentence(&d.message().render(cat)))
+                        .collect();
+                    (check.is_correct(), text, findings)
+                })
             })
         })
     };
+    // One line per entry to say something about, row by row.
+    let lines = move || {
+        let model = bench.model.get_value();
+        let feedback: Vec<Option<CellFeedback>> = name.with_value(|n| {
+            bench.checks.with(|c| match c.get(n) {
+                Some(check) => CellFeedback::of_step(check).into_iter().map(Some).collect(),
+                None => vec![None; cell_count(shape)],
+            })
+        });
+        let revealed: Vec<bool> = name.with_value(|n| {
+            bench.work.with(|w| {
+                let s = w.model(&model).and_then(|m| m.step(n));
+                (0..cell_count(shape))
+                    .map(|i| s.is_some_and(|s| s.is_revealed(i)))
+                    .collect()
+            })
+        });
+        feedback
+            .into_iter()
+            .zip(revealed)
+            .enumerate()
+            .filter(|(_, (f, revealed))| {
+                *revealed || f.as_ref().is_some_and(|f| f.message.is_some())
+            })
+            .map(|(i, (f, revealed))| {
+                let cat = i18n.cat();
+                let at = position(Some(shape), i).message().render(cat);
+                let verdict = f.as_ref().map(|f| f.verdict);
+                let class = match verdict {
+                    Some(v) => format!("wb-line wb-{}", v.word()),
+                    None => "wb-line".to_string(),
+                };
+                let text = f.as_ref().and_then(|f| f.sentence(cat));
+                let more: Vec<String> = f
+                    .as_ref()
+                    .map(|f| f.more.iter().map(|m| sentence(&m.render(cat))).collect())
+                    .unwrap_or_default();
+                let more = (!more.is_empty()).then(|| {
+                    view! {
+                        <details class="wb-more" data-testid=format!("wb-more-{i}")>
+                            <summary>{cat.text("steps.feedback.more")}</summary>
+                            <ul>{more.into_iter().map(|m| view! { <li>{m}</li> }).collect_view()}</ul>
+                        </details>
+                    }
+                });
+                let revealed_note = revealed.then(|| {
+                    view! {
+                        <span class="wb-revealed-note" data-testid=format!("wb-revealed-{i}")>
+                            {eye_icon()} " " {sentence(cat.text("steps.feedback.revealed_cell"))}
+                        </span>
+                    }
+                });
+                view! {
+                    <li class=class id=format!("wb-msg-{i}") data-testid=format!("wb-message-{i}")>
+                        <button type="button" class="wb-at" on:click=move |_| bench.focus_cell(i)>{at}</button>
+                        " "
+                        {text.map(|t| view! { <span class="wb-text">{t}</span> " " })}
+                        {revealed_note}
+                        {more}
+                    </li>
+                }
+            })
+            .collect_view()
+    };
     view! {
-        <div class="wb-report" aria-live="polite" data-testid="wb-report">
-            {move || summary().map(|(correct, text, findings)| view! {
-                <p class=if correct { "wb-summary wb-correct" } else { "wb-summary" } data-testid="wb-summary">{text}</p>
-                <ul class="wb-step-diagnoses" data-testid="wb-step-diagnoses">
-                    {findings.into_iter().map(|f| view! { <li>{f}</li> }).collect_view()}
-                </ul>
-            })}
+        <div class="wb-feedback">
+            <div class="wb-report" aria-live="polite" data-testid="wb-report">
+                {move || summary().map(|(correct, text, mut findings)| {
+                    // The step's sentence first; what else is true of it on request.
+                    let rest = if findings.len() > 1 { findings.split_off(1) } else { Vec::new() };
+                    let more = (!rest.is_empty()).then(|| view! {
+                        <details class="wb-more" data-testid="wb-step-more">
+                            <summary>{i18n.cat().text("steps.feedback.more")}</summary>
+                            <ul>{rest.into_iter().map(|f| view! { <li>{f}</li> }).collect_view()}</ul>
+                        </details>
+                    });
+                    view! {
+                        <p class=if correct { "wb-summary wb-correct" } else { "wb-summary" } data-testid="wb-summary">{text}</p>
+                        <p class="wb-step-diagnoses" data-testid="wb-step-diagnoses">{findings}</p>
+                        {more}
+                    }
+                })}
+            </div>
+            <ul class="wb-lines" data-testid="wb-lines" aria-label=move || i18n.cat().text("steps.feedback.entries")>
+                {lines}
+            </ul>
         </div>
     }
 }
