@@ -180,7 +180,6 @@ async function reveal(page) {
     d.dismiss();
   });
   await page.getByTestId('wb-reveal-cell').click();
-  await page.waitForFunction(() => true);
   check(asked.includes('Revealing marks this step as revealed'), `reveal did not ask first (asked "${asked}")`);
   check((await cell(page, 'T_12', 1).inputValue()) === 'sin(q1)*2', 'declining the question revealed the cell anyway');
   // Accepted: that cell only; the other cells keep their marks and lines.

@@ -503,11 +503,16 @@ pub fn Workbench(
         }
     });
     // "Next" once the step is correct (Enter in a cell does the same).
-    let next_button = move || {
-        if !bench.current_correct() {
-            return None;
+    // Drawn again only when where "Next" leads changes (not at every keystroke).
+    let next = Memo::new(move |_| {
+        if bench.current_correct() {
+            bench.next_step()
+        } else {
+            None
         }
-        bench.next_step().map(|next| {
+    });
+    let next_button = move || {
+        next.get().map(|next| {
             let label = msg("steps.next").with("step", &next);
             view! {
                 <button type="button" class="primary wb-next" data-testid="wb-next" on:click=move |_| bench.go_next()>
@@ -531,15 +536,16 @@ pub fn Workbench(
                 .unwrap_or(0)
         })
     };
+    let shown_count = Memo::new(move |_| shown_count());
+    // Drawn once per step, so that the focus stays on it from one hint to the next.
     let hint_button = move || {
         let total = hint_count();
         (total > 0).then(|| {
-            let shown = shown_count();
             view! {
                 <button
                     type="button"
                     data-testid="wb-hint"
-                    disabled={shown >= total}
+                    disabled=move || shown_count.get() >= total
                     on:click=move |_| {
                         let name = bench.current.get_untracked();
                         bench.update(|m| {
@@ -548,18 +554,20 @@ pub fn Workbench(
                         });
                     }
                 >
-                    {move || if shown == 0 {
+                    {move || {
+                        let shown = shown_count.get();
+                        if shown == 0 {
                         i18n.cat().text("workbench.hint").to_string()
                     } else {
                         i18n.cat().fill("workbench.another_hint", &[("shown", &shown.to_string()), ("total", &total.to_string())])
-                    }}
+                    }}}
                 </button>
             }
         })
     };
     let hints = move || {
         let name = bench.current.get();
-        let n = shown_count();
+        let n = shown_count.get();
         let texts: Vec<String> = bench
             .exercise
             .with_value(|ex| ex.hints(&name).iter().take(n).cloned().collect());
