@@ -1325,7 +1325,9 @@ mod workbench {
                     self.cell_class(i)
                 );
                 assert_eq!(self.text(&format!("wb-mark-{i}")), "✓", "cell {i}");
-                assert_eq!(self.text(&format!("wb-verdict-{i}")), "correct", "cell {i}");
+                // "correct", or "correct, revealed" for a revealed cell.
+                let spoken = self.text(&format!("wb-verdict-{i}"));
+                assert!(spoken.starts_with("correct"), "cell {i}: {spoken}");
             }
         }
 

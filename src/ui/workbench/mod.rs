@@ -541,11 +541,12 @@ pub fn Workbench(
     let hint_button = move || {
         let total = hint_count();
         (total > 0).then(|| {
+            let all_shown = move || shown_count.get() >= total;
             view! {
                 <button
                     type="button"
                     data-testid="wb-hint"
-                    disabled=move || shown_count.get() >= total
+                    disabled=all_shown
                     on:click=move |_| {
                         let name = bench.current.get_untracked();
                         bench.update(|m| {

@@ -9,7 +9,7 @@ use super::super::language::I18n;
 use super::{eye_icon, position, Bench};
 use crate::steps::{Shape, Step};
 use crate::workbench::feedback::{sentence, step_findings};
-use crate::workbench::{cell_count, CellFeedback};
+use crate::workbench::{cell_count, CellFeedback, Reveal, StepWork};
 
 /// The findings about step `step`, as a whole and entry by entry.
 #[component]
@@ -57,15 +57,31 @@ pub(super) fn StepReport(
                 None => vec![None; cell_count(shape)],
             })
         });
-        let revealed: Vec<bool> = name.with_value(|n| {
+        // Cells revealed one by one are noted each; a step revealed whole once, below.
+        let (revealed, whole): (Vec<bool>, bool) = name.with_value(|n| {
             bench.work.with(|w| {
                 let s = w.model(&model).and_then(|m| m.step(n));
-                (0..cell_count(shape))
-                    .map(|i| s.is_some_and(|s| s.is_revealed(i)))
-                    .collect()
+                match s.map(StepWork::reveal) {
+                    Some(Reveal::Whole) => (vec![false; cell_count(shape)], true),
+                    _ => (
+                        (0..cell_count(shape))
+                            .map(|i| s.is_some_and(|s| s.is_revealed(i)))
+                            .collect(),
+                        false,
+                    ),
+                }
             })
         });
-        feedback
+        let whole = whole.then(|| {
+            view! {
+                <li class="wb-line" data-testid="wb-revealed-step">
+                    <span class="wb-revealed-note">
+                        {eye_icon()} " " {sentence(i18n.cat().text("steps.feedback.revealed_step"))}
+                    </span>
+                </li>
+            }
+        });
+        let lines = feedback
             .into_iter()
             .zip(revealed)
             .enumerate()
@@ -110,7 +126,8 @@ pub(super) fn StepReport(
                     </li>
                 }
             })
-            .collect_view()
+            .collect_view();
+        view! { {whole} {lines} }
     };
     view! {
         <div class="wb-feedback">
