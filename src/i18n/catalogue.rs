@@ -37,7 +37,8 @@ sections!(
     "lms",
     "layout",
     "depth",
-    "variants"
+    "variants",
+    "steps"
 );
 
 /// One message: a text, or one text per plural category for a counted message.
