@@ -398,7 +398,7 @@ fn outside_the_class_falls_back_to_numbers() {
         "eta34_dot*cos(phi12*pi/180) - (d4 + eta34)*phi12_dot*sin(phi12*pi/180)",
         "eta34_dot*cos(phi12) - (d4 + eta34)*phi12_dot*tan(phi12)",
         "eta34_dot*cos(phi12) - (d4 + eta34)/phi12_dot*sin(phi12)",
-        "eta34_dot*cos(phi12 + 0.001) - (d4 + eta34)*phi12_dot*sin(phi12 + 0.001)",
+        "eta34_dot*cos(phi12 + pi/5) - (d4 + eta34)*phi12_dot*sin(phi12 + pi/5)",
     ] {
         let v = verdict(text, vx);
         assert!(v.is_different(), "{text}: {v:?}");
@@ -409,6 +409,13 @@ fn outside_the_class_falls_back_to_numbers() {
         assert!(w.values.iter().any(|(n, _)| n == "phi12"));
         assert!(w.left != w.right);
     }
+    // A constant angle that is not a multiple of π/12 is exact: it stays inside the cosine.
+    let v = verdict(
+        "eta34_dot*cos(phi12 + 0.001) - (d4 + eta34)*phi12_dot*sin(phi12 + 0.001)",
+        vx,
+    );
+    assert!(v.is_different(), "{v:?}");
+    assert_eq!(v.decided_by, DecidedBy::Exact);
     // Nowhere finite: undecided, never a guess.
     let v = equivalent(&expr("1/(x - x)"), &expr("0"), &CheckOptions::default());
     assert_eq!(v.equivalence, Equivalence::Unknown);
@@ -500,11 +507,13 @@ fn derivative(m: &Matrix4, time: &TimeDependence) -> Matrix4 {
 }
 
 fn agrees_with_numeric(name: &str, t: f64) {
-    let chain = load_builtin(name).unwrap();
-    let s = SymbolicChain::new(&chain).unwrap();
+    agrees_for_chain(&load_builtin(name).unwrap(), name, t, 1e-9);
+}
+
+fn agrees_for_chain(chain: &Chain, name: &str, t: f64, tol: f64) {
+    let s = SymbolicChain::new(chain).unwrap();
     let k = chain.evaluate(t).unwrap();
-    let values = values_at(&chain, t);
-    let tol = 1e-9;
+    let values = values_at(chain, t);
     let at = format!("{name} at t = {t}");
     for (i, ops) in s.elementary().iter().enumerate() {
         for (j, m) in ops.iter().enumerate() {
@@ -558,8 +567,108 @@ fn symbolic_and_numeric_agree_for_every_builtin() {
     }
 }
 
+/// A chain whose members are tilted by constant angles: multiples of π/12 (exact in
+/// Q(√2, √3)), 30° as a parameter in degrees and as `30*pi/180`, decimals that stay
+/// exact inside the cosine, and URDF's rounded quarter turn.
+fn twisted(point: &str) -> Chain {
+    chainlab::model::load(&format!(
+        r#"chainlab = 1
+name = "twisted"
+point = [{point}]
+[parameters]
+l2 = 0.4
+l3 = 0.3
+tilt = {{ value = 30, unit = "deg" }}
+[[joints]]
+name = "q1"
+motion = {{ law = "harmonic", amplitude = 1.2, frequency = 0.7 }}
+[[joints]]
+name = "q2"
+motion = {{ law = "quadratic", q0 = 0.3, omega = 0.5, epsilon = -0.2 }}
+[[joints]]
+name = "d3"
+motion = {{ law = "harmonic", centre = 0.2, amplitude = 0.1, frequency = 1.3 }}
+[[transforms]]
+ops = ["T_Z4(pi/6)", "T_Z6(q1)", "T_Z1(l2)", "T_Z5(pi/4)"]
+[[transforms]]
+ops = ["T_Z4(30*pi/180)", "T_Z6(q2 + pi/12)", "T_Z1(l3)", "T_Z4(tilt)"]
+[[transforms]]
+dh = {{ theta = "0.5236", d = "d3", a = 0.1, alpha = "-5*pi/12" }}
+[[transforms]]
+ops = ["T_Z5(1.528096327)", "T_Z6(q1 - 0.25)", "T_Z4(-2*pi/3)"]
+"#
+    ))
+    .unwrap()
+}
+
+#[test]
+fn constant_angles_are_exact_and_agree_with_numbers() {
+    let chain = twisted("0.05, 0, 0.02");
+    let s = SymbolicChain::new(&chain).unwrap();
+    assert!(s.snapped().is_empty());
+    let t_12 = &s.transforms()[0];
+    assert_eq!(t_12.get(1, 1).unwrap().to_string(), "sqrt(3)*cos(q1)/2");
+    let rotation = &s.elementary()[0][3];
+    assert_eq!(rotation.get(0, 2).unwrap().to_string(), "sqrt(2)/2");
+    assert_eq!(
+        s.elementary()[3][0].get(0, 0).unwrap().to_string(),
+        "cos(1.528096327)"
+    );
+    let t_23 = &s.transforms()[1];
+    assert!(
+        t_23.get(0, 0).unwrap().to_string().contains("sqrt(6)"),
+        "{}",
+        t_23.get(0, 0).unwrap()
+    );
+    for t in [0.0, 0.37, 1.0, 2.5, 7.9, 17.0, 29.3] {
+        agrees_for_chain(&chain, "twisted", t, 1e-9);
+    }
+}
+
+#[test]
+fn a_rounded_quarter_turn_is_read_as_one_and_said() {
+    let chain = chainlab::model::load(
+        r#"chainlab = 1
+name = "urdf-like"
+point = [0.1, 0, 0]
+[[joints]]
+name = "q1"
+motion = { law = "linear", omega = 0.5 }
+[[transforms]]
+ops = ["T_Z4(1.570796325)", "T_Z6(q1)"]
+"#,
+    )
+    .unwrap();
+    let s = SymbolicChain::new(&chain).unwrap();
+    let [(place, snap)] = s.snapped() else {
+        panic!("{:?}", s.snapped())
+    };
+    assert_eq!(snap.read_as(), "pi/2");
+    assert_eq!(
+        *place,
+        chainlab::kinematics::Place::Operation {
+            transform: 0,
+            op: 0
+        }
+    );
+    assert_eq!(s.transforms()[0].get(1, 1).unwrap().to_string(), "0");
+    assert_eq!(s.transforms()[0].get(2, 1).unwrap().to_string(), "cos(q1)");
+    // The numbers use the angle as written: they differ by its 1.8e-9 rad.
+    for t in [0.0, 1.3, 4.0] {
+        agrees_for_chain(&chain, "urdf-like", t, 1e-8);
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn constant_angle_chains_agree_at_random_points(
+        t in -30.0..30.0f64,
+        x in -1.0..1.0f64, y in -1.0..1.0f64, z in -1.0..1.0f64,
+    ) {
+        agrees_for_chain(&twisted(&format!("{x}, {y}, {z}")), "twisted", t, 1e-9);
+    }
 
     #[test]
     fn symbolic_and_numeric_agree_at_random_times(
@@ -779,13 +888,17 @@ proptest! {
 
 /// Random expressions inside the exact class, as text.
 fn in_class() -> impl Strategy<Value = String> {
+    // Multiples of π/12 (exact in Q(√2, √3)) and decimal offsets (exact inside the cosine).
     let angle = (
         -2..=2i32,
         -2..=2i32,
         prop_oneof![Just(1), Just(2)],
-        -4..=4i32,
+        -12..=12i32,
+        prop_oneof![Just("0"), Just("0.5"), Just("-0.25"), Just("1.528096327")],
     )
-        .prop_map(|(a, b, d, quarter)| format!("({a}*q1 + {b}*q2)/{d} + {quarter}*pi/2"));
+        .prop_map(|(a, b, d, twelfth, offset)| {
+            format!("({a}*q1 + {b}*q2)/{d} + {twelfth}*pi/12 + {offset}")
+        });
     let leaf = prop_oneof![
         Just("l".to_string()),
         Just("m".to_string()),
@@ -794,6 +907,8 @@ fn in_class() -> impl Strategy<Value = String> {
         Just("q1_ddot".to_string()),
         (-3..=3i32).prop_map(|k| format!("({k})")),
         Just("0.35".to_string()),
+        Just("sqrt(3)/2".to_string()),
+        Just("sqrt(2)".to_string()),
         angle.clone().prop_map(|a| format!("cos({a})")),
         angle.prop_map(|a| format!("sin({a})")),
     ];
@@ -896,8 +1011,8 @@ proptest! {
         prop_assert!((fd - exact).abs() <= 1e-6 * size, "{}: {} vs {}", text, fd, exact);
     }
 
-    /// The exact verdict and the numeric one (forced by a factor `sqrt(1)`, outside the
-    /// exact class) agree: equal forms are equal functions, and different forms are
+    /// The exact verdict and the numeric one (forced by a factor `1 + 0*tan(q1)`, outside
+    /// the exact class) agree: equal forms are equal functions, and different forms are
     /// different functions (the form is canonical).
     #[test]
     fn exact_and_numeric_verdicts_agree(a in in_class(), b in in_class(), same in any::<bool>()) {
@@ -905,7 +1020,7 @@ proptest! {
         let b = if same { form(&a).to_string() } else { b };
         let exact = equivalent(&expr(&a), &expr(&b), &o);
         prop_assert_eq!(exact.decided_by, DecidedBy::Exact);
-        let numeric = equivalent(&expr(&format!("sqrt(1)*({a})")), &expr(&b), &o);
+        let numeric = equivalent(&expr(&format!("(1 + 0*tan(q1))*({a})")), &expr(&b), &o);
         prop_assert!(matches!(numeric.decided_by, DecidedBy::Numeric { .. }), "{:?}", numeric);
         prop_assert_eq!(exact.equivalence, numeric.equivalence, "{} vs {}", a, b);
         if same {

@@ -671,7 +671,8 @@ fn products_follow_matlab() {
     assert_eq!(r.rows()[2][0].to_string(), "-sin(-theta23)");
     let r = paper_elementary(Elementary::Z4, &parse("pi/3").unwrap());
     assert_eq!(r.rows()[1][1].to_string(), "1/2");
-    assert_eq!(r.rows()[2][1].to_string(), "sin(pi/3)");
+    // As syms computes it (3^(1/2)/2): exact in Q(√2, √3).
+    assert_eq!(r.rows()[2][1].to_string(), "sqrt(3)/2");
     let t = paper_elementary(Elementary::Z2, &parse("l3 + s34").unwrap());
     assert_eq!(t.rows()[1][3].to_string(), "l3 + s34");
     let t = paper_elementary(Elementary::Z3, &parse("0").unwrap());

@@ -422,6 +422,25 @@ mod cli {
         write_stdout(text.as_bytes())
     }
 
+    /// What the symbolic engine reads differently from what is written: a constant angle
+    /// within 1e-8 of a multiple of π/2 is that multiple (`1.570796325` is pi/2).
+    fn snapped_notes(chain: &Chain) -> String {
+        let Ok(sym) = SymbolicChain::new(chain) else {
+            return String::new();
+        };
+        let mut out = String::new();
+        for (place, snap) in sym.snapped() {
+            out.push_str(&format!(
+                "note: {}: the angle {} is read as {} (within {:e} of it)\n",
+                place.describe(chainlab::i18n::english()),
+                snap.written,
+                snap.read_as(),
+                chainlab::symbolic::SNAP_TOLERANCE
+            ));
+        }
+        out
+    }
+
     fn show(args: &ShowArgs) -> Result<(), Failure> {
         let chain = load_model(&args.model)?;
         let times = if args.t.is_empty() {
@@ -431,9 +450,11 @@ mod cli {
         };
         let report = Report::new(&chain, &times)
             .map_err(|e| Failure::Evaluation(format!("{}: {e}", args.model.model)))?;
+        let notes = snapped_notes(&chain);
         let text = match args.format {
-            Format::Table => report.to_table(),
+            Format::Table => format!("{}{notes}", report.to_table()),
             Format::Json => {
+                report_error(&notes);
                 let mut json = serde_json::to_string_pretty(&report).map_err(|e| {
                     Failure::Output(format!("cannot write the report as JSON: {e}"))
                 })?;
@@ -691,7 +712,14 @@ mod cli {
             SymbolicForm::Expanded => Rendering::Expanded,
             SymbolicForm::Simplified => Rendering::Simplified,
         };
+        let notes = snapped_notes(&chain);
         let mut out = String::new();
+        if matches!(args.output, SymbolicOutput::Text) {
+            out.push_str(&notes);
+        } else {
+            // LaTeX, MathML and MATLAB text are pasted as they are: the note goes aside.
+            report_error(&notes);
+        }
         if args.laws {
             use chainlab::steps::StepKind;
             for step in &chosen {

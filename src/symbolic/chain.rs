@@ -4,7 +4,7 @@
 use super::derivative::{time_derivative, TimeDependence};
 use super::error::SymbolicError;
 use super::form::Form;
-use super::from_expr::cos_sin;
+use super::from_expr::{chain_cos_sin, SnappedAngle};
 use super::matrix::{Matrix4, Vector4};
 use crate::expr::Expr;
 use crate::kinematics::{Chain, Elementary, Place};
@@ -35,6 +35,7 @@ pub struct SymbolicChain {
     r_1m: Vector4,
     v_1m: Vector4,
     a_1m: Vector4,
+    snapped: Vec<(Place, SnappedAngle)>,
 }
 
 fn in_chain(place: Place) -> impl Fn(SymbolicError) -> SymbolicError {
@@ -44,15 +45,27 @@ fn in_chain(place: Place) -> impl Fn(SymbolicError) -> SymbolicError {
     }
 }
 
-/// The elementary matrix `kind(arg)`.
+/// The elementary matrix `kind(arg)`; a constant angle within
+/// [`SNAP_TOLERANCE`](super::SNAP_TOLERANCE) of a multiple of π/2 is read as that
+/// multiple.
 ///
 /// # Errors
 /// When `arg` is outside the exact class (or too large).
 pub fn elementary_matrix(kind: Elementary, arg: &Expr) -> Result<Matrix4, SymbolicError> {
+    elementary_matrix_snapped(kind, arg).map(|(m, _)| m)
+}
+
+/// [`elementary_matrix`] with the constant angle read as a multiple of π/2, if one was.
+fn elementary_matrix_snapped(
+    kind: Elementary,
+    arg: &Expr,
+) -> Result<(Matrix4, Option<SnappedAngle>), SymbolicError> {
     let mut m = Matrix4::identity();
     let mut rows = m.rows().clone();
+    let mut snapped = None;
     if kind.is_rotation() {
-        let (c, s) = cos_sin(arg)?;
+        let (c, s, snap) = chain_cos_sin(arg)?;
+        snapped = snap;
         // Rows and columns of the plane of rotation (u, w) with (u, w, axis) right-handed.
         let (u, w) = match kind {
             Elementary::Z4 => (1, 2),
@@ -72,7 +85,7 @@ pub fn elementary_matrix(kind: Elementary, arg: &Expr) -> Result<Matrix4, Symbol
         rows[row][3] = Form::from_expr(arg)?;
     }
     m = Matrix4::from_rows(rows);
-    Ok(m)
+    Ok((m, snapped))
 }
 
 impl SymbolicChain {
@@ -103,6 +116,7 @@ impl SymbolicChain {
             }
         }
 
+        let mut snapped = Vec::new();
         let mut elementary = Vec::with_capacity(chain.transforms().len());
         let mut transforms = Vec::with_capacity(chain.transforms().len());
         for (ti, tr) in chain.transforms().iter().enumerate() {
@@ -113,7 +127,11 @@ impl SymbolicChain {
                     transform: ti,
                     op: oi,
                 };
-                let m = elementary_matrix(op.kind, &op.arg).map_err(in_chain(place.clone()))?;
+                let (m, snap) =
+                    elementary_matrix_snapped(op.kind, &op.arg).map_err(in_chain(place.clone()))?;
+                if let Some(snap) = snap {
+                    snapped.push((place.clone(), snap));
+                }
                 product = product.checked_mul(&m).map_err(in_chain(place))?;
                 ops.push(m);
             }
@@ -151,7 +169,16 @@ impl SymbolicChain {
             r_1m,
             v_1m,
             a_1m,
+            snapped,
         })
+    }
+
+    /// The constant angles read as multiples of π/2 (within
+    /// [`SNAP_TOLERANCE`](super::SNAP_TOLERANCE): URDF's `1.570796325` is π/2), with the
+    /// elementary matrix each is in.
+    #[must_use]
+    pub fn snapped(&self) -> &[(Place, SnappedAngle)] {
+        &self.snapped
     }
 
     /// Which symbols vary with time.

@@ -136,9 +136,11 @@ pub(crate) fn form_scaled(
     value: &dyn Fn(Symbol) -> Option<f64>,
 ) -> Result<Scaled, SymbolicError> {
     let get = |s: Symbol| {
-        value(s).ok_or_else(|| SymbolicError::Unbound {
-            name: s.name().to_string(),
-        })
+        s.constant_value()
+            .or_else(|| value(s))
+            .ok_or_else(|| SymbolicError::Unbound {
+                name: s.name().to_string(),
+            })
     };
     let (mut sum, mut scale) = (0.0, 0.0);
     for term in form.terms() {

@@ -233,7 +233,8 @@ impl Form {
         }
     }
 
-    /// Every symbol the form mentions (in monomials or inside trig factors).
+    /// Every variable the form mentions (in monomials or inside trig factors); the
+    /// constants √2, √3, √6 and the radian of constant angles are numbers, not listed.
     #[must_use]
     pub fn symbols(&self) -> BTreeSet<Symbol> {
         let mut out = BTreeSet::new();
@@ -241,16 +242,82 @@ impl Form {
             out.extend(k.monomial.factors().iter().map(|&(s, _)| s));
             out.extend(k.frequency.components().iter().map(|&(s, _)| s));
         }
+        out.retain(|s| !s.is_constant());
         out
     }
 
-    /// The symbols that appear inside a sine or cosine.
+    /// The variables that appear inside a sine or cosine.
     #[must_use]
     pub fn angle_symbols(&self) -> BTreeSet<Symbol> {
         self.terms
             .iter()
             .flat_map(|(k, _)| k.frequency.components().iter().map(|&(s, _)| s))
+            .filter(|s| !s.is_constant())
             .collect()
+    }
+
+    /// √n for n = 2, 3 or 6.
+    pub(crate) fn surd(n: u32) -> Option<Self> {
+        Symbol::surd(n).map(Self::symbol)
+    }
+
+    /// Whether this is a constant of the number field Q(√2, √3): no variable, no trig
+    /// factor (`sqrt(3)/2`, `(sqrt(2) + sqrt(6))/4`, `3`).
+    #[must_use]
+    pub fn is_constant(&self) -> bool {
+        self.terms.iter().all(|(k, _)| {
+            k.frequency.is_zero() && k.monomial.factors().iter().all(|(s, _)| s.is_constant())
+        })
+    }
+
+    /// The image under the automorphism of Q(√2, √3) that flips the sign of √2
+    /// (`flip_two`) or of √3: each term whose monomial holds an odd power of it negated.
+    fn conjugate(&self, flip_two: bool) -> Self {
+        let odd = |k: &Key| {
+            k.monomial
+                .factors()
+                .iter()
+                .any(|&(s, _)| match s.radicand() {
+                    Some(6) => true,
+                    Some(2) => flip_two,
+                    Some(3) => !flip_two,
+                    _ => false,
+                })
+        };
+        Self {
+            terms: self
+                .terms
+                .iter()
+                .map(|(k, c)| (k.clone(), if odd(k) { -*c } else { *c }))
+                .collect(),
+        }
+    }
+
+    /// `1 / self` for a nonzero constant of Q(√2, √3) ([`is_constant`](Self::is_constant)):
+    /// multiplied by its conjugates the denominator is rational
+    /// (`1/sqrt(2)` is `sqrt(2)/2`, `1/(1 + sqrt(3))` is `(sqrt(3) - 1)/2`). `None` when
+    /// this is not such a constant.
+    ///
+    /// # Errors
+    /// Division by zero ([`SymbolicError::Outside`]) or overflow.
+    pub fn constant_inverse(&self) -> Option<Result<Self, SymbolicError>> {
+        if !self.is_constant() {
+            return None;
+        }
+        let inverse = || -> Result<Self, SymbolicError> {
+            if let Some(c) = self.as_constant() {
+                return Ok(Self::constant(c.checked_recip()?));
+            }
+            let two = self.conjugate(true);
+            let half = self.checked_mul(&two)?; // in Q(√3)
+            let three = half.conjugate(false);
+            let norm = half.checked_mul(&three)?; // rational
+            let Some(n) = norm.as_constant() else {
+                return Err(SymbolicError::OVERFLOW);
+            };
+            two.checked_mul(&three)?.divided_by(n)
+        };
+        Some(inverse())
     }
 
     /// `−self` (never fails: rational negation cannot overflow).
@@ -401,9 +468,11 @@ impl Form {
     /// [`SymbolicError::Unbound`] for a symbol `value` has no number for.
     pub fn evaluate(&self, value: impl Fn(Symbol) -> Option<f64>) -> Result<f64, SymbolicError> {
         let get = |s: Symbol| {
-            value(s).ok_or_else(|| SymbolicError::Unbound {
-                name: s.name().to_string(),
-            })
+            s.constant_value()
+                .or_else(|| value(s))
+                .ok_or_else(|| SymbolicError::Unbound {
+                    name: s.name().to_string(),
+                })
         };
         let mut sum = 0.0;
         for (k, c) in &self.terms {
@@ -441,8 +510,8 @@ fn product(
     (kb, cb): &(Key, Rational),
     out: &mut Vec<(Key, Rational)>,
 ) -> Result<(), SymbolicError> {
-    let monomial = ka.monomial.checked_mul(&kb.monomial)?;
-    let c = ca.checked_mul(*cb)?;
+    let (monomial, surds) = ka.monomial.checked_mul(&kb.monomial)?.reduce_surds()?;
+    let c = ca.checked_mul(*cb)?.checked_mul(surds)?;
     if ka.frequency.is_zero() || kb.frequency.is_zero() {
         let (frequency, trig) = if ka.frequency.is_zero() {
             (kb.frequency.clone(), kb.trig)

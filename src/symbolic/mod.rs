@@ -4,16 +4,24 @@
 //!
 //! # The exact class and its canonical form
 //! A [`Form`] is a finite Fourier sum Σ c·m·trig(k·θ): a nonzero [`Rational`] c, a
-//! [`Monomial`] m (symbols to positive powers), cos or sin ([`Trig`]) of a
-//! [`Frequency`] k·θ (a rational combination of symbols, normalised so its first
-//! coefficient is positive). Products go through the product-to-sum identities, so
-//! every expression built from rational numbers, symbols, `+ - *`, integer powers,
-//! division by constants and `sin`/`cos` of affine arguments (`q1 + q2 - pi/2`) has
-//! exactly one form: **two such expressions are equal as functions if and only if their
-//! forms are equal.** Nothing is rounded; an overflow of the 128-bit rationals is an
-//! error ([`SymbolicError::Overflow`]), never a wrong answer.
+//! [`Monomial`] m (symbols to positive powers, with at most one of the constants √2, √3,
+//! √6), cos or sin ([`Trig`]) of a [`Frequency`] k·θ (a rational combination of symbols,
+//! normalised so its first coefficient is positive). Products go through the
+//! product-to-sum identities, so every expression built from rational numbers, symbols,
+//! `+ - *`, integer powers, division by constants and `sin`/`cos` of affine arguments
+//! (`q1 + q2 - pi/2`, `q1 + pi/6`, `q1 + 0.5236`) has exactly one form: **two such
+//! expressions are equal as functions if and only if their forms are equal.** Nothing is
+//! rounded; an overflow of the 128-bit rationals is an error
+//! ([`SymbolicError::Overflow`]), never a wrong answer.
 //!
-//! Outside the class (`sqrt`, `tan`, division by a symbol, `cos(q + 0.3)`, `pi` as a
+//! Constant angles: a multiple of π/12 has its exact sine and cosine in the number field
+//! Q(√2, √3) (`cos(pi/6)` is `sqrt(3)/2`, also written `3^(1/2)/2`); any other rational
+//! angle (`1.528096327`) stays exact as a multiple of one radian inside the frequency,
+//! printed as the number (`cos(q1 + 1.528096327)`), and evaluated as such. In a chain,
+//! a constant angle within [`SNAP_TOLERANCE`] of a multiple of π/2 is read as that
+//! multiple ([`chain_cos_sin`], [`SymbolicChain::snapped`]).
+//!
+//! Outside the class (`sqrt(q)`, `tan`, division by a symbol, `cos(pi/5)`, `pi` as a
 //! factor, …) [`Form::from_expr`] says why and where ([`SymbolicError::Outside`]), and
 //! [`equivalent`] falls back to a documented randomised numeric check.
 //!
@@ -78,7 +86,7 @@ pub use error::{OutsideReason, SymbolicError};
 pub use evaluate::evaluate;
 pub use form::{Form, Term, Trig, MAX_TERMS};
 pub use frequency::Frequency;
-pub use from_expr::{cos_sin, MAX_EXPONENT};
+pub use from_expr::{chain_cos_sin, cos_sin, SnappedAngle, MAX_EXPONENT, SNAP_TOLERANCE};
 pub use latex::{
     latex_form, latex_matrix, latex_paper, latex_paper_matrix, latex_paper_vector, latex_vector,
 };

@@ -1,6 +1,7 @@
 //! Monomials: products of symbols to positive integer powers, `l2·phi12_dot^2`.
 
 use super::error::SymbolicError;
+use super::rational::Rational;
 use super::symbol::Symbol;
 
 /// A product of symbols to positive integer powers, sorted by symbol; the empty product
@@ -124,6 +125,50 @@ impl Monomial {
             }
         }
         Self(v)
+    }
+
+    /// The same value with at most one square root: √2·√2 = 2, √2·√3 = √6, √6·√6 = 6, …
+    /// Returns the reduced monomial and the rational factor that came out.
+    ///
+    /// # Errors
+    /// [`SymbolicError::Overflow`] if the factor does not fit.
+    pub(crate) fn reduce_surds(self) -> Result<(Self, Rational), SymbolicError> {
+        // Square roots sort first: a monomial without one at the front has none.
+        let count = self
+            .0
+            .iter()
+            .take_while(|(s, _)| s.radicand().is_some())
+            .count();
+        if count == 0 || (count == 1 && self.0[0].1 == 1) {
+            return Ok((self, Rational::ONE));
+        }
+        // The value is 2^(a/2)·3^(b/2) with a, b the exponents of √2 and √3 in it.
+        let (mut a, mut b) = (0u64, 0u64);
+        for &(s, e) in &self.0[..count] {
+            let e = u64::from(e);
+            match s.radicand() {
+                Some(2) => a += e,
+                Some(3) => b += e,
+                _ => {
+                    a += e;
+                    b += e;
+                }
+            }
+        }
+        let power = |base: i64, e: u64| -> Result<Rational, SymbolicError> {
+            let e = i64::try_from(e).map_err(|_| SymbolicError::OVERFLOW)?;
+            Rational::from_i64(base).checked_pow(e)
+        };
+        let factor = power(2, a / 2)?.checked_mul(power(3, b / 2)?)?;
+        let left = match (a % 2, b % 2) {
+            (1, 1) => Symbol::surd(6),
+            (1, _) => Symbol::surd(2),
+            (_, 1) => Symbol::surd(3),
+            _ => None,
+        };
+        let mut factors: Vec<(Symbol, u32)> = left.map(|s| (s, 1)).into_iter().collect();
+        factors.extend_from_slice(&self.0[count..]);
+        Ok((Self(factors), factor))
     }
 
     /// The greatest common divisor: each symbol to the smaller of its two exponents.

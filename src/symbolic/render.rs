@@ -118,6 +118,11 @@ pub fn render_frequency(f: &Frequency) -> String {
             out.push('-');
         }
         let k = k.abs();
+        if s.is_radian() {
+            // A constant angle: the number itself (`q1 + 1.528096327`).
+            out.push_str(&constant_text_exact(k));
+            continue;
+        }
         if k.numerator() != 1 {
             out.push_str(&format!("{}*", k.numerator()));
         }
@@ -162,6 +167,13 @@ fn constant_text(c: Rational) -> String {
         }
     }
     format!("{}/{}", c.numerator(), c.denominator())
+}
+
+/// A positive constant angle as written: a decimal where exact (`1.528096327`), else a
+/// fraction (`1/3`).
+fn constant_text_exact(c: Rational) -> String {
+    c.to_decimal()
+        .unwrap_or_else(|| format!("{}/{}", c.numerator(), c.denominator()))
 }
 
 /// `|c|·m` inside a polynomial, without its sign.

@@ -10,6 +10,7 @@ use super::degrees;
 use super::diagnosis::{Diagnosis, StepDiagnosis};
 use super::naming::Naming;
 use super::rotation;
+use super::rounded;
 use super::substitute::rename_form;
 use super::verdict::{EntryCheck, EntryVerdict, StepCheck};
 use crate::expr::{parse, Expr, ParseError};
@@ -518,6 +519,12 @@ impl<'a> Checker<'a> {
             }
         }
 
+        if let Some((fixed, roundings)) = rounded::exact_roots(&read.expr) {
+            if self.matches(&Read::new(fixed), r) {
+                push(&mut out, Diagnosis::Rounded { roundings });
+            }
+        }
+
         if !r.is_zero() && self.matches(read, &r.negated()) {
             push(&mut out, Diagnosis::SignReversed);
         }
@@ -540,8 +547,14 @@ impl<'a> Checker<'a> {
             push(&mut out, d);
         }
 
+        // Degrees or rounded roots explain the whole entry: its terms in those wrong
+        // constants (`-sin(q1 - 90)/2`) would only confuse.
+        let explained = out
+            .iter()
+            .any(|d| matches!(d, Diagnosis::Degrees { .. } | Diagnosis::Rounded { .. }));
         let mut terms = Vec::new();
         match &read.form {
+            _ if explained => {}
             Ok(s) => {
                 self.exact_terms(s, r, &mut terms);
                 self.factors(s, r, &mut terms);

@@ -21,6 +21,15 @@ pub struct DegreeConversion {
     pub radians: String,
 }
 
+/// A decimal that rounds an exact root (`0.866` for `sqrt(3)/2`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Rounding {
+    /// The number as the student typed it.
+    pub decimal: String,
+    /// The exact value, in the input syntax.
+    pub exact: String,
+}
+
 /// One certain finding about a wrong entry.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Diagnosis {
@@ -88,6 +97,11 @@ pub enum Diagnosis {
     },
     /// With sin and cos exchanged everywhere in it, the entry is correct.
     SinCosSwapped,
+    /// Decimals round exact roots: with the roots the entry is correct.
+    Rounded {
+        /// Each decimal and the root it rounds.
+        roundings: Vec<Rounding>,
+    },
     /// The entry uses a symbol the chain does not define.
     UnknownSymbol {
         /// The symbol.
@@ -118,6 +132,7 @@ impl Diagnosis {
             Self::AngleReversed { .. } => "angle-reversed",
             Self::Degrees { .. } => "degrees",
             Self::SinCosSwapped => "sin-cos-swapped",
+            Self::Rounded { .. } => "rounded",
             Self::UnknownSymbol { .. } => "unknown-symbol",
         }
     }
@@ -173,6 +188,17 @@ impl Diagnosis {
                 msg("check.diagnosis.degrees").with_message_list("conversions", parts)
             }
             Self::SinCosSwapped => msg("check.diagnosis.sin_cos_swapped"),
+            Self::Rounded { roundings } => {
+                let parts = roundings
+                    .iter()
+                    .map(|r| {
+                        msg("urdf.rounded_as")
+                            .with("decimal", &r.decimal)
+                            .with("exact", &r.exact)
+                    })
+                    .collect();
+                msg("urdf.rounded").with_message_list("roundings", parts)
+            }
             Self::UnknownSymbol {
                 name,
                 label_of: Some(joint),

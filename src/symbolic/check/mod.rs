@@ -68,6 +68,7 @@ mod naming;
 mod numeric;
 mod report;
 mod rotation;
+mod rounded;
 mod shorthand;
 mod substitute;
 mod terms;
@@ -75,7 +76,7 @@ mod verdict;
 
 pub use answer::{Answer, AnswerError, Position};
 pub use checker::{CheckError, Checker, CheckerOptions, Reference};
-pub use diagnosis::{DegreeConversion, Diagnosis, StepDiagnosis};
+pub use diagnosis::{DegreeConversion, Diagnosis, Rounding, StepDiagnosis};
 pub use file::{
     resolve_target, AnswerCheck, AnswerFile, AnswerFileError, FileAnswer, FileCheck,
     NumericContext, Outcome, ANSWERS_FORMAT_VERSION,

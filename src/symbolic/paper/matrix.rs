@@ -5,7 +5,7 @@ use super::tree::{FactorOrder, PaperExpr};
 use crate::expr::{Expr, Function};
 use crate::kinematics::Elementary;
 use crate::symbolic::error::SymbolicError;
-use crate::symbolic::{Form, Matrix4, Vector4};
+use crate::symbolic::{Matrix4, Vector4};
 
 /// The largest [`PaperExpr::weight`] an entry of a product may have; beyond it the
 /// product fails with [`SymbolicError::TooLarge`] (the expanded text would be too long
@@ -187,8 +187,8 @@ impl PaperVector {
     }
 }
 
-/// `f(arg)` as written; for an argument without symbols whose value is rational
-/// (`cos(pi/2)`, `sin(0)`, `cos(pi/3)`), that value, as `syms` computes it.
+/// `f(arg)` as written; for an argument without symbols whose value is exact
+/// (`cos(pi/2)`, `sin(0)`, `cos(pi/3)`, `cos(pi/6)`), that value, as `syms` computes it.
 fn trig(function: Function, arg: &Expr) -> PaperExpr {
     let call = Expr::Call {
         function,
@@ -196,8 +196,16 @@ fn trig(function: Function, arg: &Expr) -> PaperExpr {
         column: arg.column(),
     };
     if arg.symbols().is_empty() {
-        if let Some(value) = Form::from_expr(&call).ok().and_then(|f| f.as_constant()) {
-            return PaperExpr::rational(value);
+        // The exact value where it is a number of Q(√2, √3) (`cos(pi/6)` is sqrt(3)/2,
+        // as syms prints 3^(1/2)/2), a quarter turn written rounded read as one.
+        if let Ok((c, s, _)) = crate::symbolic::chain_cos_sin(arg) {
+            let value = if function == Function::Cos { c } else { s };
+            if let Some(r) = value.as_constant() {
+                return PaperExpr::rational(r);
+            }
+            if value.is_constant() {
+                return PaperExpr::from_form(&value);
+            }
         }
     }
     PaperExpr::from_expr(&call)

@@ -80,7 +80,8 @@ impl PaperFactor {
     /// The rank of the factor in [`FactorOrder::SymbolsFirst`].
     fn rank(&self) -> u8 {
         match self {
-            Self::Number(_) => 0,
+            // A root of a number is part of the coefficient: `sqrt(3)*l2*cos(q1)/2`.
+            Self::Number(_) | Self::Call(Function::Sqrt, _) => 0,
             Self::Symbol(_) | Self::Pi => 1,
             Self::Power(base, _) => base.rank(),
             Self::Group(_) => 2,
@@ -391,7 +392,13 @@ impl PaperExpr {
         for t in form.terms() {
             let mut e = Self::rational(t.coefficient);
             for (s, n) in t.monomial.factors() {
-                let base = PaperFactor::Symbol(s.name().to_string());
+                let base = match s.radicand() {
+                    Some(r) => PaperFactor::Call(
+                        Function::Sqrt,
+                        Box::new(Self::factor(PaperFactor::Number(r.to_string()))),
+                    ),
+                    None => PaperFactor::Symbol(s.name().to_string()),
+                };
                 let f = if *n == 1 {
                     base
                 } else {
@@ -405,7 +412,12 @@ impl PaperExpr {
             if !t.frequency.is_zero() {
                 let mut angle = Self::zero();
                 for (s, k) in t.frequency.components() {
-                    angle = angle.plus(&Self::rational(*k).times(&Self::symbol(s.name())));
+                    let part = if s.is_radian() {
+                        Self::rational(*k)
+                    } else {
+                        Self::rational(*k).times(&Self::symbol(s.name()))
+                    };
+                    angle = angle.plus(&part);
                 }
                 let function = match t.trig {
                     crate::symbolic::Trig::Cos => Function::Cos,

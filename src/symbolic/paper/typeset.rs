@@ -3,6 +3,7 @@
 
 use super::text::is_atom;
 use super::tree::{PaperExpr, PaperFactor, PaperTerm};
+use crate::expr::Function;
 
 /// When the argument of `\cos`, `\sin` is put in parentheses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -138,15 +139,23 @@ pub(crate) fn layout(t: &PaperTerm) -> TermLayout<'_> {
     }
     if divisors.iter().all(|d| matches!(d, PaperFactor::Number(_))) {
         let (numerator, rest) = match factors.split_first() {
+            // `\frac{\sqrt{3}}{2} \cos q_1`: a root reads as part of the coefficient.
+            Some((n @ (PaperFactor::Number(_) | PaperFactor::Call(Function::Sqrt, _)), rest))
+                if !rest.is_empty() =>
+            {
+                (Some(n), rest)
+            }
             Some((n @ PaperFactor::Number(_), rest)) => (Some(n), rest),
             _ => (None, factors),
         };
-        // `\frac{\pi}{2}`, `\frac{3 a}{2}`: one plain factor goes on top.
+        // `\frac{\pi}{2}`, `\frac{3 a}{2}`, `\frac{\sqrt{3}}{2}`: one plain factor goes on top.
         let plain = match rest {
             [] => true,
             [f] => {
-                matches!(f, PaperFactor::Symbol(_) | PaperFactor::Pi)
-                    || matches!(f, PaperFactor::Power(b, _) if matches!(**b, PaperFactor::Symbol(_)))
+                matches!(
+                    f,
+                    PaperFactor::Symbol(_) | PaperFactor::Pi | PaperFactor::Call(Function::Sqrt, _)
+                ) || matches!(f, PaperFactor::Power(b, _) if matches!(**b, PaperFactor::Symbol(_)))
             }
             _ => false,
         };
