@@ -92,6 +92,22 @@ ensure_python_tools() {
   fi
 }
 
+ensure_rtb() {
+  # roboticstoolbox-python: the oracle of the URDF import tests (tests/urdf.rs), its
+  # forward kinematics of the same files. From the Python registry, as numpy and sympy.
+  if ! python3 -c 'import roboticstoolbox' >/dev/null 2>&1; then
+    log "installing roboticstoolbox-python for python3"
+    if ! python3 -m pip --version >/dev/null 2>&1; then
+      local sudo=""
+      [ "$(id -u)" -eq 0 ] || sudo="sudo"
+      $sudo apt-get update -q
+      DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends python3-pip
+    fi
+    python3 -m pip install --quiet "roboticstoolbox-python==1.5.0" \
+      || python3 -m pip install --quiet --break-system-packages "roboticstoolbox-python==1.5.0"
+  fi
+}
+
 ensure_octave() {
   # The exported m-files run in the tests: GNU Octave and its symbolic package (which
   # runs sympy), from Debian.
@@ -107,7 +123,7 @@ ensure_octave() {
 }
 
 ensure_build_tools() { ensure_rust; ensure_npm_tools; ensure_wasm_bindgen; ensure_trunk; }
-ensure_test_tools() { ensure_build_tools; ensure_chromium; ensure_python_tools; ensure_octave; ensure_scorm_again; }
+ensure_test_tools() { ensure_build_tools; ensure_chromium; ensure_python_tools; ensure_rtb; ensure_octave; ensure_scorm_again; }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
   case "${1:-test}" in

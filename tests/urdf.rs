@@ -3,6 +3,9 @@
 //! Constant angles in the checker (answers written with sqrt(3)/2, cos(pi/6), 3^(1/2)/2;
 //! decimals that round a root diagnosed), and URDF robot descriptions imported as chains.
 
+#[allow(unused_macros)]
+mod support;
+
 use chainlab::kinematics::Chain;
 use chainlab::symbolic::check::*;
 use chainlab::symbolic::SymbolicChain;
@@ -107,4 +110,467 @@ fn a_decimal_for_a_root_is_wrong_and_said_rounded() {
             "{text}"
         );
     }
+}
+
+// ---------------------------------------------------------------------------------------
+// URDF files from rtb-data (tests/urdf/, see its NOTICE.md) against roboticstoolbox-python
+// ---------------------------------------------------------------------------------------
+
+use std::process::Command;
+use std::sync::OnceLock;
+
+use chainlab::kinematics::MotionLaw;
+use chainlab::model::urdf::{import_urdf, UrdfChain, UrdfOptions};
+
+/// The vendored files and the tip of the arm in each (their default tip is ambiguous when
+/// the description also has a fixed `base` frame beside `base_link`).
+const ROBOTS: [(&str, Option<&str>, usize); 5] = [
+    ("irb140.urdf", Some("tool0"), 6),
+    ("kr16_2.urdf", Some("tool0"), 6),
+    ("lbr_iiwa_14_r820.urdf", Some("tool0"), 7),
+    ("al5d_robot.urdf", None, 4),
+    ("puma560_robot.urdf", None, 6),
+];
+
+const RTB_HELP: &str = "python3 with roboticstoolbox-python is needed for the URDF tests: run scripts/tools.sh test (its ensure_rtb step: pip install roboticstoolbox-python)";
+
+fn python_with_rtb() -> &'static str {
+    static OK: OnceLock<Result<(), String>> = OnceLock::new();
+    let ok = OK.get_or_init(|| {
+        let out = Command::new("python3")
+            .args(["-c", "import roboticstoolbox, numpy"])
+            .output()
+            .map_err(|e| format!("{RTB_HELP} (python3 does not run: {e})"))?;
+        if out.status.success() {
+            Ok(())
+        } else {
+            Err(format!(
+                "{RTB_HELP} ({})",
+                String::from_utf8_lossy(&out.stderr).trim()
+            ))
+        }
+    });
+    if let Err(e) = ok {
+        panic!("{e}");
+    }
+    "python3"
+}
+
+fn urdf_text(file: &str) -> String {
+    std::fs::read_to_string(format!("{}/tests/urdf/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+fn imported(file: &str, tip: Option<&str>) -> UrdfChain {
+    import_urdf(
+        &urdf_text(file),
+        &UrdfOptions {
+            tip: tip.map(str::to_string),
+            ..UrdfOptions::default()
+        },
+    )
+    .unwrap_or_else(|e| panic!("{file}: {e}"))
+}
+
+/// The chain held at `pose` (SI values, one per joint).
+fn at_pose(chain: &Chain, pose: &[f64]) -> Chain {
+    let mut spec = chain.spec().clone();
+    for (j, &q) in spec.joints.iter_mut().zip(pose) {
+        j.motion = MotionLaw::Constant { q0: q };
+    }
+    Chain::new(spec).unwrap()
+}
+
+/// Poses inside each joint's range (or ±2 rad), deterministic: the zero pose and three
+/// spread over the ranges.
+fn poses(chain: &Chain) -> Vec<Vec<f64>> {
+    let mut out = vec![vec![0.0; chain.joints().len()]];
+    for k in 1..=3 {
+        out.push(
+            chain
+                .joints()
+                .iter()
+                .enumerate()
+                .map(|(i, j)| {
+                    let (lo, hi) = j.range.unwrap_or((-2.0, 2.0));
+                    // A fraction in (0, 1) that differs per joint and pose.
+                    let f = ((i as f64 + 1.0) * 0.6180339887 * k as f64).fract() * 0.9 + 0.05;
+                    lo + f * (hi - lo)
+                })
+                .collect(),
+        );
+    }
+    out
+}
+
+/// T_1n of the URDF at each pose, by roboticstoolbox-python, the joints matched by the
+/// links they move (the members after the base).
+fn rtb_fkine(file: &str, tip: &str, moved: &[String], poses: &[Vec<f64>]) -> Vec<[[f64; 4]; 4]> {
+    let script = r#"
+import json, re, sys
+import numpy as np
+import roboticstoolbox as rtb
+from roboticstoolbox.models.URDF import URDFRobot
+job = json.loads(sys.stdin.read())
+text = open(job["file"]).read()
+# Meshes are not kinematics, and their package:// paths do not resolve here.
+text = re.sub(r"<(visual|collision)\b.*?</\1>", "", text, flags=re.S)
+elinks, name = URDFRobot._parse_urdf(text)
+robot = rtb.Robot(elinks, name=name)
+out = []
+for pose in job["poses"]:
+    q = np.zeros(robot.n)
+    for link in robot.links:
+        if link.isjoint:
+            q[link.jindex] = pose[job["moved"].index(link.name)]
+    out.append(robot.fkine(q, end=job["tip"]).A.tolist())
+print(json.dumps(out))
+"#;
+    let job = serde_json::json!({
+        "file": format!("{}/tests/urdf/{file}", env!("CARGO_MANIFEST_DIR")),
+        "tip": tip,
+        "moved": moved,
+        "poses": poses,
+    });
+    let mut child = Command::new(python_with_rtb())
+        .args(["-c", script])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(job.to_string().as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "{file}: roboticstoolbox failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn every_vendored_robot_matches_roboticstoolbox_at_several_poses() {
+    for (file, tip, dof) in ROBOTS {
+        let u = imported(file, tip);
+        let chain = chainlab::model::load(&u.toml).unwrap();
+        assert_eq!(chain.joints().len(), dof, "{file}");
+        let tip_link = u.members.last().unwrap().clone();
+        // The members moved by the joints, in order: after the base, one per transform
+        // (the last member is the tip, where trailing fixed joints were folded in).
+        let moved = moved_links(file, &u);
+        let poses = poses(&chain);
+        let expected = rtb_fkine(file, &tip_link, &moved, &poses);
+        let symbolic = SymbolicChain::new(&chain).unwrap_or_else(|e| panic!("{file}: {e}"));
+        for (pose, want) in poses.iter().zip(&expected) {
+            let k = at_pose(&chain, pose).evaluate(0.0).unwrap();
+            let got = k.t_1n();
+            // The symbolic product at the same pose: the steps a student derives.
+            let values = |s: chainlab::symbolic::Symbol| {
+                chain
+                    .joints()
+                    .iter()
+                    .position(|j| j.name == s.name())
+                    .map(|i| pose[i])
+            };
+            let t_1n = symbolic.t_1n().unwrap();
+            for (r, row) in want.iter().enumerate() {
+                for (c, &rtb) in row.iter().enumerate() {
+                    let ours = got.col(c)[r];
+                    let sym = t_1n.get(r, c).unwrap().evaluate(values).unwrap();
+                    // rtb uses the angles as written (3.14159265); the chain reads them as
+                    // pi: 1e-8 rad over metre-long links.
+                    assert!(
+                        (ours - rtb).abs() < 1e-7,
+                        "{file} at {pose:?}: T_1n[{r}][{c}] = {ours}, roboticstoolbox {rtb}"
+                    );
+                    assert!(
+                        (sym - ours).abs() < 1e-9,
+                        "{file} at {pose:?}: symbolic T_1n[{r}][{c}] = {sym}, numeric {ours}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The child link of each joint coordinate, in the chain's joint order.
+fn moved_links(file: &str, u: &UrdfChain) -> Vec<String> {
+    let text = urdf_text(file);
+    let doc = roxmltree_free_links(&text);
+    let chain = chainlab::model::load(&u.toml).unwrap();
+    chain
+        .joints()
+        .iter()
+        .map(|j| {
+            doc.iter()
+                .find(|(joint, _)| chainlab_name(joint) == j.name)
+                .map(|(_, child)| child.clone())
+                .unwrap_or_else(|| panic!("{file}: no joint {}", j.name))
+        })
+        .collect()
+}
+
+/// (joint name, child link) of every joint, read plainly from the text.
+fn roxmltree_free_links(text: &str) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for part in text.split("<joint ").skip(1) {
+        let attr = |s: &str, key: &str| -> Option<String> {
+            let i = s.find(&format!("{key}=\""))? + key.len() + 2;
+            Some(s[i..i + s[i..].find('"')?].to_string())
+        };
+        let name = attr(part, "name").unwrap();
+        let child_at = part.find("<child").unwrap();
+        let child = attr(&part[child_at..], "link").unwrap();
+        out.push((name, child));
+    }
+    out
+}
+
+fn chainlab_name(urdf: &str) -> String {
+    urdf.chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+// ---------------------------------------------------------------------------------------
+// Bad input: a clear error with the line and the element, never a panic
+// ---------------------------------------------------------------------------------------
+
+fn error_of(text: &str, options: &UrdfOptions) -> String {
+    match import_urdf(text, options) {
+        Ok(u) => panic!("should fail:\n{text}\n→\n{}", u.toml),
+        Err(e) => e.to_string(),
+    }
+}
+
+const TWO: &str = r#"<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <link name="c"/>
+  JOINTS
+</robot>"#;
+
+fn with_joints(joints: &str) -> String {
+    TWO.replace("JOINTS", joints)
+}
+
+#[test]
+fn bad_files_are_errors_that_say_where() {
+    let none = UrdfOptions::default();
+    let revolute = |name: &str, parent: &str, child: &str| {
+        format!(
+            r#"<joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/><axis xyz="0 0 1"/></joint>"#
+        )
+    };
+    for (text, options, expected) in [
+        ("not xml at all <".to_string(), none.clone(), "line 1: this is not XML"),
+        ("<robot><link name=\"a\"></robot>".to_string(), none.clone(), "line 1: this is not XML"),
+        (
+            "<?xml version=\"1.0\"?>\n<sdf name=\"x\"/>".to_string(),
+            none.clone(),
+            "line 2, <sdf name=\"x\">: a URDF file's root element is <robot>",
+        ),
+        (
+            with_joints(&format!("{}\n  {}\n  {}", revolute("j1", "a", "b"), revolute("j2", "b", "c"), revolute("j3", "c", "a"))),
+            none.clone(),
+            "a cycle through the link",
+        ),
+        (
+            with_joints(&format!("{}\n  {}", revolute("j1", "a", "c"), revolute("j2", "b", "c"))),
+            none.clone(),
+            "line 6, <joint name=\"j2\">: the link 'c' has two parents: 'b' here and 'a' by the joint 'j1' on line 5",
+        ),
+        (
+            with_joints(r#"<joint name="j1" type="ball"><parent link="a"/><child link="b"/></joint>"#),
+            none.clone(),
+            "line 5, <joint name=\"j1\">: unknown joint type 'ball'",
+        ),
+        (
+            with_joints(r#"<joint name="j1" type="floating"><parent link="a"/><child link="b"/></joint>"#),
+            none.clone(),
+            "line 5, <joint name=\"j1\">: a floating joint moves in more than one coordinate",
+        ),
+        (
+            with_joints(&revolute("j1", "a", "d")),
+            none.clone(),
+            "line 5, <joint name=\"j1\">: its child link 'd' is not declared",
+        ),
+        (
+            with_joints(&format!("{}\n  {}", revolute("j1", "a", "b"), revolute("j2", "b", "c"))),
+            UrdfOptions { tip: Some("hand".into()), ..UrdfOptions::default() },
+            "there is no link 'hand' for the tip (the links: a, b, c)",
+        ),
+        (
+            with_joints(&format!("{}\n  {}", revolute("j1", "a", "b"), revolute("j2", "a", "c"))),
+            none.clone(),
+            "several leaves (b, c): choose the tip with --tip",
+        ),
+        (
+            with_joints(r#"<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 1 1"/></joint>"#),
+            none.clone(),
+            "line 5, <joint name=\"j1\">: the axis (0 1 1) is not along x, y or z",
+        ),
+        (
+            with_joints(r#"<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0"/></joint>"#),
+            none.clone(),
+            "line 5, <joint name=\"j1\">: xyz=\"0 0\" must be three numbers",
+        ),
+        (
+            with_joints(r#"<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 nan"/></joint>"#),
+            none.clone(),
+            "xyz: 'nan' is not a finite number",
+        ),
+        (
+            with_joints(r#"<joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>"#),
+            UrdfOptions { base: Some("a".into()), tip: Some("b".into()), ..UrdfOptions::default() },
+            "no joint between 'a' and 'b' moves",
+        ),
+        (
+            format!("<robot name=\"big\">{}</robot>", "<!-- padding -->".repeat(70_000)),
+            none.clone(),
+            "a URDF file may be at most 1 MB",
+        ),
+    ] {
+        let e = error_of(&text, &options);
+        assert!(e.contains(expected), "{text:.200}\n→ {e}\nexpected: {expected}");
+    }
+}
+
+#[test]
+fn fixed_joints_fold_limits_become_ranges_and_mimics_follow() {
+    let text = r#"<robot name="gripper arm">
+  <link name="base"/><link name="plate"/><link name="arm"/><link name="slide"/><link name="finger"/><link name="tool"/>
+  <joint name="mount" type="fixed"><parent link="base"/><child link="plate"/><origin xyz="0 0 0.1" rpy="0 0 3.14159265"/></joint>
+  <joint name="turn" type="continuous"><parent link="plate"/><child link="arm"/><axis xyz="0 0 -1"/></joint>
+  <joint name="lift-1" type="prismatic"><parent link="arm"/><child link="slide"/><origin xyz="0.3 0 0"/><axis xyz="0 1 0"/><limit lower="0" upper="0.2" effort="1" velocity="1"/></joint>
+  <joint name="grip" type="prismatic"><parent link="slide"/><child link="finger"/><axis xyz="1 0 0"/><mimic joint="lift-1" multiplier="-0.5" offset="0.01"/></joint>
+  <joint name="flange" type="fixed"><parent link="finger"/><child link="tool"/><origin xyz="0 0 0.05"/></joint>
+</robot>"#;
+    let u = import_urdf(
+        text,
+        &UrdfOptions {
+            point: Some([0.0, 0.0, 0.02]),
+            ..UrdfOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        u.toml
+            .contains(r#"ops = ["T_Z3(0.1)", "T_Z6(pi)", "T_Z6(-turn)"]"#),
+        "{}",
+        u.toml
+    );
+    assert!(
+        u.toml.contains(r#"ops = ["T_Z1(0.3)", "T_Z2(lift_1)"]"#),
+        "{}",
+        u.toml
+    );
+    assert!(
+        u.toml
+            .contains(r#"ops = ["T_Z1((-0.5*lift_1 + 0.01))", "T_Z3(0.05)"]"#),
+        "{}",
+        u.toml
+    );
+    assert!(
+        u.notes
+            .iter()
+            .any(|n| n.contains("the yaw 3.14159265 is read as pi")),
+        "{:?}",
+        u.notes
+    );
+    assert!(
+        u.notes.iter().any(|n| n.contains("'grip' mimics 'lift-1'")),
+        "{:?}",
+        u.notes
+    );
+    assert_eq!(u.members, ["base", "arm", "slide", "tool"]);
+    let chain = chainlab::model::load(&u.toml).unwrap();
+    assert_eq!(chain.joints().len(), 2);
+    assert_eq!(chain.joints()[0].range, None, "continuous: no limits");
+    assert_eq!(chain.joints()[1].range, Some((0.0, 0.2)));
+    assert_eq!(chain.joints()[1].unit.symbol(), "m");
+    // M at the tip's (0, 0, 0.02): at q = 0 it is 0.1 + 0.05 + 0.02 up, 0.3 + 0.01 out
+    // along the turned (yaw pi) x.
+    let k = at_pose(&chain, &[0.0, 0.0]).evaluate(0.0).unwrap();
+    let m = k.r_1m();
+    assert!(
+        (m.x + 0.31).abs() < 1e-7 && m.y.abs() < 1e-7 && (m.z - 0.17).abs() < 1e-12,
+        "{m:?}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// The command line: import, then show --pose and symbolic on the chain it wrote
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn import_writes_a_chain_that_show_and_symbolic_read() {
+    let dir = std::env::temp_dir().join(format!("chainlab-urdf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("puma.toml");
+    let urdf = format!(
+        "{}/tests/urdf/puma560_robot.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let r = support::chainlab(&["import", &urdf, "-o", out.to_str().unwrap()]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let notes = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        notes.contains("the roll 1.570796325 is read as pi/2"),
+        "{notes}"
+    );
+    assert_eq!(notes.matches("ignored").count(), 1, "said once: {notes}");
+    let r = support::chainlab(&["show", out.to_str().unwrap(), "--pose", "0,0,0,0,0,0"]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let table = String::from_utf8_lossy(&r.stdout);
+    // The flange at the zero pose, as roboticstoolbox-python has it.
+    assert!(
+        table.contains("r_1M   0.431800  -0.150100   0.162600"),
+        "{table}"
+    );
+    assert!(
+        table.contains("v_1M   0.000000   0.000000   0.000000"),
+        "{table}"
+    );
+    let r = support::chainlab(&["show", out.to_str().unwrap(), "--pose", "0,0"]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("has 6 joints"));
+    let r = support::chainlab(&[
+        "symbolic",
+        out.to_str().unwrap(),
+        "--step",
+        "T_12",
+        "--form",
+        "simplified",
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let text = String::from_utf8_lossy(&r.stdout);
+    assert!(text.contains("T_12"), "{text}");
+    // A bad file: exit 2 and the line.
+    let bad = dir.join("bad.urdf");
+    std::fs::write(
+        &bad,
+        "<robot name=\"x\">\n<joint name=\"j\" type=\"ball\"/>\n</robot>",
+    )
+    .unwrap();
+    let r = support::chainlab(&["import", bad.to_str().unwrap()]);
+    assert_eq!(r.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        e.contains("line 2, <joint name=\"j\">: unknown joint type 'ball'"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

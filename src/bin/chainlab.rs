@@ -99,6 +99,54 @@ mod cli {
         /// the LMS the page reports the student's score and status and keeps their work
         /// in the LMS. See docs/lms.md.
         Scorm(ScormArgs),
+        /// Read a URDF robot description as a chain file of Brát's matrices.
+        ///
+        /// The chain runs from the base link (default: the root) to the tip link
+        /// (default: the only leaf): each joint's origin becomes T_Z1/2/3 and
+        /// T_Z6(yaw)·T_Z5(pitch)·T_Z4(roll), its motion T_Z4/5/6(±q) or T_Z1/2/3(±d);
+        /// fixed joints fold into the next transform, limits become ranges, mimic joints
+        /// expressions. Notes (angles read as multiples of pi/2, ignored visuals) go to
+        /// stderr. See docs/chain-format.md.
+        Import(ImportArgs),
+    }
+
+    /// The arguments of `import`.
+    #[derive(Debug, Args)]
+    struct ImportArgs {
+        /// The URDF file.
+        #[arg(value_name = "ROBOT.urdf")]
+        urdf: PathBuf,
+        /// The base link [default: the root link].
+        #[arg(long, value_name = "LINK")]
+        base: Option<String>,
+        /// The tip link [default: the only leaf below the base].
+        #[arg(long, value_name = "LINK")]
+        tip: Option<String>,
+        /// M in the tip link's frame, in metres [default: its origin].
+        #[arg(long, value_name = "X,Y,Z", value_parser = point, allow_hyphen_values = true)]
+        point: Option<[f64; 3]>,
+        /// Write the chain file here [default: stdout].
+        #[arg(short, long, value_name = "chain.toml")]
+        output: Option<PathBuf>,
+    }
+
+    /// Reads `x,y,z` for clap.
+    fn point(s: &str) -> Result<[f64; 3], String> {
+        let v = numbers(s)?;
+        <[f64; 3]>::try_from(v.as_slice()).map_err(|_| format!("'{s}' must be three numbers x,y,z"))
+    }
+
+    /// Reads `a,b,c,...` for clap, refusing NaN and infinities.
+    fn numbers(s: &str) -> Result<Vec<f64>, String> {
+        s.split(',').map(finite).collect()
+    }
+
+    /// Joint values, one per joint (a type of its own: clap reads a `Vec` as many values).
+    #[derive(Debug, Clone)]
+    struct Pose(Vec<f64>);
+
+    fn pose(s: &str) -> Result<Pose, String> {
+        numbers(s).map(Pose)
     }
 
     /// The arguments of `test`.
@@ -174,6 +222,10 @@ mod cli {
         /// model's grid].
         #[arg(short, long = "t", value_name = "SECONDS", value_parser = finite, allow_negative_numbers = true)]
         t: Vec<f64>,
+        /// Joint values q1,q2,... in the joints' units (v and a zero), instead of the
+        /// motion laws at a time: the answer key at a pose, as the page's joint sliders.
+        #[arg(long, value_name = "Q1,Q2,...", value_parser = pose, allow_hyphen_values = true, conflicts_with = "t")]
+        pose: Option<Pose>,
         /// How to print the report.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -441,8 +493,34 @@ mod cli {
         out
     }
 
+    /// The chain held at `pose` (each joint constant at its value, in its unit).
+    fn at_pose(chain: &Chain, pose: &[f64], model: &str) -> Result<Chain, Failure> {
+        use chainlab::kinematics::MotionLaw;
+        let joints = chain.joints();
+        if pose.len() != joints.len() {
+            let names: Vec<&str> = joints.iter().map(|j| j.name.as_str()).collect();
+            return Err(Failure::Input(format!(
+                "{model} has {} joints ({}): --pose gives {} values",
+                joints.len(),
+                names.join(", "),
+                pose.len()
+            )));
+        }
+        let mut spec = chain.spec().clone();
+        for (joint, &value) in spec.joints.iter_mut().zip(pose) {
+            joint.motion = MotionLaw::Constant {
+                q0: joint.unit.to_si(value),
+            };
+        }
+        Chain::new(spec).map_err(|e| Failure::Input(format!("{model}: {e}")))
+    }
+
     fn show(args: &ShowArgs) -> Result<(), Failure> {
         let chain = load_model(&args.model)?;
+        let chain = match &args.pose {
+            Some(Pose(pose)) => at_pose(&chain, pose, &args.model.model)?,
+            None => chain,
+        };
         let times = if args.t.is_empty() {
             vec![chain.grid().time(0)]
         } else {
@@ -463,6 +541,36 @@ mod cli {
             }
         };
         write_stdout(text.as_bytes())
+    }
+
+    fn import(args: &ImportArgs) -> Result<(), Failure> {
+        use chainlab::model::urdf::{import_urdf, UrdfOptions, MAX_URDF_BYTES};
+        let shown = args.urdf.display();
+        // Refuse a huge file before reading it all.
+        if let Ok(meta) = fs::metadata(&args.urdf) {
+            if meta.len() > MAX_URDF_BYTES as u64 {
+                return Err(Failure::Input(format!(
+                    "{shown}: the file is {:.1} MB: a URDF file may be at most 1 MB",
+                    meta.len() as f64 / 1e6
+                )));
+            }
+        }
+        let text = fs::read_to_string(&args.urdf)
+            .map_err(|e| Failure::Input(format!("{shown}: cannot read the file: {e}")))?;
+        let options = UrdfOptions {
+            base: args.base.clone(),
+            tip: args.tip.clone(),
+            point: args.point,
+        };
+        let imported =
+            import_urdf(&text, &options).map_err(|e| Failure::Input(format!("{shown}: {e}")))?;
+        let notes: String = imported
+            .notes
+            .iter()
+            .map(|n| format!("chainlab: note: {n}\n"))
+            .collect();
+        report_error(&notes);
+        write_output(args.output.as_deref(), &imported.toml)
     }
 
     fn trajectory(args: &TrajectoryArgs) -> Result<(), Failure> {
@@ -937,6 +1045,7 @@ mod cli {
             Command::Grade(args) => grade(args),
             Command::Test(args) => test(args),
             Command::Scorm(args) => scorm(args).map(|()| true),
+            Command::Import(args) => import(args).map(|()| true),
         };
         match result {
             Ok(true) => ExitCode::SUCCESS,
