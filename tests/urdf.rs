@@ -574,3 +574,27 @@ fn import_writes_a_chain_that_show_and_symbolic_read() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_urdf_opens_as_a_draft_and_an_ambiguous_tip_lists_the_choices() {
+    use chainlab::model::urdf::urdf_draft;
+    let text = urdf_text("irb140.urdf");
+    let e = urdf_draft(&text, &UrdfOptions::default()).unwrap_err();
+    assert_eq!(e.leaves, ["base", "tool0"]);
+    let (draft, u) = urdf_draft(
+        &text,
+        &UrdfOptions {
+            tip: Some("tool0".into()),
+            ..UrdfOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(draft.members.len(), 6);
+    let built = draft.build().unwrap();
+    let direct = chainlab::model::load(&u.toml).unwrap();
+    let pose = [0.3, -0.2, 0.4, 0.1, 0.5, -0.6];
+    let a = at_pose(&built, &pose).evaluate(0.0).unwrap().t_1n();
+    let b = at_pose(&direct, &pose).evaluate(0.0).unwrap().t_1n();
+    assert!(a.abs_diff_eq(b, 1e-12), "{a} vs {b}");
+    assert_eq!(built.joints()[1].range, Some((-1.7453, 1.9199)));
+}

@@ -53,6 +53,8 @@ pub struct UrdfError {
     pub element: String,
     /// What is wrong.
     pub message: String,
+    /// When the tip must be chosen (several leaves), the links to choose from.
+    pub leaves: Vec<String>,
 }
 
 impl fmt::Display for UrdfError {
@@ -106,6 +108,7 @@ fn at(line: usize, tag: &str, message: impl Into<String>) -> UrdfError {
         line,
         element: tag.to_string(),
         message: message.into(),
+        leaves: Vec::new(),
     }
 }
 
@@ -610,15 +613,17 @@ pub fn import_urdf(text: &str, options: &UrdfOptions) -> Result<UrdfChain, UrdfE
             match leaves.as_slice() {
                 [l] => (*l).clone(),
                 _ => {
-                    let leaves: Vec<&str> = leaves.iter().map(|s| s.as_str()).collect();
-                    return Err(at(
+                    let leaves: Vec<String> = leaves.iter().map(|s| (*s).clone()).collect();
+                    let mut e = at(
                         0,
                         "",
                         format!(
                             "the tree below '{base}' has several leaves ({}): choose the tip with --tip",
                             leaves.join(", ")
                         ),
-                    ));
+                    );
+                    e.leaves = leaves;
+                    return Err(e);
                 }
             }
         }
@@ -904,4 +909,24 @@ pub fn import_urdf(text: &str, options: &UrdfOptions) -> Result<UrdfChain, UrdfE
         notes,
         members,
     })
+}
+
+/// A URDF file as a draft for the page's chain editor: [`import_urdf`], then the chain
+/// as the editor edits it, with the notes.
+///
+/// # Errors
+/// As for [`import_urdf`].
+pub fn urdf_draft(
+    text: &str,
+    options: &UrdfOptions,
+) -> Result<(super::Draft, UrdfChain), UrdfError> {
+    let imported = import_urdf(text, options)?;
+    let chain = super::load(&imported.toml).map_err(|e| {
+        at(
+            0,
+            "",
+            format!("the chain made from this file does not load: {e}"),
+        )
+    })?;
+    Ok((super::Draft::from_chain(&chain), imported))
 }
