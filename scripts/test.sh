@@ -38,6 +38,7 @@ node tests/e2e/page.mjs dist
 node tests/e2e/figures.mjs dist
 node tests/e2e/workbench.mjs dist
 node tests/e2e/editor.mjs dist
+node tests/e2e/urdf.mjs dist
 node tests/e2e/exercise.mjs dist
 node tests/e2e/language.mjs dist
 node tests/e2e/serving.mjs dist

@@ -26,8 +26,9 @@ pub enum OutsideReason {
     /// `sin(...)` or `cos(...)` of something that is not a rational linear combination of
     /// symbols plus a multiple of π.
     NonAffineArgument,
-    /// A constant offset inside `sin`/`cos` that is not a multiple of π/2 (`cos(q + 0.3)`),
-    /// or a constant angle whose sine or cosine is irrational (`cos(1)`, `sin(pi/4)`).
+    /// A constant angle inside `sin`/`cos` whose value is outside the exact class: a
+    /// multiple of π that is not one of π/12 (`cos(q + pi/5)`), or a square root
+    /// (`cos(sqrt(2))`).
     IrrationalOffset,
     /// `pi` outside a sine or cosine (`2*pi*l`): π is not a rational number.
     PiOutsideTrig,

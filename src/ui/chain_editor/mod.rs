@@ -18,6 +18,7 @@ mod point;
 mod sketch;
 mod storage;
 mod time_grid;
+mod urdf_open;
 
 use std::time::Duration;
 
@@ -37,6 +38,7 @@ use parameters::Parameters;
 use point::PointFields;
 use sketch::Sketch;
 use time_grid::TimeGridFields;
+use urdf_open::UrdfOpen;
 
 pub use storage::STORAGE_KEY;
 
@@ -290,6 +292,7 @@ pub fn ChainEditor(
                     {tr("editor.start.button")}
                 </button>
             </p>
+            <UrdfOpen draft=draft/>
             <p class="notice" role="status" data-testid="ce-notice">{move || notice.with(|n| n.as_ref().map(|n| n.message(i18n.cat())))}
             </p>
             <div class="ce-layout">
