@@ -38,7 +38,8 @@ sections!(
     "layout",
     "depth",
     "variants",
-    "steps"
+    "steps",
+    "urdf"
 );
 
 /// One message: a text, or one text per plural category for a counted message.

@@ -60,6 +60,15 @@ impl Substitution {
     }
 }
 
+/// A decimal that rounds an exact root (`0.866` for `sqrt(3)/2`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Rounding {
+    /// The number as the student typed it.
+    pub decimal: String,
+    /// The exact value, in the input syntax.
+    pub exact: String,
+}
+
 /// One certain finding about a wrong entry.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Diagnosis {
@@ -187,6 +196,11 @@ pub enum Diagnosis {
         /// The second derivatives left out (`q1_ddot`, `q2_ddot`).
         accelerations: Vec<String>,
     },
+    /// Decimals round exact roots: with the roots the entry is correct.
+    Rounded {
+        /// Each decimal and the root it rounds.
+        roundings: Vec<Rounding>,
+    },
     /// The entry uses a symbol the chain does not define.
     UnknownSymbol {
         /// The symbol.
@@ -228,6 +242,7 @@ impl Diagnosis {
             Self::NotSquared { .. } => "not-squared",
             Self::SumOfSquares { .. } => "sum-of-squares",
             Self::RatesConstant { .. } => "rates-constant",
+            Self::Rounded { .. } => "rounded",
             Self::UnknownSymbol { .. } => "unknown-symbol",
         }
     }
@@ -321,6 +336,17 @@ impl Diagnosis {
             Self::RatesConstant { accelerations } => msg("depth.rates_constant")
                 .counted(accelerations.len())
                 .with_list("accelerations", accelerations),
+            Self::Rounded { roundings } => {
+                let parts = roundings
+                    .iter()
+                    .map(|r| {
+                        msg("urdf.rounded_as")
+                            .with("decimal", &r.decimal)
+                            .with("exact", &r.exact)
+                    })
+                    .collect();
+                msg("urdf.rounded").with_message_list("roundings", parts)
+            }
             Self::UnknownSymbol {
                 name,
                 label_of: Some(joint),

@@ -72,6 +72,7 @@ mod notation;
 mod numeric;
 mod report;
 mod rotation;
+mod rounded;
 mod shorthand;
 mod substitute;
 mod substituted;
@@ -80,7 +81,7 @@ mod verdict;
 
 pub use answer::{Answer, AnswerError, Position};
 pub use checker::{CheckError, Checker, CheckerOptions, Reference, Substituted};
-pub use diagnosis::{DegreeConversion, Diagnosis, StepDiagnosis, Substitution};
+pub use diagnosis::{DegreeConversion, Diagnosis, Rounding, StepDiagnosis, Substitution};
 pub use file::{
     resolve_target, AnswerCheck, AnswerFile, AnswerFileError, FileAnswer, FileCheck,
     NumericContext, Outcome, ANSWERS_FORMAT_VERSION,
