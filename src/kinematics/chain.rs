@@ -26,6 +26,9 @@ pub struct Parameter {
     pub value: f64,
     /// The unit it is shown in.
     pub unit: Unit,
+    /// The values `(min, max)` its slider on the page runs over, in SI units, if given
+    /// (`range` of the chain file). Nothing else depends on it.
+    pub range: Option<(f64, f64)>,
 }
 
 /// A joint coordinate (generalised coordinate) and how it moves.
@@ -419,8 +422,8 @@ impl Applied {
 ///     title: "R-T-T".into(),
 ///     description: String::new(),
 ///     parameters: vec![
-///         Parameter { name: "d4".into(), value: 0.5, unit: Unit::Metre },
-///         Parameter { name: "b".into(), value: 0.3, unit: Unit::Metre },
+///         Parameter { name: "d4".into(), value: 0.5, unit: Unit::Metre, range: None },
+///         Parameter { name: "b".into(), value: 0.3, unit: Unit::Metre, range: None },
 ///     ],
 ///     joints: vec![
 ///         Joint { name: "phi12".into(), label: None, unit: Unit::Radian, motion: MotionLaw::Linear { q0: 0.0, omega: 0.35 }, range: None },

@@ -1164,12 +1164,14 @@ impl Draft {
             let written = ParameterValue::WithUnit(ParameterWithUnit {
                 value: v,
                 unit: Some(p.unit.symbol().to_string()),
+                range: None,
             });
             if let Ok((value, unit)) = written.to_si(Unit::Metre) {
                 parameters.push(Parameter {
                     name: p.name.trim().to_string(),
                     value,
                     unit,
+                    range: None,
                 });
             }
         }

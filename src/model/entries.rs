@@ -21,9 +21,20 @@ pub(crate) struct ParameterWithUnit {
     pub value: f64,
     #[serde(default)]
     pub unit: Option<String>,
+    /// `[min, max]` of its slider, in `unit`
+    #[serde(default)]
+    pub range: Option<Vec<f64>>,
 }
 
 impl ParameterValue {
+    /// The slider's range as written (`[min, max]` in the parameter's unit), if given.
+    pub(crate) fn range(&self) -> Option<&[f64]> {
+        match self {
+            Self::Plain(_) => None,
+            Self::WithUnit(p) => p.range.as_deref(),
+        }
+    }
+
     /// The value in SI units and the unit it was written in (`default` for a bare
     /// number); `Err` with the unknown unit's text.
     pub(crate) fn to_si(&self, default: Unit) -> Result<(f64, Unit), String> {

@@ -297,6 +297,37 @@ fn joint_range(
     Ok((u.to_si(a), u.to_si(b)))
 }
 
+/// `range = [min, max]` of a parameter whose value is `value` (SI) and unit `u`: two
+/// finite numbers in its unit, min < max, holding the value; returned in SI units.
+fn parameter_range(
+    src: &Source<'_>,
+    span: Range<usize>,
+    field: &str,
+    r: &[f64],
+    value: f64,
+    u: Unit,
+) -> Result<(f64, f64), ModelError> {
+    let fail = |message: String| Err(src.error(span.clone(), field.to_string(), message));
+    let &[a, b] = r else {
+        return fail(format!(
+            "a range is [min, max], two numbers in the parameter's unit; this has {}",
+            r.len()
+        ));
+    };
+    if !a.is_finite() || !b.is_finite() {
+        return fail("the range must be finite numbers".to_string());
+    }
+    if a >= b {
+        return fail(format!("the range's min {a} must be less than its max {b}"));
+    }
+    let (lo, hi) = (u.to_si(a), u.to_si(b));
+    if value < lo || value > hi {
+        let shown = u.from_si(value);
+        return fail(format!("the value {shown} is outside the range [{a}, {b}]"));
+    }
+    Ok((lo, hi))
+}
+
 /// Reads a chain file into a [`ChainSpec`] without compiling its expressions, with the
 /// spans needed to place later errors.
 ///
@@ -354,11 +385,16 @@ fn parse_with_spans(text: &str) -> Result<(ChainSpec, Spans), ModelError> {
                 format!("unknown unit '{s}': use m, mm, rad or deg"),
             )
         })?;
+        let range = match value.get_ref().range() {
+            None => None,
+            Some(r) => Some(parameter_range(&src, value.span(), &field, r, v, u)?),
+        };
         spans.parameters.push((value.span(), field));
         parameters.push(Parameter {
             name: name.clone(),
             value: v,
             unit: u,
+            range,
         });
     }
 
@@ -685,6 +721,30 @@ mod tests {
         }
         let e = load(&joint("range = [0, \"pi\"]")).unwrap_err();
         assert_eq!(e.line, 8, "{e}");
+    }
+
+    #[test]
+    fn parameter_ranges_are_read_in_the_parameters_unit_and_checked() {
+        const ONE: &str = "chainlab = 1\nname = \"x\"\npoint = [\"l\", 0, 0]\n";
+        let with = |entry: &str| {
+            format!("{ONE}[parameters]\nl = {entry}\n[[transforms]]\nops = [\"T_Z1(l)\"]\n")
+        };
+        let chain = load(&with("{ value = 300, unit = \"mm\", range = [100, 500] }")).unwrap();
+        let p = &chain.spec().parameters[0];
+        assert!((p.value - 0.3).abs() < 1e-15);
+        let (a, b) = p.range.unwrap();
+        assert!((a - 0.1).abs() < 1e-15 && (b - 0.5).abs() < 1e-15);
+        assert_eq!(load(&with("0.4")).unwrap().spec().parameters[0].range, None);
+        for (entry, message) in [
+            ("{ value = 1, range = [2, 1] }", "must be less than its max"),
+            ("{ value = 1, range = [0, inf] }", "finite"),
+            ("{ value = 1, range = [0] }", "this has 1"),
+            ("{ value = 3, range = [0, 2] }", "outside the range [0, 2]"),
+        ] {
+            let e = load(&with(entry)).unwrap_err();
+            assert_eq!(e.field, "parameters.l", "{entry}");
+            assert!(e.message.contains(message), "{entry}: {}", e.message);
+        }
     }
 
     #[test]

@@ -115,6 +115,7 @@ pub fn param(name: &str, value: f64) -> Parameter {
         name: name.into(),
         value,
         unit: Unit::Metre,
+        range: None,
     }
 }
 
