@@ -11,6 +11,8 @@ mod bounds;
 mod camera;
 mod grid_input;
 mod joints;
+mod labels;
+mod parameters;
 pub mod playback;
 mod pose;
 mod workspace;
@@ -19,6 +21,8 @@ pub use bounds::Bounds;
 pub use camera::{Camera, Projection, StandardView, ViewBasis};
 pub use grid_input::{parse_grid, GridField, GridInputError, GridProblem};
 pub use joints::{joint_ranges, JointRange};
+pub use labels::{declutter, AxisLabel};
+pub use parameters::{parameter_ranges, parameter_values, read_value, tidy, with_parameters};
 pub use pose::{Frame, Pose};
 pub use workspace::{
     JointLattice, PositionPath, Progress, Workspace, MAX_POINTS, MAX_STEPS_PER_JOINT,

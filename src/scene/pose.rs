@@ -29,6 +29,10 @@ pub struct Pose {
     pub frames: Vec<Frame>,
     /// The point M, r_1M.
     pub point: DVec3,
+    /// Each member's path from its frame's origin to the next one's, through the points
+    /// its elementary translations reach (a SCARA's T_Z3(d1)·T_Z6(θ1)·T_Z1(a1) goes up
+    /// the column, then along the arm): the corners between the two origins.
+    pub bends: Vec<Vec<DVec3>>,
 }
 
 impl Pose {
@@ -37,6 +41,26 @@ impl Pose {
     pub fn from_kinematics(k: &Kinematics) -> Self {
         let mut frames = Vec::with_capacity(k.partial.len() + 1);
         frames.push(Frame::BASE);
+        let mut bends = Vec::with_capacity(k.elementary.len());
+        let mut before = glam::DMat4::IDENTITY;
+        for (i, ops) in k.elementary.iter().enumerate() {
+            let end = k.partial.get(i).map_or(before, |m| m.m).w_axis.truncate();
+            let mut at = before;
+            let mut corners: Vec<DVec3> = Vec::new();
+            let mut last = before.w_axis.truncate();
+            for op in ops {
+                at *= op.m;
+                let p = at.w_axis.truncate();
+                if (p - last).length() > 1e-12 && (p - end).length() > 1e-12 && p.is_finite() {
+                    corners.push(p);
+                    last = p;
+                }
+            }
+            bends.push(corners);
+            if let Some(m) = k.partial.get(i) {
+                before = m.m;
+            }
+        }
         for m in &k.partial {
             let m = m.m;
             frames.push(Frame {
@@ -51,20 +75,23 @@ impl Pose {
         Self {
             frames,
             point: k.end.r,
+            bends,
         }
     }
 
-    /// The links as segments: from each frame's origin to the next one's, then from the
-    /// last origin to M. Segments of zero length (two members turning about one origin)
-    /// are left out.
+    /// The links as segments: from each frame's origin to the next one's through the
+    /// member's bends, then from the last origin to M. Segments of zero length (two
+    /// members turning about one origin) are left out.
     #[must_use]
     pub fn links(&self) -> Vec<(DVec3, DVec3)> {
-        let ends: Vec<DVec3> = self
-            .frames
-            .iter()
-            .map(|f| f.origin)
-            .chain(std::iter::once(self.point))
-            .collect();
+        let mut ends: Vec<DVec3> = Vec::new();
+        for (k, f) in self.frames.iter().enumerate() {
+            ends.push(f.origin);
+            if k + 1 < self.frames.len() {
+                ends.extend(self.bends.get(k).into_iter().flatten());
+            }
+        }
+        ends.push(self.point);
         ends.windows(2)
             .map(|w| (w[0], w[1]))
             .filter(|(a, b)| (*b - *a).length() > 1e-12)
@@ -90,6 +117,31 @@ mod tests {
         let links = pose.links();
         assert_eq!(links.len(), 2, "O1 = O2: the first link has no length");
         assert!(links[1].1.abs_diff_eq(pose.point, 0.0));
+    }
+
+    #[test]
+    fn the_scaras_column_stands_up_and_its_arm_is_level() {
+        let chain = load_builtin("scara").unwrap();
+        let k = chain.evaluate(1.3).unwrap();
+        let pose = Pose::from_kinematics(&k);
+        let links = pose.links();
+        // O1 → the column's top (0, 0, d1) → O2 at the end of the arm, level.
+        let (a, b) = links[0];
+        assert!(a.abs_diff_eq(DVec3::ZERO, 0.0));
+        assert!(b.abs_diff_eq(DVec3::new(0.0, 0.0, 0.4), 1e-12), "{b}");
+        let (c, d) = links[1];
+        assert!(c.abs_diff_eq(b, 0.0));
+        assert!(d.abs_diff_eq(pose.frames[1].origin, 1e-12));
+        assert!((d.z - c.z).abs() < 1e-12 && ((d - c).length() - 0.325).abs() < 1e-12);
+        for (a, b) in &links {
+            let e = (*b - *a).normalize();
+            let level = e.z.abs() < 1e-9;
+            let upright = (e.z.abs() - 1.0).abs() < 1e-9;
+            assert!(
+                level || upright,
+                "every SCARA link is level or upright: {a} → {b}"
+            );
+        }
     }
 
     #[test]
