@@ -17,6 +17,7 @@ use super::draw::{
 use super::figure::FigureSet;
 use super::hairline_canvas::HairlineCanvas;
 use super::shared::Shared;
+use super::student::{draw_student, StudentCurve};
 use crate::i18n::{Catalogue, Language};
 use crate::kinematics::Trajectory;
 
@@ -33,6 +34,8 @@ struct AxesLayer {
 #[derive(Clone, PartialEq)]
 struct Curves {
     revision: u64,
+    /// Which student's curve was drawn over the curves (counted by `set_student`).
+    student: u64,
     language: Language,
     thinning: Thinning,
     size: (u32, u32),
@@ -48,6 +51,9 @@ pub struct FigureCanvas {
     /// The axes and the curves of `last`, as an image (made at the second drawing of the
     /// same trajectory, when only the time moved).
     curves: Option<(HtmlCanvasElement, Curves)>,
+    /// The student's answer drawn dashed over the curves, and a number that changes with it.
+    student: Option<StudentCurve>,
+    student_revision: u64,
 }
 
 impl FigureCanvas {
@@ -59,6 +65,22 @@ impl FigureCanvas {
             axes: None,
             last: None,
             curves: None,
+            student: None,
+            student_revision: 0,
+        }
+    }
+
+    /// The student's answer to draw dashed over the curves from the next drawing on
+    /// (`None`: none).
+    pub fn set_student(&mut self, curve: Option<StudentCurve>) {
+        let same = match (&self.student, &curve) {
+            (Some(a), Some(b)) => a.same(b),
+            (None, None) => true,
+            _ => false,
+        };
+        if !same {
+            self.student = curve;
+            self.student_revision = self.student_revision.wrapping_add(1);
         }
     }
 
@@ -89,8 +111,10 @@ impl FigureCanvas {
             return draw_figure_thinned(&root, self.set, trajectory, at, thinning, cat);
         }
         let language = cat.language();
+        let student = self.student_revision;
         let wanted = |c: &Curves| {
             c.revision == revision
+                && c.student == student
                 && c.thinning == thinning
                 && c.size == size
                 && c.language == language
@@ -113,8 +137,12 @@ impl FigureCanvas {
                     let layer = backend(&canvas)?.into_drawing_area();
                     let points =
                         draw_curves(&layer, &axes_layer.axes, trajectory, shared, thinning)?;
+                    if let Some(curve) = &self.student {
+                        draw_student(&layer, &axes_layer.axes, &trajectory.t, curve)?;
+                    }
                     let c = Curves {
                         revision,
+                        student,
                         language,
                         thinning,
                         size,
@@ -129,13 +157,18 @@ impl FigureCanvas {
             points
         } else {
             copy(target, &axes_layer.canvas)?;
-            draw_curves(&root, &axes_layer.axes, trajectory, shared, thinning)?
+            let points = draw_curves(&root, &axes_layer.axes, trajectory, shared, thinning)?;
+            if let Some(curve) = &self.student {
+                draw_student(&root, &axes_layer.axes, &trajectory.t, curve)?;
+            }
+            points
         };
         let markers = draw_markers(&root, &axes_layer.axes, at)?;
         root.present().map_err(failed)?;
         let layout = axes_layer.axes.layout(&points, &markers);
         self.last = Some(Curves {
             revision,
+            student,
             language,
             thinning,
             size,

@@ -355,7 +355,7 @@ fn vector_index(v: Vector) -> usize {
 
 /// The coordinates of a chart whose axes are drawn.
 #[derive(Clone)]
-enum Coord {
+pub(super) enum Coord {
     /// A 2D chart.
     Flat(Cartesian2d<RangedCoordf64, RangedCoordf64>),
     /// A 3D chart (plotters' y up: the paper's (x, y, z) is drawn at (x, z, y)).
@@ -366,11 +366,11 @@ enum Coord {
 /// on the same backend or on another of the same kind and size.
 #[derive(Clone)]
 pub(super) struct ChartAxes {
-    spec: ChartSpec,
+    pub(super) spec: ChartSpec,
     ranges: ChartRanges,
     /// The plotting area in backend pixels: left, top, right, bottom.
-    plot: [i32; 4],
-    coord: Coord,
+    pub(super) plot: [i32; 4],
+    pub(super) coord: Coord,
 }
 
 /// The axes of every chart of a figure, as [`draw_axes`] drew them: where each plotting
@@ -379,7 +379,7 @@ pub(super) struct ChartAxes {
 #[derive(Clone)]
 pub struct FigureAxes {
     set: FigureSet,
-    charts: Vec<ChartAxes>,
+    pub(super) charts: Vec<ChartAxes>,
 }
 
 impl ChartAxes {
@@ -509,10 +509,14 @@ fn draw_chart_axes<DB: DrawingBackend>(
     spec: ChartSpec,
     ranges: ChartRanges,
 ) -> Result<ChartAxes, PlotError> {
-    let (plot, coord) = match (spec.kind, ranges.z) {
-        (ChartKind::Space, Some(z)) => draw_space_axes(area, &spec, (ranges.x, ranges.y, z))?,
-        (ChartKind::Time(_), _) => draw_flat_axes(area, &spec, &ranges, 7)?,
-        _ => draw_flat_axes(area, &spec, &ranges, 6)?,
+    let (plot, coord, ranges) = match (spec.kind, ranges.z) {
+        (ChartKind::Space, Some(z)) => {
+            let (plot, coord) = draw_space_axes(area, &spec, (ranges.x, ranges.y, z))?;
+            (plot, coord, ranges)
+        }
+        (ChartKind::Time(_), _) => draw_flat_axes(area, &spec, &ranges, 7, false)?,
+        // A trajectory's projection: a metre is as long across as up (a circle is round).
+        _ => draw_flat_axes(area, &spec, &ranges, 6, true)?,
     };
     Ok(ChartAxes {
         spec,
@@ -522,23 +526,67 @@ fn draw_chart_axes<DB: DrawingBackend>(
     })
 }
 
+/// A tick label: plotters' own, but a value that rounds to zero is `0.0`, never `-0.0`.
+#[must_use]
+pub fn tick_label(v: f64) -> String {
+    use plotters::coord::ranged1d::ValueFormatter;
+    let s = <RangedCoordf64 as ValueFormatter<f64>>::format(&v);
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
+}
+
+/// `x` and `y` widened about their middles so that one unit is as many pixels along x
+/// (over `width` pixels) as along y (over `height`): the larger of the two scales is kept.
+#[must_use]
+pub fn equal_scales(
+    x: (f64, f64),
+    y: (f64, f64),
+    (width, height): (u32, u32),
+) -> ((f64, f64), (f64, f64)) {
+    let (w, h) = (f64::from(width.max(1)), f64::from(height.max(1)));
+    let per_pixel = ((x.1 - x.0) / w).max((y.1 - y.0) / h);
+    if !per_pixel.is_finite() || per_pixel <= 0.0 {
+        return (x, y);
+    }
+    let widen = |(lo, hi): (f64, f64), pixels: f64| {
+        let (mid, half) = (0.5 * (lo + hi), 0.5 * per_pixel * pixels);
+        (mid - half, mid + half)
+    };
+    (widen(x, w), widen(y, h))
+}
+
 /// The axes of a 2D chart (a quantity against time, or against another), with at most
-/// `x_labels` tick labels along x.
+/// `x_labels` tick labels along x; at equal scales along x and y when `equal` (the ranges
+/// are widened to it). The ranges drawn are returned.
 fn draw_flat_axes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &ChartSpec,
     ranges: &ChartRanges,
     x_labels: usize,
-) -> Result<([i32; 4], Coord), PlotError> {
-    let (xr, yr) = (ranges.x, ranges.y);
-    let mut chart = ChartBuilder::on(area)
-        .caption(&spec.title, text_style(15))
-        .margin(8)
-        .margin_right(16)
-        .x_label_area_size(38)
-        .y_label_area_size(62)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+    equal: bool,
+) -> Result<([i32; 4], Coord, ChartRanges), PlotError> {
+    // As plotters' `ChartBuilder::caption` lays it out (margins, then the title), so that
+    // the plotting area is known before its ranges are chosen.
+    let titled = area
+        .margin(8, 8, 8, 16)
+        .titled(&spec.title, text_style(15))
         .map_err(failed)?;
+    let build = |(xr, yr): ((f64, f64), (f64, f64))| {
+        ChartBuilder::on(&titled)
+            .x_label_area_size(38)
+            .y_label_area_size(62)
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+            .map_err(failed)
+    };
+    let mut chart = build((ranges.x, ranges.y))?;
+    let mut drawn = *ranges;
+    if equal {
+        let (x, y) = equal_scales(ranges.x, ranges.y, chart.plotting_area().dim_in_pixel());
+        drawn = ChartRanges { x, y, z: None };
+        chart = build((x, y))?;
+    }
     chart
         .configure_mesh()
         .x_desc(spec.x_label())
@@ -547,6 +595,8 @@ fn draw_flat_axes<DB: DrawingBackend>(
         .max_light_lines(1)
         .x_labels(x_labels)
         .y_labels(6)
+        .x_label_formatter(&|v| tick_label(*v))
+        .y_label_formatter(&|v| tick_label(*v))
         .label_style(text_style(11))
         .axis_desc_style(text_style(12))
         .axis_style(TEXT)
@@ -555,6 +605,7 @@ fn draw_flat_axes<DB: DrawingBackend>(
     Ok((
         plot_rect(chart.plotting_area()),
         Coord::Flat(chart.as_coord_spec().clone()),
+        drawn,
     ))
 }
 
@@ -589,6 +640,9 @@ pub(super) fn space_chart<'a, DB: DrawingBackend>(
         .x_labels(4)
         .y_labels(4)
         .z_labels(4)
+        .x_formatter(&|v| tick_label(*v))
+        .y_formatter(&|v| tick_label(*v))
+        .z_formatter(&|v| tick_label(*v))
         .draw()
         .map_err(failed)?;
     draw_space_labels(&chart, area, (xr, yr, zr))?;
@@ -949,6 +1003,41 @@ mod tests {
                     draw_figure(&root, set, &trajectory, Some(&at), english()).unwrap()
                 };
                 assert_eq!(layout, expected, "{name} {set:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn tick_labels_never_read_minus_zero() {
+        assert_eq!(tick_label(-1e-17), tick_label(0.0));
+        assert!(!tick_label(-1e-17).starts_with('-'));
+        assert_eq!(tick_label(-0.5), "-0.5");
+    }
+
+    #[test]
+    fn projections_are_drawn_at_equal_scales() {
+        let (x, y) = equal_scales((-1.0, 1.0), (-1.0, 1.0), (400, 200));
+        assert_eq!((x, y), ((-2.0, 2.0), (-1.0, 1.0)));
+        let (x, y) = equal_scales((0.0, 4.0), (0.0, 1.0), (200, 200));
+        assert_eq!((x, y), ((0.0, 4.0), (-1.5, 2.5)));
+        // In every figure: a metre is as many pixels across as up, within a pixel.
+        let chain = crate::model::load_builtin("rr-paper").unwrap();
+        let trajectory = chain.sample(&chain.grid()).unwrap();
+        for set in [FigureSet::Fig4, FigureSet::Fig8] {
+            let mut svg = String::new();
+            let layout = {
+                let root = SVGBackend::with_string(&mut svg, set.size()).into_drawing_area();
+                draw_figure(&root, set, &trajectory, None, english()).unwrap()
+            };
+            for c in layout.charts.iter().filter(|c| c.kind == "plane") {
+                let [l, t, r, b] = c.plot;
+                let across = f64::from(r - l) / (c.x_range[1] - c.x_range[0]);
+                let up = f64::from(b - t) / (c.y_range[1] - c.y_range[0]);
+                assert!(
+                    (across / up - 1.0).abs() < 0.01,
+                    "{}: {across} / {up}",
+                    c.title
+                );
             }
         }
     }

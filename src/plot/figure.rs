@@ -277,22 +277,18 @@ impl FigureSet {
         }
     }
 
-    /// What it shows, in a sentence (in English).
+    /// What it shows, in a sentence naming the model shown (`model`: its title), in the
+    /// language of `cat`.
     #[must_use]
-    pub fn caption(self) -> &'static str {
-        self.caption_in(english())
-    }
-
-    /// What it shows, in a sentence, in the language of `cat`.
-    #[must_use]
-    pub fn caption_in(self, cat: &'static Catalogue) -> &'static str {
+    pub fn caption_in(self, cat: &'static Catalogue, model: &str) -> String {
+        let model = [("model", model)];
         match self {
-            Self::Fig4 => cat.text("figures.fig4.caption"),
-            Self::Fig7 => cat.text("figures.fig7.caption"),
-            Self::Fig8 => cat.text("figures.fig8.caption"),
-            Self::Fig11 => cat.text("figures.fig11.caption"),
-            Self::Velocity => cat.text("figures.velocity.caption"),
-            Self::Acceleration => cat.text("figures.acceleration.caption"),
+            Self::Fig4 => cat.fill("figures.fig4.caption", &model),
+            Self::Fig7 => cat.fill("figures.fig7.caption", &model),
+            Self::Fig8 => cat.fill("figures.fig8.caption", &model),
+            Self::Fig11 => cat.fill("figures.fig11.caption", &model),
+            Self::Velocity => cat.fill("figures.velocity.caption", &model),
+            Self::Acceleration => cat.fill("figures.acceleration.caption", &model),
         }
     }
 

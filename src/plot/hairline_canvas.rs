@@ -3,10 +3,17 @@
 //! browser's software rasteriser strokes hairlines on a fast path, about five times as
 //! fast as a 2 px stroke, and the three together cover the same two rows of a level
 //! line, the same two columns of an upright one, and at least 1.4 px across any other.
-//! Everything else is drawn by [`CanvasBackend`] as it is.
+//! Everything else is drawn by [`CanvasBackend`] as it is, but the size of a text is
+//! measured once: plotters measures a label by putting a `<span>` on the page and reading
+//! its size back, which lays the page out again each time (twice for most of the few
+//! hundred labels of a figure whose axes change); the sizes are kept by text and style.
+
+use std::cell::RefCell;
+use std::collections::HashMap;
 
 use plotters_backend::{
     BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
+    FontTransform,
 };
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsCast;
@@ -16,6 +23,18 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, Path2d};
 /// a 2 px stroke centred on row y covers rows y − 1 and y, as do hairlines at y − 0.5
 /// and y + 0.5.
 const OFFSETS: [(f64, f64); 3] = [(-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5)];
+
+/// How many text sizes are kept before the list starts again (a figure's labels are a few
+/// hundred; the tick labels of other ranges add to them).
+const KEPT_SIZES: usize = 4096;
+
+/// A text and its style, as plotters measures it: the text, the size's bits, the family,
+/// the style and the rotation.
+type TextKey = (String, u64, String, String, u8);
+
+thread_local! {
+    static TEXT_SIZES: RefCell<HashMap<TextKey, (u32, u32)>> = RefCell::new(HashMap::new());
+}
 
 /// A [`CanvasBackend`] whose 2 px polylines are three hairlines.
 pub struct HairlineCanvas {
@@ -144,7 +163,31 @@ impl DrawingBackend for HairlineCanvas {
         text: &str,
         style: &TStyle,
     ) -> Result<(u32, u32), Failure> {
-        self.inner.estimate_text_size(text, style)
+        let turn = match style.transform() {
+            FontTransform::None => 0,
+            FontTransform::Rotate90 => 1,
+            FontTransform::Rotate180 => 2,
+            FontTransform::Rotate270 => 3,
+        };
+        let key: TextKey = (
+            text.to_string(),
+            style.size().to_bits(),
+            style.family().as_str().to_string(),
+            style.style().as_str().to_string(),
+            turn,
+        );
+        if let Some(size) = TEXT_SIZES.with(|k| k.borrow().get(&key).copied()) {
+            return Ok(size);
+        }
+        let size = self.inner.estimate_text_size(text, style)?;
+        TEXT_SIZES.with(|k| {
+            let mut kept = k.borrow_mut();
+            if kept.len() >= KEPT_SIZES {
+                kept.clear();
+            }
+            kept.insert(key, size);
+        });
+        Ok(size)
     }
 
     fn blit_bitmap(

@@ -16,6 +16,7 @@ mod figure;
 mod hairline_canvas;
 mod range;
 mod shared;
+mod student;
 mod workspace;
 
 #[cfg(target_arch = "wasm32")]
@@ -25,15 +26,16 @@ pub use decimate::{
     unique_pixels,
 };
 pub use draw::{
-    draw_axes, draw_curves, draw_figure, draw_figure_thinned, draw_markers, figure_ranges,
-    figure_ranges_with, svg_figure, ChartLayout, ChartRanges, FigureAxes, FigureLayout, Instant,
-    PlotError, Thinning,
+    draw_axes, draw_curves, draw_figure, draw_figure_thinned, draw_markers, equal_scales,
+    figure_ranges, figure_ranges_with, svg_figure, tick_label, ChartLayout, ChartRanges,
+    FigureAxes, FigureLayout, Instant, PlotError, Thinning,
 };
 pub use figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector, TIME_LABEL};
 #[cfg(target_arch = "wasm32")]
 pub use hairline_canvas::HairlineCanvas;
 pub use range::{padded_range, time_range};
 pub use shared::Shared;
+pub use student::{dashes, draw_student, StudentCurve, STUDENT};
 pub use workspace::{draw_workspace, svg_workspace, WORKSPACE_SIZE};
 
 use crate::kinematics::{Chain, NotFiniteError, TimeGrid, Trajectory};
