@@ -10,13 +10,26 @@
 
 use std::collections::HashMap;
 
-use glam::{DMat4, DVec4};
+use glam::{DMat4, DVec3, DVec4};
 
 use crate::expr::{parse, ParseError};
 use crate::kinematics::program::{Binding, Program};
-use crate::kinematics::{Chain, TimeGrid};
+use crate::kinematics::{Chain, Jet, Kinematics, TimeGrid};
+use crate::steps::{Step, StepKind};
 use crate::symbolic::check::{expand_shorthand, Naming};
 use crate::symbolic::TimeDependence;
+
+/// The step the student is on and what they typed in it, as the workbench keeps it: what
+/// the page draws the student's answer from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TypedStep {
+    /// The step.
+    pub step: Step,
+    /// Its cells' texts, row by row (16 for a matrix, 4 for a vector).
+    pub texts: Vec<String>,
+    /// Whether the answers are written with the joints' labels (q1, q2).
+    pub labels: bool,
+}
 
 /// Why an entry is not drawn.
 #[derive(Debug, Clone, PartialEq)]
@@ -127,15 +140,21 @@ impl DrawnAnswer {
     }
 
     fn at_into(&self, chain: &Chain, t: f64, scratch: &mut Scratch, out: &mut [f64]) {
+        let joints = chain.joints().iter().map(|joint| joint.motion.at(t));
+        self.eval_into(joints, t, scratch, out);
+    }
+
+    fn eval_into(
+        &self,
+        joints: impl Iterator<Item = Jet>,
+        t: f64,
+        scratch: &mut Scratch,
+        out: &mut [f64],
+    ) {
         let n = self.joints;
         scratch.slots.clear();
         scratch.slots.resize(3 * n, 0.0);
-        for (j, q) in chain
-            .joints()
-            .iter()
-            .map(|joint| joint.motion.at(t))
-            .enumerate()
-        {
+        for (j, q) in joints.take(n).enumerate() {
             scratch.slots[j] = q.value;
             scratch.slots[n + j] = q.d1;
             scratch.slots[2 * n + j] = q.d2;
@@ -163,6 +182,22 @@ impl DrawnAnswer {
         Some(DMat4::from_cols(column(0), column(1), column(2), column(3)))
     }
 
+    /// A 4×4 answer as a matrix at the instant of `k` (its time and joint values, which
+    /// may be set by hand), when all 16 entries are drawn and finite.
+    #[must_use]
+    pub fn matrix_in(&self, k: &Kinematics, scratch: &mut Scratch) -> Option<DMat4> {
+        if self.entries.len() != 16 || !self.is_complete() {
+            return None;
+        }
+        let mut v = vec![f64::NAN; 16];
+        self.eval_into(k.joints.iter().copied(), k.t, scratch, &mut v);
+        if !v.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        let column = |c: usize| DVec4::new(v[c], v[4 + c], v[8 + c], v[12 + c]);
+        Some(DMat4::from_cols(column(0), column(1), column(2), column(3)))
+    }
+
     /// The first three entries of a vector answer over `grid`: x, y, z per sample, NaN
     /// where an entry is skipped or not finite (a drawing leaves a gap there).
     #[must_use]
@@ -183,6 +218,65 @@ impl DrawnAnswer {
             })
             .collect()
     }
+}
+
+/// Why (part of) a student's answer is not drawn.
+#[derive(Debug, Clone, PartialEq)]
+pub enum NotDrawn {
+    /// These entries (by index, row by row) do not read or name something else.
+    Unreadable(Vec<usize>),
+    /// Some entries are still empty.
+    Incomplete,
+    /// The answer is not a number at some or all times (a gap, or no frame).
+    NotANumber,
+}
+
+impl DrawnAnswer {
+    /// Why the first `used` entries (16 for a frame, 3 for a curve) are not all drawn,
+    /// when they are not; `None` too when nothing is typed (nothing to say).
+    #[must_use]
+    pub fn not_drawn(&self, used: usize) -> Option<NotDrawn> {
+        let used = &self.entries[..used.min(self.entries.len())];
+        let empty = |e: &Entry| matches!(e, Entry::Skipped(Skipped::Empty));
+        if used.iter().all(empty) {
+            return None;
+        }
+        let unreadable: Vec<usize> = used
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| matches!(e, Entry::Skipped(s) if *s != Skipped::Empty))
+            .map(|(i, _)| i)
+            .collect();
+        if !unreadable.is_empty() {
+            Some(NotDrawn::Unreadable(unreadable))
+        } else if used.iter().any(empty) {
+            Some(NotDrawn::Incomplete)
+        } else {
+            None
+        }
+    }
+}
+
+/// Where the frame of a student's matrix answer `answer` to `step` is, in the base frame,
+/// at the instant of `k`: for T_i,i+1 the true T_1i (from `k`) times the answer, for a
+/// partial product T_1i the answer itself. `None` for the other steps (an elementary
+/// matrix places no member's frame).
+#[must_use]
+pub fn ghost_frame(step: &Step, answer: DMat4, k: &Kinematics) -> Option<DMat4> {
+    match step.kind {
+        StepKind::Transform(0) | StepKind::Partial(_) => Some(answer),
+        StepKind::Transform(i) => k.partial.get(i - 1).map(|before| before.m * answer),
+        _ => None,
+    }
+}
+
+/// The student's vector answer over a grid as points (x, y, z; NaN where an entry is not
+/// drawn or not a number), and whether some were not a number.
+#[must_use]
+pub fn curve_points(sampled: &[[f64; 3]]) -> (Vec<DVec3>, bool) {
+    let points: Vec<DVec3> = sampled.iter().map(|p| DVec3::from_array(*p)).collect();
+    let gaps = points.iter().any(|p| !p.is_finite());
+    (points, gaps)
 }
 
 #[cfg(test)]
@@ -290,6 +384,60 @@ mod tests {
         assert!(answer
             .matrix_at(&chain, 0.0, &mut Scratch::default())
             .is_none());
+    }
+
+    #[test]
+    fn a_wrong_t_23_is_placed_after_the_true_t_12_and_a_right_one_on_the_true_frame() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let steps = crate::steps::steps(&chain);
+        let t_23 = steps
+            .iter()
+            .find(|s| s.kind == StepKind::Transform(1))
+            .unwrap();
+        let k = chain.evaluate(5.0).unwrap();
+        let right = k.transforms[1].m;
+        let frame = ghost_frame(t_23, right, &k).unwrap();
+        assert!(frame.abs_diff_eq(k.partial[1].m, 1e-12));
+        let wrong = DMat4::from_translation(DVec3::new(0.0, 0.0, 1.0));
+        let frame = ghost_frame(t_23, wrong, &k).unwrap();
+        assert!(frame.abs_diff_eq(k.partial[0].m * wrong, 1e-12));
+        let elementary = steps
+            .iter()
+            .find(|s| matches!(s.kind, StepKind::Elementary { .. }))
+            .unwrap();
+        assert!(ghost_frame(elementary, right, &k).is_none());
+    }
+
+    #[test]
+    fn a_matrix_is_read_at_the_joints_set_by_hand() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let typed = texts(&[
+            "cos(q1)", "-sin(q1)", "0", "0", "sin(q1)", "cos(q1)", "0", "0", "0", "0", "1", "0",
+            "0", "0", "0", "1",
+        ]);
+        let answer = DrawnAnswer::compile(&chain, &typed, &Naming::labels(&chain), false);
+        let k = chain
+            .evaluate_with_joints(2.0, vec![Jet::constant(0.3), Jet::constant(-0.2)])
+            .unwrap();
+        let m = answer.matrix_in(&k, &mut Scratch::default()).unwrap();
+        assert!((m.x_axis.x - 0.3_f64.cos()).abs() < 1e-15);
+        let (points, gaps) = curve_points(&[[1.0, 2.0, 3.0], [f64::NAN, 0.0, 0.0]]);
+        assert!(gaps && points[0] == DVec3::new(1.0, 2.0, 3.0));
+    }
+
+    #[test]
+    fn what_is_not_drawn_is_said() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let naming = Naming::labels(&chain);
+        let not_drawn =
+            |t: &[&str]| DrawnAnswer::compile(&chain, &texts(t), &naming, false).not_drawn(3);
+        assert_eq!(not_drawn(&["", "", "", ""]), None);
+        assert_eq!(not_drawn(&["l2", "l3", "0", ""]), None);
+        assert_eq!(not_drawn(&["l2", "", "0", "1"]), Some(NotDrawn::Incomplete));
+        assert_eq!(
+            not_drawn(&["l2*", "l9", "0", "1"]),
+            Some(NotDrawn::Unreadable(vec![0, 1]))
+        );
     }
 
     #[test]

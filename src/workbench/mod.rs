@@ -46,7 +46,7 @@ pub mod progress;
 pub mod work;
 
 pub use disclosure::Disclosure;
-pub use drawn::{DrawnAnswer, Skipped};
+pub use drawn::{curve_points, ghost_frame, DrawnAnswer, NotDrawn, Skipped, TypedStep};
 pub use exercise::{cell_count, Exercise, SolutionForm};
 pub use feedback::{CellFeedback, Verdict};
 pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};
