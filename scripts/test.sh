@@ -46,5 +46,6 @@ node tests/e2e/scorm.mjs dist
 node tests/e2e/integrity.mjs dist
 node tests/e2e/layout.mjs dist
 node tests/e2e/embed.mjs dist
+node tests/e2e/view.mjs dist
 
 step "all tests passed"

@@ -18,7 +18,7 @@ use crate::model::load_builtin;
 use crate::plot::{
     draw_figure_thinned, FigureCanvas, FigureSet, HairlineCanvas, Instant, Shared, Thinning,
 };
-use crate::scene::{Bounds, Camera, Pose, StandardView};
+use crate::scene::{parameter_values, with_parameters, Bounds, Camera, Pose, StandardView};
 use crate::ui::{draw_scene, SCENE_SIZE};
 
 /// The frame budget of one animation frame at 60 Hz, ms.
@@ -286,6 +286,42 @@ fn frame_cases() -> Vec<Case> {
                     let _ = c.sample_into(&grid, &mut buffer);
                     t = if t > 29.0 { 1.0 } else { t + 0.37 };
                     let at = view.draw(c, &buffer, t);
+                    figures.draw(Redraw::Layered, &buffer, revision, at.as_ref());
+                    figures.paint(&flush, &view);
+                }),
+            ));
+        }
+        // A parameter slider: l2 moves a little at every run (the chain built anew with
+        // it, as the page does), so every range of r_1M, v_1M, a_1M changes.
+        let mut buffer = Trajectory::default();
+        let _ = chain.sample_into(&grid, &mut buffer);
+        let l2 = chain.spec().parameters.iter().position(|p| p.name == "l2");
+        if let (Some(view), Some(mut figures), Some(flush), Some(l2)) = (
+            View::new(&chain, &buffer),
+            Figures::new(sets),
+            Flush::new(),
+            l2,
+        ) {
+            let chain = chain.clone();
+            let mut values = parameter_values(&chain);
+            let start = values[l2];
+            let (mut t, mut revision) = (1.0, 0_u64);
+            out.push(Case::new(
+                format!(
+                    "slider frame, l2 moves: rr-paper built with the new l2, re-sampled + 3D view + {shown}, axes redrawn"
+                ),
+                Some(FRAME_MS),
+                Box::new(move || {
+                    revision += 1;
+                    #[allow(clippy::cast_precision_loss)] // ok: a run counter
+                    let step = (revision % 200) as f64;
+                    values[l2] = start * (0.5 + step / 200.0);
+                    let Ok(c) = with_parameters(&chain, &values) else {
+                        return;
+                    };
+                    let _ = c.sample_into(&grid, &mut buffer);
+                    t = if t > 29.0 { 1.0 } else { t + 0.37 };
+                    let at = view.draw(&c, &buffer, t);
                     figures.draw(Redraw::Layered, &buffer, revision, at.as_ref());
                     figures.paint(&flush, &view);
                 }),

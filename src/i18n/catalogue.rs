@@ -35,7 +35,8 @@ sections!(
     "editor",
     "teach",
     "lms",
-    "layout"
+    "layout",
+    "view"
 );
 
 /// One message: a text, or one text per plural category for a counted message.

@@ -14,15 +14,15 @@ use super::source::{open_reference, OpenError, OpenExercise, Source};
 use super::time_input::{clamp_text, parse_time, TimeError};
 use super::{
     ChainEditor, ChainOperations, CompanionNote, ExercisePanel, ExportScripts, GridControl,
-    JointSliders, ModelInfo, ModelPicker, Plots, Results, Scene, SymbolicView, TimeControl,
-    Workbench, WorkspaceView,
+    JointSliders, ModelInfo, ModelPicker, ParameterSliders, Plots, Results, Scene, SymbolicView,
+    TimeControl, Workbench, WorkspaceView,
 };
 use crate::exercise::address::read;
 use crate::kinematics::{Jet, Kinematics, NotFiniteError, TimeGrid};
 use crate::model::load_builtin;
 use crate::plot::{FigureSet, Instant, Sampled};
-use crate::scene::{parse_grid, Pose};
-use crate::workbench::{Disclosure, HostMessage};
+use crate::scene::{parameter_values, parse_grid, with_parameters, Pose};
+use crate::workbench::{Disclosure, HostMessage, TypedStep};
 
 /// The model shown when the page opens: the paper's R-R manipulator.
 pub const DEFAULT_MODEL: &str = "rr-paper";
@@ -58,7 +58,12 @@ pub fn App() -> impl IntoView {
         .flatten();
     let source = RwSignal::new(match &restored {
         Some(chain) => Source::Own(Box::new(chain.clone())),
-        None => Source::Model(DEFAULT_MODEL.to_string()),
+        None => Source::Model(
+            (!embedded && address.exercise.is_none())
+                .then(super::model_picker::remembered_model)
+                .flatten()
+                .unwrap_or_else(|| DEFAULT_MODEL.to_string()),
+        ),
     });
     // The last chain built in the editor, to go back to.
     let own = RwSignal::new(restored);
@@ -66,7 +71,11 @@ pub fn App() -> impl IntoView {
         Effect::new(move |_| {
             source.with(|s| match s {
                 Source::Own(chain) => remember_own_chain(Some(chain)),
-                _ => remember_own_chain(None),
+                Source::Model(name) => {
+                    remember_own_chain(None);
+                    super::model_picker::remember_model(name);
+                }
+                Source::Exercise(_) => remember_own_chain(None),
             });
         });
     }
@@ -88,6 +97,25 @@ pub fn App() -> impl IntoView {
             Source::Model(name) => name.clone(),
             Source::Own(_) => OWN_CHAIN.to_string(),
             Source::Exercise(ex) => ex.file.chain().spec().name.clone(),
+        })
+    });
+    // The parameters set by hand (SI units), and the chain drawn with them: the 3D view,
+    // the figures and the numbers follow it; the workbench keeps the source's chain.
+    let parameters = RwSignal::new(
+        chain.with_untracked(|c| c.as_ref().map(parameter_values).unwrap_or_default()),
+    );
+    let drawn = Memo::new(move |_| {
+        chain.with(|c| {
+            c.as_ref().ok().map(|c| {
+                parameters.with(|v| {
+                    let own = c.spec().parameters.iter().map(|p| p.value);
+                    if v.len() != c.spec().parameters.len() || v.iter().copied().eq(own) {
+                        c.clone()
+                    } else {
+                        with_parameters(c, v).unwrap_or_else(|_| c.clone())
+                    }
+                })
+            })
         })
     });
     // The model's own grid, and the one typed into the t0, dt, t1 fields (the last valid
@@ -137,8 +165,8 @@ pub fn App() -> impl IntoView {
     let kinematics: Memo<Option<Result<Kinematics, NotFiniteError>>> = Memo::new(move |_| {
         let t = t.get();
         manual.with(|m| {
-            chain.with(|c| {
-                c.as_ref().ok().map(|c| match m {
+            drawn.with(|c| {
+                c.as_ref().map(|c| match m {
                     Some(q) => {
                         c.evaluate_with_joints(t, q.iter().map(|&q| Jet::constant(q)).collect())
                     }
@@ -152,8 +180,8 @@ pub fn App() -> impl IntoView {
     // each time the model changes, and only then (the time moves the markers only).
     let sampled = Memo::new_owning(move |old: Option<Sampled>| {
         let mut s = old.unwrap_or_default();
-        chain.with(|c| match (c, grid.get()) {
-            (Ok(c), Some(g)) => s.resample_on(c, &g),
+        drawn.with(|c| match (c, grid.get()) {
+            (Some(c), Some(g)) => s.resample_on(c, &g),
             _ => s.clear(),
         });
         (s, true)
@@ -183,6 +211,21 @@ pub fn App() -> impl IntoView {
             _ => None,
         })
     });
+    // The step the student is on and what they typed there (the workbench keeps it up to
+    // date), drawn in the view beside the truth unless the student hides it.
+    let typed = RwSignal::new(None::<TypedStep>);
+    let show_answer = RwSignal::new(true);
+    let shorthand = Signal::derive(move || {
+        open_exercise.with(|e| e.as_ref().is_some_and(|e| e.file.shorthand()))
+    });
+    let drawn_answer = super::scene::DrawnAnswerView::new(
+        typed,
+        show_answer,
+        drawn.into(),
+        grid.into(),
+        now.into(),
+        shorthand,
+    );
     let default_figures =
         move || chain.with_untracked(|c| c.as_ref().map(FigureSet::defaults).unwrap_or_default());
     let figures = RwSignal::new(default_figures());
@@ -198,6 +241,8 @@ pub fn App() -> impl IntoView {
         playing.set(false);
         manual.set(None);
         source.set(next);
+        parameters
+            .set(chain.with_untracked(|c| c.as_ref().map(parameter_values).unwrap_or_default()));
         figures.set(default_figures());
         if let Some((t0, dt, t1)) = model_bounds.get_untracked() {
             for (text, v) in grid_texts.into_iter().zip([t0, dt, t1]) {
@@ -349,6 +394,7 @@ pub fn App() -> impl IntoView {
                     on_event=on_event
                     now=Some(now.into())
                     disclosure=Some(disclosure)
+                    typed=Some(typed)
                 />
             }
             .into_any()
@@ -360,13 +406,23 @@ pub fn App() -> impl IntoView {
         }
         .into_any(),
     };
+    // Parameter sliders where the answers are symbolic: not in an exercise that asks
+    // numbers (its answer key is the file's values) or gives each student their own.
+    let sliders_allowed = move || {
+        open_exercise.with_untracked(|ex| {
+            ex.as_ref().is_none_or(|ex| {
+                ex.file.numeric_steps().is_empty() && ex.file.variants().is_empty()
+            })
+        })
+    };
     let scene = move || {
         shown_chain().map(|chain| {
             view! {
                 <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
-                <Scene chain=chain.clone() sampled=sampled pose=pose t=t/>
-                <Plots chain=chain.clone() sampled=sampled at=at figures=figures picker=parts.figures/>
-                {parts.joints.then(|| view! { <JointSliders chain=chain t=t manual=manual playing=playing/> })}
+                <Scene chain=chain.clone() sampled=sampled pose=pose t=t answer=drawn_answer/>
+                <Plots chain=chain.clone() sampled=sampled at=at figures=figures picker=parts.figures student=drawn_answer.curve/>
+                {parts.joints.then(|| view! { <JointSliders chain=chain.clone() t=t manual=manual playing=playing/> })}
+                {(parts.joints && sliders_allowed()).then(|| view! { <ParameterSliders chain=chain values=parameters/> })}
             }
         })
     };

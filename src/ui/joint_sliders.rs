@@ -3,10 +3,10 @@
 
 use leptos::prelude::*;
 
-use super::format::{fixed, shortest};
+use super::format::fixed;
 use super::language::tr;
-use crate::kinematics::{Chain, Unit};
-use crate::scene::{joint_ranges, JointRange};
+use crate::kinematics::Chain;
+use crate::scene::{joint_ranges, tidy, JointRange};
 
 /// How many instants of the grid the sliders' ranges are read from (for the joints whose
 /// chain gives no range).
@@ -33,8 +33,10 @@ pub fn slider_ranges(chain: &Chain) -> Vec<JointRange> {
 /// A checkbox "Set the joints by hand" and, for each joint, a slider over its range
 /// ([`slider_ranges`]: the chain's, or the one its motion covers). While it is checked,
 /// `manual` holds the slider values (SI units) and the page shows the chain held still in
-/// that pose; unchecked, `manual` is `None` and the joints follow their motion laws. Playing unchecks it; the sliders are disabled while
-/// playing. Joint i's slider has `id="joint-i"`.
+/// that pose; unchecked, `manual` is `None` and the joints follow their motion laws.
+/// Playing unchecks it; the sliders are disabled while playing. Each slider runs in its
+/// joint's own unit (a SCARA's θ1 in degrees, d3 in millimetres). Joint i's slider has
+/// `id="joint-i"`.
 #[component]
 pub fn JointSliders(
     /// The chain (its joints, names and motion laws).
@@ -71,36 +73,38 @@ pub fn JointSliders(
         .enumerate()
         .map(|(i, (j, r))| {
             let id = format!("joint-{i}");
-            let si = if j.unit.is_angle() { Unit::Radian } else { Unit::Metre }.symbol();
+            let unit = j.unit;
+            let symbol = unit.symbol();
             let value = move || manual.with(|m| m.as_ref().and_then(|m| m.get(i).copied()));
             let on_input = move |ev| {
                 if let Ok(q) = event_target_value(&ev).parse::<f64>() {
                     manual.update(|m| {
                         if let Some(v) = m.as_mut().and_then(|m| m.get_mut(i)) {
-                            *v = r.clamp(q);
+                            *v = r.clamp(unit.to_si(q));
                         }
                     });
                 }
             };
+            let (min, max) = (unit.from_si(r.min), unit.from_si(r.max));
             view! {
                 <tr>
-                    <th scope="row"><label for=id.clone()><var>{j.name.clone()}</var>" ["{si}"]"</label></th>
+                    <th scope="row"><label for=id.clone()><var>{j.name.clone()}</var>" ["{symbol}"]"</label></th>
                     <td class="slider">
                         <input
                             type="range"
                             id=id.clone()
                             data-testid=id.clone()
-                            min=shortest(r.min)
-                            max=shortest(r.max)
-                            step=shortest(r.step())
-                            prop:value=move || value().map(shortest).unwrap_or_default()
+                            min=tidy(min)
+                            max=tidy(max)
+                            step=tidy((max - min) / 1000.0)
+                            prop:value=move || value().map(|v| tidy(unit.from_si(v))).unwrap_or_default()
                             prop:disabled=move || playing.get() || value().is_none()
                             on:input=on_input
                         />
                     </td>
                     <td>
                         <output data-testid=format!("joint-value-{i}")>
-                            {move || value().map_or_else(|| "—".to_string(), fixed)}
+                            {move || value().map_or_else(|| "—".to_string(), |v| fixed(unit.from_si(v)))}
                         </output>
                     </td>
                 </tr>

@@ -24,6 +24,7 @@
 //! - [`WorkspaceView`] (`workspace.rs`): the workspace M reaches, computed in chunks with
 //!   progress and Cancel (the computing is [`crate::scene::Workspace`]);
 //! - [`JointSliders`] (`joint_sliders.rs`): the joint coordinates set by hand;
+//! - [`ParameterSliders`] (`parameter_sliders.rs`): the chain's parameters set by hand;
 //! - [`Scene`] (`scene.rs`): the chain in 3D on a canvas, with orbit, zoom and standard
 //!   views (the camera is [`crate::scene`]);
 //! - [`panels`]: the tabs over the page's panels (WAI-ARIA tabs, panels kept mounted);
@@ -58,6 +59,7 @@ mod model_info;
 mod model_picker;
 mod offline;
 pub mod panels;
+mod parameter_sliders;
 mod plots;
 mod results;
 mod scene;
@@ -83,6 +85,7 @@ pub use matrix::Matrix;
 pub use model_info::ModelInfo;
 pub use model_picker::ModelPicker;
 pub use offline::register_offline;
+pub use parameter_sliders::ParameterSliders;
 pub use plots::{FigureView, Plots};
 pub use results::Results;
 pub use scene::{draw_scene, Scene, SCENE_SIZE};

@@ -6,6 +6,27 @@ use super::language::{tr, I18n};
 use super::OWN_CHAIN;
 use crate::model::{load_builtin, BUILTIN};
 
+/// Where the page keeps the built-in model last chosen, to open on it again.
+const MODEL_KEY: &str = "chainlab.page.model";
+
+fn local_storage() -> Option<web_sys::Storage> {
+    window().local_storage().ok().flatten()
+}
+
+/// The built-in model the student last chose, if it is still built in.
+#[must_use]
+pub fn remembered_model() -> Option<String> {
+    let name = local_storage()?.get_item(MODEL_KEY).ok().flatten()?;
+    BUILTIN.iter().any(|b| b.name == name).then_some(name)
+}
+
+/// Keeps `name` as the built-in model to open on next time.
+pub fn remember_model(name: &str) {
+    if let Some(store) = local_storage() {
+        let _ = store.set_item(MODEL_KEY, name);
+    }
+}
+
 /// A `<select>` labelled "Model" whose options are the built-in models, each shown with
 /// its title.
 #[component]

@@ -9,7 +9,9 @@ use super::download::{download_text, download_url};
 use super::language::{tr, I18n};
 use crate::i18n::Catalogue;
 use crate::kinematics::Chain;
-use crate::plot::{svg_figure, FigureCanvas, FigureSet, Instant, PlotError, Sampled, Thinning};
+use crate::plot::{
+    svg_figure, FigureCanvas, FigureSet, Instant, PlotError, Sampled, StudentCurve, Thinning,
+};
 use crate::report::trajectory_csv;
 
 /// Why a figure cannot be shown or saved (kept typed, so that its message follows the
@@ -90,9 +92,25 @@ pub fn Plots(
     /// embed shows the chosen ones only).
     #[prop(default = true)]
     picker: bool,
+    /// The student's answer for r_1M, v_1M or a_1M, drawn dashed over the figures.
+    #[prop(optional, into)]
+    student: Option<Signal<Option<StudentCurve>>>,
 ) -> impl IntoView {
+    let student = student.unwrap_or_else(|| Signal::derive(|| None));
     let i18n = I18n::get();
     let model = chain.spec().name.clone();
+    // The captions name the model shown, by its title in the reader's language.
+    let spec = StoredValue::new(chain.spec().clone());
+    let title = Signal::derive(move || {
+        spec.with_value(|spec| {
+            let (title, _, _) = spec.wording(i18n.language());
+            if title.trim().is_empty() {
+                spec.name.clone()
+            } else {
+                title.to_string()
+            }
+        })
+    });
     let status = RwSignal::new(None::<String>);
     let boxes = FigureSet::ALL
         .into_iter()
@@ -109,7 +127,7 @@ pub fn Plots(
                 });
             };
             view! {
-                <label class="figure-choice" title=move || set.caption_in(i18n.cat())>
+                <label class="figure-choice" title=move || set.caption_in(i18n.cat(), &title.get())>
                     <input
                         type="checkbox"
                         id=id.clone()
@@ -162,7 +180,7 @@ pub fn Plots(
             let model = model.clone();
             view! {
                 <Show when=move || figures.with(|f| f.contains(&set))>
-                    <FigureView set=set model=model.clone() sampled=sampled at=at/>
+                    <FigureView set=set model=model.clone() title=title sampled=sampled at=at student=student/>
                 </Show>
             }
         })
@@ -206,13 +224,20 @@ pub fn FigureView(
     set: FigureSet,
     /// The model's name, for the file names.
     model: String,
+    /// The model's title, for the caption.
+    #[prop(into)]
+    title: Signal<String>,
     /// The trajectory drawn.
     #[prop(into)]
     sampled: Signal<Sampled>,
     /// Where the markers go.
     #[prop(into)]
     at: Signal<Option<Instant>>,
+    /// The student's answer drawn dashed over the curves.
+    #[prop(optional, into)]
+    student: Option<Signal<Option<StudentCurve>>>,
 ) -> impl IntoView {
+    let student = student.unwrap_or_else(|| Signal::derive(|| None));
     let i18n = I18n::get();
     let canvas = NodeRef::<Canvas>::new();
     let problem = RwSignal::new(None::<FigureProblem>);
@@ -227,6 +252,7 @@ pub fn FigureView(
     Effect::new(move |_| {
         let at = at.get();
         let revision = revision.get();
+        student.with(|s| layers.update_value(|l| l.set_student(s.clone())));
         let cat = i18n.cat();
         let Some(element) = canvas.get() else {
             return;
@@ -280,7 +306,11 @@ pub fn FigureView(
     let id = set.id();
     let label = move || {
         let cat = i18n.cat();
-        format!("{}: {}", set.name_in(cat), set.caption_in(cat))
+        format!(
+            "{}: {}",
+            set.name_in(cat),
+            set.caption_in(cat, &title.get())
+        )
     };
     view! {
         <figure class="figure" data-testid=format!("figure-{id}")>
@@ -296,7 +326,7 @@ pub fn FigureView(
             <figcaption>
                 <strong>{move || set.name_in(i18n.cat())}</strong>
                 " "
-                {move || set.caption_in(i18n.cat())}
+                {move || set.caption_in(i18n.cat(), &title.get())}
                 " "
                 <button type="button" data-testid=format!("svg-{id}") on:click=save_svg>{tr("figures.svg")}</button>
                 " "

@@ -3,16 +3,22 @@
 //! Drag to orbit, wheel or pinch to zoom, buttons for the standard views. The camera and
 //! the projection are [`crate::scene`]; this file only draws.
 
-use glam::{DVec2, DVec3};
+use glam::{DMat4, DVec2, DVec3};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::CanvasRenderingContext2d;
 
+use std::sync::Arc;
+
 use super::language::{tr, I18n};
-use crate::kinematics::{Chain, Trajectory};
-use crate::plot::{dedupe_pixels, nearest_sample, Sampled};
-use crate::scene::{Bounds, Camera, Pose, Projection, StandardView};
+use crate::kinematics::{Chain, Kinematics, TimeGrid, Trajectory};
+use crate::plot::{dedupe_pixels, nearest_sample, Sampled, StudentCurve, Vector};
+use crate::scene::{declutter, AxisLabel, Bounds, Camera, Pose, Projection, StandardView};
+use crate::steps::{Step, StepKind};
+use crate::symbolic::check::{Naming, Position};
+use crate::workbench::drawn::Scratch;
+use crate::workbench::{curve_points, ghost_frame, DrawnAnswer, NotDrawn, TypedStep};
 
 /// The canvas's size in pixels.
 const WIDTH: u32 = 720;
@@ -25,14 +31,170 @@ const TRACE: &str = "#ff7f0e";
 const GRID: &str = "#e3e7ec";
 const AXES: [&str; 3] = ["#d62728", "#2ca02c", "#1f5fd6"];
 const POINT: &str = "#111111";
+/// The student's answer: as the dashed curves of the figures (`plot::STUDENT`).
+const STUDENT: &str = "#7b1fa2";
+
+/// The student's answer drawn in the 3D view: the frame their matrix places, labelled
+/// ("your T_13"), and the path their r_1M gives M.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SceneAnswer {
+    /// The label and the frame (in the base frame) of a matrix answer.
+    pub frame: Option<(String, DMat4)>,
+    /// r_1M over the time grid (NaN: a gap).
+    pub trace: Option<Arc<[DVec3]>>,
+}
+
+/// The student's answer as the view draws it, from the step they are on and what they
+/// typed (all handles: `Copy`).
+#[derive(Clone, Copy)]
+pub struct DrawnAnswerView {
+    /// Whether it is drawn (the student's toggle).
+    pub show: RwSignal<bool>,
+    /// The step and its entries compiled against the chain drawn (`None`: no step).
+    compiled: Memo<Option<(Step, DrawnAnswer)>>,
+    /// r_1M, v_1M or a_1M over the grid, for the figures.
+    pub curve: Signal<Option<StudentCurve>>,
+    /// The frame or path in the 3D view.
+    scene: Signal<Option<SceneAnswer>>,
+}
+
+impl DrawnAnswerView {
+    /// The view of `typed` (what the workbench holds) on `chain` (the chain drawn) over
+    /// `grid`, at the instant of `now`; `shorthand`: whether `c1`, `s12` are read.
+    #[must_use]
+    pub fn new(
+        typed: RwSignal<Option<TypedStep>>,
+        show: RwSignal<bool>,
+        chain: Signal<Option<Chain>>,
+        grid: Signal<Option<TimeGrid>>,
+        now: Signal<Option<Kinematics>>,
+        shorthand: Signal<bool>,
+    ) -> Self {
+        let compiled = Memo::new(move |_| {
+            let shorthand = shorthand.get();
+            typed.with(|t| {
+                let t = t.as_ref()?;
+                chain.with(|c| {
+                    let c = c.as_ref()?;
+                    let naming = if t.labels {
+                        Naming::labels(c)
+                    } else {
+                        Naming::names()
+                    };
+                    let answer = DrawnAnswer::compile(c, &t.texts, &naming, shorthand);
+                    Some((t.step.clone(), answer))
+                })
+            })
+        });
+        let curve_memo = Memo::new(move |_| {
+            compiled.with(|a| {
+                let (step, answer) = a.as_ref()?;
+                let vector = match step.kind {
+                    StepKind::Position => Vector::Position,
+                    StepKind::Velocity => Vector::Velocity,
+                    StepKind::Acceleration => Vector::Acceleration,
+                    _ => return None,
+                };
+                let grid = grid.get()?;
+                chain.with(|c| {
+                    let (points, _) = curve_points(&answer.sample_vector(c.as_ref()?, &grid));
+                    points.iter().any(|p| p.is_finite()).then(|| StudentCurve {
+                        vector,
+                        points: Arc::from(points),
+                    })
+                })
+            })
+        });
+        let curve = Signal::derive(move || if show.get() { curve_memo.get() } else { None });
+        let i18n = I18n::get();
+        let scene = Signal::derive(move || {
+            if !show.get() {
+                return None;
+            }
+            let frame = compiled.with(|a| {
+                let (step, answer) = a.as_ref()?;
+                now.with(|k| {
+                    let k = k.as_ref()?;
+                    let m = answer.matrix_in(k, &mut Scratch::default())?;
+                    let label = i18n.cat().fill("view.answer.your", &[("step", &step.name)]);
+                    Some((label, ghost_frame(step, m, k)?))
+                })
+            });
+            let trace = curve_memo.with(|c| {
+                c.as_ref()
+                    .filter(|c| c.vector == Vector::Position)
+                    .map(|c| c.points.clone())
+            });
+            (frame.is_some() || trace.is_some()).then_some(SceneAnswer { frame, trace })
+        });
+        Self {
+            show,
+            compiled,
+            curve,
+            scene,
+        }
+    }
+
+    /// What is said about the answer drawn: why it is not (or not all) drawn, or `None`.
+    fn note(self, cat: &'static crate::i18n::Catalogue) -> Option<String> {
+        if !self.show.get() {
+            return None;
+        }
+        self.compiled.with(|a| {
+            let (step, answer) = a.as_ref()?;
+            let (matrix, used) = match step.kind {
+                StepKind::Transform(_) | StepKind::Partial(_) => (true, 16),
+                StepKind::Position | StepKind::Velocity | StepKind::Acceleration => (false, 3),
+                StepKind::Elementary { .. } => return None,
+            };
+            let name = step.name.as_str();
+            let problem = answer.not_drawn(used).or_else(|| {
+                let drawn = if matrix {
+                    self.scene
+                        .with(|s| s.as_ref().is_some_and(|s| s.frame.is_some()))
+                } else {
+                    self.curve.with(Option::is_some)
+                };
+                (!drawn).then_some(NotDrawn::NotANumber)
+            })?;
+            Some(match problem {
+                NotDrawn::Unreadable(list) => {
+                    let at = |i: usize| {
+                        if matrix {
+                            Position::Matrix(i / 4, i % 4)
+                        } else {
+                            Position::Vector(i)
+                        }
+                    };
+                    let places: Vec<String> = list
+                        .into_iter()
+                        .map(|i| at(i).message().render(cat))
+                        .collect();
+                    cat.fill(
+                        "view.answer.unreadable",
+                        &[("step", name), ("places", &places.join("; "))],
+                    )
+                }
+                NotDrawn::Incomplete => cat.fill("view.answer.incomplete", &[("step", name)]),
+                NotDrawn::NotANumber => cat.fill("view.answer.not_a_number", &[("step", name)]),
+            })
+        })
+    }
+}
 
 /// What is drawn where, written to the canvas's `data-scene` after each drawing.
 #[derive(serde::Serialize)]
 struct Drawn {
     view: [f64; 3],
     m: Option<[f64; 2]>,
+    /// The axis labels drawn and where (their centres).
+    labels: Vec<(String, [f64; 2])>,
     origins: Vec<[f64; 2]>,
     trace: usize,
+    /// Where the origin of the student's frame is drawn.
+    ghost: Option<[f64; 2]>,
+    /// How many points of the student's r_1M are drawn.
+    student_trace: usize,
 }
 
 /// The chain in 3D at the current pose, with its view controls.
@@ -49,7 +211,11 @@ pub fn Scene(
     /// The current time (the trace is darker up to it).
     #[prop(into)]
     t: Signal<f64>,
+    /// The student's answer, drawn over the chain, with its toggle.
+    #[prop(optional)]
+    answer: Option<DrawnAnswerView>,
 ) -> impl IntoView {
+    let scene_answer = answer.map(|a| a.scene);
     let bounds = sampled.with_untracked(|s| Bounds::of_motion(&chain, &s.trajectory, BOUND_POSES));
     let home = Camera::new(StandardView::Perspective, &bounds);
     let camera = RwSignal::new(home);
@@ -76,7 +242,7 @@ pub fn Scene(
             (f64::from(WIDTH), f64::from(HEIGHT)),
             bounds.radius(),
         );
-        let drawn = sampled.with(|s| {
+        let mut drawn = sampled.with(|s| {
             draw(
                 &ctx,
                 &projection,
@@ -87,6 +253,13 @@ pub fn Scene(
                 &names,
             )
         });
+        if let Some(answer) = scene_answer {
+            answer.with(|a| {
+                if let Some(a) = a {
+                    draw_answer(&ctx, &projection, &bounds, a, &mut drawn);
+                }
+            });
+        }
         let drawn = Drawn {
             view: [camera.yaw, camera.pitch, camera.zoom],
             ..drawn
@@ -192,6 +365,24 @@ pub fn Scene(
                 on:pointercancel=on_up
                 on:wheel=on_wheel
             ></canvas>
+            {answer.map(|a| view! {
+                <p class="answer-toggle">
+                    <label>
+                        <input
+                            type="checkbox"
+                            data-testid="show-answer"
+                            prop:checked=move || a.show.get()
+                            on:change=move |ev| a.show.set(event_target_checked(&ev))
+                        />
+                        " "
+                        {tr("view.answer.show")}
+                    </label>
+                    " "
+                    <span class="answer-note" data-testid="answer-note" role="status">
+                        {move || a.note(i18n.cat())}
+                    </span>
+                </p>
+            })}
             <p class="grid-note">
                 {tr("figures.scene.help")}
                 <span class="axis-x">{tr("figures.scene.x_red")}</span>", "<span class="axis-y">{tr("figures.scene.y_green")}</span>", "
@@ -350,8 +541,11 @@ fn draw(
         return Drawn {
             view: [0.0; 3],
             m: None,
+            labels: Vec::new(),
             origins: Vec::new(),
             trace: ahead.len() + behind.len(),
+            ghost: None,
+            student_trace: 0,
         };
     };
     // The links, then the joints at the origins.
@@ -368,40 +562,119 @@ fn draw(
     for o in &origins {
         dot(ctx, *o, 5.0, "#ffffff", Some(LINK));
     }
-    // Each frame's triad, labelled x_k, y_k, z_k.
+    // Each frame's triad, labelled x_k, y_k, z_k: labels of frames on one origin merged
+    // (z3,4), the others kept off each other and off M's.
     let length = 0.18 * bounds.radius();
-    ctx.set_font("12px sans-serif");
-    ctx.set_text_align("center");
-    ctx.set_text_baseline("middle");
+    let m = projection.project(pose.point);
+    let mut labels = Vec::new();
     for (k, f) in pose.frames.iter().enumerate() {
         let o = projection.project(f.origin);
-        let name = names.get(k).map_or("", String::as_str);
-        for (axis, (letter, colour)) in f.axes.iter().zip(["x", "y", "z"].into_iter().zip(AXES)) {
-            let tip = projection.project(f.origin + length * *axis);
+        let name = names.get(k).cloned().unwrap_or_default();
+        for (axis, (a, colour)) in f.axes.iter().zip(AXES).enumerate() {
+            let tip = projection.project(f.origin + length * *a);
             ctx.set_stroke_style_str(colour);
             ctx.set_line_width(2.0);
             line(ctx, o, tip);
             let d = tip - o;
-            let label = tip
+            let at = tip
                 + if d.length() > 1e-6 {
                     d.normalize() * 9.0
                 } else {
                     DVec2::new(6.0, -6.0)
                 };
-            ctx.set_fill_style_str(colour);
-            let _ = ctx.fill_text(&format!("{letter}{name}"), label.x, label.y);
+            labels.push(AxisLabel {
+                axis,
+                names: vec![name.clone()],
+                at,
+            });
         }
     }
+    ctx.set_font("12px sans-serif");
+    ctx.set_text_align("center");
+    ctx.set_text_baseline("middle");
+    let m_label = [m.x + 2.0, m.y - 18.0, m.x + 22.0, m.y - 2.0];
+    let placed = declutter(labels, 7.0, 12.0, &[m_label]);
+    for label in &placed {
+        ctx.set_fill_style_str(AXES[label.axis.min(2)]);
+        let _ = ctx.fill_text(&label.text(), label.at.x, label.at.y);
+    }
     // The point M.
-    let m = projection.project(pose.point);
     dot(ctx, m, 5.5, POINT, None);
     ctx.set_fill_style_str(POINT);
     ctx.set_font("bold 13px sans-serif");
     let _ = ctx.fill_text("M", m.x + 12.0, m.y - 10.0);
     Drawn {
         view: [0.0; 3],
+        labels: placed
+            .iter()
+            .map(|l| (l.text(), [l.at.x, l.at.y]))
+            .collect(),
         m: Some([m.x, m.y]),
         origins: origins.iter().map(|o| [o.x, o.y]).collect(),
         trace: ahead.len() + behind.len(),
+        ghost: None,
+        student_trace: 0,
     }
+}
+
+/// Draws the student's answer over the scene: their r_1M as a dashed path, their frame
+/// as a dashed triad ringed and labelled in the student's colour.
+fn draw_answer(
+    ctx: &CanvasRenderingContext2d,
+    projection: &Projection,
+    bounds: &Bounds,
+    answer: &SceneAnswer,
+    drawn: &mut Drawn,
+) {
+    let dash = js_sys::Array::of2(&7.0.into(), &5.0.into());
+    let _ = ctx.set_line_dash(&dash);
+    if let Some(points) = &answer.trace {
+        ctx.set_stroke_style_str(STUDENT);
+        ctx.set_line_width(2.0);
+        let mut run: Vec<DVec2> = Vec::new();
+        let mut count = 0;
+        for p in points
+            .iter()
+            .map(|p| p.is_finite().then(|| projection.project(*p)))
+        {
+            match p {
+                Some(p) if p.is_finite() => {
+                    if run.last().is_none_or(|q| q.distance(p) >= 1.0) {
+                        run.push(p);
+                    }
+                }
+                _ => {
+                    count += run.len();
+                    polyline(ctx, &run);
+                    run.clear();
+                }
+            }
+        }
+        count += run.len();
+        polyline(ctx, &run);
+        drawn.student_trace = count;
+    }
+    if let Some((label, m)) = &answer.frame {
+        let origin = m.w_axis.truncate();
+        let o = projection.project(origin);
+        if o.is_finite() {
+            let length = 0.18 * bounds.radius();
+            for (axis, colour) in [m.x_axis, m.y_axis, m.z_axis].iter().zip(AXES) {
+                let tip = projection.project(origin + length * axis.truncate());
+                if tip.is_finite() {
+                    ctx.set_stroke_style_str(colour);
+                    ctx.set_line_width(2.5);
+                    line(ctx, o, tip);
+                }
+            }
+            let _ = ctx.set_line_dash(&js_sys::Array::new());
+            dot(ctx, o, 6.0, "#ffffff", Some(STUDENT));
+            ctx.set_fill_style_str(STUDENT);
+            ctx.set_font("bold 12px sans-serif");
+            ctx.set_text_align("left");
+            let _ = ctx.fill_text(label, o.x + 9.0, o.y + 14.0);
+            drawn.ghost = Some([o.x, o.y]);
+        }
+    }
+    let _ = ctx.set_line_dash(&js_sys::Array::new());
 }

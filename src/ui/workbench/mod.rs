@@ -236,6 +236,10 @@ pub fn Workbench(
     /// that forbids revealing hides its steps until each is answered correctly).
     #[prop(default = None)]
     disclosure: Option<RwSignal<Disclosure>>,
+    /// Kept up to date with the step shown and what is typed in it (the view draws the
+    /// student's answer from it).
+    #[prop(default = None)]
+    typed: Option<RwSignal<Option<crate::workbench::TypedStep>>>,
     /// Where the work is stored (default [`STORAGE_KEY`]; tests use their own).
     #[prop(optional, into)]
     storage_key: Option<String>,
@@ -305,6 +309,29 @@ pub fn Workbench(
         };
         untrack(sync);
         Effect::new(move |_| sync());
+    }
+    if let Some(out) = typed {
+        Effect::new(move |_| {
+            let name = bench.current.get();
+            let labels = bench.labels();
+            let model = bench.model.get_value();
+            let now = bench.exercise.with_value(|ex| ex.step(&name)).map(|step| {
+                let texts = bench.work.with(|w| {
+                    w.model(&model)
+                        .and_then(|m| m.step(&name))
+                        .map(|s| s.texts(cell_count(step.shape())))
+                        .unwrap_or_default()
+                });
+                crate::workbench::TypedStep {
+                    step,
+                    texts,
+                    labels,
+                }
+            });
+            if out.with_untracked(|o| *o != now) {
+                out.set(now);
+            }
+        });
     }
     let storage_notice = RwSignal::new(loaded.notice);
     // Saved on every change (and once at the start, which writes nothing new).
