@@ -11,6 +11,7 @@
 use std::cell::RefCell;
 use std::collections::HashMap;
 
+use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::{
     BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
     FontTransform,
@@ -40,6 +41,17 @@ thread_local! {
 pub struct HairlineCanvas {
     inner: CanvasBackend,
     context: CanvasRenderingContext2d,
+    /// The text state last set on the context (font, alignment, baseline): a figure's
+    /// hundreds of labels set the same three, which each cost a call into the browser.
+    text: TextState,
+}
+
+/// What the context's text state was last set to (`None`: not known).
+#[derive(Clone, Default)]
+struct TextState {
+    font: Option<String>,
+    align: Option<&'static str>,
+    baseline: Option<&'static str>,
 }
 
 impl HairlineCanvas {
@@ -53,7 +65,11 @@ impl HairlineCanvas {
             .dyn_into::<CanvasRenderingContext2d>()
             .ok()?;
         let inner = CanvasBackend::with_canvas_object(canvas.clone())?;
-        Some(Self { inner, context })
+        Some(Self {
+            inner,
+            context,
+            text: TextState::default(),
+        })
     }
 }
 
@@ -155,7 +171,71 @@ impl DrawingBackend for HairlineCanvas {
         style: &TStyle,
         pos: BackendCoord,
     ) -> Result<(), Failure> {
-        self.inner.draw_text(text, style, pos)
+        // As plotters-canvas draws a text, but the font, alignment and baseline are set
+        // only when they change.
+        let color = style.color();
+        if color.alpha == 0.0 {
+            return Ok(());
+        }
+        let degrees: f64 = match style.transform() {
+            FontTransform::None => 0.0,
+            FontTransform::Rotate90 => 90.0,
+            FontTransform::Rotate180 => 180.0,
+            FontTransform::Rotate270 => 270.0,
+        };
+        let (mut x, mut y) = (f64::from(pos.0), f64::from(pos.1));
+        let turned = degrees != 0.0;
+        // What save/restore gives back after a turned text.
+        let kept = turned.then(|| self.text.clone());
+        if turned {
+            self.context.save();
+            let _ = self.context.translate(x, y);
+            let _ = self.context.rotate(degrees.to_radians());
+            (x, y) = (0.0, 0.0);
+        }
+        let baseline = match style.anchor().v_pos {
+            VPos::Top => "top",
+            VPos::Center => "middle",
+            VPos::Bottom => "bottom",
+        };
+        if self.text.baseline != Some(baseline) {
+            self.context.set_text_baseline(baseline);
+            self.text.baseline = Some(baseline);
+        }
+        let align = match style.anchor().h_pos {
+            HPos::Left => "start",
+            HPos::Right => "end",
+            HPos::Center => "center",
+        };
+        if self.text.align != Some(align) {
+            self.context.set_text_align(align);
+            self.text.align = Some(align);
+        }
+        let (r, g, b) = color.rgb;
+        self.context
+            .set_fill_style_str(&format!("rgba({r},{g},{b},{})", color.alpha));
+        let font = format!(
+            "{} {}px {}",
+            style.style().as_str(),
+            style.size(),
+            style.family().as_str()
+        );
+        if self.text.font.as_deref() != Some(font.as_str()) {
+            self.context.set_font(&font);
+            self.text.font = Some(font);
+        }
+        let drawn = self.context.fill_text(text, x, y).is_ok();
+        if let Some(kept) = kept {
+            self.context.restore();
+            self.text = kept;
+        }
+        if drawn {
+            Ok(())
+        } else {
+            // The browser refused: plotters-canvas's own drawing says why, in its error.
+            self.text = TextState::default();
+            self.inner.draw_text(text, style, pos)
+        }
     }
 
     fn estimate_text_size<TStyle: BackendTextStyle>(
