@@ -1,7 +1,7 @@
 // Runs the in-browser bench page (index.html?bench) of a built dist/ in headless
 // Chromium and prints its results as JSON, for BENCHMARKS.md; then plays the real page
 // for a few seconds (Fig. 4 alone, then all six figures shown) and reports its frames as
-// requestAnimationFrame saw them.
+// requestAnimationFrame saw them; then drags the l2 parameter slider the same way.
 //
 //   trunk build --release && node scripts/bench-browser.mjs dist
 //
@@ -74,6 +74,58 @@ async function playback(page, url, shown) {
   return { shown, model: 'rr-paper', t_from: t0, t_to: t1, idle: report(idle), playing: report(frames) };
 }
 
+/**
+ * Drags the l2 parameter slider of rr-paper with `shown` figures: at every animation frame
+ * for a few seconds the slider takes the next value (an `input` event, as a drag gives),
+ * so the page rebuilds the chain, re-samples it and redraws the 3D view and every figure
+ * (whose axis ranges change); reports the frames as requestAnimationFrame saw them.
+ */
+async function sliding(page, url, shown) {
+  await page.goto(url, { waitUntil: 'load' });
+  await page.getByLabel('Model').waitFor({ timeout: 20000 });
+  await page.getByLabel('Model').selectOption('rr-paper');
+  for (const f of FIGURES) {
+    const box = page.getByTestId(`show-${f}`);
+    if (shown.includes(f)) await box.check();
+    else await box.uncheck();
+  }
+  for (const f of shown) {
+    await page.waitForFunction((id) => document.querySelector(`#canvas-${id}`)?.getAttribute('data-layout'), f, { timeout: 20000 });
+  }
+  await page.getByTestId('parameter-sliders').waitFor({ timeout: 10000 });
+  const frames = await page.evaluate(
+    (ms) =>
+      new Promise((resolve) => {
+        const rows = [...document.querySelectorAll('[data-testid="parameter-sliders"] tr')];
+        const slider = rows.find((r) => r.querySelector('var')?.textContent === 'l2').querySelector('input[type=range]');
+        const [lo, hi] = [Number(slider.min), Number(slider.max)];
+        const frames = [];
+        let k = 0;
+        const frame = (ts) => {
+          frames.push(ts);
+          k += 1;
+          slider.value = String(lo + ((hi - lo) * (0.25 + 0.5 * ((k % 100) / 100))));
+          slider.dispatchEvent(new Event('input', { bubbles: true }));
+          if (ts - frames[0] < ms) requestAnimationFrame(frame);
+          else resolve(frames);
+        };
+        requestAnimationFrame(frame);
+      }),
+    PLAY_MS,
+  );
+  const intervals = frames.slice(1).map((ts, i) => ts - frames[i]);
+  const seconds = (frames[frames.length - 1] - frames[0]) / 1000;
+  return {
+    shown,
+    model: 'rr-paper',
+    slider: 'l2',
+    frames: frames.length,
+    fps: Math.round(((frames.length - 1) / seconds) * 10) / 10,
+    interval_ms: summary(intervals),
+    over_25ms: intervals.filter((d) => d > 25).length,
+  };
+}
+
 async function main() {
   const dist = await distFromArgs('node scripts/bench-browser.mjs <dist directory>');
   const { server, url } = await serve(dist);
@@ -94,7 +146,9 @@ async function main() {
       player.on('pageerror', (e) => errors.push(e.message));
       const playing = [await playback(player, url, ['fig4']), await playback(player, url, FIGURES)];
       check(errors.length === 0, `errors while playing: ${errors.join(' | ')}`);
-      console.log(JSON.stringify({ browser: version || 'chromium', results: JSON.parse(json), playback: playing }, null, 2));
+      const slid = [await sliding(player, url, ['fig4']), await sliding(player, url, FIGURES)];
+      check(errors.length === 0, `errors while sliding l2: ${errors.join(' | ')}`);
+      console.log(JSON.stringify({ browser: version || 'chromium', results: JSON.parse(json), playback: playing, slider: slid }, null, 2));
     });
   } finally {
     server.close();
