@@ -12,8 +12,7 @@ use chainlab::model::load_builtin;
 use chainlab::plot::{
     draw_figure, FigureCanvas, FigureLayout, FigureSet, HairlineCanvas, Instant, Shared, Thinning,
 };
-use chainlab::scene::joint_ranges;
-use chainlab::ui::format::shortest;
+use chainlab::scene::{joint_ranges, tidy};
 use chainlab::ui::JointSliders;
 use leptos::mount::mount_to;
 use leptos::prelude::*;
@@ -195,8 +194,9 @@ async fn joint_sliders_run_over_the_chains_ranges_or_else_over_the_motion() {
             .joints()
             .iter()
             .map(|j| {
+                // In the joint's own unit (puma560's in degrees).
                 let (lo, hi) = j.range.unwrap();
-                (shortest(lo), shortest(hi))
+                (tidy(j.unit.from_si(lo)), tidy(j.unit.from_si(hi)))
             })
             .collect();
         assert_eq!(slider_bounds(chain).await, expected, "{name}");
@@ -220,7 +220,8 @@ async fn joint_sliders_run_over_the_chains_ranges_or_else_over_the_motion() {
     assert!(rtt.joints().iter().all(|j| j.range.is_none()));
     let expected: Vec<(String, String)> = joint_ranges(&rtt, 400)
         .iter()
-        .map(|r| (shortest(r.min), shortest(r.max)))
+        .zip(rtt.joints())
+        .map(|(r, j)| (tidy(j.unit.from_si(r.min)), tidy(j.unit.from_si(r.max))))
         .collect();
     assert_eq!(slider_bounds(rtt).await, expected);
 }
