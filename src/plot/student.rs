@@ -195,6 +195,37 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::unwrap_used)]
+    fn a_wrong_r_1m_is_drawn_dashed_inside_every_position_chart_only() {
+        use crate::plot::{draw_axes, figure_ranges, FigureSet};
+        let chain = crate::model::load_builtin("rr-paper").unwrap();
+        let trajectory = chain.sample(&chain.grid()).unwrap();
+        // Half the true r_1M: inside every chart.
+        let half: Vec<DVec3> = trajectory.r.iter().map(|r| 0.5 * *r).collect();
+        let curve = StudentCurve {
+            vector: Vector::Position,
+            points: Arc::from(half),
+        };
+        for (set, charts_with) in [(FigureSet::Fig4, 3), (FigureSet::Velocity, 0)] {
+            let mut svg = String::new();
+            let dashes = {
+                let root = plotters::backend::SVGBackend::with_string(&mut svg, set.size())
+                    .into_drawing_area();
+                let ranges = figure_ranges(set, &trajectory);
+                let axes = draw_axes(&root, set, &ranges, crate::i18n::english()).unwrap();
+                draw_student(&root, &axes, &trajectory.t, &curve).unwrap()
+            };
+            assert_eq!(
+                dashes.iter().filter(|&&d| d > 5).count(),
+                charts_with,
+                "{set:?}: {dashes:?}"
+            );
+            let purple = svg.matches("stroke=\"#7B1FA2\"").count();
+            assert_eq!(purple, dashes.iter().sum::<usize>(), "{set:?}");
+        }
+    }
+
+    #[test]
     fn a_gap_in_the_curve_ends_a_dash() {
         let d = dashes([
             Some((0.0, 0.0)),
