@@ -16,7 +16,8 @@ use crate::bench::{cases, measure, Case, Stats};
 use crate::kinematics::{Chain, TimeGrid, Trajectory};
 use crate::model::load_builtin;
 use crate::plot::{
-    draw_figure_thinned, FigureCanvas, FigureSet, HairlineCanvas, Instant, Shared, Thinning,
+    draw_figure_thinned, forget_text_sizes, FigureCanvas, FigureSet, HairlineCanvas, Instant,
+    Shared, Thinning,
 };
 use crate::scene::{parameter_values, with_parameters, Bounds, Camera, Pose, StandardView};
 use crate::ui::{draw_scene, SCENE_SIZE};
@@ -267,20 +268,30 @@ fn frame_cases() -> Vec<Case> {
                 }),
             ));
         }
-        // The axes' ranges change at every run: two chains in turn.
-        let mut buffer = Trajectory::default();
-        let _ = chain.sample_into(&grid, &mut buffer);
-        if let (Some(view), Some(mut figures), Some(flush)) =
-            (View::new(&chain, &buffer), Figures::new(sets), Flush::new())
-        {
-            let chains = [chain.clone(), other.clone()];
-            let (mut t, mut revision) = (1.0, 0_u64);
-            out.push(Case::new(
+        // The axes' ranges change at every run: two chains in turn (and the same with the
+        // labels' sizes measured anew each time, as before they were kept).
+        for forget in [false, true] {
+            let mut buffer = Trajectory::default();
+            let _ = chain.sample_into(&grid, &mut buffer);
+            if let (Some(view), Some(mut figures), Some(flush)) =
+                (View::new(&chain, &buffer), Figures::new(sets), Flush::new())
+            {
+                let chains = [chain.clone(), other.clone()];
+                let (mut t, mut revision) = (1.0, 0_u64);
+                let how = if forget {
+                    ", every label measured by plotters (before)"
+                } else {
+                    ""
+                };
+                out.push(Case::new(
                 format!(
-                    "slider frame, new ranges: re-sample rr-paper or rr-conventional in turn + 3D view + {shown}, axes redrawn"
+                    "slider frame, new ranges: re-sample rr-paper or rr-conventional in turn + 3D view + {shown}, axes redrawn{how}"
                 ),
                 None,
                 Box::new(move || {
+                    if forget {
+                        forget_text_sizes();
+                    }
                     revision += 1;
                     let c = &chains[usize::from(revision % 2 == 1)];
                     let _ = c.sample_into(&grid, &mut buffer);
@@ -290,6 +301,7 @@ fn frame_cases() -> Vec<Case> {
                     figures.paint(&flush, &view);
                 }),
             ));
+            }
         }
         // A parameter slider: l2 moves a little at every run (the chain built anew with
         // it, as the page does), so every range of r_1M, v_1M, a_1M changes.

@@ -54,6 +54,12 @@ struct TextState {
     baseline: Option<&'static str>,
 }
 
+/// Forgets every text size kept, so that the next labels are measured by plotters again
+/// (for the bench page, which times a frame with and without them).
+pub fn forget_text_sizes() {
+    TEXT_SIZES.with(|k| k.borrow_mut().clear());
+}
+
 impl HairlineCanvas {
     /// The backend for `canvas`, or `None` if it has no 2D context.
     #[must_use]

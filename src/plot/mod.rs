@@ -32,7 +32,7 @@ pub use draw::{
 };
 pub use figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector, TIME_LABEL};
 #[cfg(target_arch = "wasm32")]
-pub use hairline_canvas::HairlineCanvas;
+pub use hairline_canvas::{forget_text_sizes, HairlineCanvas};
 pub use range::{padded_range, time_range};
 pub use shared::Shared;
 pub use student::{dashes, draw_student, StudentCurve, STUDENT};
