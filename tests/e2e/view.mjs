@@ -221,10 +221,11 @@ async function main() {
         // The column: link pixels straight up from O1 (beside the z1 axis drawn over it);
         // the arm: link pixels along the row of O2 from above O1 to O2.
         const span = Math.round(o1[1] - o2[1]) - 14;
-        const column = await countColour(page, '#scene', LINK, 60, [Math.round(o1[0]) + 2, Math.round(o2[1]) + 7, 1, span]);
+        // (a pixel wholly inside the 6 px link and off the 2 px axis drawn along it)
+        const column = await countColour(page, '#scene', LINK, 60, [Math.ceil(o1[0] + 1), Math.round(o2[1]) + 7, 1, span]);
         check(span > 20 && column >= 0.8 * span, `the SCARA's column is not upright in the Front view (${column} of ${span} px)`);
         const [xa, xb] = [Math.min(o1[0], o2[0]) + 6, Math.max(o1[0], o2[0]) - 6];
-        const arm = await countColour(page, '#scene', LINK, 60, [Math.round(xa), Math.round(o2[1]) + 2, Math.round(xb - xa), 1]);
+        const arm = await countColour(page, '#scene', LINK, 60, [Math.round(xa), Math.ceil(o2[1] + 1), Math.round(xb - xa), 1]);
         check(xb - xa > 20 && arm >= 0.8 * (xb - xa), `the SCARA's arm is not level in the Front view (${arm} of ${Math.round(xb - xa)} px)`);
         const boxes = front.labels.map(([t, [x, y]]) => [x - 3.5 * t.length - 1, y - 7, x + 3.5 * t.length + 1, y + 7, t]);
         for (let i = 0; i < boxes.length; i++) {
