@@ -39,7 +39,8 @@ sections!(
     "depth",
     "variants",
     "steps",
-    "urdf"
+    "urdf",
+    "view"
 );
 
 /// One message: a text, or one text per plural category for a counted message.

@@ -3,10 +3,18 @@
 //! browser's software rasteriser strokes hairlines on a fast path, about five times as
 //! fast as a 2 px stroke, and the three together cover the same two rows of a level
 //! line, the same two columns of an upright one, and at least 1.4 px across any other.
-//! Everything else is drawn by [`CanvasBackend`] as it is.
+//! Everything else is drawn by [`CanvasBackend`] as it is, but the size of a text is
+//! measured once: plotters measures a label by putting a `<span>` on the page and reading
+//! its size back, which lays the page out again each time (twice for most of the few
+//! hundred labels of a figure whose axes change); the sizes are kept by text and style.
 
+use std::cell::RefCell;
+use std::collections::HashMap;
+
+use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::{
     BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
+    FontTransform,
 };
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsCast;
@@ -17,10 +25,39 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, Path2d};
 /// and y + 0.5.
 const OFFSETS: [(f64, f64); 3] = [(-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5)];
 
+/// How many text sizes are kept before the list starts again (a figure's labels are a few
+/// hundred; the tick labels of other ranges add to them).
+const KEPT_SIZES: usize = 4096;
+
+/// A text and its style, as plotters measures it: the text, the size's bits, the family,
+/// the style and the rotation.
+type TextKey = (String, u64, String, String, u8);
+
+thread_local! {
+    static TEXT_SIZES: RefCell<HashMap<TextKey, (u32, u32)>> = RefCell::new(HashMap::new());
+}
+
 /// A [`CanvasBackend`] whose 2 px polylines are three hairlines.
 pub struct HairlineCanvas {
     inner: CanvasBackend,
     context: CanvasRenderingContext2d,
+    /// The text state last set on the context (font, alignment, baseline): a figure's
+    /// hundreds of labels set the same three, which each cost a call into the browser.
+    text: TextState,
+}
+
+/// What the context's text state was last set to (`None`: not known).
+#[derive(Clone, Default)]
+struct TextState {
+    font: Option<String>,
+    align: Option<&'static str>,
+    baseline: Option<&'static str>,
+}
+
+/// Forgets every text size kept, so that the next labels are measured by plotters again
+/// (for the bench page, which times a frame with and without them).
+pub fn forget_text_sizes() {
+    TEXT_SIZES.with(|k| k.borrow_mut().clear());
 }
 
 impl HairlineCanvas {
@@ -34,7 +71,11 @@ impl HairlineCanvas {
             .dyn_into::<CanvasRenderingContext2d>()
             .ok()?;
         let inner = CanvasBackend::with_canvas_object(canvas.clone())?;
-        Some(Self { inner, context })
+        Some(Self {
+            inner,
+            context,
+            text: TextState::default(),
+        })
     }
 }
 
@@ -136,7 +177,71 @@ impl DrawingBackend for HairlineCanvas {
         style: &TStyle,
         pos: BackendCoord,
     ) -> Result<(), Failure> {
-        self.inner.draw_text(text, style, pos)
+        // As plotters-canvas draws a text, but the font, alignment and baseline are set
+        // only when they change.
+        let color = style.color();
+        if color.alpha == 0.0 {
+            return Ok(());
+        }
+        let degrees: f64 = match style.transform() {
+            FontTransform::None => 0.0,
+            FontTransform::Rotate90 => 90.0,
+            FontTransform::Rotate180 => 180.0,
+            FontTransform::Rotate270 => 270.0,
+        };
+        let (mut x, mut y) = (f64::from(pos.0), f64::from(pos.1));
+        let turned = degrees != 0.0;
+        // What save/restore gives back after a turned text.
+        let kept = turned.then(|| self.text.clone());
+        if turned {
+            self.context.save();
+            let _ = self.context.translate(x, y);
+            let _ = self.context.rotate(degrees.to_radians());
+            (x, y) = (0.0, 0.0);
+        }
+        let baseline = match style.anchor().v_pos {
+            VPos::Top => "top",
+            VPos::Center => "middle",
+            VPos::Bottom => "bottom",
+        };
+        if self.text.baseline != Some(baseline) {
+            self.context.set_text_baseline(baseline);
+            self.text.baseline = Some(baseline);
+        }
+        let align = match style.anchor().h_pos {
+            HPos::Left => "start",
+            HPos::Right => "end",
+            HPos::Center => "center",
+        };
+        if self.text.align != Some(align) {
+            self.context.set_text_align(align);
+            self.text.align = Some(align);
+        }
+        let (r, g, b) = color.rgb;
+        self.context
+            .set_fill_style_str(&format!("rgba({r},{g},{b},{})", color.alpha));
+        let font = format!(
+            "{} {}px {}",
+            style.style().as_str(),
+            style.size(),
+            style.family().as_str()
+        );
+        if self.text.font.as_deref() != Some(font.as_str()) {
+            self.context.set_font(&font);
+            self.text.font = Some(font);
+        }
+        let drawn = self.context.fill_text(text, x, y).is_ok();
+        if let Some(kept) = kept {
+            self.context.restore();
+            self.text = kept;
+        }
+        if drawn {
+            Ok(())
+        } else {
+            // The browser refused: plotters-canvas's own drawing says why, in its error.
+            self.text = TextState::default();
+            self.inner.draw_text(text, style, pos)
+        }
     }
 
     fn estimate_text_size<TStyle: BackendTextStyle>(
@@ -144,7 +249,31 @@ impl DrawingBackend for HairlineCanvas {
         text: &str,
         style: &TStyle,
     ) -> Result<(u32, u32), Failure> {
-        self.inner.estimate_text_size(text, style)
+        let turn = match style.transform() {
+            FontTransform::None => 0,
+            FontTransform::Rotate90 => 1,
+            FontTransform::Rotate180 => 2,
+            FontTransform::Rotate270 => 3,
+        };
+        let key: TextKey = (
+            text.to_string(),
+            style.size().to_bits(),
+            style.family().as_str().to_string(),
+            style.style().as_str().to_string(),
+            turn,
+        );
+        if let Some(size) = TEXT_SIZES.with(|k| k.borrow().get(&key).copied()) {
+            return Ok(size);
+        }
+        let size = self.inner.estimate_text_size(text, style)?;
+        TEXT_SIZES.with(|k| {
+            let mut kept = k.borrow_mut();
+            if kept.len() >= KEPT_SIZES {
+                kept.clear();
+            }
+            kept.insert(key, size);
+        });
+        Ok(size)
     }
 
     fn blit_bitmap(
