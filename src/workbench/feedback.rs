@@ -65,17 +65,31 @@ impl Verdict {
 pub fn specificity(d: &Diagnosis) -> u8 {
     match d {
         Diagnosis::UnknownSymbol { .. } => 0,
-        Diagnosis::Degrees { .. } => 1,
-        Diagnosis::SignReversed => 2,
-        Diagnosis::SinCosSwapped => 3,
-        Diagnosis::Swapped { .. } => 4,
-        Diagnosis::BelongsAt { .. } => 5,
-        Diagnosis::AngleReversed { .. } => 6,
-        Diagnosis::ReversedOrder { .. } => 7,
-        Diagnosis::FactorMissing { .. } => 8,
-        Diagnosis::TermSignReversed { .. } => 9,
-        Diagnosis::MissingFactor { .. } | Diagnosis::ExtraFactor { .. } => 10,
-        Diagnosis::Missing { .. } | Diagnosis::Extra { .. } => 11,
+        // Right but for how it is written: values for symbols, decimals for roots, a
+        // conversion of units.
+        Diagnosis::Substituted(_)
+        | Diagnosis::Rounded { .. }
+        | Diagnosis::RadiansAlready { .. }
+        | Diagnosis::Degrees { .. } => 1,
+        // Another quantity handed in.
+        Diagnosis::NotDifferentiated { .. } | Diagnosis::VelocityForAcceleration => 2,
+        Diagnosis::SignReversed => 3,
+        Diagnosis::SinCosSwapped => 4,
+        Diagnosis::Swapped { .. } => 5,
+        Diagnosis::BelongsAt { .. } => 6,
+        Diagnosis::AngleReversed { .. } => 7,
+        Diagnosis::ReversedOrder { .. } => 8,
+        Diagnosis::NotAccumulated { .. } => 9,
+        // A slip of the differentiation, named.
+        Diagnosis::ChainFactorMissing { .. }
+        | Diagnosis::DerivativeSign { .. }
+        | Diagnosis::NotSquared { .. }
+        | Diagnosis::SumOfSquares { .. } => 10,
+        Diagnosis::RatesConstant { .. } | Diagnosis::ProductTermMissing { .. } => 11,
+        Diagnosis::FactorMissing { .. } => 12,
+        Diagnosis::TermSignReversed { .. } => 13,
+        Diagnosis::MissingFactor { .. } | Diagnosis::ExtraFactor { .. } => 14,
+        Diagnosis::Missing { .. } | Diagnosis::Extra { .. } => 15,
     }
 }
 
@@ -87,7 +101,9 @@ pub fn explains(d: &StepDiagnosis, position: Position) -> bool {
     match d {
         StepDiagnosis::ReversedOrder { .. }
         | StepDiagnosis::FactorMissing { .. }
-        | StepDiagnosis::AngleReversed { .. } => true,
+        | StepDiagnosis::AngleReversed { .. }
+        | StepDiagnosis::Throughout(_)
+        | StepDiagnosis::CarriedForward { .. } => true,
         StepDiagnosis::RotationTransposed => {
             matches!(position, Position::Matrix(r, c) if r < 3 && c < 3)
         }

@@ -50,7 +50,7 @@ impl StepStatus {
             (_, Some(c)) if c.is_correct() => Self::Correct,
             (_, Some(c)) if c.carried_forward().is_some() => Self::Consistent,
             (_, Some(_)) => Self::Wrong,
-            (Some(w), None) if !w.is_empty() => Self::Started,
+            (_, None) if work.is_some_and(|w| !w.is_empty()) => Self::Started,
             _ => Self::NotStarted,
         }
     }
