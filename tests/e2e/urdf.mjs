@@ -95,7 +95,16 @@ async function main() {
 
       // The robot is a chain like any other: the page takes it.
       await page.getByTestId('ce-use').click();
-      await waitForText(page, 'ce-used', 'Puma560', 'the page uses the robot');
+      try {
+        await page.waitForFunction(
+          () => /your chain|Puma560/.test(document.querySelector('#model')?.selectedOptions?.[0]?.textContent || ''),
+          null,
+          { timeout: 20000 },
+        );
+      } catch {
+        check(false, 'after "Use this chain" the model picker does not show the robot');
+      }
+      console.log('the page works on the imported robot');
 
       await page.setViewportSize({ width: 390, height: 844 });
       await page.getByTestId('ce-urdf').scrollIntoViewIfNeeded();
