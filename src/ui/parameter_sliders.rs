@@ -111,7 +111,7 @@ pub fn ParameterSliders(
                             prop:value=move || text.get()
                             on:input=on_type
                         />
-                        <span id=message class="message" role="status">
+                        <span id=message.clone() data-testid=message class="message" role="status">
                             {move || wrong.get().then(|| i18n.cat().text("view.parameters.not_a_number").to_string())}
                         </span>
                     </td>

@@ -76,11 +76,9 @@ impl DrawnAnswerView {
                 let t = t.as_ref()?;
                 chain.with(|c| {
                     let c = c.as_ref()?;
-                    let naming = if t.labels {
-                        Naming::labels(c)
-                    } else {
-                        Naming::names()
-                    };
+                    // The labels (q1) are read as well as the names (phi2): what the
+                    // student means is drawn, whichever they wrote.
+                    let naming = Naming::labels(c);
                     let answer = DrawnAnswer::compile(c, &t.texts, &naming, shorthand);
                     Some((t.step.clone(), answer))
                 })
