@@ -348,6 +348,21 @@ pub fn Scene(
                 <button type="button" data-testid="view-reset" on:click=move |_| camera.set(home)>
                     {tr("figures.scene.reset")}
                 </button>
+                {answer.map(|a| view! {
+                    <label class="answer-toggle" title=tr("view.answer.show_title")>
+                        <input
+                            type="checkbox"
+                            data-testid="show-answer"
+                            prop:checked=move || a.show.get()
+                            on:change=move |ev| a.show.set(event_target_checked(&ev))
+                        />
+                        " "
+                        {tr("view.answer.show")}
+                    </label>
+                    <span class="answer-note" data-testid="answer-note" role="status">
+                        {move || a.note(i18n.cat())}
+                    </span>
+                })}
             </p>
             <canvas
                 node_ref=canvas
@@ -363,24 +378,6 @@ pub fn Scene(
                 on:pointercancel=on_up
                 on:wheel=on_wheel
             ></canvas>
-            {answer.map(|a| view! {
-                <p class="answer-toggle">
-                    <label>
-                        <input
-                            type="checkbox"
-                            data-testid="show-answer"
-                            prop:checked=move || a.show.get()
-                            on:change=move |ev| a.show.set(event_target_checked(&ev))
-                        />
-                        " "
-                        {tr("view.answer.show")}
-                    </label>
-                    " "
-                    <span class="answer-note" data-testid="answer-note" role="status">
-                        {move || a.note(i18n.cat())}
-                    </span>
-                </p>
-            })}
             <p class="grid-note">
                 {tr("figures.scene.help")}
                 <span class="axis-x">{tr("figures.scene.x_red")}</span>", "<span class="axis-y">{tr("figures.scene.y_green")}</span>", "
