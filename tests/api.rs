@@ -115,7 +115,9 @@ fn checks_and_messages_come_in_the_languages_of_the_page() {
     let sk = api::check_in("rr-paper", "T_12", &cells, true, Language::Slovak).unwrap();
     assert_eq!(
         sk.entries[1].message.as_deref(),
-        Some("Znamienko tohto prvku je opačné; toto je prvok z pozície riadok 2, stĺpec 1.")
+        // The sentence the page shows: the most specific finding (that it is also the
+        // entry of row 2, column 1 is one of the others the page shows on request).
+        Some("Znamienko tohto prvku je opačné.")
     );
     cells[1] = "-sin(q1".into();
     let uk = api::check_in("rr-paper", "T_12", &cells, true, Language::Ukrainian).unwrap();
