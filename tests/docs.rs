@@ -297,12 +297,12 @@ fn check_toml(doc: &Path, body: &str) -> Result<&'static str, String> {
 #[test]
 fn every_toml_json_and_shell_example_of_the_docs_works() {
     // The documents' examples run in order in one fresh directory holding what a user has
-    // beside them: the repository's exercises/, models/ and tests/answers/, and a folder
+    // beside them: the repository's exercises/, models/, tests/answers/ and tests/urdf/, and a folder
     // of submissions (the answer files of tests/answers/, as cli.md's loops expect) and
     // a stand-in dist/; a
     // TOML block after `<!-- file: NAME -->` is written as NAME first. A block after
     // `<!-- not run: REASON -->` is left out, and says why. A shell block runs as one
-    // script; it must exit 0 with nothing on stderr (`chainlab check` may exit 1: it
+    // script; it must exit 0 with nothing on stderr but chainlab's notes (`chainlab check` may exit 1: it
     // found mistakes, which is what an example shows).
     let mut ran = 0;
     let mut left_out = Vec::new();
@@ -311,6 +311,7 @@ fn every_toml_json_and_shell_example_of_the_docs_works() {
     copy_dir(Path::new("exercises"), &dir.0.join("exercises"));
     copy_dir(Path::new("models"), &dir.0.join("models"));
     copy_dir(Path::new("tests/answers"), &dir.0.join("tests/answers"));
+    copy_dir(Path::new("tests/urdf"), &dir.0.join("tests/urdf"));
     copy_dir(Path::new("tests/answers"), &dir.0.join("submissions"));
     // A stand-in for the built page, for `chainlab scorm` (which packages whatever
     // dist/ holds; tests/scorm.rs and tests/e2e/scorm.mjs check real packages).
@@ -372,10 +373,14 @@ fn every_toml_json_and_shell_example_of_the_docs_works() {
                         let (code, out, err) = shell(&dir.0, &s);
                         // Debian's Octave 8 says this on stderr when it exits, after a
                         // script that ran well.
-                        let err: String = err
+                        // chainlab's own notes (`chainlab: note: …`) are information,
+                        // not a failure.
+                        let err: Vec<&str> = err
                             .lines()
                             .filter(|l| !l.contains("ignoring const execution_exception"))
+                            .filter(|l| !l.starts_with("chainlab: note:"))
                             .collect();
+                        let err = err.join("\n");
                         let found_mistakes = code == Some(1) && s.contains("chainlab check");
                         assert!(
                             (code == Some(0) || found_mistakes) && err.trim().is_empty(),
