@@ -50,6 +50,11 @@ struct Page {
 
 impl Page {
     async fn open() -> Self {
+        // A first visit: no model remembered from another test's page (the page keeps
+        // the chosen model across reloads).
+        if let Some(store) = web_sys::window().and_then(|w| w.local_storage().ok().flatten()) {
+            let _ = store.remove_item("chainlab.page.model");
+        }
         let root = fresh_root();
         let handle = mount_to(root.clone(), App);
         tick().await;
