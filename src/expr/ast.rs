@@ -133,11 +133,22 @@ impl Expr {
     /// it (parenthesisation follows from the tree).
     #[must_use]
     pub fn substitute(&self, with: &dyn Fn(&str) -> Option<Expr>) -> Expr {
+        self.map_leaves(&mut |leaf| match leaf {
+            Self::Symbol { name, .. } => with(name),
+            _ => None,
+        })
+    }
+
+    /// The expression with every leaf (symbol, number, pi) for which `with` gives an
+    /// expression replaced by it; the operators and their columns are kept.
+    #[must_use]
+    pub fn map_leaves(&self, with: &mut dyn FnMut(&Expr) -> Option<Expr>) -> Expr {
         match self {
-            Self::Symbol { name, .. } => with(name).unwrap_or_else(|| self.clone()),
-            Self::Number { .. } | Self::Pi { .. } => self.clone(),
+            Self::Symbol { .. } | Self::Number { .. } | Self::Pi { .. } => {
+                with(self).unwrap_or_else(|| self.clone())
+            }
             Self::Neg { arg, column } => Self::Neg {
-                arg: Box::new(arg.substitute(with)),
+                arg: Box::new(arg.map_leaves(with)),
                 column: *column,
             },
             Self::Call {
@@ -146,13 +157,13 @@ impl Expr {
                 column,
             } => Self::Call {
                 function: *function,
-                arg: Box::new(arg.substitute(with)),
+                arg: Box::new(arg.map_leaves(with)),
                 column: *column,
             },
             Self::Binary(op, a, b) => Self::Binary(
                 *op,
-                Box::new(a.substitute(with)),
-                Box::new(b.substitute(with)),
+                Box::new(a.map_leaves(with)),
+                Box::new(b.map_leaves(with)),
             ),
         }
     }

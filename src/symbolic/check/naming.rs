@@ -133,29 +133,11 @@ impl Naming {
 /// ```
 #[must_use]
 pub fn rename_symbols(expr: &Expr, rename: &dyn Fn(&str) -> Option<String>) -> Expr {
-    match expr {
-        Expr::Symbol { name, column } => Expr::Symbol {
-            name: rename(name).unwrap_or_else(|| name.clone()),
+    expr.map_leaves(&mut |leaf| match leaf {
+        Expr::Symbol { name, column } => rename(name).map(|name| Expr::Symbol {
+            name,
             column: *column,
-        },
-        Expr::Number { .. } | Expr::Pi { .. } => expr.clone(),
-        Expr::Neg { arg, column } => Expr::Neg {
-            arg: Box::new(rename_symbols(arg, rename)),
-            column: *column,
-        },
-        Expr::Call {
-            function,
-            arg,
-            column,
-        } => Expr::Call {
-            function: *function,
-            arg: Box::new(rename_symbols(arg, rename)),
-            column: *column,
-        },
-        Expr::Binary(op, a, b) => Expr::Binary(
-            *op,
-            Box::new(rename_symbols(a, rename)),
-            Box::new(rename_symbols(b, rename)),
-        ),
-    }
+        }),
+        _ => None,
+    })
 }

@@ -60,35 +60,14 @@ pub(crate) fn ascii(name: &str) -> Option<String> {
 /// The expression with `π` read as pi and every display name that `known` accepts in
 /// ASCII renamed (columns kept); other names are left as typed, for the message.
 pub(crate) fn read_display_names(expr: &Expr, known: &dyn Fn(&str) -> bool) -> Expr {
-    match expr {
-        Expr::Symbol { name, column } if name == "π" => Expr::Pi { column: *column },
-        Expr::Symbol { name, column } => match ascii(name).filter(|a| known(a)) {
-            Some(a) => Expr::Symbol {
-                name: a,
-                column: *column,
-            },
-            None => expr.clone(),
-        },
-        Expr::Number { .. } | Expr::Pi { .. } => expr.clone(),
-        Expr::Neg { arg, column } => Expr::Neg {
-            arg: Box::new(read_display_names(arg, known)),
+    expr.map_leaves(&mut |leaf| match leaf {
+        Expr::Symbol { name, column } if name == "π" => Some(Expr::Pi { column: *column }),
+        Expr::Symbol { name, column } => ascii(name).filter(|a| known(a)).map(|a| Expr::Symbol {
+            name: a,
             column: *column,
-        },
-        Expr::Call {
-            function,
-            arg,
-            column,
-        } => Expr::Call {
-            function: *function,
-            arg: Box::new(read_display_names(arg, known)),
-            column: *column,
-        },
-        Expr::Binary(op, a, b) => Expr::Binary(
-            *op,
-            Box::new(read_display_names(a, known)),
-            Box::new(read_display_names(b, known)),
-        ),
-    }
+        }),
+        _ => None,
+    })
 }
 
 #[cfg(test)]

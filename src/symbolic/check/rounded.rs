@@ -48,45 +48,23 @@ fn exact_value(text: &str) -> f64 {
 /// The expression with every rounded root replaced by its exact value, and the
 /// replacements; `None` when there is none.
 pub(crate) fn exact_roots(expr: &Expr) -> Option<(Expr, Vec<Rounding>)> {
-    let mut out = Vec::new();
-    let fixed = walk(expr, &mut out);
-    (!out.is_empty()).then_some((fixed, out))
-}
-
-fn walk(e: &Expr, out: &mut Vec<Rounding>) -> Expr {
-    match e {
-        Expr::Number { value, text, .. } => {
-            let Some(exact) = exact_for(text, *value) else {
-                return e.clone();
-            };
-            let Ok(replacement) = parse(exact) else {
-                return e.clone();
-            };
-            let r = Rounding {
-                decimal: text.clone(),
-                exact: exact.to_string(),
-            };
-            if !out.contains(&r) {
-                out.push(r);
-            }
-            replacement
+    let mut out: Vec<Rounding> = Vec::new();
+    let fixed = expr.map_leaves(&mut |leaf| {
+        let Expr::Number { value, text, .. } = leaf else {
+            return None;
+        };
+        let exact = exact_for(text, *value)?;
+        let replacement = parse(exact).ok()?;
+        let r = Rounding {
+            decimal: text.clone(),
+            exact: exact.to_string(),
+        };
+        if !out.contains(&r) {
+            out.push(r);
         }
-        Expr::Pi { .. } | Expr::Symbol { .. } => e.clone(),
-        Expr::Neg { arg, column } => Expr::Neg {
-            arg: Box::new(walk(arg, out)),
-            column: *column,
-        },
-        Expr::Call {
-            function,
-            arg,
-            column,
-        } => Expr::Call {
-            function: *function,
-            arg: Box::new(walk(arg, out)),
-            column: *column,
-        },
-        Expr::Binary(op, a, b) => Expr::Binary(*op, Box::new(walk(a, out)), Box::new(walk(b, out))),
-    }
+        Some(replacement)
+    });
+    (!out.is_empty()).then_some((fixed, out))
 }
 
 #[cfg(test)]
