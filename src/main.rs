@@ -28,6 +28,14 @@ fn main() {
     } else {
         leptos::mount::mount_to_body(chainlab::ui::App);
     }
+    // The static shell of index.html has been painted while the wasm loaded; the page
+    // is mounted now (Leptos renders synchronously), so the shell goes.
+    if let Some(shell) = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("shell"))
+    {
+        shell.remove();
+    }
     chainlab::ui::register_offline();
 }
 

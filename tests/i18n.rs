@@ -216,3 +216,28 @@ fn slovak_and_ukrainian_plurals_follow_cldr() {
         "a and b"
     );
 }
+
+#[test]
+fn the_static_shell_says_what_the_page_will_say_in_every_language() {
+    // www/index.html paints the subtitle before the wasm arrives, in English and, from a
+    // small table of its own, in the others: each must be the catalogue's page.subtitle,
+    // or the page's header changes its words when it mounts.
+    let html =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("www/index.html"))
+            .unwrap();
+    for language in Language::ALL {
+        let subtitle = catalogue(language).text("page.subtitle");
+        let found = match language {
+            Language::English => html.contains(&format!(">{subtitle}</p>")),
+            _ => html.contains(&format!(
+                "{}: [\"{}\"",
+                language.code(),
+                subtitle.replace('"', "\\\"")
+            )),
+        };
+        assert!(
+            found,
+            "www/index.html's shell has not the {language} page.subtitle: {subtitle}"
+        );
+    }
+}

@@ -77,16 +77,35 @@ async function openEditor(page) {
   await page.getByTestId('chain-editor').scrollIntoViewIfNeeded();
 }
 
+/** Waits until the element labelled `label` has the focus, else fails saying what moved it. */
+async function untilFocused(page, label, after) {
+  await page
+    .waitForFunction((l) => document.activeElement?.getAttribute('aria-label') === l, label, { timeout: 5000 })
+    .catch(async () => {
+      const now = await page.evaluate(() => document.activeElement?.getAttribute('aria-label') || document.activeElement?.tagName);
+      throw new Error(`after ${after} the focus is on "${now}", not on "${label}"`);
+    });
+}
+
+/** Waits until the model picker shows the student's own chain, else fails with `message`. */
+async function untilOwnChain(page, message, timeout) {
+  await page
+    .waitForFunction(
+      () => (document.querySelector('#model')?.selectedOptions?.[0]?.textContent || '').includes('your chain'),
+      null,
+      { timeout },
+    )
+    .catch(() => {
+      throw new Error(message);
+    });
+}
+
 async function useChain(page) {
   await page.getByTestId('ce-use').click();
   await page.waitForFunction(() => document.querySelector('[data-testid="wb-progress"]'), null, { timeout: 20000 });
   await page.getByTestId('chain-editor').waitFor({ state: 'attached', timeout: 20000 });
-  await page.waitForFunction(
-    () => (document.querySelector('#model')?.selectedOptions?.[0]?.textContent || '').includes('your chain'),
-    null,
-    { timeout: 10000 },
-  ).catch(() => {});
-  check(await pageOnOwnChain(page), 'after "Use this chain" the model picker does not show "your chain"');
+  await untilOwnChain(page, 'after "Use this chain" the model picker does not show "your chain"', 10000);
+  check(await pageOnOwnChain(page), 'after "Use this chain" the page is not on the student\'s chain');
 }
 
 async function main() {
@@ -129,7 +148,7 @@ async function main() {
 
         // T_12 = T_Z6(phi2): the new member's list has the focus; pick by keyboard.
         await page.getByTestId('ce-add-member').click();
-        await page.waitForFunction(() => document.activeElement?.getAttribute('aria-label') === 'T_12, matrix 1', null, { timeout: 5000 }).catch(() => {});
+        await untilFocused(page, 'T_12, matrix 1', '"+ member"');
         await expectFocus(page, 'T_12, matrix 1', '"+ member"');
         const kinds = await field(page, 'T_12, matrix 1').locator('option').allTextContents();
         check(
@@ -169,7 +188,7 @@ async function main() {
         // Parameters, in metres.
         for (const [i, name, value] of [[1, 'l2', '0.4'], [2, 'l3', '0.3']]) {
           await page.getByTestId('ce-add-parameter').click();
-          await page.waitForFunction((l) => document.activeElement?.getAttribute('aria-label') === l, `Parameter ${i}, name`, { timeout: 5000 }).catch(() => {});
+          await untilFocused(page, `Parameter ${i}, name`, '"+ parameter"');
           await expectFocus(page, `Parameter ${i}, name`, '"+ parameter"');
           await page.keyboard.type(name);
           await page.keyboard.press('Tab');
@@ -180,7 +199,7 @@ async function main() {
         // Joints: linear laws at 0.35 rad/s, labels q1, q2 (the paper's MATLAB), a full turn.
         for (const [i, name, label] of [[1, 'phi2', 'q1'], [2, 'phi3', 'q2']]) {
           await page.getByTestId('ce-add-joint').click();
-          await page.waitForFunction((l) => document.activeElement?.getAttribute('aria-label') === l, `Joint ${i}, name`, { timeout: 5000 }).catch(() => {});
+          await untilFocused(page, `Joint ${i}, name`, '"+ joint"');
           await expectFocus(page, `Joint ${i}, name`, '"+ joint"');
           await page.keyboard.type(name);
           await page.keyboard.press('Tab');
@@ -251,11 +270,7 @@ async function main() {
         await waitForExact(page, 'ce-member-1-formula', 'T_Z6(phi3)·T_Z1(l2)', 'T_23 after the reload');
         check((await field(page, 'Parameter 1, value').inputValue()) === '0.4', 'l2 is lost on reload');
         check((await field(page, 'Joint 2, label').inputValue()) === 'q2', 'the label q2 is lost on reload');
-        await page.waitForFunction(
-          () => (document.querySelector('#model')?.selectedOptions?.[0]?.textContent || '').includes('your chain'),
-          null,
-          { timeout: 20000 },
-        ).catch(() => {});
+        await untilOwnChain(page, 'after the reload the model picker does not show "your chain"', 20000);
         check(await pageOnOwnChain(page), 'after the reload the page is not back on the student\'s chain');
         await waitForText(page, 'wb-progress', '6 of 8 steps correct', 'the work after the reload', 20000);
         await openStep(page, 'T_13');

@@ -51,7 +51,10 @@ sk = "Určte polohový vektor bodu M."
 function watch(page, allowed404 = []) {
   const problems = [];
   page.on('console', (msg) => {
-    if (msg.type() === 'error' && !allowed404.some((a) => msg.text().includes('404'))) {
+    // A 404 that the test expects shows as a console error naming no URL in its text;
+    // its location is the URL that failed.
+    const expected404 = (a) => msg.text().includes('404') && (msg.location()?.url || '').endsWith(a);
+    if (msg.type() === 'error' && !allowed404.some(expected404)) {
       problems.push(`console error: ${msg.text()}`);
     }
   });

@@ -1,0 +1,91 @@
+// First visit, as a student's browser sees it: `node scripts/bench-load.mjs dist [loads]`
+// after `trunk build --release && node scripts/postbuild.mjs dist`.
+//
+// Each load is cold: a fresh browser profile (no HTTP cache, no service worker), the page
+// served compressed as scripts/serve.sh serves it (tests/e2e/support.mjs), at 1280×800.
+// For the free-practice page and an exercise it reports, as the median of the loads:
+// - first contentful paint (the static shell of www/index.html, else the page);
+// - when the first workbench cell takes input: the input is in the document, enabled and
+//   typed into (measured from the navigation's start, by a MutationObserver installed
+//   before the page's own scripts run);
+// - the bytes over the wire (the transfer sizes of every resource of the load).
+// A benchmark, never a test: nothing here fails on a slow machine. Results go into
+// BENCHMARKS.md with the machine and the date.
+
+import { distFromArgs, serve, withBrowser, run } from '../tests/e2e/support.mjs';
+
+const FIRST_CELL = 'T_12 row 1 column 1';
+
+function median(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const mid = Math.floor(s.length / 2);
+  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
+}
+
+/** One cold load of `address`: FCP, first input, bytes. */
+async function coldLoad(address) {
+  return withBrowser(
+    async (context) => {
+      const page = await context.newPage();
+      await page.addInitScript((label) => {
+        const seen = () => {
+          const cell = document.querySelector(`input[aria-label="${label}"]`);
+          if (cell && !cell.disabled && window.__firstCell === undefined) {
+            window.__firstCell = performance.now();
+            return true;
+          }
+          return false;
+        };
+        new MutationObserver((_, observer) => {
+          if (seen()) observer.disconnect();
+        }).observe(document, { childList: true, subtree: true, attributes: true });
+      }, FIRST_CELL);
+      await page.goto(address, { waitUntil: 'load' });
+      const cell = page.getByLabel(FIRST_CELL, { exact: true });
+      await cell.waitFor({ timeout: 60000 });
+      // It takes input: what is typed is there.
+      await cell.fill('cos(q1)');
+      if ((await cell.inputValue()) !== 'cos(q1)') throw new Error('the first cell did not take input');
+      await page.waitForLoadState('networkidle');
+      return page.evaluate(() => {
+        const fcp = performance.getEntriesByName('first-contentful-paint')[0];
+        const resources = performance.getEntriesByType('resource');
+        const nav = performance.getEntriesByType('navigation')[0];
+        const bytes = resources.reduce((sum, r) => sum + (r.transferSize || 0), nav ? nav.transferSize : 0);
+        return { fcp: fcp ? fcp.startTime : NaN, firstInput: window.__firstCell, bytes };
+      });
+    },
+    { viewport: { width: 1280, height: 800 } },
+  );
+}
+
+async function main() {
+  const dist = await distFromArgs('node scripts/bench-load.mjs <dist directory> [loads]');
+  const loads = Number(process.argv[3] || 10);
+  const { server, url } = await serve(dist);
+  try {
+    const results = {};
+    for (const [name, address] of [
+      ['free practice', url],
+      ['exercise rr-paper', `${url}?exercise=exercises/rr-paper.toml`],
+    ]) {
+      const runs = [];
+      for (let i = 0; i < loads; i++) runs.push(await coldLoad(address));
+      const round = (x) => Math.round(x * 10) / 10;
+      results[name] = {
+        loads,
+        fcp_ms: round(median(runs.map((r) => r.fcp))),
+        first_input_ms: round(median(runs.map((r) => r.firstInput))),
+        bytes: median(runs.map((r) => r.bytes)),
+        fcp_all: runs.map((r) => round(r.fcp)),
+        first_input_all: runs.map((r) => round(r.firstInput)),
+      };
+      console.error(`${name}: ${JSON.stringify(results[name])}`);
+    }
+    console.log(JSON.stringify(results, null, 2));
+  } finally {
+    server.close();
+  }
+}
+
+run(main, 'bench-load');
