@@ -1354,7 +1354,11 @@ mod workbench {
     #[wasm_bindgen_test]
     async fn typing_the_paper_t12_cell_by_cell_marks_every_cell_correct() {
         let desk = Desk::fresh("wb-test-t12").await;
+        // The title follows the labels option, as the cells do.
+        assert_eq!(desk.text("wb-step-title"), "T_12 = T_Z6(q1)");
+        desk.set_labels(false).await;
         assert_eq!(desk.text("wb-step-title"), "T_12 = T_Z6(phi2)");
+        desk.set_labels(true).await;
         assert_eq!(desk.text("wb-progress"), "0 of 8 steps correct");
         assert_eq!(
             desk.cell(3).get_attribute("aria-label").as_deref(),
@@ -1455,6 +1459,37 @@ mod workbench {
         let line = desk.line(3).unwrap_or_default();
         assert!(
             line.contains("Explained by the finding about the whole step."),
+            "{line}"
+        );
+    }
+
+    #[wasm_bindgen_test]
+    async fn the_empty_entries_are_one_line() {
+        let desk = Desk::fresh("wb-test-empty").await;
+        desk.type_cells(&T12[..2]).await;
+        desk.click("wb-check").await;
+        let empty = desk.text("wb-empty");
+        assert!(
+            empty.starts_with("row 1, column 3 and 13 other entries are empty: write 0"),
+            "{empty}"
+        );
+        for i in 2..16 {
+            assert_eq!(desk.line(i), None, "cell {i}");
+            assert!(desk.cell_class(i).contains("wb-unreadable"), "cell {i}");
+        }
+        // One empty entry is a line of its own, without a column to point at.
+        let mut texts = T12;
+        texts[7] = "";
+        desk.type_cells(&texts).await;
+        desk.click("wb-check").await;
+        assert!(desk
+            .root
+            .query_selector("[data-testid=\"wb-empty\"]")
+            .unwrap()
+            .is_none());
+        let line = desk.line(7).unwrap_or_default();
+        assert!(
+            line.ends_with("The entry is empty: write 0 for an entry that is zero."),
             "{line}"
         );
     }
@@ -1620,7 +1655,7 @@ mod workbench {
         assert!(stored.contains("\"version\":1"), "{stored}");
         let desk = Desk::open(key).await;
         // The last step, the labels, the texts and the progress are back.
-        assert_eq!(desk.text("wb-step-title"), "T_12 = T_Z6(phi2)");
+        assert_eq!(desk.text("wb-step-title"), "T_12 = T_Z6(q1)");
         let labels: HtmlInputElement = desk.by_id("wb-labels");
         assert!(labels.checked());
         assert_eq!(desk.cell(5).value(), "cos(q1)");

@@ -14,7 +14,7 @@ pub use symbolic::{Rendering, Shown, SymbolicSteps};
 pub use value::{value, StepValue};
 
 use crate::i18n::{msg, Message};
-use crate::kinematics::{member_pair_label, transform_label, Chain};
+use crate::kinematics::{member_pair_label, transform_label, Chain, Operation};
 
 /// What a step asks for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -91,6 +91,13 @@ impl fmt::Display for Step {
 /// ```
 #[must_use]
 pub fn steps(chain: &Chain) -> Vec<Step> {
+    steps_with(chain, &Operation::to_text)
+}
+
+/// [`steps`] with each elementary matrix in the titles written by `operation` (the
+/// page writes `T_Z6(q1)` when the student uses the joints' labels).
+#[must_use]
+pub fn steps_with(chain: &Chain, operation: &dyn Fn(&Operation) -> String) -> Vec<Step> {
     let mut out = Vec::new();
     let n = chain.transforms().len();
     for (i, t) in chain.transforms().iter().enumerate() {
@@ -104,13 +111,13 @@ pub fn steps(chain: &Chain) -> Vec<Step> {
                     },
                     name: format!("{label}[{}]", j + 1),
                     title: msg("check.step.elementary")
-                        .with("operation", op.to_text())
+                        .with("operation", operation(op))
                         .with_ordinal("ordinal", j + 1)
                         .with("transform", &label),
                 });
             }
         }
-        let ops: Vec<String> = t.operations.iter().map(|o| o.to_text()).collect();
+        let ops: Vec<String> = t.operations.iter().map(operation).collect();
         out.push(Step {
             kind: StepKind::Transform(i),
             name: label.clone(),

@@ -7,7 +7,9 @@ use std::collections::BTreeMap;
 use super::numeric::NumericSteps;
 use super::work::ModelWork;
 use crate::exercise::ExerciseFile;
-use crate::kinematics::Chain;
+use crate::expr::Expr;
+use crate::i18n::Message;
+use crate::kinematics::{Chain, Operation};
 use crate::steps::{steps, Rendering, Shape, Shown, Step, SymbolicSteps};
 use crate::symbolic::check::{
     Answer, CheckError, Checker, CheckerOptions, Earlier, StepCheck, StepDiagnosis,
@@ -158,6 +160,27 @@ impl Exercise {
     #[must_use]
     pub fn step(&self, name: &str) -> Option<Step> {
         self.steps.iter().find(|s| s.name == name).cloned()
+    }
+
+    /// The title of `step` as the student reads it: `T_Z6(q1)` with the joints' labels.
+    #[must_use]
+    pub fn step_title(&self, step: &Step, labels: bool) -> Message {
+        if !labels {
+            return step.title.clone();
+        }
+        let naming = self.naming(true);
+        let shown = |name: &str| {
+            let label = naming.display(name);
+            (label != name).then(|| Expr::Symbol {
+                name: label.into_owned(),
+                column: 0,
+            })
+        };
+        let text = |op: &Operation| format!("{}({})", op.kind.name(), op.arg.substitute(&shown));
+        crate::steps::steps_with(&self.chain, &text)
+            .into_iter()
+            .find(|s| s.name == step.name)
+            .map_or_else(|| step.title.clone(), |s| s.title)
     }
 
     fn naming(&self, labels: bool) -> Naming {
@@ -320,6 +343,21 @@ mod tests {
 
     fn cells(texts: &[&str]) -> Vec<String> {
         texts.iter().map(|t| (*t).to_string()).collect()
+    }
+
+    #[test]
+    fn step_titles_follow_the_labels_option() {
+        let ex = Exercise::new(load_builtin("rr-paper").unwrap()).unwrap();
+        let t12 = ex.step("T_12").unwrap();
+        assert_eq!(ex.step_title(&t12, false).to_string(), "T_12 = T_Z6(phi2)");
+        assert_eq!(ex.step_title(&t12, true).to_string(), "T_12 = T_Z6(q1)");
+        let t23 = ex.step("T_23").unwrap();
+        assert_eq!(
+            ex.step_title(&t23, true).to_string(),
+            "T_23 = T_Z6(q2)·T_Z1(l2)"
+        );
+        let r = ex.step("r_1M").unwrap();
+        assert_eq!(ex.step_title(&r, true), r.title);
     }
 
     #[test]

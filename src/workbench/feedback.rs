@@ -148,6 +148,8 @@ pub struct CellFeedback {
     /// Whether a finding about the whole step explains this entry (then `message` refers
     /// to it and the entry's own findings are in `more`).
     pub explained: bool,
+    /// The entry was left empty (its message has no column: there is nothing to point at).
+    pub empty: bool,
 }
 
 impl CellFeedback {
@@ -177,6 +179,7 @@ impl CellFeedback {
             message,
             more: Vec::new(),
             explained: false,
+            empty: false,
         };
         match &entry.verdict {
             EntryVerdict::Correct { .. } => plain(Verdict::Correct, None),
@@ -192,6 +195,10 @@ impl CellFeedback {
                     ..plain(Verdict::Wrong, Some(best))
                 }
             }
+            EntryVerdict::Unreadable { .. } if entry.text.trim().is_empty() => Self {
+                empty: true,
+                ..plain(Verdict::Unreadable, Some(msg("check.entry_empty")))
+            },
             EntryVerdict::Unreadable { error } => {
                 plain(Verdict::Unreadable, Some(error.to_message()))
             }

@@ -522,9 +522,16 @@ pub fn Workbench(
             );
         }
         current_step().map(|step| {
+            let titled = step.clone();
+            let title = move || {
+                bench
+                    .exercise
+                    .with_value(|ex| ex.step_title(&titled, bench.labels()))
+                    .render(i18n.cat())
+            };
             view! {
                 <div class="wb-step" data-testid="wb-step">
-                    <h3 data-testid="wb-step-title">{step.title.render(i18n.cat())}</h3>
+                    <h3 data-testid="wb-step-title">{title}</h3>
                     <CellGrid bench=bench step=step.clone()/>
                     <StepReport bench=bench step=step.clone()/>
                 </div>

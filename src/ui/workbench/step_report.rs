@@ -1,7 +1,7 @@
 //! What the check found, under the grid: the step's summary and its own findings first
 //! (announced), then one line per entry that is not correct or was revealed: where it
 //! is (a button that goes to the cell), its most specific diagnosis, and the others
-//! behind "more".
+//! behind "more"; the empty entries together, last.
 
 use leptos::prelude::*;
 
@@ -92,12 +92,38 @@ pub(super) fn StepReport(
                 </li>
             }
         });
+        // Empty entries, when there are several, are one line: a grid of fourteen "write 0"
+        // lines hides the one message that matters.
+        let empty: Vec<usize> = feedback
+            .iter()
+            .zip(&revealed)
+            .enumerate()
+            .filter(|(_, (f, revealed))| !**revealed && f.as_ref().is_some_and(|f| f.empty))
+            .map(|(i, _)| i)
+            .collect();
+        let grouped = empty.len() > 1;
+        let empty_line = grouped.then(|| {
+            let first = empty[0];
+            let cat = i18n.cat();
+            let at = position(Some(shape), first).message().render(cat);
+            let others = (empty.len() - 1) as u64;
+            let text = cat.count("workbench.report.empty_entries", others, &[]);
+            view! {
+                <li class="wb-line wb-unreadable wb-empty-line" data-testid="wb-empty">
+                    <button type="button" class="wb-at" on:click=move |_| bench.focus_cell(first)>{at}</button>
+                    " "
+                    <span class="wb-text">{text}</span>
+                </li>
+            }
+        });
         let lines = feedback
             .into_iter()
             .zip(revealed)
             .enumerate()
             .filter(|(_, (f, revealed))| {
-                *revealed || f.as_ref().is_some_and(|f| f.message.is_some())
+                *revealed
+                    || f.as_ref()
+                        .is_some_and(|f| f.message.is_some() && !(grouped && f.empty))
             })
             .map(|(i, (f, revealed))| {
                 let cat = i18n.cat();
@@ -138,7 +164,7 @@ pub(super) fn StepReport(
                 }
             })
             .collect_view();
-        view! { {whole} {lines} }
+        view! { {whole} {lines} {empty_line} }
     };
     view! {
         <div class="wb-feedback">
