@@ -146,6 +146,9 @@ impl DrawnAnswerView {
                 StepKind::Elementary { .. } => return None,
             };
             let name = step.name.as_str();
+            if answer.is_blank(used) {
+                return None;
+            }
             let problem = answer.not_drawn(used).or_else(|| {
                 let drawn = if matrix {
                     self.scene

@@ -232,15 +232,24 @@ pub enum NotDrawn {
 }
 
 impl DrawnAnswer {
+    /// Whether nothing is typed in the first `used` entries (there is nothing to draw,
+    /// and nothing to say about it).
+    #[must_use]
+    pub fn is_blank(&self, used: usize) -> bool {
+        self.entries[..used.min(self.entries.len())]
+            .iter()
+            .all(|e| matches!(e, Entry::Skipped(Skipped::Empty)))
+    }
+
     /// Why the first `used` entries (16 for a frame, 3 for a curve) are not all drawn,
     /// when they are not; `None` too when nothing is typed (nothing to say).
     #[must_use]
     pub fn not_drawn(&self, used: usize) -> Option<NotDrawn> {
-        let used = &self.entries[..used.min(self.entries.len())];
-        let empty = |e: &Entry| matches!(e, Entry::Skipped(Skipped::Empty));
-        if used.iter().all(empty) {
+        if self.is_blank(used) {
             return None;
         }
+        let used = &self.entries[..used.min(self.entries.len())];
+        let empty = |e: &Entry| matches!(e, Entry::Skipped(Skipped::Empty));
         let unreadable: Vec<usize> = used
             .iter()
             .enumerate()
@@ -432,6 +441,9 @@ mod tests {
         let not_drawn =
             |t: &[&str]| DrawnAnswer::compile(&chain, &texts(t), &naming, false).not_drawn(3);
         assert_eq!(not_drawn(&["", "", "", ""]), None);
+        let blank =
+            |t: &[&str]| DrawnAnswer::compile(&chain, &texts(t), &naming, false).is_blank(3);
+        assert!(blank(&["", "", "", "1"]) && !blank(&["l2", "", "", ""]));
         assert_eq!(not_drawn(&["l2", "l3", "0", ""]), None);
         assert_eq!(not_drawn(&["l2", "", "0", "1"]), Some(NotDrawn::Incomplete));
         assert_eq!(

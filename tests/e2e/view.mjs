@@ -142,6 +142,10 @@ async function main() {
         console.log(`l2 slider: l2 ${l2Before} → ${l2After} moved M by ${grown.toFixed(6)} m (eq. 8); Reset gives it back`);
 
         // ---- The student's T_12 drawn: a wrong one puts its frame elsewhere ----
+        // Nothing typed yet: nothing to draw and nothing said about it (the view was drawn:
+        // M moved above).
+        const blankNote = (await page.getByTestId('answer-note').textContent()).trim();
+        check(blankNote === '', `an empty T_12 is already talked about: "${blankNote}"`);
         await page.getByTestId('wb-labels').check();
         const [, t12] = STEPS.find(([n]) => n === 'T_12');
         const scenePixels = () => page.evaluate(() => document.querySelector('#scene').toDataURL());
