@@ -668,7 +668,12 @@ pub fn Workbench(
     view! {
         <section class="workbench" aria-labelledby="wb-heading">
             <h2 id="wb-heading">{tr("workbench.heading")}</h2>
-            <p class="wb-help">{tr("workbench.help")}</p>
+            // One line of how to type; the keys, pasting and saving on request (the grid
+            // stays on the first screen of a laptop).
+            <details class="wb-help" data-testid="wb-help">
+                <summary>{tr("workbench.help_summary")}</summary>
+                <p>{tr("workbench.help")}</p>
+            </details>
             {move || storage_notice.get().map(|n| view! {
                 <p class="wb-notice" role="status" data-testid="wb-storage-notice">{n.render(i18n.cat())}</p>
             })}
