@@ -4,9 +4,9 @@
 
 use std::hint::black_box;
 
+use chainlab::check::{Answer, Checker, CheckerOptions};
 use chainlab::model::load_builtin;
 use chainlab::steps::Shape;
-use chainlab::symbolic::check::{Answer, Checker, CheckerOptions};
 use chainlab::symbolic::SymbolicChain;
 use criterion::{criterion_group, criterion_main, Criterion};
 

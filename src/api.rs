@@ -14,8 +14,9 @@ use crate::i18n::{catalogue, Entry, Language};
 use crate::kinematics::{Chain, TimeGrid};
 use crate::model::{self, load_builtin, BUILTIN};
 use crate::report::Snapshot;
-use crate::steps::{self, Rendering};
+use crate::steps::{self};
 use crate::symbolic::Naming;
+use crate::symbolic::Rendering;
 use crate::workbench::{CellFeedback, Exercise};
 
 /// A built-in model: its name and title.
@@ -132,7 +133,7 @@ pub struct SymbolicStep {
 /// The chain cannot be read or is outside the symbolic engine's class.
 pub fn symbolic(source: &str, labels: bool) -> Result<Vec<SymbolicStep>, String> {
     let chain = chain(source)?;
-    let sym = steps::SymbolicSteps::new(&chain).map_err(|e| e.to_string())?;
+    let sym = crate::symbolic::SymbolicSteps::new(&chain).map_err(|e| e.to_string())?;
     let naming = if labels {
         Naming::labels(&chain)
     } else {

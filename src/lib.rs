@@ -6,6 +6,7 @@ pub mod api;
 pub mod bench;
 #[cfg(target_arch = "wasm32")]
 pub mod bench_page;
+pub mod check;
 pub mod exercise;
 pub mod export;
 pub mod expr;

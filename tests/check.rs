@@ -5,11 +5,11 @@
 //! each diagnosis is produced by a constructed wrong answer, every diagnosis that is made
 //! is independently true, and no input panics.
 
+use chainlab::check::*;
 use chainlab::expr::parse;
 use chainlab::kinematics::Chain;
 use chainlab::model::load_builtin;
 use chainlab::steps::{find, steps, Shape, Step};
-use chainlab::symbolic::check::*;
 use chainlab::symbolic::{equivalent_to_form, CheckOptions, DecidedBy, Form, SymbolicChain};
 use proptest::prelude::*;
 

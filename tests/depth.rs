@@ -4,10 +4,10 @@
 //! mistake, never of a correct answer (equivalent rewritings, proptest with a pinned
 //! seed) and never of a different mistake.
 
+use chainlab::check::*;
 use chainlab::kinematics::Chain;
 use chainlab::model::load_builtin;
 use chainlab::steps::{Shape, Step};
-use chainlab::symbolic::check::*;
 use chainlab::symbolic::SymbolicChain;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};

@@ -164,7 +164,7 @@ fn the_numeric_example_of_the_answers_format_is_correct() {
         .unwrap();
     let chain = chainlab::model::load_builtin("rtt-paper").unwrap();
     let symbolic = chainlab::symbolic::SymbolicChain::new(&chain).unwrap();
-    let file = chainlab::symbolic::check::AnswerFile::parse(&example, &chain).unwrap();
+    let file = chainlab::check::AnswerFile::parse(&example, &chain).unwrap();
     let result = file.check(
         &chain,
         &symbolic,
@@ -248,7 +248,7 @@ fn check_toml(doc: &Path, body: &str) -> Result<&'static str, String> {
         let mut errors = Vec::new();
         for b in chainlab::model::BUILTIN {
             let chain = chainlab::model::load_builtin(b.name).unwrap();
-            match chainlab::symbolic::check::AnswerFile::parse(body, &chain) {
+            match chainlab::check::AnswerFile::parse(body, &chain) {
                 Ok(_) => return Ok("answer file"),
                 Err(e) => errors.push(format!("{}: {e}", b.name)),
             }

@@ -4,10 +4,10 @@
 //! student's own wrong earlier answers is marked so, naming them, in `chainlab check`'s
 //! report and JSON, and `chainlab grade` credits it with the exercise's `follow_through`.
 
+use chainlab::check::*;
 use chainlab::exercise::grade::{grade_class, StepStatus};
 use chainlab::exercise::load;
 use chainlab::model::load_builtin;
-use chainlab::symbolic::check::*;
 use chainlab::symbolic::{CheckOptions, SymbolicChain};
 
 const T12_TRANSPOSED: &str = "[cos(q1) sin(q1) 0 0; -sin(q1) cos(q1) 0 0; 0 0 1 0; 0 0 0 1]";

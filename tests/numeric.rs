@@ -4,9 +4,9 @@
 //! diagnosis produced by the mistake it names, computed here by hand from the paper's
 //! eqs. (17) and (18) for the R-T-T arm (q1 = 0.35·t, q2 = q3 = 0.1·t, d4 = 0.5, b = 0.3).
 
+use chainlab::check::*;
 use chainlab::exercise::load;
 use chainlab::model::load_builtin;
-use chainlab::symbolic::check::*;
 use chainlab::symbolic::{CheckOptions, SymbolicChain};
 
 /// r_1M of the R-T-T at t (eq. 17).

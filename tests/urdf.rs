@@ -6,8 +6,8 @@
 #[allow(unused_macros)]
 mod support;
 
+use chainlab::check::*;
 use chainlab::kinematics::Chain;
-use chainlab::symbolic::check::*;
 use chainlab::symbolic::SymbolicChain;
 
 /// A chain tilted by 30° and 45°, leaked so a checker can borrow it.

@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 use chainlab::expr::parse;
 use chainlab::kinematics::Chain;
 use chainlab::steps::{find, Shape};
-use chainlab::symbolic::check::{Answer, Checker, CheckerOptions, EntryVerdict, Position};
+use chainlab::check::{Answer, Checker, CheckerOptions, EntryVerdict, Position};
 use chainlab::symbolic::{equivalent_to_form, CheckOptions, DecidedBy, Form, SymbolicChain};
 use libfuzzer_sys::fuzz_target;
 

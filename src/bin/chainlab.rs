@@ -18,10 +18,10 @@ mod cli {
     use std::path::{Path, PathBuf};
     use std::process::ExitCode;
 
+    use chainlab::check::AnswerFile;
     use chainlab::kinematics::{Chain, TimeGrid};
     use chainlab::model::{self, BUILTIN};
     use chainlab::report::{self, Report};
-    use chainlab::symbolic::check::AnswerFile;
     use chainlab::symbolic::{CheckOptions, SymbolicChain};
     use clap::{Args, Parser, Subcommand, ValueEnum};
 
@@ -789,8 +789,9 @@ mod cli {
 
     /// Writes to stderr, ignoring a failure (there is nowhere left to report it).
     fn symbolic(args: &SymbolicArgs) -> Result<(), Failure> {
-        use chainlab::steps::{find, steps, Rendering, SymbolicSteps};
+        use chainlab::steps::{find, steps};
         use chainlab::symbolic::Naming;
+        use chainlab::symbolic::{Rendering, SymbolicSteps};
         let chain = load_model(&args.model)?;
         let chosen = if args.steps.is_empty() {
             steps(&chain)

@@ -18,10 +18,10 @@ use super::variant::{
     apply, check_student, in_joint_unit, law_values, Values, Variable, VariantError, Variants,
     Varied, MAX_VARIANT_VALUES, VARIANTS_VERSION,
 };
+use crate::check::{CheckerOptions, Substituted, Tolerance};
 use crate::kinematics::{Chain, ChainError, Place};
 use crate::model::{builtin, builtin_names, line_column, load as load_chain};
 use crate::steps::{grid_text, in_grid, steps as chain_steps, NumericStep, Step, StepTime};
-use crate::symbolic::check::{CheckerOptions, Substituted, Tolerance};
 
 /// The version of the exercise format this build reads (`chainlab-exercise = 1`).
 pub const EXERCISE_FORMAT_VERSION: i64 = 1;

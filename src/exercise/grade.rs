@@ -8,12 +8,12 @@ use std::collections::BTreeMap;
 use serde_json::{json, Value};
 
 use super::file::{ExerciseFile, Variant};
-use crate::kinematics::{Chain, MotionLaw};
-use crate::steps::NumericStep;
-use crate::symbolic::check::{
+use crate::check::{
     step_values, Alternative, AnswerCheck, AnswerFile, CheckerOptions, FileCheck, NumericContext,
     NumericDiagnosis, NumericVerdict, Outcome,
 };
+use crate::kinematics::{Chain, MotionLaw};
+use crate::steps::NumericStep;
 use crate::symbolic::{CheckOptions, SymbolicChain};
 
 /// How a step asked came out for one student.
@@ -341,7 +341,7 @@ pub fn check_variant(
     symbolic: &SymbolicChain,
     text: &str,
     extra: Vec<(String, f64, Alternative)>,
-) -> Result<FileCheck, crate::symbolic::check::AnswerFileError> {
+) -> Result<FileCheck, crate::check::AnswerFileError> {
     let times: Vec<(String, f64)> = variant
         .times()
         .iter()

@@ -4,13 +4,11 @@
 //! and orders them; an answer file names them.
 
 mod numeric;
-mod symbolic;
 mod value;
 
 use std::fmt;
 
 pub use numeric::{grid_text, in_grid, numeric_target, split_time, NumericStep, StepTime};
-pub use symbolic::{Rendering, Shown, SymbolicSteps};
 pub use value::{value, StepValue};
 
 use crate::i18n::{msg, Message};

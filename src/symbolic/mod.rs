@@ -56,7 +56,6 @@
 //! ```
 
 mod chain;
-pub mod check;
 mod derivative;
 mod equivalence;
 mod error;
@@ -74,6 +73,7 @@ mod paper;
 mod random;
 mod rational;
 mod render;
+mod steps;
 mod symbol;
 
 pub use chain::{elementary_matrix, SymbolicChain};
@@ -84,6 +84,7 @@ pub use equivalence::{
 };
 pub use error::{OutsideReason, SymbolicError};
 pub use evaluate::evaluate;
+pub(crate) use form::Key;
 pub use form::{Form, Term, Trig, MAX_TERMS};
 pub use frequency::Frequency;
 pub use from_expr::{chain_cos_sin, cos_sin, SnappedAngle, MAX_EXPONENT, SNAP_TOLERANCE};
@@ -108,4 +109,5 @@ pub use paper::{
 };
 pub use rational::Rational;
 pub use render::{render, render_frequency, render_monomial, TrigGroup};
+pub use steps::{Rendering, Shown, SymbolicSteps};
 pub use symbol::Symbol;

@@ -6,8 +6,9 @@ use leptos::prelude::*;
 use super::language::{tr, I18n};
 
 use crate::kinematics::Chain;
-use crate::steps::{steps, Rendering, SymbolicSteps};
+use crate::steps::steps;
 use crate::symbolic::Naming;
+use crate::symbolic::{Rendering, SymbolicSteps};
 use crate::workbench::Disclosure;
 
 /// Every step of `chain` multiplied out symbolically. The rendering and the names (the

@@ -10,7 +10,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 
 use super::exercise::Exercise;
-use crate::symbolic::check::{NumericCheck, StepCheck};
+use crate::check::{NumericCheck, StepCheck};
 
 /// The steps whose symbolic solution the page must not show yet.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]

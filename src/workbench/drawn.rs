@@ -12,11 +12,11 @@ use std::collections::HashMap;
 
 use glam::{DMat4, DVec3, DVec4};
 
+use crate::check::{expand_shorthand, Naming};
 use crate::expr::{parse, ParseError};
 use crate::kinematics::program::{Binding, Program};
 use crate::kinematics::{Chain, Jet, Kinematics, TimeGrid};
 use crate::steps::{Step, StepKind};
-use crate::symbolic::check::{expand_shorthand, Naming};
 use crate::symbolic::TimeDependence;
 
 /// The step the student is on and what they typed in it, as the workbench keeps it: what

@@ -6,13 +6,14 @@ use std::collections::BTreeMap;
 
 use super::numeric::NumericSteps;
 use super::work::ModelWork;
-use crate::exercise::ExerciseFile;
-use crate::kinematics::Chain;
-use crate::steps::{steps, Rendering, Shape, Shown, Step, SymbolicSteps};
-use crate::symbolic::check::{
+use crate::check::{
     Answer, CheckError, Checker, CheckerOptions, Earlier, StepCheck, StepDiagnosis,
 };
+use crate::exercise::ExerciseFile;
+use crate::kinematics::Chain;
+use crate::steps::{steps, Shape, Step};
 use crate::symbolic::{Naming, SymbolicError};
+use crate::symbolic::{Rendering, Shown, SymbolicSteps};
 
 /// How many cells an answer of `shape` has: 16 for a 4×4 matrix, 4 for a vector.
 #[must_use]
@@ -315,8 +316,8 @@ impl Exercise {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::{Diagnosis, StepDiagnosis};
     use crate::model::load_builtin;
-    use crate::symbolic::check::{Diagnosis, StepDiagnosis};
 
     fn cells(texts: &[&str]) -> Vec<String> {
         texts.iter().map(|t| (*t).to_string()).collect()

@@ -5,10 +5,8 @@
 //! the product in the reversed order, the rotation block is transposed, …), that cell
 //! refers to it instead of repeating what follows from it ([`CellFeedback::of_step`]).
 
+use crate::check::{Diagnosis, EntryCheck, EntryVerdict, Position, StepCheck, StepDiagnosis};
 use crate::i18n::{msg, Catalogue, Message};
-use crate::symbolic::check::{
-    Diagnosis, EntryCheck, EntryVerdict, Position, StepCheck, StepDiagnosis,
-};
 
 /// A checked cell's verdict, as the page marks it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -159,7 +157,7 @@ impl CellFeedback {
     /// ```
     /// use chainlab::expr::ParseError;
     /// use chainlab::i18n::{english, msg};
-    /// use chainlab::symbolic::check::{EntryCheck, EntryVerdict, Position};
+    /// use chainlab::check::{EntryCheck, EntryVerdict, Position};
     /// use chainlab::workbench::{CellFeedback, Verdict};
     /// let entry = EntryCheck {
     ///     position: Position::Matrix(0, 0),
@@ -271,8 +269,8 @@ pub fn sentence(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::Position;
     use crate::i18n::english;
-    use crate::symbolic::check::Position;
     use crate::symbolic::DecidedBy;
 
     fn wrong(diagnoses: Vec<Diagnosis>) -> EntryCheck {

@@ -7,8 +7,8 @@
 //! - [`work`]: what the student typed, per model and per step ([`Work`], [`ModelWork`],
 //!   [`StepWork`]), as versioned JSON;
 //! - [`exercise`]: one chain's steps, their checks and their solutions ([`Exercise`], a
-//!   thin adapter over [`Checker`](crate::symbolic::check::Checker) and
-//!   [`SymbolicSteps`](crate::steps::SymbolicSteps));
+//!   thin adapter over [`Checker`](crate::check::Checker) and
+//!   [`SymbolicSteps`](crate::symbolic::SymbolicSteps));
 //! - [`drawn`]: the student's answer evaluated over time, to draw it ([`DrawnAnswer`]);
 //! - [`disclosure`]: which steps' solutions the page may show in an exercise that
 //!   forbids revealing ([`Disclosure`]);

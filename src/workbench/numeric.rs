@@ -10,13 +10,13 @@
 
 use std::collections::BTreeMap;
 
-use crate::exercise::ExerciseFile;
-use crate::i18n::{msg, Message};
-use crate::steps::{NumericStep, Shape};
-use crate::symbolic::check::{
+use crate::check::{
     check_numeric, Answer, NumericCheck, NumericDiagnosis, NumericEntry, NumericError,
     NumericReference, NumericVerdict, Tolerance,
 };
+use crate::exercise::ExerciseFile;
+use crate::i18n::{msg, Message};
+use crate::steps::{NumericStep, Shape};
 use crate::symbolic::SymbolicChain;
 
 /// One numeric step asked, with its right numbers (or why they cannot be computed).
@@ -404,7 +404,7 @@ mod tests {
             },
             NumericDiagnosis::SignReversed,
             NumericDiagnosis::Swapped {
-                with: crate::symbolic::check::Position::Vector(1),
+                with: crate::check::Position::Vector(1),
             },
             NumericDiagnosis::Rounded { digits: 2 },
             NumericDiagnosis::Millimetres,

@@ -2,9 +2,9 @@
 //! Fig. 3, rows of text) fills every cell of the step; one expression goes into the cell.
 
 use super::feedback::sentence;
+use crate::check::{Answer, AnswerError};
 use crate::i18n::{msg, Catalogue, Message};
 use crate::steps::Shape;
-use crate::symbolic::check::{Answer, AnswerError};
 
 /// What pasting a text into a cell of a step of a shape does.
 #[derive(Debug, Clone, PartialEq, Eq)]

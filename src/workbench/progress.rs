@@ -8,8 +8,8 @@
 //! wholly by the student.
 
 use super::work::{Reveal, StepWork};
+use crate::check::{NumericCheck, StepCheck};
 use crate::i18n::{msg, Message};
-use crate::symbolic::check::{NumericCheck, StepCheck};
 
 /// Where a step stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -15,8 +15,8 @@ use web_sys::{HtmlElement, HtmlInputElement};
 
 use super::super::language::I18n;
 use super::{eye_icon, Bench};
+use crate::check::{Position, StepCheck};
 use crate::steps::{Shape, Step};
-use crate::symbolic::check::{Position, StepCheck};
 use crate::workbench::{arrow_move, cell_count, CellFeedback, Move, Paste, Verdict};
 
 /// Tells the field how long its text is, for the style sheet to widen it when focused.

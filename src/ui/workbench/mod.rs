@@ -23,10 +23,10 @@ use leptos::prelude::*;
 
 use super::language::{tr, I18n};
 use super::source::OpenExercise;
+use crate::check::{NumericCheck, Position, StepCheck};
 use crate::i18n::{msg, Message};
 use crate::kinematics::{Chain, Kinematics};
 use crate::steps::Shape;
-use crate::symbolic::check::{NumericCheck, Position, StepCheck};
 use crate::workbench::feedback::sentence;
 use crate::workbench::{
     cell_count, Disclosure, Exercise, HostMessage, Progress, Reveal, SolutionForm, StepStatus, Work,

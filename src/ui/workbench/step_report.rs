@@ -7,8 +7,8 @@ use leptos::prelude::*;
 
 use super::super::language::I18n;
 use super::{eye_icon, position, Bench};
+use crate::check::StepDiagnosis;
 use crate::steps::{Shape, Step};
-use crate::symbolic::check::StepDiagnosis;
 use crate::workbench::feedback::{sentence, step_findings};
 use crate::workbench::{cell_count, CellFeedback, Reveal, StepWork};
 

@@ -2,7 +2,7 @@
 //! (`phi2` → `q1`, for messages in the student's names) and reversing angles
 //! (`phi2` → `−phi2`, for the wrong reference with an angle's direction reversed).
 
-use crate::symbolic::form::Key;
+use crate::symbolic::Key;
 use crate::symbolic::{Form, Frequency, Monomial, Symbol, SymbolicError, Trig};
 
 /// The form with each symbol `s` replaced by `t` or `−t`, where `map(s) = (t, negate)`.
@@ -77,7 +77,7 @@ pub(crate) fn substitute(
 /// ```
 /// use chainlab::expr::parse;
 /// use chainlab::symbolic::{Form, Symbol};
-/// use chainlab::symbolic::check::rename_form;
+/// use chainlab::check::rename_form;
 /// let f = Form::from_expr(&parse("l2*cos(phi2 - phi3)")?)?;
 /// let g = rename_form(&f, &|s| match s.name() { "phi2" => Symbol::new("q1"), "phi3" => Symbol::new("q2"), _ => s })?;
 /// assert_eq!(g.to_string(), "l2*cos(q1 - q2)");

@@ -11,7 +11,7 @@
 //! # Examples
 //! r_1M of the paper's R-T-T at t = 2 s (eq. 17: x = (d4 + q3)·cos q1, q1 = 0.35·t):
 //! ```
-//! use chainlab::symbolic::check::{check_numeric, Answer, NumericReference, Tolerance};
+//! use chainlab::check::{check_numeric, Answer, NumericReference, Tolerance};
 //! use chainlab::steps::{find, NumericStep, StepTime};
 //! let chain = chainlab::model::load_builtin("rtt-paper")?;
 //! let symbolic = chainlab::symbolic::SymbolicChain::new(&chain)?;

@@ -1,8 +1,8 @@
 //! What the page shows of a step symbolically: the paper's expanded form or the
 //! simplified one, as MathML (to display), LaTeX and MATLAB text (to copy).
 
-use super::{Step, StepKind};
 use crate::kinematics::Chain;
+use crate::steps::{Step, StepKind};
 use crate::symbolic::{
     latex_matrix, latex_paper_matrix, latex_paper_vector, latex_vector, mathml_matrix,
     mathml_paper_matrix, mathml_paper_vector, mathml_vector, matlab_display_matrix,

@@ -12,7 +12,7 @@ use crate::expr::{BinaryOp, Expr, Function};
 ///
 /// # Examples
 /// ```
-/// use chainlab::symbolic::check::expand_shorthand;
+/// use chainlab::check::expand_shorthand;
 /// let joints = ["phi2".to_string(), "phi3".to_string()];
 /// let e = chainlab::expr::parse("l2*c1 + l3*c12")?;
 /// assert_eq!(expand_shorthand(&e, &joints, &|_| false).to_string(), "l2*cos(phi2) + l3*cos(phi2 + phi3)");

@@ -18,7 +18,7 @@ use crate::symbolic::TimeDependence;
 ///
 /// # Examples
 /// ```
-/// use chainlab::symbolic::check::Naming;
+/// use chainlab::check::Naming;
 /// let chain = chainlab::model::load_builtin("rtt-paper")?;
 /// let naming = Naming::labels(&chain);
 /// assert_eq!(naming.chain_name("q1").as_deref(), Some("phi12"));
@@ -125,7 +125,7 @@ impl Naming {
 /// # Examples
 /// ```
 /// use chainlab::expr::parse;
-/// use chainlab::symbolic::check::rename_symbols;
+/// use chainlab::check::rename_symbols;
 /// let e = parse("a*cos(b) + c")?;
 /// let swapped = rename_symbols(&e, &|s| match s { "a" => Some("b".into()), "b" => Some("a".into()), _ => None });
 /// assert_eq!(swapped.to_string(), "b*cos(a) + c");

@@ -1,6 +1,6 @@
 //! Checking a student's answers: each entry of a step of the matrix method (a matrix
 //! T_12, T_23[2], T_13, …, a vector r_1M, v_1M, a_1M, or one entry of them) against the
-//! exact reference of [`SymbolicChain`](super::SymbolicChain).
+//! exact reference of [`SymbolicChain`](crate::symbolic::SymbolicChain).
 //!
 //! # Verdicts
 //! Every entry gets one [`EntryVerdict`]:
@@ -29,7 +29,7 @@
 //! # Examples
 //! T_13 of the paper's R-R arm (Fig. 3), once right and once with the product reversed:
 //! ```
-//! use chainlab::symbolic::check::{Answer, Checker, CheckerOptions, Diagnosis, StepDiagnosis};
+//! use chainlab::check::{Answer, Checker, CheckerOptions, Diagnosis, StepDiagnosis};
 //! use chainlab::symbolic::SymbolicChain;
 //! let chain = chainlab::model::load_builtin("rr-paper")?;
 //! let symbolic = SymbolicChain::new(&chain)?;

@@ -115,7 +115,7 @@ pub struct AnswerFile {
 ///
 /// # Examples
 /// ```
-/// use chainlab::symbolic::check::{resolve_target, Position};
+/// use chainlab::check::{resolve_target, Position};
 /// let chain = chainlab::model::load_builtin("rr-paper")?;
 /// let (step, at) = resolve_target(&chain, "T_13(1,4)").ok_or("unknown")?;
 /// assert_eq!((step.name.as_str(), at), ("T_13", Some(Position::Matrix(0, 3))));
@@ -246,7 +246,7 @@ impl AnswerFile {
     ///
     /// # Examples
     /// ```
-    /// use chainlab::symbolic::check::AnswerFile;
+    /// use chainlab::check::AnswerFile;
     /// let chain = chainlab::model::load_builtin("rr-paper")?;
     /// let file = AnswerFile::parse("chainlab-answers = 1\nlabels = true\n[answers]\nx1M = \"(l2 + l3)*cos(q1 + q2)\"\n", &chain)?;
     /// assert!(file.labels);

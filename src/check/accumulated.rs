@@ -8,7 +8,7 @@ use std::collections::BTreeSet;
 
 use crate::kinematics::Chain;
 use crate::steps::StepKind;
-use crate::symbolic::form::Key;
+use crate::symbolic::Key;
 use crate::symbolic::{time_derivative, Form, Frequency, Symbol, SymbolicChain, SymbolicError};
 
 /// One wrong reference: the sum `sum` replaced by its term `term`.

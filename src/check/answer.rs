@@ -209,12 +209,12 @@ impl Answer {
     /// # Examples
     /// ```
     /// use chainlab::steps::Shape;
-    /// use chainlab::symbolic::check::Answer;
+    /// use chainlab::check::Answer;
     /// let fig3 = "T23 =\n[ cos(q2), -sin(q2), 0, cos(q2)*l2]\n[ sin(q2), cos(q2), 0, sin(q2)*l2]\n[ 0, 0, 1, 0]\n[ 0, 0, 0, 1]";
     /// let matlab = "[cos(q2) -sin(q2) 0 cos(q2)*l2; sin(q2) cos(q2) 0 sin(q2)*l2; 0 0 1 0; 0 0 0 1]";
     /// assert_eq!(Answer::from_text(fig3, Shape::Matrix)?, Answer::from_text(matlab, Shape::Matrix)?);
     /// assert_eq!(Answer::from_text("[l3 0 0 1]'", Shape::Vector)?, Answer::vector(["l3", "0", "0", "1"]));
-    /// # Ok::<(), chainlab::symbolic::check::AnswerError>(())
+    /// # Ok::<(), chainlab::check::AnswerError>(())
     /// ```
     pub fn from_text(text: &str, shape: Shape) -> Result<Self, AnswerError> {
         let body = strip_assignment(text);
