@@ -426,14 +426,15 @@ fn statements_of_the_wrong_shape_and_huge_chains_are_refused() {
 
 #[test]
 fn every_asked_step_has_a_solution_the_checker_accepts() {
-    use chainlab::workbench::{Exercise, SolutionForm};
+    use chainlab::symbolic::Rendering;
+    use chainlab::workbench::Exercise;
     for e in EXERCISES {
         let ex = load(e.source).unwrap();
         let bench =
             Exercise::new(ex.chain().clone()).unwrap_or_else(|err| panic!("{}: {err}", e.name));
         for step in ex.steps() {
             let cells = bench
-                .solution(step, SolutionForm::Simplified, ex.labels())
+                .solution(step, Rendering::Simplified, ex.labels())
                 .unwrap_or_else(|| panic!("{}: no solution for {}", e.name, step.name));
             let check = bench.check(step, &cells, ex.labels()).unwrap();
             assert!(check.is_correct(), "{}: {}", e.name, step.name);

@@ -22,7 +22,7 @@ mod cli {
     use chainlab::kinematics::{Chain, TimeGrid};
     use chainlab::model::{self, BUILTIN};
     use chainlab::report::{self, Report};
-    use chainlab::symbolic::{CheckOptions, SymbolicChain};
+    use chainlab::symbolic::{CheckOptions, Rendering, SymbolicChain};
     use clap::{Args, Parser, Subcommand, ValueEnum};
 
     /// Kinematics of open kinematic chains by Brát's matrix method (Hroncová 2018).
@@ -280,8 +280,8 @@ mod cli {
         #[arg(long = "step", value_name = "STEP")]
         steps: Vec<String>,
         /// The paper's expanded product or the simplified form.
-        #[arg(long, value_enum, default_value_t = SymbolicForm::Expanded)]
-        form: SymbolicForm,
+        #[arg(long, default_value = Rendering::Expanded.name(), value_parser = rendering_parser())]
+        form: Rendering,
         /// How to write it.
         #[arg(long = "as", value_enum, default_value_t = SymbolicOutput::Text)]
         output: SymbolicOutput,
@@ -356,13 +356,19 @@ mod cli {
         Python,
     }
 
-    /// Which symbolic form `symbolic` prints.
-    #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-    enum SymbolicForm {
-        /// The naive product, as the paper and MATLAB's syms multiply out (Fig. 3).
-        Expanded,
-        /// Angle sums folded, common factors pulled out.
-        Simplified,
+    /// The values of `symbolic --form`: each [`Rendering`] with its help line.
+    fn rendering_parser() -> impl clap::builder::TypedValueParser<Value = Rendering> {
+        use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+        let values = Rendering::ALL.map(|r| {
+            PossibleValue::new(r.name()).help(match r {
+                Rendering::Expanded => {
+                    "The naive product, as the paper and MATLAB's syms multiply out (Fig. 3)"
+                }
+                Rendering::Simplified => "Angle sums folded, common factors pulled out",
+            })
+        });
+        PossibleValuesParser::new(values)
+            .try_map(|name: String| Rendering::from_name(&name).ok_or(format!("no form {name}")))
     }
 
     /// How `symbolic` writes each step.
@@ -791,7 +797,7 @@ mod cli {
     fn symbolic(args: &SymbolicArgs) -> Result<(), Failure> {
         use chainlab::steps::{find, steps};
         use chainlab::symbolic::Naming;
-        use chainlab::symbolic::{Rendering, SymbolicSteps};
+        use chainlab::symbolic::SymbolicSteps;
         let chain = load_model(&args.model)?;
         let chosen = if args.steps.is_empty() {
             steps(&chain)
@@ -817,10 +823,7 @@ mod cli {
         } else {
             Naming::names()
         };
-        let rendering = match args.form {
-            SymbolicForm::Expanded => Rendering::Expanded,
-            SymbolicForm::Simplified => Rendering::Simplified,
-        };
+        let rendering = args.form;
         let notes = snapped_notes(&chain);
         let mut out = String::new();
         if matches!(args.output, SymbolicOutput::Text) {

@@ -166,7 +166,7 @@ mod tests {
         let mut work = ModelWork::default();
         for step in ex.steps() {
             let cells = ex
-                .solution(step, crate::workbench::SolutionForm::Paper, true)
+                .solution(step, crate::symbolic::Rendering::Expanded, true)
                 .unwrap();
             for (i, c) in cells.into_iter().enumerate() {
                 work.step_mut(&step.name).set_cell(i, c);

@@ -11,14 +11,36 @@ use crate::symbolic::{
     Vector4,
 };
 
-/// Which rendering of a symbolic result.
+/// How a symbolic result is written: shown on the page, revealed as a solution, printed
+/// by `chainlab symbolic --form`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Rendering {
-    /// The naive product as the paper (and MATLAB's `syms`) writes it: Fig. 3.
+    /// The naive product as the paper (and MATLAB's `syms`) writes it: Fig. 3. A step
+    /// that has no expanded form (v_1M, a_1M, a product too large) is simplified.
     #[default]
     Expanded,
     /// Angle sums folded and common factors pulled out: `(l2 + l3)*cos(phi2 + phi3)`.
     Simplified,
+}
+
+impl Rendering {
+    /// Every rendering, the default first.
+    pub const ALL: [Self; 2] = [Self::Expanded, Self::Simplified];
+
+    /// Its name on the command line: `expanded`, `simplified`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Expanded => "expanded",
+            Self::Simplified => "simplified",
+        }
+    }
+
+    /// The rendering called `name` (as [`name`](Self::name) writes it).
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|r| r.name() == name)
+    }
 }
 
 /// One step, rendered.

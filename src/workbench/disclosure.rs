@@ -113,7 +113,7 @@ impl Disclosure {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::workbench::SolutionForm;
+    use crate::symbolic::Rendering;
 
     fn homework(reveal: bool) -> Exercise {
         let text = format!(
@@ -144,12 +144,12 @@ mod tests {
         assert!(shown.may_show("T_23") && shown.may_show("v_1M"));
 
         let t13 = ex.step("T_13").unwrap();
-        let mut wrong = ex.solution(&t13, SolutionForm::Paper, false).unwrap();
+        let mut wrong = ex.solution(&t13, Rendering::Expanded, false).unwrap();
         wrong[4] = format!("-({})", wrong[4]);
         checks.insert("T_13".to_string(), ex.check(&t13, &wrong, false).unwrap());
         assert!(!Disclosure::of(&ex, &checks).may_show("T_13"));
 
-        let right = ex.solution(&t13, SolutionForm::Simplified, false).unwrap();
+        let right = ex.solution(&t13, Rendering::Simplified, false).unwrap();
         checks.insert("T_13".to_string(), ex.check(&t13, &right, false).unwrap());
         let shown = Disclosure::of(&ex, &checks);
         assert!(shown.may_show("T_13"));
@@ -158,7 +158,7 @@ mod tests {
 
         for name in ["T_12", "r_1M"] {
             let step = ex.step(name).unwrap();
-            let s = ex.solution(&step, SolutionForm::Simplified, false).unwrap();
+            let s = ex.solution(&step, Rendering::Simplified, false).unwrap();
             checks.insert(name.to_string(), ex.check(&step, &s, false).unwrap());
         }
         assert!(!Disclosure::of(&ex, &checks).hides_anything());

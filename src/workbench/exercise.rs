@@ -35,17 +35,6 @@ fn answer_of(step: &Step, cells: &[String]) -> Answer {
     }
 }
 
-/// Which form a revealed solution is written in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum SolutionForm {
-    /// Angle sums folded, common factors out: `l2*cos(q1+q2)`.
-    #[default]
-    Simplified,
-    /// The naive product as the paper writes it (Fig. 3); the simplified form where the
-    /// step has none (v_1M, a_1M).
-    Paper,
-}
-
 /// The steps of one chain, checked against its exact symbolic matrices: every step in the
 /// paper's order ([`Exercise::new`]), or the steps a teacher's exercise file asks, with
 /// its hints, its reveal rule and the shorthand it accepts ([`Exercise::from_file`]).
@@ -254,12 +243,8 @@ impl Exercise {
     /// The solution of `step`, one text per cell, in `form`, with the joints' labels
     /// when `labels`. `None` if the step is not this chain's.
     #[must_use]
-    pub fn solution(&self, step: &Step, form: SolutionForm, labels: bool) -> Option<Vec<String>> {
-        let rendering = match form {
-            SolutionForm::Simplified => Rendering::Simplified,
-            SolutionForm::Paper => Rendering::Expanded,
-        };
-        let shown = self.symbolic.show(step, rendering, &self.naming(labels))?;
+    pub fn solution(&self, step: &Step, form: Rendering, labels: bool) -> Option<Vec<String>> {
+        let shown = self.symbolic.show(step, form, &self.naming(labels))?;
         // The MATLAB text is the matrix the page shows: read back into its entries.
         let answer = Answer::from_text(&shown.matlab, step.shape()).ok()?;
         Some(
@@ -328,7 +313,7 @@ mod tests {
         for model in crate::model::BUILTIN.iter().map(|b| b.name) {
             let ex = Exercise::new(load_builtin(model).unwrap()).unwrap();
             for step in ex.steps() {
-                for form in [SolutionForm::Simplified, SolutionForm::Paper] {
+                for form in [Rendering::Simplified, Rendering::Expanded] {
                     for labels in [false, true] {
                         let s = ex.solution(step, form, labels).unwrap();
                         assert_eq!(s.len(), cell_count(step.shape()), "{model} {}", step.name);
@@ -348,7 +333,7 @@ mod tests {
     fn the_paper_t13_with_labels_and_its_mistakes() {
         let ex = Exercise::new(load_builtin("rr-paper").unwrap()).unwrap();
         let t13 = ex.step("T_13").unwrap();
-        let paper = ex.solution(&t13, SolutionForm::Paper, true).unwrap();
+        let paper = ex.solution(&t13, Rendering::Expanded, true).unwrap();
         assert_eq!(paper[0], "cos(q1)*cos(q2)-sin(q1)*sin(q2)");
         let mut flipped = paper.clone();
         flipped[4] = format!("-({})", flipped[4]);

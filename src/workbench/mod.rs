@@ -49,7 +49,7 @@ pub mod work;
 
 pub use disclosure::Disclosure;
 pub use drawn::{curve_points, ghost_frame, DrawnAnswer, NotDrawn, Skipped, TypedStep};
-pub use exercise::{cell_count, Exercise, SolutionForm};
+pub use exercise::{cell_count, Exercise};
 pub use feedback::{CellFeedback, Verdict};
 pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};
 pub use navigation::{arrow_move, Direction, Move};

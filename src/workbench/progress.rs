@@ -189,7 +189,7 @@ mod tests {
         let wrong = ex.check(&step, &w.cells, false).unwrap();
         assert_eq!(StepStatus::of(Some(&w), Some(&wrong)), StepStatus::Wrong);
         let solution = ex
-            .solution(&step, crate::workbench::SolutionForm::Simplified, false)
+            .solution(&step, crate::symbolic::Rendering::Simplified, false)
             .unwrap();
         let right = ex.check(&step, &solution, false).unwrap();
         assert_eq!(StepStatus::of(Some(&w), Some(&right)), StepStatus::Correct);
@@ -216,7 +216,7 @@ mod tests {
         let ex = Exercise::new(load_builtin("rr-paper").unwrap()).unwrap();
         let step = ex.step("T_12").unwrap();
         let solution = ex
-            .solution(&step, crate::workbench::SolutionForm::Simplified, false)
+            .solution(&step, crate::symbolic::Rendering::Simplified, false)
             .unwrap();
         let mut w = StepWork::default();
         for (i, t) in solution.iter().enumerate() {

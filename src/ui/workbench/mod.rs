@@ -27,9 +27,10 @@ use crate::check::{NumericCheck, Position, StepCheck};
 use crate::i18n::{msg, Message};
 use crate::kinematics::{Chain, Kinematics};
 use crate::steps::Shape;
+use crate::symbolic::Rendering;
 use crate::workbench::feedback::sentence;
 use crate::workbench::{
-    cell_count, Disclosure, Exercise, HostMessage, Progress, Reveal, SolutionForm, StepStatus, Work,
+    cell_count, Disclosure, Exercise, HostMessage, Progress, Reveal, StepStatus, Work,
 };
 use cell_grid::CellGrid;
 use step_list::StepList;
@@ -259,7 +260,7 @@ impl Bench {
     /// Fills in the solution of the focused cell (or of every cell) of the current
     /// step, after asking, and records what was revealed. The other cells keep their
     /// text and, when the step was checked, their marks (the step is checked again).
-    fn reveal(self, whole: bool, form: SolutionForm, cat: &'static crate::i18n::Catalogue) {
+    fn reveal(self, whole: bool, form: Rendering, cat: &'static crate::i18n::Catalogue) {
         let name = self.current.get_untracked();
         if !self.exercise.with_value(Exercise::reveal_allowed) {
             self.notice.set(Some(msg("workbench.no_reveal")));
@@ -491,7 +492,7 @@ pub fn Workbench(
         }
     });
 
-    let form = RwSignal::new(SolutionForm::Simplified);
+    let form = RwSignal::new(Rendering::Simplified);
     let start_over = move |_| {
         let question = i18n
             .cat()
@@ -555,15 +556,15 @@ pub fn Workbench(
                             " " {tr("workbench.solutions_written")} " "
                             <label>
                                 <input type="radio" name="wb-form" data-testid="wb-form-simplified"
-                                    prop:checked=move || form.get() == SolutionForm::Simplified
-                                    on:change=move |_| form.set(SolutionForm::Simplified)/>
+                                    prop:checked=move || form.get() == Rendering::Simplified
+                                    on:change=move |_| form.set(Rendering::Simplified)/>
                                 " " {tr("workbench.form_simplified")}
                             </label>
                             " "
                             <label>
                                 <input type="radio" name="wb-form" data-testid="wb-form-paper"
-                                    prop:checked=move || form.get() == SolutionForm::Paper
-                                    on:change=move |_| form.set(SolutionForm::Paper)/>
+                                    prop:checked=move || form.get() == Rendering::Expanded
+                                    on:change=move |_| form.set(Rendering::Expanded)/>
                                 " " {tr("workbench.form_paper")}
                             </label>
                         </span>
