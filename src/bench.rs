@@ -76,7 +76,7 @@ pub fn cases() -> Vec<Case> {
         ]
         .map(String::from)
         .to_vec();
-        let naming = crate::check::Naming::labels(&chain);
+        let naming = crate::symbolic::Naming::labels(&chain);
         let answer = crate::workbench::DrawnAnswer::compile(&chain, &typed, &naming, false);
         out.push(Case {
             name: "student's r_1M drawn: 29,001 samples of 3 typed entries".into(),

@@ -10,7 +10,9 @@ use chainlab::expr::parse;
 use chainlab::kinematics::Chain;
 use chainlab::model::load_builtin;
 use chainlab::steps::{find, steps, Shape, Step};
-use chainlab::symbolic::{equivalent_to_form, CheckOptions, DecidedBy, Form, SymbolicChain};
+use chainlab::symbolic::{
+    equivalent_to_form, CheckOptions, DecidedBy, Form, Naming, SymbolicChain,
+};
 use proptest::prelude::*;
 
 // ---------------------------------------------------------------------------------------
@@ -1241,4 +1243,74 @@ fn the_textbook_shorthand_is_accepted_when_the_exercise_allows_it() {
     let t = r.get(Position::Matrix(0, 3)).unwrap().to_string();
     accepted(&b, "T_34", Position::Matrix(0, 3), &t);
     accepted(&b, "T_34", Position::Matrix(0, 3), "l3 + s34");
+}
+
+/// The paper's R-R arm with its labels `q1`, `q2` replaced by `a`, `b`.
+fn relabelled_rr(a: &str, b: &str) -> Chain {
+    let text = chainlab::model::builtin("rr-paper").unwrap().source;
+    chainlab::model::load(
+        &text
+            .replace("label = \"q1\"", &format!("label = \"{a}\""))
+            .replace("label = \"q2\"", &format!("label = \"{b}\"")),
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_solution_shown_with_labels_reads_back_as_correct_whatever_the_labels_clash_with() {
+    use chainlab::symbolic::{Rendering, SymbolicSteps};
+    // Labels that are a parameter, time, another joint's name (kept or swapped), twice
+    // the same, and ordinary ones: what the page shows is what the checker reads.
+    for (a, b) in [
+        ("q1", "q2"),
+        ("q1", "l2"),
+        ("t", "q2"),
+        ("phi3", "l3"),
+        ("q1", "phi2"),
+        ("phi3", "phi2"),
+        ("q", "q"),
+    ] {
+        let chain = relabelled_rr(a, b);
+        let symbolic = SymbolicChain::new(&chain).unwrap();
+        let shown = SymbolicSteps::new(&chain).unwrap();
+        let c = Checker::new(
+            &chain,
+            &symbolic,
+            CheckerOptions {
+                labels: true,
+                ..CheckerOptions::default()
+            },
+        );
+        for s in steps(&chain) {
+            for r in Rendering::ALL {
+                let text = shown.show(&s, r, &Naming::labels(&chain)).unwrap().matlab;
+                let answer = Answer::from_text(&text, s.shape()).unwrap();
+                let check = c.check(&s, &answer).unwrap();
+                assert!(check.is_correct(), "labels {a}, {b}: {} {text}", s.name);
+            }
+        }
+    }
+    // Swapped, the labels are used both ways: phi2 is written phi3 and read back.
+    let chain = relabelled_rr("phi3", "phi2");
+    let symbolic = SymbolicChain::new(&chain).unwrap();
+    let shown = SymbolicSteps::new(&chain).unwrap();
+    let t12 = find(&chain, "T_12").unwrap();
+    let text = shown
+        .show(&t12, Rendering::Simplified, &Naming::labels(&chain))
+        .unwrap()
+        .matlab;
+    assert!(
+        text.contains("cos(phi3)") && !text.contains("phi2"),
+        "{text}"
+    );
+    let c = Checker::new(
+        &chain,
+        &symbolic,
+        CheckerOptions {
+            labels: true,
+            ..CheckerOptions::default()
+        },
+    );
+    let wrong = Answer::from_text(&text.replace("phi3", "phi2"), t12.shape()).unwrap();
+    assert!(!c.check(&t12, &wrong).unwrap().is_correct());
 }

@@ -18,10 +18,10 @@
 use std::collections::BTreeSet;
 
 use super::answer::Position;
-use super::naming::Naming;
 use super::substitute::negate_symbols;
 use crate::kinematics::{member_pair_label, transform_label, Chain};
 use crate::steps::{Step, StepKind};
+use crate::symbolic::Naming;
 use crate::symbolic::{
     time_derivative, Form, Matrix4, Symbol, SymbolicChain, SymbolicError, TimeDependence, Vector4,
 };
@@ -313,12 +313,15 @@ pub(crate) fn build<'s>(
         .collect();
     for &a in &angles {
         push(
-            Mistake::AngleReversed(vec![naming.display(a.name())]),
+            Mistake::AngleReversed(vec![naming.display(a.name()).into_owned()]),
             Recipe::Negated(BTreeSet::from([a])),
         );
     }
     if angles.len() > 1 {
-        let names = angles.iter().map(|a| naming.display(a.name())).collect();
+        let names = angles
+            .iter()
+            .map(|a| naming.display(a.name()).into_owned())
+            .collect();
         push(Mistake::AngleReversed(names), Recipe::Negated(angles));
     }
     out

@@ -10,7 +10,6 @@ use super::answer::{Answer, Position};
 use super::degrees;
 use super::diagnosis::{Diagnosis, StepDiagnosis};
 use super::differentiation::{self, Slips};
-use super::naming::Naming;
 use super::notation;
 use super::rotation;
 use super::rounded;
@@ -20,6 +19,7 @@ use crate::expr::{parse, Expr, ParseError};
 use crate::i18n::{msg, Message};
 use crate::kinematics::Chain;
 use crate::steps::{self, Shape, Step, StepKind};
+use crate::symbolic::Naming;
 use crate::symbolic::{
     equivalent_to_form, render, CheckOptions, DecidedBy, Equivalence, Form, Matrix4, Symbol,
     SymbolicChain, SymbolicError, TimeDependence, Vector4,
@@ -517,7 +517,11 @@ impl<'a> Checker<'a> {
         } else {
             self.labels.chain_name(name)
         };
-        let known = self.known.iter().map(|k| self.naming.display(k)).collect();
+        let known = self
+            .known
+            .iter()
+            .map(|k| self.naming.display(k).into_owned())
+            .collect();
         let d = Diagnosis::UnknownSymbol {
             name: name.to_string(),
             label_of,
@@ -672,7 +676,7 @@ impl<'a> Checker<'a> {
                     push(
                         &mut out,
                         Diagnosis::NotAccumulated {
-                            term: self.naming.display(u.term.name()),
+                            term: self.naming.display(u.term.name()).into_owned(),
                             member: u.member,
                             sum,
                         },
@@ -719,7 +723,7 @@ impl<'a> Checker<'a> {
                 slips,
                 time,
                 &|f, p| self.named(f, p),
-                &|s| self.naming.display(s),
+                &|s| self.naming.display(s).into_owned(),
             );
             for d in named.into_iter().flatten() {
                 if !out.contains(&d) {

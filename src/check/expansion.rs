@@ -11,7 +11,7 @@
 
 use std::collections::BTreeMap;
 
-use super::naming::Naming;
+use crate::symbolic::Naming;
 use crate::symbolic::{render_monomial, Form, Monomial, Rational, Symbol, Trig};
 
 /// Angles with more than this total multiplicity (`cos(3*q1 + 4*q2)` has 7) are not
@@ -222,7 +222,11 @@ fn rename_text(rendered: &str, monomial: &Monomial, naming: &Naming) -> String {
     let mut parts = Vec::new();
     for &(s, e) in monomial.factors() {
         let name = naming.display(s.name());
-        parts.push(if e > 1 { format!("{name}^{e}") } else { name });
+        parts.push(if e > 1 {
+            format!("{name}^{e}")
+        } else {
+            name.into_owned()
+        });
     }
     parts.join("*")
 }

@@ -23,7 +23,7 @@
 //! # Names and labels
 //! Students may write the joints' labels, the generalised coordinates of the paper
 //! (`q1`, `q2` in Fig. 3), instead of the chain's names (`phi2`, `phi3`): with
-//! [`CheckerOptions::labels`] the answers are renamed ([`Naming`]) before they are
+//! [`CheckerOptions::labels`] the answers are renamed ([`Naming`](crate::symbolic::Naming)) before they are
 //! compared, `q1_dot` becomes `phi2_dot`, and every message writes the student's names.
 //!
 //! # Examples
@@ -67,7 +67,6 @@ mod differentiation;
 mod expansion;
 mod file;
 mod follow;
-mod naming;
 mod notation;
 mod numeric;
 mod report;
@@ -87,7 +86,6 @@ pub use file::{
     NumericContext, Outcome, ANSWERS_FORMAT_VERSION,
 };
 pub use follow::Earlier;
-pub use naming::{rename_symbols, Naming};
 pub use numeric::{
     check_numeric, read_number, step_values, Alternative, NumericCheck, NumericDiagnosis,
     NumericEntry, NumericError, NumericReference, NumericVerdict, Tolerance,

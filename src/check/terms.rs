@@ -180,14 +180,14 @@ impl Checker<'_> {
         for x in monomial_symbols(r) {
             if s.checked_mul(&Form::symbol(x)).is_ok_and(|p| p == *r) {
                 out.push(Diagnosis::MissingFactor {
-                    factor: self.naming.display(x.name()),
+                    factor: self.naming.display(x.name()).into_owned(),
                 });
             }
         }
         for x in monomial_symbols(s) {
             if r.checked_mul(&Form::symbol(x)).is_ok_and(|p| p == *s) {
                 out.push(Diagnosis::ExtraFactor {
-                    factor: self.naming.display(x.name()),
+                    factor: self.naming.display(x.name()).into_owned(),
                 });
             }
         }

@@ -3,10 +3,10 @@
 //! `bmatrix`es (amsmath).
 
 use super::paper::{
-    anatomy, layout, scientific, Anatomy, Letter, MathStyle, Naming, PaperExpr, PaperFactor,
-    PaperMatrix, PaperTerm, PaperVector, Separator, Subscript, TermLayout,
+    anatomy, layout, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, PaperMatrix,
+    PaperTerm, PaperVector, Separator, Subscript, TermLayout,
 };
-use super::{Form, Matrix4, Vector4};
+use super::{Form, Matrix4, Naming, Vector4};
 use crate::expr::Function;
 
 /// A character of a name, safe in math mode.

@@ -4,10 +4,10 @@
 //! the result can be inserted into a page as markup.
 
 use super::paper::{
-    anatomy, layout, scientific, Anatomy, Letter, MathStyle, Naming, PaperExpr, PaperFactor,
-    PaperMatrix, PaperTerm, PaperVector, Separator, Subscript, TermLayout,
+    anatomy, layout, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, PaperMatrix,
+    PaperTerm, PaperVector, Separator, Subscript, TermLayout,
 };
-use super::{Form, Matrix4, Vector4};
+use super::{Form, Matrix4, Naming, Vector4};
 use crate::expr::Function;
 
 /// The opening tag of every result.

@@ -2,7 +2,8 @@
 //! (each cell reads back with [`crate::expr::split_matrix`] and [`crate::expr::parse`]),
 //! and the way MATLAB echoes a result, as in Fig. 3 (`T12 =` and one `[ …]` line a row).
 
-use super::paper::{render_paper, Naming, PaperExpr, PaperMatrix, PaperVector, Spacing};
+use super::paper::{render_paper, PaperExpr, PaperMatrix, PaperVector, Spacing};
+use super::Naming;
 use super::{Matrix4, Vector4};
 
 /// The width of MATLAB's command window: an echoed row longer than this continues on

@@ -69,6 +69,7 @@ mod mathml;
 mod matlab;
 mod matrix;
 mod monomial;
+mod naming;
 mod paper;
 mod random;
 mod rational;
@@ -102,9 +103,10 @@ pub use matlab::{
 };
 pub use matrix::{Matrix4, Vector4};
 pub use monomial::Monomial;
+pub use naming::{rename_symbols, Naming};
 pub use paper::{
     paper_elementary, render_paper, render_simplified, FactorOrder, MathStyle, Multiplication,
-    Naming, PaperChain, PaperExpr, PaperFactor, PaperMatrix, PaperTerm, PaperVector, Spacing,
+    PaperChain, PaperExpr, PaperFactor, PaperMatrix, PaperTerm, PaperVector, Spacing,
     TrigParentheses, MAX_PAPER_WEIGHT,
 };
 pub use rational::Rational;

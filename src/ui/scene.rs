@@ -12,11 +12,12 @@ use web_sys::CanvasRenderingContext2d;
 use std::sync::Arc;
 
 use super::language::{tr, I18n};
-use crate::check::{Naming, Position};
+use crate::check::Position;
 use crate::kinematics::{Chain, Kinematics, TimeGrid, Trajectory};
 use crate::plot::{dedupe_pixels, nearest_sample, Sampled, StudentCurve, Vector};
 use crate::scene::{declutter, AxisLabel, Bounds, Camera, Pose, Projection, StandardView};
 use crate::steps::{Step, StepKind};
+use crate::symbolic::Naming;
 use crate::workbench::drawn::Scratch;
 use crate::workbench::{curve_points, ghost_frame, DrawnAnswer, NotDrawn, TypedStep};
 

@@ -12,11 +12,12 @@ use std::collections::HashMap;
 
 use glam::{DMat4, DVec3, DVec4};
 
-use crate::check::{expand_shorthand, Naming};
+use crate::check::expand_shorthand;
 use crate::expr::{parse, ParseError};
 use crate::kinematics::program::{Binding, Program};
 use crate::kinematics::{Chain, Jet, Kinematics, TimeGrid};
 use crate::steps::{Step, StepKind};
+use crate::symbolic::Naming;
 use crate::symbolic::TimeDependence;
 
 /// The step the student is on and what they typed in it, as the workbench keeps it: what
@@ -106,7 +107,7 @@ impl DrawnAnswer {
                 match Program::compile(&expr, &names) {
                     Ok(p) => Entry::Drawn(p),
                     Err(u) => Entry::Skipped(Skipped::Unknown {
-                        name: naming.display(u.name),
+                        name: naming.display(u.name).into_owned(),
                         column: u.column,
                     }),
                 }

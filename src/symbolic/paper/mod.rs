@@ -15,7 +15,7 @@
 //!   except that the positive ones come before the negative ones (stably).
 //!
 //! With these rules the paper's R-R gives exactly the text of Fig. 3 (with the joints'
-//! labels, [`Naming::labels`], and [`Spacing::Compact`]). [`PaperChain`] writes out every
+//! labels, [`Naming::labels`](crate::symbolic::Naming::labels), and [`Spacing::Compact`]). [`PaperChain`] writes out every
 //! elementary matrix, each T_i,i+1, the partial products and r_1M = T_1n·r_nM; v_1M and
 //! a_1M have no expanded product and are shown in their simplified form
 //! ([`PaperVector::from_vector`]). Each entry reads back ([`crate::expr::parse`],
@@ -36,7 +36,6 @@ mod typeset;
 
 pub use chain::PaperChain;
 pub use matrix::{paper_elementary, PaperMatrix, PaperVector, MAX_PAPER_WEIGHT};
-pub use naming::Naming;
 pub(crate) use naming::{anatomy, Anatomy, Letter, Subscript};
 pub use text::{render_paper, render_simplified, Spacing};
 pub use tree::{FactorOrder, PaperExpr, PaperFactor, PaperTerm};

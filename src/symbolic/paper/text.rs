@@ -1,9 +1,9 @@
 //! Plain text in the input syntax (which is MATLAB's): `cos(q1)*cos(q2)-sin(q1)*sin(q2)`
 //! as Fig. 3 prints it, or with spaced operators as the rest of Chainlab does.
 
-use super::naming::Naming;
 use super::tree::{PaperExpr, PaperFactor, PaperTerm};
 use crate::symbolic::Form;
+use crate::symbolic::Naming;
 
 /// How `+` and `-` between terms are spaced (products are always written `a*b`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

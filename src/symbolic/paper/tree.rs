@@ -598,7 +598,7 @@ impl fmt::Display for PaperExpr {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&super::text::render_paper(
             self,
-            &super::Naming::names(),
+            &crate::symbolic::Naming::names(),
             super::Spacing::Spaced,
         ))
     }
