@@ -56,7 +56,6 @@
 //! ```
 
 mod chain;
-pub mod check;
 mod derivative;
 mod equivalence;
 mod error;
@@ -70,10 +69,12 @@ mod mathml;
 mod matlab;
 mod matrix;
 mod monomial;
+mod naming;
 mod paper;
 mod random;
 mod rational;
 mod render;
+mod steps;
 mod symbol;
 
 pub use chain::{elementary_matrix, SymbolicChain};
@@ -84,6 +85,7 @@ pub use equivalence::{
 };
 pub use error::{OutsideReason, SymbolicError};
 pub use evaluate::evaluate;
+pub(crate) use form::Key;
 pub use form::{Form, Term, Trig, MAX_TERMS};
 pub use frequency::Frequency;
 pub use from_expr::{chain_cos_sin, cos_sin, SnappedAngle, MAX_EXPONENT, SNAP_TOLERANCE};
@@ -101,11 +103,13 @@ pub use matlab::{
 };
 pub use matrix::{Matrix4, Vector4};
 pub use monomial::Monomial;
+pub use naming::{rename_symbols, Naming};
 pub use paper::{
     paper_elementary, render_paper, render_simplified, FactorOrder, MathStyle, Multiplication,
-    Naming, PaperChain, PaperExpr, PaperFactor, PaperMatrix, PaperTerm, PaperVector, Spacing,
+    PaperChain, PaperExpr, PaperFactor, PaperMatrix, PaperTerm, PaperVector, Spacing,
     TrigParentheses, MAX_PAPER_WEIGHT,
 };
 pub use rational::Rational;
 pub use render::{render, render_frequency, render_monomial, TrigGroup};
+pub use steps::{Rendering, Shown, SymbolicSteps};
 pub use symbol::Symbol;

@@ -6,15 +6,16 @@ use std::collections::BTreeMap;
 
 use super::numeric::NumericSteps;
 use super::work::ModelWork;
+use crate::check::{
+    Answer, CheckError, Checker, CheckerOptions, Earlier, StepCheck, StepDiagnosis,
+};
 use crate::exercise::ExerciseFile;
 use crate::expr::Expr;
 use crate::i18n::Message;
 use crate::kinematics::{Chain, Operation};
-use crate::steps::{steps, Rendering, Shape, Shown, Step, SymbolicSteps};
-use crate::symbolic::check::{
-    Answer, CheckError, Checker, CheckerOptions, Earlier, StepCheck, StepDiagnosis,
-};
+use crate::steps::{steps, Shape, Step};
 use crate::symbolic::{Naming, SymbolicError};
+use crate::symbolic::{Rendering, Shown, SymbolicSteps};
 
 /// How many cells an answer of `shape` has: 16 for a 4×4 matrix, 4 for a vector.
 #[must_use]
@@ -34,17 +35,6 @@ fn answer_of(step: &Step, cells: &[String]) -> Answer {
         })),
         Shape::Vector => Answer::vector(std::array::from_fn(text)),
     }
-}
-
-/// Which form a revealed solution is written in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum SolutionForm {
-    /// Angle sums folded, common factors out: `l2*cos(q1+q2)`.
-    #[default]
-    Simplified,
-    /// The naive product as the paper writes it (Fig. 3); the simplified form where the
-    /// step has none (v_1M, a_1M).
-    Paper,
 }
 
 /// The steps of one chain, checked against its exact symbolic matrices: every step in the
@@ -276,12 +266,8 @@ impl Exercise {
     /// The solution of `step`, one text per cell, in `form`, with the joints' labels
     /// when `labels`. `None` if the step is not this chain's.
     #[must_use]
-    pub fn solution(&self, step: &Step, form: SolutionForm, labels: bool) -> Option<Vec<String>> {
-        let rendering = match form {
-            SolutionForm::Simplified => Rendering::Simplified,
-            SolutionForm::Paper => Rendering::Expanded,
-        };
-        let shown = self.symbolic.show(step, rendering, &self.naming(labels))?;
+    pub fn solution(&self, step: &Step, form: Rendering, labels: bool) -> Option<Vec<String>> {
+        let shown = self.symbolic.show(step, form, &self.naming(labels))?;
         // The MATLAB text is the matrix the page shows: read back into its entries.
         let answer = Answer::from_text(&shown.matlab, step.shape()).ok()?;
         Some(
@@ -338,8 +324,8 @@ impl Exercise {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::{Diagnosis, StepDiagnosis};
     use crate::model::load_builtin;
-    use crate::symbolic::check::{Diagnosis, StepDiagnosis};
 
     fn cells(texts: &[&str]) -> Vec<String> {
         texts.iter().map(|t| (*t).to_string()).collect()
@@ -365,7 +351,7 @@ mod tests {
         for model in crate::model::BUILTIN.iter().map(|b| b.name) {
             let ex = Exercise::new(load_builtin(model).unwrap()).unwrap();
             for step in ex.steps() {
-                for form in [SolutionForm::Simplified, SolutionForm::Paper] {
+                for form in [Rendering::Simplified, Rendering::Expanded] {
                     for labels in [false, true] {
                         let s = ex.solution(step, form, labels).unwrap();
                         assert_eq!(s.len(), cell_count(step.shape()), "{model} {}", step.name);
@@ -385,7 +371,7 @@ mod tests {
     fn the_paper_t13_with_labels_and_its_mistakes() {
         let ex = Exercise::new(load_builtin("rr-paper").unwrap()).unwrap();
         let t13 = ex.step("T_13").unwrap();
-        let paper = ex.solution(&t13, SolutionForm::Paper, true).unwrap();
+        let paper = ex.solution(&t13, Rendering::Expanded, true).unwrap();
         assert_eq!(paper[0], "cos(q1)*cos(q2)-sin(q1)*sin(q2)");
         let mut flipped = paper.clone();
         flipped[4] = format!("-({})", flipped[4]);

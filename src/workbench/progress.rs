@@ -8,8 +8,8 @@
 //! wholly by the student.
 
 use super::work::{Reveal, StepWork};
+use crate::check::{NumericCheck, StepCheck};
 use crate::i18n::{msg, Message};
-use crate::symbolic::check::{NumericCheck, StepCheck};
 
 /// Where a step stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -189,7 +189,7 @@ mod tests {
         let wrong = ex.check(&step, &w.cells, false).unwrap();
         assert_eq!(StepStatus::of(Some(&w), Some(&wrong)), StepStatus::Wrong);
         let solution = ex
-            .solution(&step, crate::workbench::SolutionForm::Simplified, false)
+            .solution(&step, crate::symbolic::Rendering::Simplified, false)
             .unwrap();
         let right = ex.check(&step, &solution, false).unwrap();
         assert_eq!(StepStatus::of(Some(&w), Some(&right)), StepStatus::Correct);
@@ -216,7 +216,7 @@ mod tests {
         let ex = Exercise::new(load_builtin("rr-paper").unwrap()).unwrap();
         let step = ex.step("T_12").unwrap();
         let solution = ex
-            .solution(&step, crate::workbench::SolutionForm::Simplified, false)
+            .solution(&step, crate::symbolic::Rendering::Simplified, false)
             .unwrap();
         let mut w = StepWork::default();
         for (i, t) in solution.iter().enumerate() {

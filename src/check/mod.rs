@@ -1,6 +1,6 @@
 //! Checking a student's answers: each entry of a step of the matrix method (a matrix
 //! T_12, T_23[2], T_13, …, a vector r_1M, v_1M, a_1M, or one entry of them) against the
-//! exact reference of [`SymbolicChain`](super::SymbolicChain).
+//! exact reference of [`SymbolicChain`](crate::symbolic::SymbolicChain).
 //!
 //! # Verdicts
 //! Every entry gets one [`EntryVerdict`]:
@@ -23,13 +23,13 @@
 //! # Names and labels
 //! Students may write the joints' labels, the generalised coordinates of the paper
 //! (`q1`, `q2` in Fig. 3), instead of the chain's names (`phi2`, `phi3`): with
-//! [`CheckerOptions::labels`] the answers are renamed ([`Naming`]) before they are
+//! [`CheckerOptions::labels`] the answers are renamed ([`Naming`](crate::symbolic::Naming)) before they are
 //! compared, `q1_dot` becomes `phi2_dot`, and every message writes the student's names.
 //!
 //! # Examples
 //! T_13 of the paper's R-R arm (Fig. 3), once right and once with the product reversed:
 //! ```
-//! use chainlab::symbolic::check::{Answer, Checker, CheckerOptions, Diagnosis, StepDiagnosis};
+//! use chainlab::check::{Answer, Checker, CheckerOptions, Diagnosis, StepDiagnosis};
 //! use chainlab::symbolic::SymbolicChain;
 //! let chain = chainlab::model::load_builtin("rr-paper")?;
 //! let symbolic = SymbolicChain::new(&chain)?;
@@ -67,7 +67,6 @@ mod differentiation;
 mod expansion;
 mod file;
 mod follow;
-mod naming;
 mod notation;
 mod numeric;
 mod report;
@@ -87,7 +86,6 @@ pub use file::{
     NumericContext, Outcome, ANSWERS_FORMAT_VERSION,
 };
 pub use follow::Earlier;
-pub use naming::{rename_symbols, Naming};
 pub use numeric::{
     check_numeric, read_number, step_values, Alternative, NumericCheck, NumericDiagnosis,
     NumericEntry, NumericError, NumericReference, NumericVerdict, Tolerance,
