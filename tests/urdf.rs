@@ -572,6 +572,53 @@ fn import_writes_a_chain_that_show_and_symbolic_read() {
         e.contains("line 2, <joint name=\"j\">: unknown joint type 'ball'"),
         "{e}"
     );
+    // An axis along no coordinate axis names its joint and line; so do the other errors
+    // through the command (a tip that is not there, a file over 1 MB); nothing is written.
+    let tilted = dir.join("tilted.urdf");
+    std::fs::write(
+        &tilted,
+        "<robot name=\"x\">\n<link name=\"a\"/><link name=\"b\"/>\n\
+         <joint name=\"wrist\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>\n\
+         <axis xyz=\"0 0.6 0.8\"/></joint>\n</robot>",
+    )
+    .unwrap();
+    let written = dir.join("never.toml");
+    let big = dir.join("big.urdf");
+    std::fs::write(
+        &big,
+        format!("<robot name=\"big\">{}</robot>", " ".repeat(1_100_000)),
+    )
+    .unwrap();
+    for (file, extra, expected) in [
+        (
+            &tilted,
+            &[][..],
+            "line 3, <joint name=\"wrist\">: the axis (0 0.6 0.8) is not along x, y or z",
+        ),
+        (
+            &bad,
+            &["--tip", "hand"][..],
+            "line 2, <joint name=\"j\">: unknown joint type 'ball'",
+        ),
+        (&big, &[][..], "a URDF file may be at most 1 MB"),
+    ] {
+        let mut args = vec![
+            "import",
+            file.to_str().unwrap(),
+            "-o",
+            written.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let r = support::chainlab(&args);
+        assert_eq!(r.status.code(), Some(2), "{file:?}");
+        let e = String::from_utf8_lossy(&r.stderr);
+        assert!(e.contains(expected), "{file:?}: {e}");
+        assert!(!written.exists(), "{file:?}: a chain was written");
+    }
+    let r = support::chainlab(&["import", &urdf, "--tip", "hand"]);
+    assert_eq!(r.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&r.stderr);
+    assert!(e.contains("there is no link 'hand' for the tip"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -597,4 +644,133 @@ fn a_urdf_opens_as_a_draft_and_an_ambiguous_tip_lists_the_choices() {
     let b = at_pose(&direct, &pose).evaluate(0.0).unwrap().t_1n();
     assert!(a.abs_diff_eq(b, 1e-12), "{a} vs {b}");
     assert_eq!(built.joints()[1].range, Some((-1.7453, 1.9199)));
+}
+
+/// The built-in puma560 is Corke's standard DH table of the PUMA 560 (mdl_puma560); the
+/// vendored URDF (rtb-data, from the ROS description) is the same arm with other numbers
+/// in three places, found by comparing the two chains joint by joint:
+///
+/// - the elbow's 20.3 mm offset sits on the upper arm in the URDF (joint j3's origin is
+///   at x = 0.4318, y = −0.0203 of the shoulder's frame, so the shoulder-to-elbow common
+///   normal is √(0.4318² + 0.0203²) = 0.43228 m and the forearm's roll axis meets the
+///   elbow axis), on the forearm in the table (a2 = 0.4318, a3 = 0.0203);
+/// - the shoulder's side offset d3 is 0.1501 m in the URDF, 0.15005 m in the table;
+/// - the forearm d4 is 0.4331 m in the URDF, 0.4318 m in the table.
+///
+/// With those put into the table (a2 = 0.43228, a3 = 0 and the angle δ = atan2(0.0203,
+/// 0.4318) moved from θ2 to θ3, d3 = 0.1501, d4 = 0.4331) the two are the same chain up
+/// to constant frames: T_1n of the URDF = T_Z3(0.6718) · T_1n of the table · T_Z6(π) ·
+/// T_Z3(0.0558) at joint values (q1, q2, q3 + π, q4, −q5, q6): the URDF's base is on the
+/// floor 0.6718 m below the shoulder, its tool frame 0.0558 m beyond the wrist centre and
+/// turned by π about the flange's axis, its elbow's zero is the table's plus π and its q5
+/// turns the other way. The table as shipped then differs only in where M is (up to
+/// 41 mm at these poses: the elbow offset rotates with the forearm there), never in the
+/// flange's orientation.
+#[test]
+fn the_builtin_puma560_is_the_urdfs_arm_once_its_table_has_the_urdfs_dimensions() {
+    use glam::{DMat4, DVec3};
+    use std::f64::consts::PI;
+    let urdf = chainlab::model::load(&imported("puma560_robot.urdf", None).toml).unwrap();
+    let shipped = std::fs::read_to_string(format!(
+        "{}/models/puma560.toml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let a2 = 0.4318_f64.hypot(0.0203);
+    let delta = 0.0203_f64.atan2(0.4318);
+    let rows = [
+        (
+            r#"dh = { theta = "q2", d = 0, a = 0.4318, alpha = 0 }"#.to_string(),
+            format!(r#"dh = {{ theta = "q2 - {delta}", d = 0, a = {a2}, alpha = 0 }}"#),
+        ),
+        (
+            r#"dh = { theta = "q3", d = 0.15005, a = 0.0203, alpha = "-pi/2" }"#.to_string(),
+            format!(r#"dh = {{ theta = "q3 + {delta}", d = 0.1501, a = 0, alpha = "-pi/2" }}"#),
+        ),
+        (
+            r#"dh = { theta = "q4", d = 0.4318, a = 0, alpha = "pi/2" }"#.to_string(),
+            r#"dh = { theta = "q4", d = 0.4331, a = 0, alpha = "pi/2" }"#.to_string(),
+        ),
+    ];
+    let mut resized = shipped.clone();
+    for (table, urdf_dimensions) in &rows {
+        assert_eq!(
+            shipped.matches(table.as_str()).count(),
+            1,
+            "models/puma560.toml has no row {table}"
+        );
+        resized = resized.replace(table.as_str(), urdf_dimensions);
+    }
+    let shipped = chainlab::model::load(&shipped).unwrap();
+    let resized = chainlab::model::load(&resized).unwrap();
+    let base = DMat4::from_translation(DVec3::new(0.0, 0.0, 0.6718));
+    let tool = DMat4::from_rotation_z(PI) * DMat4::from_translation(DVec3::new(0.0, 0.0, 0.0558));
+    let mut farthest: f64 = 0.0;
+    for pose in poses(&urdf) {
+        let q = [pose[0], pose[1], pose[2] - PI, pose[3], -pose[4], pose[5]];
+        let want = at_pose(&urdf, &pose).evaluate(0.0).unwrap().t_1n();
+        let same = base * at_pose(&resized, &q).evaluate(0.0).unwrap().t_1n() * tool;
+        let table = base * at_pose(&shipped, &q).evaluate(0.0).unwrap().t_1n() * tool;
+        for c in 0..4 {
+            for r in 0..3 {
+                // The URDF writes pi/2 as 1.570796325: 2e-9 rad per angle, metre-long links.
+                let (w, s, t) = (want.col(c)[r], same.col(c)[r], table.col(c)[r]);
+                assert!(
+                    (w - s).abs() < 1e-7,
+                    "at {pose:?}: T_1n[{r}][{c}] = {w}, the resized table {s}"
+                );
+                if c < 3 {
+                    assert!(
+                        (w - t).abs() < 1e-7,
+                        "at {pose:?}: the flange's orientation [{r}][{c}] = {w}, the table {t}"
+                    );
+                }
+            }
+        }
+        let moved = (want.col(3).truncate() - table.col(3).truncate()).length();
+        assert!(
+            moved < 0.045,
+            "at {pose:?}: M is {moved} m from the table's"
+        );
+        farthest = farthest.max(moved);
+    }
+    // The shipped table is not the URDF's numbers: M differs by millimetres at least.
+    assert!(
+        farthest > 0.005,
+        "the shipped table's M is within {farthest} m of the URDF's"
+    );
+}
+
+#[test]
+fn a_base_below_the_root_and_a_point_in_the_tip_frame_are_kept() {
+    let full = imported("puma560_robot.urdf", None);
+    let part = import_urdf(
+        &urdf_text("puma560_robot.urdf"),
+        &UrdfOptions {
+            base: Some("link2".into()),
+            point: Some([0.0, 0.0, 0.1]),
+            ..UrdfOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(part.members.first().map(String::as_str), Some("link2"));
+    assert_eq!(part.members.last().map(String::as_str), Some("link7"));
+    let full = chainlab::model::load(&full.toml).unwrap();
+    let part = chainlab::model::load(&part.toml).unwrap();
+    // The chain from link2 has the joints below it: j2 ... j6.
+    let names: Vec<&str> = part.joints().iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(names, ["j2", "j3", "j4", "j5", "j6"]);
+    let pose = [0.3, -0.4, 0.5, 0.2, -0.6, 0.7];
+    let whole = at_pose(&full, &pose).evaluate(0.0).unwrap();
+    let below = at_pose(&part, &pose[1..]).evaluate(0.0).unwrap();
+    // From link2: T_12 of the whole chain taken off.
+    let t_12 = whole.transforms[0].m;
+    assert!((t_12.inverse() * whole.t_1n()).abs_diff_eq(below.t_1n(), 1e-9));
+    // M is 0.1 m along the tip frame's z.
+    let m = below.t_1n() * glam::DVec4::new(0.0, 0.0, 0.1, 1.0);
+    assert!(
+        m.abs_diff_eq(below.r_1m(), 1e-12),
+        "{m} vs {}",
+        below.r_1m()
+    );
 }

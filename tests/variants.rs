@@ -83,6 +83,38 @@ fn the_variants_of_a_fixed_exercise_never_change() {
 }
 
 #[test]
+fn the_variants_of_a_seeded_exercise_never_change_and_ignore_its_text() {
+    // As PINNED, with a seed of its own: the seed is FNV-1a of "seed:" and that text in
+    // place of the fingerprint. Written down on 2026-12-17 from version 1 of the generator.
+    let seeded = PINNED.replace("version = 1", "version = 1\nseed = \"course 2026\"");
+    let expected: [(&str, u64, [f64; 4]); 2] = [
+        ("s-001", 0xd4b2_e02f_9b57_30d3, [0.4, 0.4, 0.25, 7.5]),
+        (
+            "Jana Nováková",
+            0xbe02_8c8e_6feb_af19,
+            [0.55, 0.3, 0.35, 9.5],
+        ),
+    ];
+    for (id, seed, values) in expected {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in format!("chainlab-variants/1\nseed:course 2026\n{id}\n").bytes() {
+            h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+        for text in [seeded.clone(), seeded.replace("Pinned variants", "Renamed")] {
+            let v = variant(&text, id);
+            assert_eq!(v.seed, h, "{id}: the seed is FNV-1a as documented");
+            let got: Vec<f64> = v.values.iter().map(|(_, x)| *x).collect();
+            assert_eq!(
+                (v.seed, got),
+                (seed, values.to_vec()),
+                "{id}: {:#x}",
+                v.seed
+            );
+        }
+    }
+}
+
+#[test]
 fn a_variant_puts_its_values_into_the_chain_the_times_and_the_statement() {
     let v = variant(PINNED, "s-001");
     let spec = v.exercise.chain().spec();

@@ -6,7 +6,9 @@
 // two leaves, so the page asks for the tip; choosing tool0 (and confirming the draft is
 // replaced) makes the editor hold its 6 joints and 7 members. Dropping the PUMA 560's file
 // on the editor replaces it again, with the note that 1.570796325 is read as pi/2. A file
-// that is not XML says where and changes nothing. "Use this chain" hands the robot to the
+// that is not XML says where and changes nothing; so does a joint whose axis is along no
+// coordinate axis (the joint and its line named) and a file over 1 MB (the limit named),
+// dropped or picked. "Use this chain" hands the robot to the
 // page. No request leaves the browser while files are opened; any console error fails the
 // test. Screenshots at 1280×800 and 390×844 go to tests/e2e/artifacts/urdf-*.png.
 
@@ -90,6 +92,26 @@ async function main() {
       await waitForText(page, 'ce-urdf-status', 'unchanged', 'a broken file');
       await waitForText(page, 'ce-status', '✓ This chain is valid: 7 members', 'the PUMA kept after a broken file');
       check(await text(page, 'ce-member-0-formula') === first, 'a broken file changed the draft');
+      // An axis along no coordinate axis names the joint and its line; a file over 1 MB is
+      // refused before it is read as XML. Neither changes the draft.
+      const tilted = '<robot name="x">\n<link name="a"/><link name="b"/>\n<joint name="wrist" type="revolute"><parent link="a"/><child link="b"/>\n<axis xyz="0 0.6 0.8"/></joint>\n</robot>';
+      await dropFile(page, 'tilted.urdf', tilted);
+      await waitForText(
+        page,
+        'ce-urdf-status',
+        'tilted.urdf cannot be opened: line 3, <joint name="wrist">: the axis (0 0.6 0.8) is not along x, y or z',
+        'an axis along no coordinate axis',
+      );
+      await waitForText(page, 'ce-urdf-status', 'unchanged', 'a tilted axis');
+      await page.getByTestId('ce-urdf-file').setInputFiles({
+        name: 'big.urdf',
+        mimeType: 'application/xml',
+        buffer: Buffer.from(`<robot name="big">${' '.repeat(1100000)}</robot>`),
+      });
+      await waitForText(page, 'ce-urdf-status', 'at most 1 MB', 'a file over 1 MB');
+      check(await text(page, 'ce-member-0-formula') === first, 'a refused file changed the draft');
+      await waitForText(page, 'ce-status', '✓ This chain is valid: 7 members', 'the PUMA kept after refused files');
+      console.log('a tilted axis and a file over 1 MB are refused with the joint, the line or the limit; the draft is kept');
       check(requests.length === 0, `opening files made requests: ${requests.join(', ')}`);
       console.log('a broken file is refused at its line; the draft is kept; no request left the page');
 
