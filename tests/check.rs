@@ -853,7 +853,8 @@ fn exercise(text: &str) {
     }
 }
 
-/// Correct ⇒ the exact or numeric check says so too; wrong ⇒ it says different.
+/// Correct ⇒ the exact or numeric check says so too; wrong ⇒ it says different;
+/// undecided ⇒ the entry really cannot be evaluated at enough points.
 fn agrees(c: &Checker<'_>, text: &str, expected: &Form, verdict: &EntryVerdict) {
     let Ok(e) = parse(
         &text
@@ -878,7 +879,24 @@ fn agrees(c: &Checker<'_>, text: &str, expected: &Form, verdict: &EntryVerdict) 
         EntryVerdict::Wrong { .. } => {
             assert!(equivalent_to_form(&e, expected, &CheckOptions::default()).is_different())
         }
-        EntryVerdict::Undecided { .. } => {}
+        // Undecided means: outside the exact class, and the entry has no finite value at
+        // enough points to be compared. So it has no canonical form, and this file's own
+        // arithmetic finds it not finite at some of its points too.
+        EntryVerdict::Undecided { .. } => {
+            assert!(
+                Form::from_expr(&e).is_err(),
+                "{text}: undecided in the exact class"
+            );
+            let finite = points(3)
+                .iter()
+                .chain(&points(4))
+                .filter(|x| eval(&e, &|n| x.get(n).copied()).is_some_and(f64::is_finite))
+                .count();
+            assert!(
+                finite < 16,
+                "{text}: undecided, yet finite at each of 16 points"
+            );
+        }
         // Empty, or a symbol the chain does not have (then neither right nor wrong).
         EntryVerdict::Unreadable { error } => assert!(
             text.trim().is_empty()
@@ -958,44 +976,282 @@ proptest! {
 // Every diagnosis made is true
 // ---------------------------------------------------------------------------------------
 
-fn form_of(c: &Checker<'_>, text: &str) -> Option<Form> {
-    let e = parse(text).ok()?;
-    Form::from_expr(&c.naming().to_chain(&e)).ok()
+/// A point of rr-paper's variables, in the chain's names (phi2, phi3, l2, l3, t).
+type Point = std::collections::BTreeMap<String, f64>;
+
+/// Evaluates `e` at `x` by its own arithmetic (not the checker's, nor the engine's).
+fn eval(e: &chainlab::expr::Expr, x: &dyn Fn(&str) -> Option<f64>) -> Option<f64> {
+    use chainlab::expr::{BinaryOp, Expr, Function};
+    Some(match e {
+        Expr::Number { value, .. } => *value,
+        Expr::Pi { .. } => std::f64::consts::PI,
+        Expr::Symbol { name, .. } => x(name)?,
+        Expr::Neg { arg, .. } => -eval(arg, x)?,
+        Expr::Binary(op, a, b) => {
+            let (a, b) = (eval(a, x)?, eval(b, x)?);
+            match op {
+                BinaryOp::Add => a + b,
+                BinaryOp::Sub => a - b,
+                BinaryOp::Mul => a * b,
+                BinaryOp::Div => a / b,
+                BinaryOp::Pow => a.powf(b),
+            }
+        }
+        Expr::Call { function, arg, .. } => {
+            let a = eval(arg, x)?;
+            match function {
+                Function::Sin => a.sin(),
+                Function::Cos => a.cos(),
+                Function::Tan => a.tan(),
+                Function::Sqrt => a.sqrt(),
+            }
+        }
+    })
 }
 
-/// Checks a diagnosis of the entry `text` (reference `r`) independently, by arithmetic
-/// on canonical forms. Diagnoses about other entries or wrong references are checked by
-/// the dedicated tests above.
-fn true_diagnosis(c: &Checker<'_>, text: &str, r: &Form, d: &Diagnosis) -> bool {
-    let Some(s) = form_of(c, text) else {
-        return true; // outside the exact class: the numeric tests cover these
+/// `text` (as the student writes it) evaluated at `x`: None when it does not parse or
+/// names a symbol `x` lacks.
+fn value_of(c: &Checker<'_>, text: &str, x: &Point) -> Option<f64> {
+    let e = c.naming().to_chain(&parse(text).ok()?);
+    eval(&e, &|n| x.get(n).copied())
+}
+
+/// rr-paper's T_13 (eq. 7, Fig. 3), typed by hand: a rotation by θ = φ2 + φ3 about z and
+/// l2 along the turned x. `theta` is the angle of member 3.
+fn t13_entry(p: Position, theta: f64, l2: f64) -> f64 {
+    let (s, co) = theta.sin_cos();
+    let m = [
+        [co, -s, 0.0, l2 * co],
+        [s, co, 0.0, l2 * s],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    m[p.row()][p.column().unwrap()]
+}
+
+type M4 = [[f64; 4]; 4];
+
+fn mul(a: &M4, b: &M4) -> M4 {
+    std::array::from_fn(|r| std::array::from_fn(|k| (0..4).map(|j| a[r][j] * b[j][k]).sum()))
+}
+
+fn rot_z(a: f64) -> M4 {
+    let (s, c) = a.sin_cos();
+    [
+        [c, -s, 0.0, 0.0],
+        [s, c, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+fn along_x(d: f64) -> M4 {
+    let mut m = rot_z(0.0);
+    m[0][3] = d;
+    m
+}
+
+/// A product as a diagnosis names it (`T_23·T_12`, `T_Z1(l2)·T_Z6(phi3)`), multiplied out
+/// from rr-paper's matrices typed by hand (eqs. 4, 5); None for a factor not known here.
+fn product_at(c: &Checker<'_>, product: &str, x: &Point) -> Option<M4> {
+    let (q1, q2, l2) = (x["phi2"], x["phi3"], x["l2"]);
+    let mut out = rot_z(0.0);
+    for factor in product.split('·') {
+        let f = factor.trim();
+        let m = match f {
+            "T_12" => rot_z(q1),
+            "T_23" => mul(&rot_z(q2), &along_x(l2)),
+            "T_13" => mul(&rot_z(q1 + q2), &along_x(l2)),
+            "T_23[1]" => rot_z(q2),
+            "T_23[2]" => along_x(l2),
+            _ => {
+                let arg = f
+                    .strip_prefix("T_Z6(")
+                    .or_else(|| f.strip_prefix("T_Z1("))?;
+                let v = value_of(c, arg.strip_suffix(')')?, x)?;
+                if f.starts_with("T_Z6") {
+                    rot_z(v)
+                } else {
+                    along_x(v)
+                }
+            }
+        };
+        out = mul(&out, &m);
+    }
+    Some(out)
+}
+
+/// `name = value unit` (`l2 = 0.4 m`, `q1 = 0.35*t`, `q1_dot = 0.35`), in the chain's names.
+fn substituted_values(c: &Checker<'_>, values: &[String]) -> Option<Vec<(String, String)>> {
+    values
+        .iter()
+        .map(|v| {
+            let (name, value) = v.split_once(" = ")?;
+            let value = ["m", "mm", "rad", "deg"]
+                .iter()
+                .find_map(|u| value.strip_suffix(&format!(" {u}")))
+                .unwrap_or(value);
+            let name = c
+                .naming()
+                .chain_name(name)
+                .unwrap_or_else(|| name.to_string());
+            Some((name, value.to_string()))
+        })
+        .collect()
+}
+
+/// Random points of rr-paper's variables (and t), reproducible.
+fn points(seed: u64) -> Vec<Point> {
+    let mut s = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    let mut next = move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     };
-    let sum = |t: &str| form_of(c, t);
+    (0..8)
+        .map(|_| {
+            [
+                ("phi2", 3.0 * next()),
+                ("phi3", 3.0 * next()),
+                ("l2", 0.2 + next().abs()),
+                ("l3", 0.2 + next().abs()),
+                ("t", 5.0 + 4.0 * next()),
+            ]
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .collect()
+        })
+        .collect()
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()))
+}
+
+/// Whether the diagnosis `d` of the entry `text` at `p` of rr-paper's T_13 is true,
+/// verified by an independent route: the wrong reference it names is built here from
+/// T_13 typed by hand (eq. 7) and evaluated numerically at random points, beside the
+/// student's text evaluated by this file's own arithmetic. The checker's canonical forms
+/// are not used. A diagnosis this cannot verify is false.
+fn true_diagnosis(c: &Checker<'_>, text: &str, p: Position, d: &Diagnosis) -> bool {
+    let r = |x: &Point| t13_entry(p, x["phi2"] + x["phi3"], x["l2"]);
+    // `wrong(x)`, the named wrong reference, equals the student's entry at every point.
+    let holds = |wrong: &dyn Fn(&Point) -> Option<f64>| {
+        points(text.len() as u64)
+            .iter()
+            .all(|x| matches!((value_of(c, text, x), wrong(x)), (Some(s), Some(w)) if close(s, w)))
+    };
+    // The student's entry, rewritten as the diagnosis says, is the reference.
+    let rewritten = |e: chainlab::expr::Expr| {
+        points(7).iter().all(|x| {
+            eval(&c.naming().to_chain(&e), &|n| x.get(n).copied()).is_some_and(|s| close(s, r(x)))
+        })
+    };
+    let term = |t: &String, x: &Point| value_of(c, t, x);
     match d {
-        Diagnosis::SignReversed => s == r.negated(),
-        Diagnosis::Missing { terms } => {
-            sum(terms).is_some_and(|t| s.checked_add(&t).unwrap() == *r)
+        Diagnosis::SignReversed => holds(&|x| Some(-r(x))),
+        Diagnosis::Missing { terms } => holds(&|x| Some(r(x) - term(terms, x)?)),
+        Diagnosis::Extra { terms } => holds(&|x| Some(r(x) + term(terms, x)?)),
+        Diagnosis::TermSignReversed { terms } => holds(&|x| Some(r(x) - 2.0 * term(terms, x)?)),
+        Diagnosis::MissingFactor { factor } => holds(&|x| Some(r(x) / term(factor, x)?)),
+        Diagnosis::ExtraFactor { factor } => holds(&|x| Some(r(x) * term(factor, x)?)),
+        // Given alone, the entry is the reference's entry at the other position.
+        Diagnosis::Swapped { other } | Diagnosis::BelongsAt { other } => {
+            holds(&|x| Some(t13_entry(*other, x["phi2"] + x["phi3"], x["l2"])))
         }
-        Diagnosis::Extra { terms } => sum(terms).is_some_and(|t| s.checked_sub(&t).unwrap() == *r),
-        Diagnosis::TermSignReversed { terms } => sum(terms).is_some_and(|t| {
-            s.checked_add(&t.scaled(chainlab::symbolic::Rational::from_i64(2)).unwrap())
-                .unwrap()
-                == *r
+        Diagnosis::ReversedOrder { product } => holds(&|x| {
+            let m = product_at(c, product, x)?;
+            Some(m[p.row()][p.column()?])
         }),
-        Diagnosis::MissingFactor { factor } => {
-            sum(factor).is_some_and(|x| s.checked_mul(&x).unwrap() == *r)
+        Diagnosis::FactorMissing { product, .. } => holds(&|x| {
+            let m = product_at(c, product, x)?;
+            Some(m[p.row()][p.column()?])
+        }),
+        Diagnosis::AngleReversed { angles } => {
+            let names: Vec<String> = angles
+                .iter()
+                .map(|a| c.naming().chain_name(a).unwrap_or_else(|| a.clone()))
+                .collect();
+            holds(&|x| {
+                let mut y = x.clone();
+                for n in &names {
+                    *y.get_mut(n)? *= -1.0;
+                }
+                Some(t13_entry(p, y["phi2"] + y["phi3"], y["l2"]))
+            })
         }
-        Diagnosis::ExtraFactor { factor } => {
-            sum(factor).is_some_and(|x| r.checked_mul(&x).unwrap() == s)
+        Diagnosis::NotAccumulated { term, sum, .. } => holds(&|x| {
+            // the sum is member 3's angle, and the entry has the term in its place
+            if !close(value_of(c, sum, x)?, x["phi2"] + x["phi3"]) {
+                return None;
+            }
+            Some(t13_entry(p, value_of(c, term, x)?, x["l2"]))
+        }),
+        Diagnosis::Degrees { conversions } => parse(text).is_ok_and(|e| {
+            rewritten(e.map_leaves(&mut |leaf| {
+                match leaf {
+                    chainlab::expr::Expr::Number { text, .. } => conversions
+                        .iter()
+                        .find(|k| k.degrees == *text)
+                        .and_then(|k| parse(&format!("({})", k.radians)).ok()),
+                    _ => None,
+                }
+            }))
+        }),
+        Diagnosis::RadiansAlready { factors } => {
+            let mut plain = text.replace(' ', "");
+            for f in factors {
+                plain = plain.replace(&f.replace(' ', ""), "");
+            }
+            plain != text.replace(' ', "") && parse(&plain).is_ok_and(rewritten)
         }
         Diagnosis::SinCosSwapped => {
             let swapped = text
                 .replace("sin", "\u{1}")
                 .replace("cos", "sin")
                 .replace('\u{1}', "cos");
-            form_of(c, &swapped).is_some_and(|f| f == *r)
+            parse(&swapped).is_ok_and(rewritten)
         }
-        _ => true,
+        Diagnosis::Substituted(what) => {
+            let Some(values) = substituted_values(c, what.values()) else {
+                return false;
+            };
+            // The reference with the values put in: the laws are functions of t.
+            holds(&|x| {
+                let mut y = x.clone();
+                for (name, value) in &values {
+                    let v = value_of(c, value, x)?;
+                    y.insert(name.clone(), v);
+                }
+                Some(t13_entry(p, y["phi2"] + y["phi3"], y["l2"]))
+            })
+        }
+        Diagnosis::Rounded { roundings } => {
+            let exact = roundings.iter().fold(text.to_string(), |t, k| {
+                t.replacen(&k.decimal, &format!("({})", k.exact), 1)
+            });
+            parse(&exact).is_ok_and(rewritten)
+        }
+        // The entry names a symbol rr-paper does not define.
+        Diagnosis::UnknownSymbol { name, .. } => {
+            parse(text).is_ok_and(|e| e.symbols().iter().any(|(n, _)| *n == name.as_str()))
+                && !defined(
+                    c,
+                    &c.naming().chain_name(name).unwrap_or_else(|| name.clone()),
+                )
+        }
+        // Slips of differentiating are never said of a position's entry (T_13).
+        Diagnosis::ChainFactorMissing { .. }
+        | Diagnosis::ProductTermMissing { .. }
+        | Diagnosis::DerivativeSign { .. }
+        | Diagnosis::NotDifferentiated { .. }
+        | Diagnosis::VelocityForAcceleration
+        | Diagnosis::NotSquared { .. }
+        | Diagnosis::SumOfSquares { .. }
+        | Diagnosis::RatesConstant { .. } => false,
     }
 }
 
@@ -1035,7 +1291,7 @@ proptest! {
         let v = entry(&c, "T_13", p, &text);
         agrees(&c, &text, r, &v);
         for d in v.diagnoses() {
-            prop_assert!(true_diagnosis(&c, &text, r, d), "{text}: {d}");
+            prop_assert!(true_diagnosis(&c, &text, p, d), "{text}: {d}");
         }
     }
 }
@@ -1241,4 +1497,72 @@ fn the_textbook_shorthand_is_accepted_when_the_exercise_allows_it() {
     let t = r.get(Position::Matrix(0, 3)).unwrap().to_string();
     accepted(&b, "T_34", Position::Matrix(0, 3), &t);
     accepted(&b, "T_34", Position::Matrix(0, 3), "l3 + s34");
+}
+
+#[test]
+fn true_diagnosis_verifies_each_kind_said_and_refuses_a_false_one() {
+    // (not-accumulated needs two members' angles in one entry, which no entry of
+    // rr-paper's T_13 has; an unknown symbol makes the entry unreadable, not wrong)
+    let c = checker("rr-paper", true);
+    let mut kinds = std::collections::BTreeSet::new();
+    for (p, text) in [
+        (m(1, 1), "-cos(q1+q2)"),
+        (m(1, 1), "cos(q1)*cos(q2)"),
+        (m(1, 1), "cos(q1+q2) + l2"),
+        (m(1, 1), "cos(q1)*cos(q2) + sin(q1)*sin(q2)"),
+        (m(1, 1), "cos(q1+q2)*l2"),
+        (m(1, 4), "cos(q1+q2)"),
+        (m(1, 1), "sin(q1+q2)"),
+        (m(1, 4), "l2*cos(q2)"),
+        (m(2, 1), "-sin(q1+q2)"),
+        (m(2, 1), "cos(q1+q2-90)"),
+        (m(1, 1), "cos(q1*pi/180 + q2*pi/180)"),
+        (m(1, 1), "cos(q2)"),
+        (m(1, 4), "0.4*cos(q1+q2)"),
+        (m(1, 4), "(l2 + l3)*cos(q1+q2)"),
+        (m(1, 4), "0"),
+    ] {
+        let v = entry(&c, "T_13", p, text);
+        for d in v.diagnoses() {
+            assert!(true_diagnosis(&c, text, p, d), "{p} {text}: {d}");
+            kinds.insert(d.kind());
+        }
+    }
+    for k in [
+        "sign-reversed",
+        "missing",
+        "extra",
+        "extra-factor",
+        "missing-factor",
+        "belongs-at",
+        "reversed-order",
+        "degrees",
+        "radians-already",
+        "substituted",
+        "sin-cos-swapped",
+        "term-sign-reversed",
+        "angle-reversed",
+        "factor-missing",
+    ] {
+        assert!(kinds.contains(k), "{k} was not said: {kinds:?}");
+    }
+    // The verification can fail: each diagnosis, said of an entry it is not true of.
+    let t = "cos(q1)*cos(q2)";
+    for d in [
+        Diagnosis::SignReversed,
+        Diagnosis::SinCosSwapped,
+        Diagnosis::Extra { terms: "l2".into() },
+        Diagnosis::Missing {
+            terms: "sin(q1)*sin(q2)".into(),
+        },
+        Diagnosis::BelongsAt { other: m(2, 2) },
+        Diagnosis::ReversedOrder {
+            product: "T_23·T_12".into(),
+        },
+        Diagnosis::AngleReversed {
+            angles: vec!["q1".into()],
+        },
+    ] {
+        assert!(!true_diagnosis(&c, t, m(1, 1), &d), "{d} verified of {t}");
+    }
 }
