@@ -1566,3 +1566,220 @@ fn true_diagnosis_verifies_each_kind_said_and_refuses_a_false_one() {
         assert!(!true_diagnosis(&c, t, m(1, 1), &d), "{d} verified of {t}");
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// Every diagnosis of a velocity or an acceleration is true
+// ---------------------------------------------------------------------------------------
+
+/// Random points of rtt-paper's variables, their rates and t (the chain's names).
+fn rtt_points(seed: u64) -> Vec<Point> {
+    let base = points(seed);
+    let extra = points(seed.wrapping_add(1));
+    base.iter()
+        .zip(&extra)
+        .zip(&points(seed.wrapping_add(2)))
+        .map(|((a, b), e)| {
+            [
+                ("phi12", a["phi2"]),
+                ("phi12_dot", a["phi3"]),
+                ("phi12_ddot", b["phi2"]),
+                ("xi23", a["l2"]),
+                ("xi23_dot", b["phi3"]),
+                ("xi23_ddot", e["phi2"]),
+                ("eta34", a["l3"]),
+                ("eta34_dot", e["phi3"]),
+                ("eta34_ddot", b["l2"]),
+                ("d4", b["l3"]),
+                ("b", e["l2"]),
+                ("t", a["t"]),
+            ]
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .collect()
+        })
+        .collect()
+}
+
+/// rtt-paper's x1M and its derivatives typed by hand (eqs. 17-19): ρ = d4 + η34 along
+/// the turned x, φ = φ12 with rate w and acceleration α; `slip` picks a wrong one.
+fn rtt_x(x: &Point, order: usize, slip: &str) -> f64 {
+    let (rho, rd, rdd) = (x["d4"] + x["eta34"], x["eta34_dot"], x["eta34_ddot"]);
+    let (w, alpha) = (x["phi12_dot"], x["phi12_ddot"]);
+    let (s, c) = x["phi12"].sin_cos();
+    match (order, slip) {
+        (0, _) => rho * c,
+        (1, "") => rd * c - rho * w * s,
+        (1, "chain") => rd * c - rho * s,
+        (1, "cos-sign") => rd * c + rho * w * s,
+        (2, "") => rdd * c - 2.0 * rd * w * s - rho * alpha * s - rho * w * w * c,
+        // the chain rule's factor w left out in both derivatives, or in the second only
+        (2, "chain") => rdd * c - 2.0 * rd * s - rho * c,
+        (2, "chain-last") => rdd * c - rd * s - rd * w * s - rho * alpha * s - rho * w * c,
+        (2, "cos-sign") => rdd * c + 2.0 * rd * w * s + rho * alpha * s - rho * w * w * c,
+        (2, "not-squared") => rdd * c - 2.0 * rd * w * s - rho * alpha * s - rho * w * c,
+        (2, "no-phi12_ddot") => rdd * c - 2.0 * rd * w * s - rho * w * w * c,
+        (2, "no-eta34_ddot") => -2.0 * rd * w * s - rho * alpha * s - rho * w * w * c,
+        _ => f64::NAN,
+    }
+}
+
+/// Whether the diagnosis `d` of `text`, the x entry of rtt-paper's v_1M (`order` 1) or
+/// a_1M (2), is true: the wrong derivative it names, typed by hand above, equals the
+/// student's text at random points (the text evaluated by this file's own arithmetic).
+fn true_rate_diagnosis(c: &Checker<'_>, order: usize, text: &str, d: &Diagnosis) -> bool {
+    let r = |x: &Point| rtt_x(x, order, "");
+    let holds = |wrong: &dyn Fn(&Point) -> Option<f64>| {
+        rtt_points(text.len() as u64)
+            .iter()
+            .all(|x| matches!((value_of(c, text, x), wrong(x)), (Some(s), Some(w)) if close(s, w)))
+    };
+    let slip = |name: &str| holds(&|x| Some(rtt_x(x, order, name)));
+    let term = |t: &String, x: &Point| value_of(c, t, x);
+    match d {
+        Diagnosis::SignReversed => holds(&|x| Some(-r(x))),
+        Diagnosis::Missing { terms } | Diagnosis::ProductTermMissing { terms } => {
+            holds(&|x| Some(r(x) - term(terms, x)?))
+        }
+        Diagnosis::Extra { terms } => holds(&|x| Some(r(x) + term(terms, x)?)),
+        Diagnosis::TermSignReversed { terms } => holds(&|x| Some(r(x) - 2.0 * term(terms, x)?)),
+        Diagnosis::MissingFactor { factor } => holds(&|x| Some(r(x) / term(factor, x)?)),
+        Diagnosis::ExtraFactor { factor } => holds(&|x| Some(r(x) * term(factor, x)?)),
+        Diagnosis::ChainFactorMissing { factors } => {
+            factors
+                .iter()
+                .all(|f| f.contains("q1_dot") || f.contains("phi12_dot"))
+                && (slip("chain") || slip("chain-last"))
+        }
+        Diagnosis::DerivativeSign { functions } => {
+            functions.iter().any(|f| f == "cos") && slip("cos-sign")
+        }
+        Diagnosis::NotDifferentiated { step } => match step.as_str() {
+            "r_1M" => holds(&|x| Some(rtt_x(x, 0, ""))),
+            "v_1M" => order == 2 && holds(&|x| Some(rtt_x(x, 1, ""))),
+            _ => false,
+        },
+        Diagnosis::VelocityForAcceleration => order == 2 && holds(&|x| Some(rtt_x(x, 1, ""))),
+        Diagnosis::NotSquared { .. } => order == 2 && slip("not-squared"),
+        Diagnosis::RatesConstant { accelerations } => {
+            let names: Vec<String> = accelerations
+                .iter()
+                .map(|a| c.naming().chain_name(a).unwrap_or_else(|| a.clone()))
+                .collect();
+            order == 2
+                && holds(&|x| {
+                    let mut y = x.clone();
+                    for n in &names {
+                        *y.get_mut(n)? = 0.0;
+                    }
+                    Some(rtt_x(&y, 2, ""))
+                })
+        }
+        Diagnosis::SinCosSwapped => {
+            let swapped = text
+                .replace("sin", "\u{1}")
+                .replace("cos", "sin")
+                .replace('\u{1}', "cos");
+            parse(&swapped).is_ok_and(|e| {
+                let e = c.naming().to_chain(&e);
+                rtt_points(5)
+                    .iter()
+                    .all(|x| eval(&e, &|n| x.get(n).copied()).is_some_and(|s| close(s, r(x))))
+            })
+        }
+        // One angle, one member: a square of a sum of rates, a member's angle summed, a
+        // product of matrices are not in an entry of rtt-paper's x1M derivatives; the
+        // rest are verified on T_13 (true_diagnosis).
+        Diagnosis::SumOfSquares { .. }
+        | Diagnosis::NotAccumulated { .. }
+        | Diagnosis::ReversedOrder { .. }
+        | Diagnosis::FactorMissing { .. }
+        | Diagnosis::Swapped { .. }
+        | Diagnosis::BelongsAt { .. }
+        | Diagnosis::AngleReversed { .. }
+        | Diagnosis::Degrees { .. }
+        | Diagnosis::RadiansAlready { .. }
+        | Diagnosis::Substituted(_)
+        | Diagnosis::Rounded { .. }
+        | Diagnosis::UnknownSymbol { .. } => false,
+    }
+}
+
+/// vx1M and ax1M of rtt-paper, right and with the slips of differentiating.
+const RTT_VX: [&str; 5] = [
+    "q3_dot*cos(q1) - (d4 + q3)*q1_dot*sin(q1)",
+    "q3_dot*cos(q1) - (d4 + q3)*sin(q1)",
+    "-(d4 + q3)*q1_dot*sin(q1)",
+    "q3_dot*cos(q1) + (d4 + q3)*q1_dot*sin(q1)",
+    "(d4 + q3)*cos(q1)",
+];
+const RTT_AX: [&str; 5] = [
+    "q3_ddot*cos(q1) - 2*q3_dot*q1_dot*sin(q1) - (d4 + q3)*q1_ddot*sin(q1) - (d4 + q3)*q1_dot^2*cos(q1)",
+    "q3_ddot*cos(q1) - 2*q3_dot*q1_dot*sin(q1) - (d4 + q3)*q1_ddot*sin(q1) - (d4 + q3)*q1_dot*cos(q1)",
+    "-2*q3_dot*q1_dot*sin(q1) - (d4 + q3)*q1_dot^2*cos(q1)",
+    "q3_dot*cos(q1) - (d4 + q3)*q1_dot*sin(q1)",
+    "q3_ddot*cos(q1) - 2*q3_dot*sin(q1) - (d4 + q3)*cos(q1)",
+];
+
+#[test]
+fn the_slips_of_differentiating_said_are_true() {
+    let c = checker("rtt-paper", true);
+    let mut kinds = std::collections::BTreeSet::new();
+    for (step, order, texts) in [("v_1M", 1, RTT_VX), ("a_1M", 2, RTT_AX)] {
+        for text in texts {
+            let verdict = entry(&c, step, v(1), text);
+            for d in verdict.diagnoses() {
+                assert!(
+                    true_rate_diagnosis(&c, order, text, d),
+                    "{step} {text}: {d}"
+                );
+                kinds.insert(d.kind());
+            }
+        }
+    }
+    for k in [
+        "chain-factor-missing",
+        "product-term-missing",
+        "derivative-sign",
+        "not-differentiated",
+        "velocity-for-acceleration",
+        "not-squared",
+        "rates-constant",
+    ] {
+        assert!(kinds.contains(k), "{k} was not said: {kinds:?}");
+    }
+    // and the verification can fail
+    let t = RTT_VX[0];
+    for d in [
+        Diagnosis::VelocityForAcceleration,
+        Diagnosis::NotDifferentiated {
+            step: "r_1M".into(),
+        },
+    ] {
+        assert!(!true_rate_diagnosis(&c, 1, t, &d), "{d} verified of {t}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+
+    #[test]
+    fn every_diagnosis_of_a_rate_is_true(
+        (acceleration, base, mutation, seed) in (any::<bool>(), 0..5usize, 0..4usize, 0..1000u32)
+    ) {
+        let c = checker("rtt-paper", true);
+        let (step, order, texts) = if acceleration { ("a_1M", 2, RTT_AX) } else { ("v_1M", 1, RTT_VX) };
+        let extras = ["q1_dot", "d4", "q3_dot*sin(q1)", "2", "cos(q1)"];
+        let extra = extras[seed as usize % extras.len()];
+        let shown = texts[base];
+        let text = match mutation {
+            0 => shown.to_string(),
+            1 => format!("-({shown})"),
+            2 => format!("{shown} + {extra}"),
+            _ => format!("({shown})*{extra}"),
+        };
+        let verdict = entry(&c, step, v(1), &text);
+        for d in verdict.diagnoses() {
+            prop_assert!(true_rate_diagnosis(&c, order, &text, d), "{step} {text}: {d}");
+        }
+    }
+}
