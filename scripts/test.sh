@@ -46,6 +46,7 @@ node tests/e2e/workbench.mjs dist
 node tests/e2e/depth.mjs dist
 node tests/e2e/steps.mjs dist
 node tests/e2e/editor.mjs dist
+node tests/e2e/author.mjs dist
 node tests/e2e/urdf.mjs dist
 node tests/e2e/exercise.mjs dist
 node tests/e2e/language.mjs dist

@@ -104,6 +104,25 @@ pub enum Problem {
         /// what it is (a TOML type)
         found: String,
     },
+    /// A title or a hint is neither a string nor a table of languages.
+    TranslatedShape {
+        /// the field (`title`, `hints.T_12[0]`)
+        field: String,
+        /// what it is (a TOML type)
+        found: String,
+    },
+    /// A title's or hint's translation is not a string.
+    TranslationNotString {
+        /// the field (`title.sk`)
+        field: String,
+        /// what it is (a TOML type)
+        found: String,
+    },
+    /// A title or a hint given as an empty table of languages.
+    NoTranslatedText {
+        /// the field
+        field: String,
+    },
     /// `model` names no built-in model.
     NoModel {
         /// the name given
@@ -338,6 +357,17 @@ impl Problem {
             }
             Self::StatementShape { found } => {
                 cat.fill("exercise.file.statement_shape", &[("found", found)])
+            }
+            Self::TranslatedShape { field, found } => {
+                let args: [(&str, &str); 2] = [("field", field), ("found", found)];
+                cat.fill("author.file.shape", &args)
+            }
+            Self::TranslationNotString { field, found } => {
+                let args: [(&str, &str); 2] = [("field", field), ("found", found)];
+                cat.fill("author.file.not_string", &args)
+            }
+            Self::NoTranslatedText { field } => {
+                cat.fill("author.file.no_text", &[("field", field)])
             }
             Self::NoModel { name, known } => {
                 let args: [(&str, &str); 2] = [("name", name), ("known", &known.join(", "))];

@@ -55,7 +55,7 @@ pub enum ChainSource {
 /// the steps asked in order, the hints and what the checker accepts.
 #[derive(Debug, Clone)]
 pub struct ExerciseFile {
-    title: String,
+    title: Statement,
     statement: Statement,
     /// The statement as written, with its `{d4}` placeholders.
     written: Statement,
@@ -69,6 +69,8 @@ pub struct ExerciseFile {
     variants: Variants,
     tests: Vec<ExerciseTest>,
     hints: IndexMap<String, Vec<String>>,
+    /// Each hint in every language it is written in.
+    translated_hints: IndexMap<String, Vec<Statement>>,
     reveal: bool,
     shorthand: bool,
     labels: bool,
@@ -181,9 +183,34 @@ impl ExerciseFile {
         self.tolerance
     }
 
-    /// The title.
+    /// The title (in English, else the first language given: the title of files,
+    /// reports and packages).
     #[must_use]
     pub fn title(&self) -> &str {
+        self.title.text(Language::English)
+    }
+
+    /// The title for a reader of `language` (that translation, else English, else the
+    /// first one given).
+    ///
+    /// # Examples
+    /// ```
+    /// use chainlab::exercise::Language;
+    /// let text = "chainlab-exercise = 1\ntitle = { en = \"The R-R\", sk = \"Manipulátor R-R\" }\nstatement = \"Find T_12.\"\nmodel = \"rr-paper\"\nsteps = [\"T_12\"]\n";
+    /// let exercise = chainlab::exercise::load(text)?;
+    /// assert_eq!(exercise.title_in(Language::Slovak), "Manipulátor R-R");
+    /// assert_eq!(exercise.title_in(Language::Ukrainian), "The R-R");
+    /// assert_eq!(exercise.title(), "The R-R");
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[must_use]
+    pub fn title_in(&self, language: Language) -> &str {
+        self.title.text(language)
+    }
+
+    /// The title in every language it is written in.
+    #[must_use]
+    pub fn titles(&self) -> &Statement {
         &self.title
     }
 
@@ -222,6 +249,22 @@ impl ExerciseFile {
     #[must_use]
     pub fn all_hints(&self) -> &IndexMap<String, Vec<String>> {
         &self.hints
+    }
+
+    /// The hints for the step called `step` in every language each is written in.
+    #[must_use]
+    pub fn translated_hints(&self, step: &str) -> &[Statement] {
+        self.translated_hints.get(step).map_or(&[], Vec::as_slice)
+    }
+
+    /// The hints for the step called `step` for a reader of `language`, in order (each
+    /// hint in that language, else English, else the first one given).
+    #[must_use]
+    pub fn hints_in(&self, step: &str, language: Language) -> Vec<&str> {
+        self.translated_hints
+            .get(step)
+            .map(|h| h.iter().map(|s| s.text(language)).collect())
+            .unwrap_or_default()
     }
 
     /// Whether the student may have a step's solution revealed (`reveal`, default true).
@@ -277,7 +320,7 @@ impl ExerciseFile {
 struct File {
     #[serde(rename = "chainlab-exercise")]
     version: Spanned<i64>,
-    title: Spanned<String>,
+    title: Spanned<toml::Value>,
     statement: Spanned<toml::Value>,
     #[serde(default)]
     model: Option<Spanned<String>>,
@@ -290,7 +333,7 @@ struct File {
     #[serde(default)]
     steps: Option<Spanned<Vec<Spanned<String>>>>,
     #[serde(default)]
-    hints: IndexMap<String, Spanned<Vec<Spanned<String>>>>,
+    hints: IndexMap<String, Spanned<Vec<Spanned<toml::Value>>>>,
     #[serde(default)]
     reveal: Option<bool>,
     #[serde(default)]
@@ -457,7 +500,7 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
             },
         ));
     }
-    plain_text(
+    let title = translated(
         &src,
         file.title.span(),
         "title",
@@ -494,12 +537,19 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
     let (steps, numeric, asked) = asked_steps(&src, &file, &chain, &times)?;
     let written = statement;
     let statement = written.with_values(&base_values(&variants, &chain));
-    let hints = hints(&src, &file, &chain, &asked)?;
+    let translated_hints = hints(&src, &file, &chain, &asked)?;
+    let hints = translated_hints
+        .iter()
+        .map(|(step, list)| {
+            let english = list.iter().map(|h| h.text(Language::English).to_string());
+            (step.clone(), english.collect())
+        })
+        .collect();
     let tolerance = tolerance(&src, file.tolerance.as_ref())?;
     let (substituted, follow_through) = credit_options(&src, &file)?;
     let tests = tests(&src, &file, &asked)?;
     Ok(ExerciseFile {
-        title: file.title.into_inner(),
+        title,
         statement,
         written,
         source,
@@ -512,6 +562,7 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
         variants,
         tests,
         hints,
+        translated_hints,
         reveal: file.reveal.unwrap_or(true),
         shorthand: file.shorthand,
         labels: file.labels,
@@ -565,6 +616,57 @@ fn credit_options(
         }
     };
     Ok((substituted, follow_through))
+}
+
+/// A title or a hint: one string, or a table of languages (`en = "…", sk = "…"`), as
+/// the statement is.
+fn translated(
+    src: &Source<'_>,
+    span: Range<usize>,
+    field: &str,
+    value: &toml::Value,
+    what: &TextField,
+    max: usize,
+) -> Result<Statement, ExerciseError> {
+    match value {
+        toml::Value::String(text) => {
+            plain_text(src, span, field, text, what, max)?;
+            Ok(Statement::Plain(text.clone()))
+        }
+        toml::Value::Table(texts) => {
+            if texts.is_empty() {
+                let problem = Problem::NoTranslatedText {
+                    field: field.to_string(),
+                };
+                return Err(src.error(span, field, problem));
+            }
+            let mut out = Vec::new();
+            for (code, value) in texts {
+                let at = format!("{field}.{code}");
+                let Some(language) = Language::from_code(code) else {
+                    let problem = Problem::UnknownLanguage { code: code.clone() };
+                    return Err(src.error(span, at, problem));
+                };
+                let toml::Value::String(text) = value else {
+                    let problem = Problem::TranslationNotString {
+                        field: at.clone(),
+                        found: value.type_str().to_string(),
+                    };
+                    return Err(src.error(span, at, problem));
+                };
+                plain_text(src, span.clone(), &at, text, what, max)?;
+                out.push((language, text.clone()));
+            }
+            Ok(Statement::Translated(out))
+        }
+        other => {
+            let problem = Problem::TranslatedShape {
+                field: field.to_string(),
+                found: other.type_str().to_string(),
+            };
+            Err(src.error(span, field, problem))
+        }
+    }
 }
 
 fn statement(src: &Source<'_>, entry: &Spanned<toml::Value>) -> Result<Statement, ExerciseError> {
@@ -1359,7 +1461,7 @@ fn hints(
     file: &File,
     chain: &Chain,
     asked: &[String],
-) -> Result<IndexMap<String, Vec<String>>, ExerciseError> {
+) -> Result<IndexMap<String, Vec<Statement>>, ExerciseError> {
     let total: usize = file.hints.values().map(|h| h.get_ref().len()).sum();
     if total > MAX_HINTS {
         let span = file.hints.values().next().map_or(0..0, Spanned::span);
@@ -1385,15 +1487,14 @@ fn hints(
         }
         let mut texts = Vec::new();
         for (j, hint) in list.get_ref().iter().enumerate() {
-            plain_text(
+            texts.push(translated(
                 src,
                 hint.span(),
                 &format!("{field}[{j}]"),
                 hint.get_ref(),
                 &TextField::Hint,
                 MAX_HINT_CHARS,
-            )?;
-            texts.push(hint.get_ref().clone());
+            )?);
         }
         out.insert(step.clone(), texts);
     }

@@ -31,6 +31,7 @@
 //! ```
 
 pub mod address;
+pub mod author;
 pub mod base64url;
 pub mod builtin;
 pub mod error;

@@ -40,7 +40,8 @@ sections!(
     "variants",
     "steps",
     "urdf",
-    "view"
+    "view",
+    "author"
 );
 
 /// One message: a text, or one text per plural category for a counted message.

@@ -17,7 +17,9 @@
 mod catalogue;
 mod language;
 mod message;
+mod number;
 
 pub use catalogue::{catalogue, english, placeholders, Catalogue, CatalogueError, Entry, SECTIONS};
 pub use language::{Language, Plural};
 pub use message::{msg, Arg, Message};
+pub use number::{fixed, integer, shortest, with_decimal_separator};

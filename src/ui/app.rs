@@ -55,8 +55,11 @@ pub fn App() -> impl IntoView {
 
     // The page opens where the student left it: on their own chain if they were on it
     // (and no exercise is asked for), else on the default model.
+    // A chain link (`#c1.…`, "Share this chain") opens its chain in the editor and here.
+    let hash = location.hash().unwrap_or_default();
+    let chain_link = crate::exercise::author::is_chain_link(&hash);
     let restored = (!embedded && address.exercise.is_none())
-        .then(restore_own_chain)
+        .then(|| super::chain_editor::open_link(&hash).or_else(restore_own_chain))
         .flatten();
     let source = RwSignal::new(match &restored {
         Some(chain) => Source::Own(Box::new(chain.clone())),
@@ -358,7 +361,11 @@ pub fn App() -> impl IntoView {
     let r_1m_shown = Signal::derive(move || disclosure.with(|d| d.may_show("r_1M")));
     // The panel shown beside the view (the workbench first), and whether the view is
     // open on a narrow screen.
-    let panel = RwSignal::new(Panel::Work);
+    let panel = RwSignal::new(if chain_link {
+        Panel::Editor
+    } else {
+        Panel::Work
+    });
     let view_open = RwSignal::new(true);
     // An embedded page shows the statement, the workbench and the view, and the parts its
     // host adds (`&show=numbers,symbolic,…`).
@@ -460,8 +467,9 @@ pub fn App() -> impl IntoView {
     let symbolic =
         move || shown_chain().map(|chain| view! { <SymbolicView chain=chain shown=disclosure/> });
     let workspace = move || shown_chain().map(|chain| view! { <WorkspaceView chain=chain/> });
-    let editor =
-        move || shown_chain().map(|chain| view! { <ChainEditor start=chain on_use=on_use/> });
+    let editor = move || {
+        untrack(shown_chain).map(|chain| view! { <ChainEditor start=chain on_use=on_use page=Signal::derive(shown_chain)/> })
+    };
     let exports =
         move || shown_chain().map(|chain| view! { <ExportScripts chain=chain withheld=hides/> });
 

@@ -3,7 +3,7 @@
 use glam::DVec4;
 use leptos::prelude::*;
 
-use super::format::fixed;
+use super::format::fixed_in;
 use super::language::I18n;
 use crate::i18n::Catalogue;
 
@@ -25,7 +25,11 @@ pub fn ColumnVector(
     let note = move || note.map_or("", |f| f(i18n.cat()));
     let rows = (0..4)
         .map(|i| {
-            let text = move || value.with(|v| v.map_or_else(|| "—".to_string(), |v| fixed(v[i])));
+            let text = move || {
+                value.with(|v| {
+                    v.map_or_else(|| "—".to_string(), |v| fixed_in(v[i], i18n.language()))
+                })
+            };
             view! {
                 <tr>
                     <td data-testid=format!("{label}-{i}")>{text}</td>

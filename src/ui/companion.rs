@@ -3,7 +3,7 @@
 
 use leptos::prelude::*;
 
-use super::format::fixed;
+use super::format::fixed_in;
 use super::language::{tr, I18n};
 use crate::model::{companion, load_builtin};
 
@@ -35,7 +35,10 @@ pub fn CompanionNote(
             |e| e.message(i18n.cat()),
             |k| {
                 let r = k.r_1m();
-                format!("[{}, {}, {}]", fixed(r.x), fixed(r.y), fixed(r.z))
+                let l = i18n.language();
+                let sep = l.list_separator();
+                let [x, y, z] = [r.x, r.y, r.z].map(|v| fixed_in(v, l));
+                format!("[{x}{sep} {y}{sep} {z}]")
             },
         )
     };
@@ -59,7 +62,7 @@ pub fn CompanionNote(
                 }}
             </p>
             <p>
-                {move || i18n.cat().fill("page.companion.at", &[("t", &fixed(t.get()))])}
+                {move || i18n.cat().fill("page.companion.at", &[("t", &fixed_in(t.get(), i18n.language()))])}
                 <b>{name.clone()}</b> " = "
                 <output data-testid="companion-this">{move || r(&this)}</output>
                 {tr("page.companion.of")} <b>{other_name}</b> " = "

@@ -49,12 +49,15 @@ pub fn ExercisePanel(
             let name = b.name;
             let title = OpenExercise::read(b.source.to_string())
                 .ok()
-                .map(|ex| ex.file.title().to_string());
+                .map(|ex| ex.file.titles().clone());
             let title = move || {
-                title.clone().unwrap_or_else(|| {
-                    i18n.cat()
-                        .fill("exercise.panel.cannot_be_read", &[("name", name)])
-                })
+                title
+                    .as_ref()
+                    .map(|t| t.text(language.get()).to_string())
+                    .unwrap_or_else(|| {
+                        i18n.cat()
+                            .fill("exercise.panel.cannot_be_read", &[("name", name)])
+                    })
             };
             view! {
                 <option value=name prop:selected=move || shipped() == Some(name)>{title}</option>
@@ -110,8 +113,12 @@ pub fn ExercisePanel(
             };
             view! {
                 <div class="ex-open">
-                    <h3 data-testid="ex-title">{ex.file.title().to_string()}</h3>
+                    <h3 data-testid="ex-title">{{
+                        let ex = ex.clone();
+                        move || ex.file.title_in(language.get()).to_string()
+                    }}</h3>
                     <p class="ex-statement" data-testid="ex-statement">{statement}</p>
+                    <super::exercise_figure::ExerciseFigure chain=ex.file.chain().clone()/>
                     <p class="ex-share">
                         <label>
                             {i18n.tr("exercise.panel.share_link")}

@@ -3,7 +3,7 @@
 
 use leptos::prelude::*;
 
-use super::format::fixed;
+use super::format::fixed_in;
 use super::language::tr;
 use crate::kinematics::Chain;
 use crate::scene::{joint_ranges, tidy, JointRange};
@@ -50,6 +50,7 @@ pub fn JointSliders(
     #[prop(into)]
     playing: Signal<bool>,
 ) -> impl IntoView {
+    let i18n = super::language::I18n::get();
     let ranges = slider_ranges(&chain);
     let at_time = {
         let chain = chain.clone();
@@ -104,7 +105,7 @@ pub fn JointSliders(
                     </td>
                     <td>
                         <output data-testid=format!("joint-value-{i}")>
-                            {move || value().map_or_else(|| "—".to_string(), |v| fixed(unit.from_si(v)))}
+                            {move || value().map_or_else(|| "—".to_string(), |v| fixed_in(unit.from_si(v), i18n.language()))}
                         </output>
                     </td>
                 </tr>

@@ -2,8 +2,8 @@
 
 use leptos::prelude::*;
 
-use super::format::fixed;
-use super::language::tr;
+use super::format::fixed_in;
+use super::language::{tr, I18n};
 use crate::kinematics::{Jet, Joint, Unit};
 
 /// A table of q, q̇ and q̈ for each joint, in SI units. Joint i (0-based) has cells
@@ -16,6 +16,7 @@ pub fn JointValues(
     #[prop(into)]
     values: Signal<Option<Vec<Jet>>>,
 ) -> impl IntoView {
+    let i18n = I18n::get();
     let rows = joints
         .into_iter()
         .enumerate()
@@ -32,7 +33,7 @@ pub fn JointValues(
                     values.with(|v| {
                         v.as_ref()
                             .and_then(|v| v.get(i))
-                            .map_or_else(|| "—".to_string(), |q| fixed(pick(q)))
+                            .map_or_else(|| "—".to_string(), |q| fixed_in(pick(q), i18n.language()))
                     })
                 }
             };

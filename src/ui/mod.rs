@@ -45,6 +45,7 @@ mod companion;
 mod crash;
 mod download;
 mod embed;
+mod exercise_figure;
 mod exercise_panel;
 mod export_scripts;
 pub mod format;

@@ -2,7 +2,7 @@
 
 use leptos::prelude::*;
 
-use super::format::shortest;
+use super::format::shortest_in;
 use super::language::tr;
 use crate::kinematics::{ChainSpec, Unit};
 
@@ -26,11 +26,13 @@ pub fn ModelInfo(
     #[prop(into, default = Signal::stored(true))]
     description_shown: Signal<bool>,
 ) -> impl IntoView {
+    let i18n = super::language::I18n::get();
     let parameters = spec
         .parameters
         .iter()
         .map(|p| {
-            let shown = format!("{} {}", shortest(p.unit.from_si(p.value)), p.unit.symbol());
+            let (value, unit) = (p.unit.from_si(p.value), p.unit.symbol());
+            let shown = move || format!("{} {unit}", shortest_in(value, i18n.language()));
             view! {
                 <tr>
                     <th scope="row"><var>{p.name.clone()}</var></th>
@@ -59,7 +61,6 @@ pub fn ModelInfo(
     let has_parameters = !spec.parameters.is_empty();
     // The title and description in the reader's language where the chain file gives it
     // (marked with the language they are written in; a chain of one's own: unknown).
-    let i18n = super::language::I18n::get();
     let words = StoredValue::new(spec.clone());
     let wording = move || {
         words.with_value(|w| {

@@ -2,7 +2,7 @@
 
 use leptos::prelude::*;
 
-use super::format::fixed;
+use super::format::fixed_in;
 use super::language::{tr, I18n};
 use super::{ColumnVector, JointValues, Matrix};
 use crate::i18n::{msg, Catalogue};
@@ -113,7 +113,7 @@ pub fn Results(
     };
     view! {
         <section class="results">
-            <h2>{tr("results.at")} <span data-testid="results-t">{move || fixed(t.get())}</span> " s"</h2>
+            <h2>{tr("results.at")} <span data-testid="results-t">{move || fixed_in(t.get(), i18n.language())}</span> " s"</h2>
             {error}
             {withheld_note}
             <JointValues

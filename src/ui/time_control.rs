@@ -3,7 +3,7 @@
 
 use leptos::prelude::*;
 
-use super::format::{fixed, shortest};
+use super::format::{fixed_in, shortest, shortest_in};
 use super::language::{tr, I18n};
 use super::time_input::TimeError;
 use crate::scene::playback::{self, SPEEDS};
@@ -151,7 +151,7 @@ pub fn TimeControl(
         .map(|s| {
             view! {
                 <option value=shortest(s) prop:selected=move || player.speed.get() == s>
-                    {format!("×{}", shortest(s))}
+                    {move || format!("×{}", shortest_in(s, i18n.language()))}
                 </option>
             }
         })
@@ -246,7 +246,7 @@ pub fn TimeControl(
                     let args = [("t0", t0.as_str()), ("dt", &dt), ("t1", &t1)];
                     i18n.cat().fill("time.grid_note", &args)
                 }}
-                <output data-testid="t-shown">{move || fixed(t.get())}</output>
+                <output data-testid="t-shown">{move || fixed_in(t.get(), i18n.language())}</output>
                 {tr("time.grid_note_end")}
             </p>
         </section>

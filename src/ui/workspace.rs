@@ -7,6 +7,7 @@ use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 
 use super::download::download_text;
+use super::format::{decimals_in, integer_in};
 use super::language::{tr, I18n};
 use super::plots::{save_png, FigureProblem, SaveProblem};
 use crate::i18n::Language;
@@ -114,18 +115,6 @@ impl Job {
     }
 }
 
-fn thousands(n: usize) -> String {
-    let s = n.to_string();
-    let mut out = String::new();
-    for (i, c) in s.chars().enumerate() {
-        if i > 0 && (s.len() - i).is_multiple_of(3) {
-            out.push(',');
-        }
-        out.push(c);
-    }
-    out
-}
-
 /// The workspace of the chain: "Compute" samples every joint over its range (at most
 /// [`MAX_POINTS`] lattice points) in slices of about 12 ms between frames, redrawing the
 /// figure as it grows; "Cancel" stops it and keeps what was computed. The canvas is
@@ -150,10 +139,7 @@ pub fn WorkspaceView(
         .zip(lattice.lattice())
         .map(|(j, l)| {
             let unit = if j.unit.is_angle() { "rad" } else { "m" };
-            (
-                format!("{} {:.3}..{:.3} {unit}", j.name, l.min, l.max),
-                l.from_chain,
-            )
+            (j.name.clone(), l.min, l.max, unit, l.from_chain)
         })
         .collect::<Vec<_>>();
     let total = lattice.progress().total;
@@ -161,7 +147,10 @@ pub fn WorkspaceView(
         let cat = i18n.cat();
         let ranges = joints
             .iter()
-            .map(|(range, from_chain)| {
+            .map(|(name, min, max, unit, from_chain)| {
+                let l = i18n.language();
+                let (min, max) = (decimals_in(*min, 3, l), decimals_in(*max, 3, l));
+                let range = &format!("{name} {min}..{max} {unit}");
                 if *from_chain {
                     range.clone()
                 } else {
@@ -169,8 +158,8 @@ pub fn WorkspaceView(
                 }
             })
             .collect::<Vec<_>>()
-            .join(", ");
-        let total = thousands(total);
+            .join(&format!("{} ", i18n.language().list_separator()));
+        let total = integer_in(total, i18n.language());
         let args = [
             ("ranges", ranges.as_str()),
             ("steps", &steps),
@@ -215,7 +204,8 @@ pub fn WorkspaceView(
         let Some(p) = job.progress.get() else {
             return cat.text("figures.workspace.not_computed").to_string();
         };
-        let (done, total) = (thousands(p.done), thousands(p.total));
+        let l = i18n.language();
+        let (done, total) = (integer_in(p.done, l), integer_in(p.total, l));
         let percent = format!("{:.0}", 100.0 * p.fraction());
         let args = [
             ("done", done.as_str()),

@@ -56,6 +56,8 @@ pub struct Exercise {
     options: CheckerOptions,
     reveal: bool,
     hints: BTreeMap<String, Vec<String>>,
+    /// Each hint in every language its file gives.
+    translated_hints: BTreeMap<String, Vec<crate::exercise::Statement>>,
     labels: bool,
     /// The steps asked as numbers at a time (`r_1M@t`).
     numeric: NumericSteps,
@@ -81,6 +83,7 @@ impl Exercise {
             options: CheckerOptions::default(),
             reveal: true,
             hints: BTreeMap::new(),
+            translated_hints: BTreeMap::new(),
             labels: false,
         })
     }
@@ -106,6 +109,11 @@ impl Exercise {
                 .all_hints()
                 .iter()
                 .map(|(k, v)| (k.clone(), v.clone()))
+                .collect(),
+            translated_hints: file
+                .all_hints()
+                .keys()
+                .map(|k| (k.clone(), file.translated_hints(k).to_vec()))
                 .collect(),
             labels: file.labels(),
         })
@@ -133,6 +141,15 @@ impl Exercise {
     #[must_use]
     pub fn hints(&self, step: &str) -> &[String] {
         self.hints.get(step).map_or(&[], Vec::as_slice)
+    }
+
+    /// The hints for the step called `step` for a reader of `language` (each in that
+    /// language, else English, else the first one given).
+    #[must_use]
+    pub fn hints_in(&self, step: &str, language: crate::i18n::Language) -> Vec<String> {
+        self.translated_hints.get(step).map_or_else(Vec::new, |h| {
+            h.iter().map(|s| s.text(language).to_string()).collect()
+        })
     }
 
     /// Whether answers are written with the joints' labels until the student switches

@@ -4,9 +4,10 @@
 use leptos::prelude::*;
 
 use super::super::language::I18n;
-use super::Editor;
+use super::{focus_testid, Editor};
 use crate::i18n::Catalogue;
-use crate::model::draft::{Draft, DraftError, Field};
+use crate::kinematics::ChainError;
+use crate::model::draft::{Coefficient, Draft, DraftError, Field, Problem};
 
 /// The message shown beside a field: `column 6: unknown symbol 'l4' (…)`.
 pub(super) fn describe(e: &DraftError, cat: &'static Catalogue) -> String {
@@ -17,6 +18,73 @@ pub(super) fn describe(e: &DraftError, cat: &'static Catalogue) -> String {
             cat.fill("editor.error.column", &args)
         }
         None => e.what(cat),
+    }
+}
+
+/// The name an expression uses that the chain does not define, if that is the problem.
+fn unknown_symbol(e: &DraftError) -> Option<String> {
+    match &e.problem {
+        Problem::Chain(ChainError::UnknownSymbol { name, .. }) => Some(name.clone()),
+        _ => None,
+    }
+}
+
+/// Adds a joint called `name` (a linear law from 0; its rate still to type, where the
+/// focus goes) and keeps everything typed.
+fn add_joint(ed: Editor, name: &str) {
+    let i = ed.draft.with_untracked(|d| d.joints.len());
+    ed.draft.update(|d| {
+        d.add_joint();
+        if let Some(j) = d.joints.last_mut() {
+            j.name = name.to_string();
+        }
+    });
+    let omega = Field::Motion {
+        joint: i,
+        coefficient: Coefficient::Omega,
+    };
+    focus_testid(&format!("ce-{omega}"));
+}
+
+/// Adds a parameter called `name` (its value still to type, where the focus goes).
+fn add_parameter(ed: Editor, name: &str) {
+    let i = ed.draft.with_untracked(|d| d.parameters.len());
+    ed.draft.update(|d| {
+        d.add_parameter();
+        if let Some(p) = d.parameters.last_mut() {
+            p.name = name.to_string();
+        }
+    });
+    focus_testid(&format!("ce-{}", Field::ParameterValue(i)));
+}
+
+/// For an unknown symbol: buttons that add it as a joint or as a parameter.
+pub(super) fn symbol_fixes(ed: Editor, field: Field) -> impl IntoView {
+    let i18n = I18n::get();
+    move || {
+        let name = ed.error(field).as_ref().and_then(unknown_symbol)?;
+        let cat = i18n.cat();
+        let (joint, parameter) = (name.clone(), name.clone());
+        Some(view! {
+            <span class="ce-fixes" data-testid=format!("ce-fix-{field}")>
+                " "
+                <button
+                    type="button"
+                    data-testid=format!("ce-add-joint-{name}")
+                    on:click=move |_| add_joint(ed, &joint)
+                >
+                    {cat.fill("author.symbol.add_joint", &[("name", &name)])}
+                </button>
+                " "
+                <button
+                    type="button"
+                    data-testid=format!("ce-add-parameter-{name}")
+                    on:click=move |_| add_parameter(ed, &parameter)
+                >
+                    {cat.fill("author.symbol.add_parameter", &[("name", &name)])}
+                </button>
+            </span>
+        })
     }
 }
 
@@ -70,6 +138,7 @@ pub(super) fn text_field(
             <span class="ce-error" id=message_id data-testid=format!("ce-error-{path}")>
                 {move || error().map(|e| describe(&e, i18n.cat()))}
             </span>
+            {symbol_fixes(ed, field)}
         </span>
     }
 }

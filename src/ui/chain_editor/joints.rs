@@ -10,6 +10,17 @@ use super::{focus_testid, Editor};
 use crate::kinematics::Unit;
 use crate::model::draft::{Field, Law};
 
+/// A motion law as the list offers it: its name in the reader's language and q(t).
+fn law_option(law: Law, cat: &'static crate::i18n::Catalogue) -> String {
+    let key = match law {
+        Law::Constant => "author.law.constant",
+        Law::Linear => "author.law.linear",
+        Law::Quadratic => "author.law.quadratic",
+        Law::Harmonic => "author.law.harmonic",
+    };
+    cat.fill(key, &[("formula", law.formula())])
+}
+
 /// Joint `i`.
 #[component]
 fn JointRow(
@@ -34,7 +45,7 @@ fn JointRow(
         .map(|l| {
             view! {
                 <option value=l.name() prop:selected=move || law.get() == l>
-                    {format!("{}: {}", l.name(), l.formula())}
+                    {move || law_option(l, i18n.cat())}
                 </option>
             }
         })

@@ -10,11 +10,13 @@
 //! matrices), `parameters.rs`, `joints.rs`, `point.rs`, `time_grid.rs`, `field.rs` (one
 //! labelled text field with its message), `sketch.rs` and `storage.rs`.
 
+mod exercise_maker;
 mod field;
 mod joints;
 mod member_row;
 mod parameters;
 mod point;
+mod share;
 mod sketch;
 mod storage;
 mod time_grid;
@@ -27,10 +29,12 @@ use wasm_bindgen::JsCast;
 
 use super::download::download_text;
 use super::language::{tr, I18n};
+use crate::exercise::author::chain_link;
 use crate::i18n::{Catalogue, Message};
 use crate::kinematics::{transform_label, Chain};
 use crate::model::draft::{Draft, DraftError, Field, MemberKind};
 use crate::model::{load_builtin, MAX_TRANSFORMS};
+use exercise_maker::ExerciseMaker;
 use field::describe;
 use joints::Joints;
 use member_row::MemberRow;
@@ -40,6 +44,7 @@ use sketch::Sketch;
 use time_grid::TimeGridFields;
 use urdf_open::UrdfOpen;
 
+pub use share::open_link;
 pub use storage::STORAGE_KEY;
 
 /// The editor's state, shared by its parts (all handles: `Copy`).
@@ -92,6 +97,10 @@ enum Notice {
     CannotSave(String),
     /// The draft has problems: nothing is saved as a file.
     FixFirst,
+    /// What opening a chain link did.
+    Link(share::Opened),
+    /// The draft a chain link replaced is back.
+    Back,
 }
 
 impl Notice {
@@ -101,6 +110,8 @@ impl Notice {
             Self::NoBuiltin(name) => cat.fill("editor.notice.no_builtin", &[("name", name)]),
             Self::CannotSave(e) => cat.fill("editor.notice.cannot_save", &[("error", e)]),
             Self::FixFirst => cat.text("editor.notice.fix_first").to_string(),
+            Self::Link(opened) => opened.message(cat),
+            Self::Back => cat.text("author.link.back_done").to_string(),
         }
     }
 }
@@ -108,6 +119,23 @@ impl Notice {
 /// Where a new draft may start from.
 const START_EMPTY: &str = "empty";
 const START_PAGE: &str = "page";
+/// "Start from"'s value while the form holds a chain of none of the others.
+const START_EDITED: &str = "edited";
+
+/// What the form holds, as "Start from" names it: the page's chain, a built-in model, an
+/// empty chain, or (none of them) the student's own edits.
+fn origin(draft: &Draft, page: Option<&Draft>, builtins: &[(&'static str, Draft)]) -> String {
+    if page == Some(draft) {
+        return START_PAGE.to_string();
+    }
+    if let Some((name, _)) = builtins.iter().find(|(_, d)| d == draft) {
+        return (*name).to_string();
+    }
+    if *draft == Draft::empty() {
+        return START_EMPTY.to_string();
+    }
+    START_EDITED.to_string()
+}
 
 /// The chain editor, starting from the stored draft, else from `start`.
 #[component]
@@ -120,6 +148,9 @@ pub fn ChainEditor(
     /// Where the draft is stored (default [`STORAGE_KEY`]; tests use their own).
     #[prop(optional, into)]
     storage_key: Option<String>,
+    /// The page's chain as it changes (default: `start` throughout), for "Start from".
+    #[prop(optional, into)]
+    page: Option<Signal<Option<Chain>>>,
 ) -> impl IntoView {
     let i18n = I18n::get();
     let key = storage_key.unwrap_or_else(|| STORAGE_KEY.to_string());
@@ -127,7 +158,28 @@ pub fn ChainEditor(
     let draft = RwSignal::new(loaded.value.unwrap_or_else(|| Draft::from_chain(&start)));
     let built = Memo::new(move |_| draft.with(Draft::build));
     let ed = Editor { draft, built };
-    let notice = RwSignal::new(loaded.notice.map(Notice::Stored));
+    let opened = share::take_opened();
+    let notice = RwSignal::new(
+        opened
+            .clone()
+            .map(Notice::Link)
+            .or(loaded.notice.map(Notice::Stored)),
+    );
+    // The draft a chain link replaced, to go back to.
+    let before_link = RwSignal::new(
+        opened
+            .is_some_and(|o| matches!(o, share::Opened::Chain { kept: true, .. }))
+            .then(share::before_link)
+            .flatten(),
+    );
+    let back = move |_| {
+        if let Some(previous) = before_link.get_untracked() {
+            draft.set(previous);
+            before_link.set(None);
+            share::forget_before_link();
+            notice.set(Some(Notice::Back));
+        }
+    };
     let can_save = loaded.can_save;
     // Stored on every change (not before the first: until the student edits, the editor
     // follows the page's chain).
@@ -149,16 +201,42 @@ pub fn ChainEditor(
     });
     let stale = Signal::derive(move || built.with(Result::is_err));
 
-    // Start from the page's chain, nothing, or a built-in model (asking first).
-    let start_page = StoredValue::new(start.clone());
-    let start_choice = RwSignal::new(START_EMPTY.to_string());
-    let page_name = start.spec().name.clone();
+    // Start from the page's chain, nothing, or a built-in model (asking first). The select
+    // shows what the form holds until another start is picked.
+    let start_chain = start.clone();
+    let page = page.unwrap_or_else(move || Signal::stored(Some(start_chain)));
+    let page_draft = Memo::new(move |_| page.with(|c| c.as_ref().map(Draft::from_chain)));
+    let page_name = move || {
+        page.with(|c| c.as_ref().map(|c| c.spec().name.clone()))
+            .unwrap_or_default()
+    };
+    let builtins = StoredValue::new(
+        crate::model::BUILTIN
+            .iter()
+            .filter_map(|b| Some((b.name, Draft::from_chain(&load_builtin(b.name).ok()?))))
+            .collect::<Vec<_>>(),
+    );
+    let holds = Memo::new(move |_| {
+        draft.with(|d| page_draft.with(|p| builtins.with_value(|b| origin(d, p.as_ref(), b))))
+    });
+    let start_choice = RwSignal::new(holds.get_untracked());
+    Effect::new(move |_| start_choice.set(holds.get()));
+    // Until the student edits it, the draft follows the page's chain.
+    Effect::new(move |previous: Option<Option<Draft>>| {
+        let now = page_draft.get();
+        if let (Some(Some(before)), Some(now)) = (&previous, &now) {
+            if before != now && draft.with_untracked(|d| d == before) {
+                draft.set(now.clone());
+            }
+        }
+        now
+    });
     let builtin_options = crate::model::BUILTIN
         .iter()
         .map(|b| {
             let name = b.name;
             view! {
-                <option value=name>
+                <option value=name prop:selected=move || start_choice.get() == name>
                     {move || i18n.cat().fill("editor.start.builtin", &[("name", name)])}
                 </option>
             }
@@ -168,7 +246,8 @@ pub fn ChainEditor(
         let choice = start_choice.get_untracked();
         let next = match choice.as_str() {
             START_EMPTY => Some(Draft::empty()),
-            START_PAGE => Some(Draft::from_chain(&start_page.get_value())),
+            START_PAGE => page_draft.get_untracked(),
+            START_EDITED => return,
             name => load_builtin(name).ok().map(|c| Draft::from_chain(&c)),
         };
         let Some(next) = next else {
@@ -267,6 +346,32 @@ pub fn ChainEditor(
         }
     };
     let invalid = move || built.with(Result::is_err);
+    // "Share this chain": a link that opens it, shown to copy (and copied when allowed).
+    let shared = RwSignal::new(None::<String>);
+    let copied = RwSignal::new(None::<bool>);
+    let share_chain = move |_| {
+        let Ok(text) = draft.with_untracked(Draft::to_toml) else {
+            notice.set(Some(Notice::FixFirst));
+            return;
+        };
+        let link = share::link_to(&chain_link(&text));
+        let promise = window().navigator().clipboard().write_text(&link);
+        shared.set(Some(link));
+        copied.set(Some(true));
+        leptos::task::spawn_local(async move {
+            if wasm_bindgen_futures::JsFuture::from(promise).await.is_err() {
+                copied.set(Some(false));
+            }
+        });
+    };
+    // A link shown is the chain as it was: an edit makes it old.
+    Effect::new(move |first: Option<()>| {
+        draft.track();
+        if first.is_some() {
+            shared.set(None);
+            copied.set(None);
+        }
+    });
 
     view! {
         <section class="chain-editor" data-testid="chain-editor" aria-labelledby="ce-heading">
@@ -279,13 +384,21 @@ pub fn ChainEditor(
                     data-testid="ce-start-from"
                     on:change=move |ev| start_choice.set(event_target_value(&ev))
                 >
-                    <option value=START_EMPTY selected>
+                    <option value=START_EMPTY prop:selected=move || start_choice.get() == START_EMPTY>
                         {tr("editor.start.empty")}
                     </option>
-                    <option value=START_PAGE>
-                        {move || i18n.cat().fill("editor.start.page", &[("name", &page_name)])}
+                    <option value=START_PAGE prop:selected=move || start_choice.get() == START_PAGE>
+                        {move || i18n.cat().fill("editor.start.page", &[("name", &page_name())])}
                     </option>
                     {builtin_options}
+                    <option
+                        value=START_EDITED
+                        disabled
+                        hidden=move || holds.get() != START_EDITED
+                        prop:selected=move || start_choice.get() == START_EDITED
+                    >
+                        {tr("author.start.edited")}
+                    </option>
                 </select>
                 " "
                 <button type="button" data-testid="ce-start" on:click=start_over>
@@ -294,6 +407,10 @@ pub fn ChainEditor(
             </p>
             <UrdfOpen draft=draft/>
             <p class="notice" role="status" data-testid="ce-notice">{move || notice.with(|n| n.as_ref().map(|n| n.message(i18n.cat())))}
+                {move || before_link.with(Option::is_some).then(|| view! {
+                    " "
+                    <button type="button" data-testid="ce-back" on:click=back>{tr("author.link.back")}</button>
+                })}
             </p>
             <div class="ce-layout">
                 <div class="ce-form">
@@ -368,7 +485,12 @@ pub fn ChainEditor(
                     {tr("editor.download")}
                 </button>
                 " "
-                <span role="status" data-testid="ce-used">{move || {
+                " "
+                <button type="button" data-testid="ce-share" disabled=invalid on:click=share_chain>
+                    {tr("author.share.button")}
+                </button>
+                " "
+                <span role="status" aria-live="polite" data-testid="ce-used">{move || {
                         used.with(|u| {
                             u.as_ref()
                                 .map(|name| i18n.cat().fill("editor.used", &[("name", name)]))
@@ -376,6 +498,22 @@ pub fn ChainEditor(
                     }}
                 </span>
             </p>
+            {move || shared.get().map(|link| view! {
+                <p class="ce-share">
+                    <label>
+                        {tr("author.share.link")}
+                        " "
+                        <input type="text" readonly size="40" data-testid="ce-share-link" prop:value=link/>
+                    </label>
+                    " "
+                    <span role="status" data-testid="ce-share-said">
+                        {move || copied.get().map(|ok| {
+                            i18n.cat().text(if ok { "author.share.copied" } else { "author.share.copy_refused" })
+                        })}
+                    </span>
+                </p>
+            })}
+            <ExerciseMaker ed=ed/>
         </section>
     }
 }

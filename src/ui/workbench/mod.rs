@@ -636,9 +636,12 @@ pub fn Workbench(
     let hints = move || {
         let name = bench.current.get();
         let n = shown_count.get();
-        let texts: Vec<String> = bench
-            .exercise
-            .with_value(|ex| ex.hints(&name).iter().take(n).cloned().collect());
+        let texts: Vec<String> = bench.exercise.with_value(|ex| {
+            ex.hints_in(&name, i18n.language())
+                .into_iter()
+                .take(n)
+                .collect()
+        });
         (!texts.is_empty()).then(|| {
             view! {
                 <ol class="wb-hints" data-testid="wb-hints" aria-label=tr("workbench.hints")>

@@ -7,7 +7,7 @@ use leptos::prelude::*;
 use super::super::language::{tr, I18n};
 use super::Bench;
 use crate::steps::value;
-use crate::ui::format::fixed;
+use crate::ui::format::fixed_in;
 
 /// Step `step` multiplied out (MathML) and in numbers, once its check is correct.
 #[component]
@@ -52,7 +52,7 @@ pub(super) fn StepResult(
                 now.with(|k| {
                     let k = k.as_ref()?;
                     let entries = value(&s, k)?.entries();
-                    let caption = i18n.cat().fill("workbench.result.at", &[("step", &s.name), ("t", &fixed(k.t))]);
+                    let caption = i18n.cat().fill("workbench.result.at", &[("step", &s.name), ("t", &fixed_in(k.t, i18n.language()))]);
                     let rows = entries
                         .chunks(columns)
                         .enumerate()
@@ -61,7 +61,7 @@ pub(super) fn StepResult(
                                 .iter()
                                 .enumerate()
                                 .map(|(c, x)| {
-                                    view! { <td data-testid=format!("wb-now-{}", r * columns + c)>{fixed(*x)}</td> }
+                                    view! { <td data-testid=format!("wb-now-{}", r * columns + c)>{fixed_in(*x, i18n.language())}</td> }
                                 })
                                 .collect_view();
                             view! { <tr>{cells}</tr> }

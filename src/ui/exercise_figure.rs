@@ -1,0 +1,107 @@
+//! The exercise's figure ("Fig. 1" of its statement): the exercise's chain at the first
+//! instant of its time grid, drawn as the 3D view draws it, with its frames labelled as
+//! the paper's figures (x1, y1, z1, x2, …), M and its path; seen from above when the chain
+//! moves in the x-y plane, as the paper draws the R-R.
+
+use leptos::html::Canvas;
+use leptos::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::CanvasRenderingContext2d;
+
+use super::format::shortest_in;
+use super::language::I18n;
+use super::{draw_scene, SCENE_SIZE};
+use crate::kinematics::{Chain, TimeGrid};
+use crate::scene::{Bounds, Camera, Pose, StandardView};
+
+/// How many instants of M's path the figure draws.
+const SAMPLES: usize = 240;
+
+/// Whether the pose lies in a plane z = const with every z axis along ±z.
+fn in_xy_plane(pose: &Pose) -> bool {
+    let z0 = pose.point.z;
+    pose.frames.iter().all(|f| {
+        (f.origin.z - z0).abs() < 1e-9 && f.axes[2].x.abs() < 1e-9 && f.axes[2].y.abs() < 1e-9
+    })
+}
+
+/// The figure of `chain`, numbered `Fig. 1`.
+#[component]
+pub fn ExerciseFigure(
+    /// The exercise's chain (its parameters and motion as the exercise gives them).
+    chain: Chain,
+) -> impl IntoView {
+    let i18n = I18n::get();
+    let canvas = NodeRef::<Canvas>::new();
+    let (t0, _, t1) = chain.grid().bounds();
+    let pose = chain.evaluate(t0).ok().map(|k| Pose::from_kinematics(&k));
+    let planar = pose.as_ref().is_some_and(in_xy_plane);
+    let frames = pose.as_ref().map_or(0, |p| p.frames.len());
+    let drawn = StoredValue::new((chain.clone(), pose));
+    Effect::new(move |_| {
+        let Some(element) = canvas.get() else {
+            return;
+        };
+        let Some(ctx) = element
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+        else {
+            return;
+        };
+        drawn.with_value(|(chain, pose)| {
+            let coarse = if t1 > t0 {
+                TimeGrid::new(t0, (t1 - t0) / (SAMPLES - 1) as f64, t1)
+                    .unwrap_or(TimeGrid::single(t0))
+            } else {
+                TimeGrid::single(t0)
+            };
+            let trajectory = chain.sample(&coarse).unwrap_or_default();
+            let bounds = Bounds::of_motion(chain, &trajectory, 16);
+            let view = if planar {
+                StandardView::Top
+            } else {
+                StandardView::Perspective
+            };
+            let camera = Camera::new(view, &bounds);
+            let names: Vec<String> = (1..=chain.members()).map(|k| k.to_string()).collect();
+            draw_scene(
+                &ctx,
+                &camera,
+                &bounds,
+                &trajectory,
+                pose.as_ref(),
+                t0,
+                &names,
+            );
+        });
+        let _ = element.set_attribute("data-frames", &frames.to_string());
+        let _ = element.set_attribute("data-view", if planar { "top" } else { "perspective" });
+    });
+    let (w, h) = SCENE_SIZE;
+    let title = chain.spec().name.clone();
+    let caption = move || {
+        let cat = i18n.cat();
+        let t = shortest_in(t0, i18n.language());
+        let key = if planar {
+            "author.figure.caption_top"
+        } else {
+            "author.figure.caption"
+        };
+        cat.fill(key, &[("name", &title), ("t", &t)])
+    };
+    view! {
+        <figure class="ex-figure" data-testid="ex-figure" id="fig-1">
+            <canvas
+                node_ref=canvas
+                data-testid="ex-figure-canvas"
+                width=w
+                height=h
+                role="img"
+                aria-label=move || i18n.cat().text("author.figure.label")
+            ></canvas>
+            <figcaption data-testid="ex-figure-caption">{caption}</figcaption>
+        </figure>
+    }
+}
