@@ -84,12 +84,12 @@ pub fn ExerciseFigure(
     let caption = move || {
         let cat = i18n.cat();
         let t = shortest_in(t0, i18n.language());
-        let key = if planar {
-            "author.figure.caption_top"
+        let args = [("name", title.as_str()), ("t", &t)];
+        if planar {
+            cat.fill("author.figure.caption_top", &args)
         } else {
-            "author.figure.caption"
-        };
-        cat.fill(key, &[("name", &title), ("t", &t)])
+            cat.fill("author.figure.caption", &args)
+        }
     };
     view! {
         <figure class="ex-figure" data-testid="ex-figure" id="fig-1">

@@ -17,6 +17,26 @@ use crate::ui::local_store::{self, Kept};
 /// Where the form is kept.
 const KEY: &str = "chainlab.chain-editor.exercise";
 
+/// What the last download or copy did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Said {
+    Downloaded,
+    NotDownloaded,
+    Copied,
+    CopyRefused,
+}
+
+impl Said {
+    fn message(self, cat: &'static crate::i18n::Catalogue) -> &'static str {
+        match self {
+            Self::Downloaded => cat.text("author.make.downloaded"),
+            Self::NotDownloaded => cat.text("author.make.not_downloaded"),
+            Self::Copied => cat.text("author.make.copied"),
+            Self::CopyRefused => cat.text("author.make.copy_refused"),
+        }
+    }
+}
+
 /// The form as stored (what the teacher typed).
 #[derive(Clone, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -141,7 +161,7 @@ pub(super) fn ExerciseMaker(
             _ => String::new(),
         })
     };
-    let said = RwSignal::new(None::<&'static str>);
+    let said = RwSignal::new(None::<Said>);
     let download = move |_| {
         let Some((text, Ok(_))) = made.get_untracked() else {
             return;
@@ -153,8 +173,8 @@ pub(super) fn ExerciseMaker(
         );
         said.set(Some(
             match download_text(&file, "application/toml", &text) {
-                Ok(()) => "author.make.downloaded",
-                Err(_) => "author.make.not_downloaded",
+                Ok(()) => Said::Downloaded,
+                Err(_) => Said::NotDownloaded,
             },
         ));
     };
@@ -164,10 +184,10 @@ pub(super) fn ExerciseMaker(
             return;
         }
         let promise = window().navigator().clipboard().write_text(&link);
-        said.set(Some("author.make.copied"));
+        said.set(Some(Said::Copied));
         leptos::task::spawn_local(async move {
             if wasm_bindgen_futures::JsFuture::from(promise).await.is_err() {
-                said.set(Some("author.make.copy_refused"));
+                said.set(Some(Said::CopyRefused));
             }
         });
     };
@@ -349,7 +369,7 @@ pub(super) fn ExerciseMaker(
                 </button>
                 " "
                 <span role="status" data-testid="ce-make-said">
-                    {move || said.get().map(|k| i18n.cat().text(k))}
+                    {move || said.get().map(|k| k.message(i18n.cat()))}
                 </span>
             </p>
             <p>

@@ -12,13 +12,13 @@ use crate::model::draft::{Field, Law};
 
 /// A motion law as the list offers it: its name in the reader's language and q(t).
 fn law_option(law: Law, cat: &'static crate::i18n::Catalogue) -> String {
-    let key = match law {
-        Law::Constant => "author.law.constant",
-        Law::Linear => "author.law.linear",
-        Law::Quadratic => "author.law.quadratic",
-        Law::Harmonic => "author.law.harmonic",
-    };
-    cat.fill(key, &[("formula", law.formula())])
+    let args = [("formula", law.formula())];
+    match law {
+        Law::Constant => cat.fill("author.law.constant", &args),
+        Law::Linear => cat.fill("author.law.linear", &args),
+        Law::Quadratic => cat.fill("author.law.quadratic", &args),
+        Law::Harmonic => cat.fill("author.law.harmonic", &args),
+    }
 }
 
 /// Joint `i`.

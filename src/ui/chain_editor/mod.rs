@@ -508,7 +508,8 @@ pub fn ChainEditor(
                     " "
                     <span role="status" data-testid="ce-share-said">
                         {move || copied.get().map(|ok| {
-                            i18n.cat().text(if ok { "author.share.copied" } else { "author.share.copy_refused" })
+                            let cat = i18n.cat();
+                            if ok { cat.text("author.share.copied") } else { cat.text("author.share.copy_refused") }
                         })}
                     </span>
                 </p>
