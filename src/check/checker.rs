@@ -4,25 +4,19 @@
 use std::collections::BTreeSet;
 use std::fmt;
 
-use super::accumulated;
 use super::alternatives::{self, Alternative, Mistake, Value};
 use super::answer::{Answer, Position};
-use super::degrees;
-use super::diagnosis::{Diagnosis, StepDiagnosis};
+use super::diagnosis::Diagnosis;
 use super::differentiation::{self, Slips};
-use super::notation;
-use super::rotation;
-use super::rounded;
-use super::substitute::rename_form;
+use super::read::Read;
 use super::verdict::{EntryCheck, EntryVerdict, StepCheck};
-use crate::expr::{parse, Expr, ParseError};
+use crate::expr::ParseError;
 use crate::i18n::{msg, Message};
 use crate::kinematics::Chain;
 use crate::steps::{self, Shape, Step, StepKind};
 use crate::symbolic::Naming;
 use crate::symbolic::{
-    equivalent_to_form, render, CheckOptions, DecidedBy, Equivalence, Form, Matrix4, Symbol,
-    SymbolicChain, SymbolicError, TimeDependence, Vector4,
+    CheckOptions, DecidedBy, Equivalence, Form, Matrix4, SymbolicChain, Vector4,
 };
 
 /// How a [`Checker`] reads and compares answers.
@@ -156,39 +150,6 @@ impl fmt::Display for CheckError {
 
 impl std::error::Error for CheckError {}
 
-/// A readable entry: the expression in the chain's names and its canonical form, or why
-/// it has none (then the numeric check decides).
-pub(super) struct Read {
-    pub(super) expr: Expr,
-    pub(super) form: Result<Form, SymbolicError>,
-}
-
-impl Read {
-    pub(super) fn new(expr: Expr) -> Self {
-        let form = Form::from_expr(&expr);
-        Self { expr, form }
-    }
-}
-
-/// MATLAB's element-wise operators `.*`, `./`, `.^` read as `*`, `/`, `^` (the same for
-/// scalars). Columns are kept: each is replaced by a space and the operator.
-fn elementwise_operators(text: &str) -> std::borrow::Cow<'_, str> {
-    if !text.contains(".*") && !text.contains("./") && !text.contains(".^") {
-        return text.into();
-    }
-    let chars: Vec<char> = text.chars().collect();
-    let mut out = String::with_capacity(text.len());
-    for (i, &c) in chars.iter().enumerate() {
-        let next = chars.get(i + 1).copied();
-        if c == '.' && matches!(next, Some('*' | '/' | '^')) {
-            out.push(' ');
-        } else {
-            out.push(c);
-        }
-    }
-    out.into()
-}
-
 /// Checks students' answers against one chain's exact matrices.
 ///
 /// Built once per chain (and naming); [`check`](Self::check) then takes any step's answer.
@@ -196,15 +157,15 @@ fn elementwise_operators(text: &str) -> std::borrow::Cow<'_, str> {
 /// wrong, the wrong references of the step (see the module documentation).
 #[derive(Debug, Clone)]
 pub struct Checker<'a> {
-    chain: &'a Chain,
+    pub(super) chain: &'a Chain,
     pub(super) symbolic: &'a SymbolicChain,
-    options: CheckerOptions,
+    pub(super) options: CheckerOptions,
     pub(super) naming: Naming,
     /// The labels, for the hint when answers use labels without saying so.
-    labels: Naming,
+    pub(super) labels: Naming,
     /// Parameters and joints.
-    known: BTreeSet<String>,
-    joints: BTreeSet<String>,
+    pub(super) known: BTreeSet<String>,
+    pub(super) joints: BTreeSet<String>,
 }
 
 impl<'a> Checker<'a> {
@@ -479,411 +440,6 @@ impl<'a> Checker<'a> {
         let supported = supported_mistakes(cx.answer, alts, &hits, &probes);
         (hits, supported)
     }
-
-    /// Parses an entry (empty is unreadable) and renames the student's symbols.
-    pub(super) fn read(&self, text: &str) -> Result<Read, ParseError> {
-        if text.trim().is_empty() {
-            return Err(ParseError {
-                column: 1,
-                message: msg("check.entry_empty"),
-            });
-        }
-        let typed = parse(&elementwise_operators(text))?;
-        let typed = notation::read_display_names(&typed, &|n| {
-            self.is_known(n) || self.naming.chain_name(n).is_some_and(|c| self.is_known(&c))
-        });
-        let mut expr = self.naming.to_chain(&typed);
-        if self.options.shorthand {
-            let joints: Vec<String> = self.chain.joints().iter().map(|j| j.name.clone()).collect();
-            expr = super::expand_shorthand(&expr, &joints, &|n| self.is_known(n));
-        }
-        if let Some(unknown) = self.unknown_symbol(&expr) {
-            return Err(unknown);
-        }
-        Ok(Read::new(expr))
-    }
-
-    /// The first symbol the chain does not define, as an unreadable entry's error: its
-    /// column, and how to write it (the joint it is the label of, or the symbols there
-    /// are). An entry that does not read as this chain's symbols is neither right nor
-    /// wrong.
-    fn unknown_symbol(&self, expr: &Expr) -> Option<ParseError> {
-        let (name, column) = expr
-            .symbols()
-            .into_iter()
-            .find(|(n, _)| !self.is_known(n))?;
-        let label_of = if self.options.labels {
-            None
-        } else {
-            self.labels.chain_name(name)
-        };
-        let known = self
-            .known
-            .iter()
-            .map(|k| self.naming.display(k).into_owned())
-            .collect();
-        let d = Diagnosis::UnknownSymbol {
-            name: name.to_string(),
-            label_of,
-            known,
-        };
-        Some(ParseError {
-            column,
-            message: d.message(),
-        })
-    }
-
-    /// Exactly when the entry has a canonical form, else numerically.
-    fn decide(&self, read: &Read, target: &Form) -> (Equivalence, DecidedBy) {
-        match &read.form {
-            Ok(f) if f == target => (Equivalence::Equivalent, DecidedBy::Exact),
-            Ok(_) => (Equivalence::Different, DecidedBy::Exact),
-            Err(_) => {
-                let v = equivalent_to_form(&read.expr, target, &self.options.numeric);
-                (v.equivalence, v.decided_by)
-            }
-        }
-    }
-
-    pub(super) fn matches(&self, read: &Read, target: &Form) -> bool {
-        self.decide(read, target).0 == Equivalence::Equivalent
-    }
-
-    /// A form as text in the student's names.
-    pub(super) fn render_for_student(&self, form: &Form) -> Option<String> {
-        if self.naming.is_identity() {
-            return Some(render(form));
-        }
-        let renamed = rename_form(form, &|s| match self.naming.student_name(s.name()) {
-            Some(n) => Symbol::new(&n),
-            None => s,
-        })
-        .ok()?;
-        Some(render(&renamed))
-    }
-
-    /// `text` (in the student's names) if it reads back exactly as `expected`: the guard
-    /// that makes every named term certain.
-    pub(super) fn verified(&self, text: String, expected: &Form) -> Option<String> {
-        let e = parse(&text).ok()?;
-        let f = Form::from_expr(&self.naming.to_chain(&e)).ok()?;
-        (f == *expected).then_some(text)
-    }
-
-    fn is_known(&self, name: &str) -> bool {
-        name == "t"
-            || self.known.contains(name)
-            || self
-                .joints
-                .contains(TimeDependence::split_derivative(name).0)
-    }
-
-    /// Everything certain about a wrong entry `read` at `p`, whose reference is `r`.
-    fn diagnose(
-        &self,
-        p: Position,
-        read: &Read,
-        r: &Form,
-        cx: &Context<'_>,
-        alt_hits: &[bool],
-    ) -> Vec<Diagnosis> {
-        let mut out: Vec<Diagnosis> = Vec::new();
-        let push = |out: &mut Vec<Diagnosis>, d: Diagnosis| {
-            if !out.contains(&d) {
-                out.push(d);
-            }
-        };
-
-        if let Some((fixed, conversions)) = degrees::in_radians(&read.expr) {
-            if self.matches(&Read::new(fixed), r) {
-                push(&mut out, Diagnosis::Degrees { conversions });
-            }
-        }
-
-        if let Some((fixed, factors)) = degrees::without_conversions(&read.expr) {
-            if self.matches(&Read::new(fixed), r) {
-                push(&mut out, Diagnosis::RadiansAlready { factors });
-            }
-        }
-
-        if let Some((fixed, roundings)) = rounded::exact_roots(&read.expr) {
-            if self.matches(&Read::new(fixed), r) {
-                push(&mut out, Diagnosis::Rounded { roundings });
-            }
-        }
-
-        if !r.is_zero() && self.matches(read, &r.negated()) {
-            push(&mut out, Diagnosis::SignReversed);
-        }
-
-        self.swaps(p, read, r, cx, &mut out);
-
-        for (alt, _) in cx.alts.iter().zip(alt_hits).filter(|(_, &hit)| hit) {
-            let d = match &alt.mistake {
-                Mistake::ReversedOrder(product) => Diagnosis::ReversedOrder {
-                    product: product.clone(),
-                },
-                Mistake::AngleReversed(angles) => Diagnosis::AngleReversed {
-                    angles: angles.clone(),
-                },
-                Mistake::FactorMissing(product, missing) => Diagnosis::FactorMissing {
-                    product: product.clone(),
-                    missing: missing.clone(),
-                },
-            };
-            push(&mut out, d);
-        }
-
-        // Degrees or rounded roots explain the whole entry: its terms in those wrong
-        // constants (`-sin(q1 - 90)/2`) would only confuse.
-        let explained = out
-            .iter()
-            .any(|d| matches!(d, Diagnosis::Degrees { .. } | Diagnosis::Rounded { .. }));
-        let mut terms = Vec::new();
-        match &read.form {
-            _ if explained => {}
-            Ok(s) => {
-                self.exact_terms(s, r, &mut terms);
-                self.factors(s, r, &mut terms);
-            }
-            Err(_) => self.numeric_terms(read, r, &mut terms),
-        }
-        for d in terms {
-            push(&mut out, d);
-        }
-
-        let row = match p {
-            Position::Vector(row) => Some(row),
-            Position::Matrix(..) => None,
-        };
-        // A wrong product explains more than one angle left unsummed.
-        let product = out.iter().any(|d| {
-            matches!(
-                d,
-                Diagnosis::ReversedOrder { .. } | Diagnosis::FactorMissing { .. }
-            )
-        });
-        if r.as_constant().is_none() && !product {
-            for u in accumulated::unsummed(self.chain, self.symbolic, cx.kind, r, row) {
-                if self.matches(read, &u.wrong) {
-                    let sum = u
-                        .sum
-                        .components()
-                        .iter()
-                        .map(|(s, _)| self.naming.display(s.name()))
-                        .collect::<Vec<_>>()
-                        .join(" + ");
-                    push(
-                        &mut out,
-                        Diagnosis::NotAccumulated {
-                            term: self.naming.display(u.term.name()).into_owned(),
-                            member: u.member,
-                            sum,
-                        },
-                    );
-                    break;
-                }
-            }
-        }
-
-        if let Some(swapped) = degrees::sin_cos_swapped(&read.expr) {
-            if self.matches(&Read::new(swapped), r) {
-                push(&mut out, Diagnosis::SinCosSwapped);
-            }
-        }
-        out
-    }
-
-    /// A form in the student's names, read back exactly, in parentheses if it is a sum
-    /// and `parenthesised`.
-    pub(super) fn named(&self, form: &Form, parenthesised: bool) -> Option<String> {
-        let text = self
-            .render_for_student(form)
-            .and_then(|t| self.verified(t, form))?;
-        Some(if parenthesised && form.len() > 1 {
-            format!("({text})")
-        } else {
-            text
-        })
-    }
-
-    /// The slips in differentiating that give the wrong entry `read` of v_1M or a_1M
-    /// (the first of equal wrong references); a named missing product-rule term replaces
-    /// the plain "missing" that says the same.
-    fn slipped(&self, read: &Read, slips: &Slips, out: &mut Vec<Diagnosis>) {
-        let time = self.symbolic.time_dependence();
-        let mut found = false;
-        for (slip, wrong) in &slips.entries {
-            if wrong.as_constant().is_some() || !self.matches(read, wrong) {
-                continue;
-            }
-            let named = differentiation::diagnoses(
-                slip,
-                wrong,
-                slips,
-                time,
-                &|f, p| self.named(f, p),
-                &|s| self.naming.display(s).into_owned(),
-            );
-            for d in named.into_iter().flatten() {
-                if !out.contains(&d) {
-                    out.push(d);
-                    found = true;
-                }
-            }
-            break;
-        }
-        if found
-            && out
-                .iter()
-                .any(|d| matches!(d, Diagnosis::ProductTermMissing { .. }))
-        {
-            out.retain(|d| !matches!(d, Diagnosis::Missing { .. }));
-        }
-    }
-
-    /// The entry is another position's reference entry (not a constant: a 0 or a 1
-    /// would match everywhere), swapped with it when the student's entry there is this
-    /// one's.
-    fn swaps(
-        &self,
-        p: Position,
-        read: &Read,
-        r: &Form,
-        cx: &Context<'_>,
-        out: &mut Vec<Diagnosis>,
-    ) {
-        let mut hits = Vec::new();
-        for q in Position::all(p_shape(p)) {
-            let Some(rq) = cx.reference.get(q) else {
-                continue;
-            };
-            if q == p || rq == r || rq.as_constant().is_some() {
-                continue;
-            }
-            if self.matches(read, rq) {
-                hits.push(q);
-            }
-        }
-        let mut mutual = false;
-        for &q in &hits {
-            if cx.read_at(q).is_some_and(|other| self.matches(other, r)) {
-                out.push(Diagnosis::Swapped { other: q });
-                mutual = true;
-            }
-        }
-        if let ([q], false) = (hits.as_slice(), mutual) {
-            out.push(Diagnosis::BelongsAt { other: *q });
-        }
-    }
-
-    /// Findings about the whole answer.
-    fn whole(
-        &self,
-        cx: &Context<'_>,
-        verdicts: &[EntryVerdict],
-        supported: &[bool],
-    ) -> Vec<StepDiagnosis> {
-        let mut out = Vec::new();
-        let shape = match cx.reference {
-            Value::Matrix(_) => Shape::Matrix,
-            Value::Vector(_) => Shape::Vector,
-        };
-        for (alt, _) in cx.alts.iter().zip(supported).filter(|(_, &s)| s) {
-            out.push(match &alt.mistake {
-                Mistake::ReversedOrder(product) => StepDiagnosis::ReversedOrder {
-                    product: product.clone(),
-                },
-                Mistake::AngleReversed(angles) => StepDiagnosis::AngleReversed {
-                    angles: angles.clone(),
-                    shape,
-                },
-                Mistake::FactorMissing(product, missing) => StepDiagnosis::FactorMissing {
-                    product: product.clone(),
-                    missing: missing.clone(),
-                },
-            });
-        }
-        let verdict_at = |p: Position| {
-            cx.given
-                .iter()
-                .position(|(q, _)| *q == p)
-                .and_then(|i| verdicts.get(i))
-        };
-        out.extend(
-            throughout(verdicts)
-                .into_iter()
-                .map(StepDiagnosis::Throughout),
-        );
-        match cx.reference {
-            Value::Matrix(m) => {
-                let block: Vec<Position> = (0..9).map(|i| Position::Matrix(i / 3, i % 3)).collect();
-                let block_wrong = block
-                    .iter()
-                    .any(|&p| verdict_at(p).is_some_and(EntryVerdict::is_wrong));
-                if block_wrong {
-                    let symmetric = block.iter().all(|&p| {
-                        let (i, j) = (p.row(), p.column().unwrap_or(0));
-                        m.get(i, j) == m.get(j, i)
-                    });
-                    let transposed = !symmetric
-                        && block.iter().all(|&p| {
-                            let (i, j) = (p.row(), p.column().unwrap_or(0));
-                            let (Some(rij), Some(rji)) = (m.get(i, j), m.get(j, i)) else {
-                                return false;
-                            };
-                            match (verdict_at(p), cx.read_at(p)) {
-                                (Some(EntryVerdict::Correct { .. }), _) => rij == rji,
-                                (Some(EntryVerdict::Wrong { .. }), Some(read)) => {
-                                    self.matches(read, rji)
-                                }
-                                _ => false,
-                            }
-                        });
-                    if transposed {
-                        out.push(StepDiagnosis::RotationTransposed);
-                    }
-                    let forms: Option<Vec<&Form>> = block
-                        .iter()
-                        .map(|&p| cx.read_at(p).and_then(|r| r.form.as_ref().ok()))
-                        .collect();
-                    if let Some(f) = forms.filter(|f| f.len() == 9) {
-                        let rows: [[&Form; 3]; 3] =
-                            std::array::from_fn(|i| std::array::from_fn(|j| f[3 * i + j]));
-                        if let Some(d) = rotation::problem(&rows) {
-                            out.push(d);
-                        }
-                    }
-                }
-                let homogeneous = (0..4).all(|c| {
-                    let expected = if c == 3 { Form::one() } else { Form::zero() };
-                    m.get(3, c) == Some(&expected)
-                });
-                if homogeneous
-                    && (0..4).any(|c| {
-                        verdict_at(Position::Matrix(3, c)).is_some_and(EntryVerdict::is_wrong)
-                    })
-                {
-                    out.push(StepDiagnosis::LastRow);
-                }
-            }
-            Value::Vector(v) => {
-                let w = v.entries()[3].as_constant();
-                let expected = match w {
-                    Some(c) if c.is_one() => Some(1),
-                    Some(c) if c.is_zero() => Some(0),
-                    _ => None,
-                };
-                if let (Some(expected), Some(true)) = (
-                    expected,
-                    verdict_at(Position::Vector(3)).map(EntryVerdict::is_wrong),
-                ) {
-                    out.push(StepDiagnosis::LastEntry { expected });
-                }
-            }
-        }
-        out
-    }
 }
 
 /// Which wrong references explain the answer, so that matching one is a diagnosis: for
@@ -920,60 +476,19 @@ fn supported_mistakes(
         .collect()
 }
 
-/// The slips in differentiating that every wrong entry has, when two or more are wrong
-/// and none is unreadable: a mistake made throughout the vector.
-fn throughout(verdicts: &[EntryVerdict]) -> Vec<Diagnosis> {
-    let is_slip = |d: &Diagnosis| {
-        matches!(
-            d,
-            Diagnosis::ChainFactorMissing { .. }
-                | Diagnosis::DerivativeSign { .. }
-                | Diagnosis::NotDifferentiated { .. }
-                | Diagnosis::VelocityForAcceleration
-                | Diagnosis::NotSquared { .. }
-                | Diagnosis::SumOfSquares { .. }
-                | Diagnosis::RatesConstant { .. }
-        )
-    };
-    let wrong: Vec<&[Diagnosis]> = verdicts
-        .iter()
-        .filter(|v| v.is_wrong())
-        .map(EntryVerdict::diagnoses)
-        .collect();
-    if wrong.len() < 2
-        || verdicts
-            .iter()
-            .any(|v| matches!(v, EntryVerdict::Unreadable { .. }))
-    {
-        return Vec::new();
-    }
-    wrong[0]
-        .iter()
-        .filter(|d| is_slip(d) && wrong[1..].iter().all(|w| w.contains(d)))
-        .cloned()
-        .collect()
-}
-
-fn p_shape(p: Position) -> Shape {
-    match p {
-        Position::Vector(_) => Shape::Vector,
-        Position::Matrix(..) => Shape::Matrix,
-    }
-}
-
 /// What the diagnosis of one entry may look at.
-struct Context<'c> {
-    reference: &'c Value,
-    answer: &'c Answer,
-    given: &'c [(Position, &'c str)],
-    reads: &'c [Result<Read, ParseError>],
-    alts: &'c [Alternative<'c>],
-    kind: StepKind,
+pub(super) struct Context<'c> {
+    pub(super) reference: &'c Value,
+    pub(super) answer: &'c Answer,
+    pub(super) given: &'c [(Position, &'c str)],
+    pub(super) reads: &'c [Result<Read, ParseError>],
+    pub(super) alts: &'c [Alternative<'c>],
+    pub(super) kind: StepKind,
 }
 
 impl Context<'_> {
     /// The student's readable entry at `p`, if the answer has one there.
-    fn read_at(&self, p: Position) -> Option<&Read> {
+    pub(super) fn read_at(&self, p: Position) -> Option<&Read> {
         if matches!(self.answer, Answer::Scalar { .. }) {
             return None;
         }

@@ -6,8 +6,9 @@
 
 use std::collections::BTreeSet;
 
-use super::checker::{Checker, Read};
+use super::checker::Checker;
 use super::diagnosis::Substitution;
+use super::read::Read;
 use crate::expr::{parse, Expr};
 use crate::symbolic::{equivalent, in_time, render, Equivalence, Form, Symbol, TimeDependence};
 

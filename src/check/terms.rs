@@ -5,9 +5,10 @@
 
 use std::collections::BTreeSet;
 
-use super::checker::{Checker, Read};
+use super::checker::Checker;
 use super::diagnosis::Diagnosis;
 use super::expansion::Expanded;
+use super::read::Read;
 use crate::expr::parse;
 use crate::symbolic::{Form, Rational, Symbol};
 
