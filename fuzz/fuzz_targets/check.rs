@@ -6,10 +6,10 @@
 
 use std::sync::OnceLock;
 
+use chainlab::check::{Answer, Checker, CheckerOptions, EntryVerdict, Position};
 use chainlab::expr::parse;
 use chainlab::kinematics::Chain;
 use chainlab::steps::{find, Shape};
-use chainlab::check::{Answer, Checker, CheckerOptions, EntryVerdict, Position};
 use chainlab::symbolic::{equivalent_to_form, CheckOptions, DecidedBy, Form, SymbolicChain};
 use libfuzzer_sys::fuzz_target;
 
