@@ -176,6 +176,8 @@ async function main() {
       await page.screenshot({ path: path.join(artifacts, 'author-3-shared-chain-opened.png') });
       console.log('the chain link opens the same chain in the editor and on the page');
 
+      // A new visit (a link opened from elsewhere), not a jump within the page open.
+      await page.goto('about:blank');
       await page.goto(exerciseLink, { waitUntil: 'load' });
       await waitForText(page, 'ex-title', 'My arm: two steps', 'the exercise link', 30000);
       await waitForText(page, 'wb-progress', '0 of 2 steps correct', 'the exercise link\'s steps', 30000);
