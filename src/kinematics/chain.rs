@@ -845,11 +845,4 @@ impl Trajectory {
     pub fn is_empty(&self) -> bool {
         self.t.is_empty()
     }
-
-    pub(super) fn truncate(&mut self, n: usize) {
-        self.t.truncate(n);
-        self.r.truncate(n);
-        self.v.truncate(n);
-        self.a.truncate(n);
-    }
 }

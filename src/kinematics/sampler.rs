@@ -81,7 +81,8 @@ impl Scratch {
 }
 
 fn motion(law: &MotionLaw, t: &[f64], out: &mut Lanes) {
-    let n = t.len();
+    // `n ≤ BLOCK` known to the compiler: no bounds checks in the loops, which vectorise.
+    let n = t.len().min(BLOCK);
     match *law {
         MotionLaw::Linear { q0, omega } => {
             for k in 0..n {
@@ -101,6 +102,7 @@ fn motion(law: &MotionLaw, t: &[f64], out: &mut Lanes) {
 
 /// Translation along an axis by the argument lanes `x` (n samples).
 fn translate(coord: &mut Lanes, x: &Lanes, n: usize) {
+    let n = n.min(BLOCK);
     for k in 0..n {
         coord.value[k] += x.value[k];
         coord.d1[k] += x.d1[k];
@@ -110,7 +112,15 @@ fn translate(coord: &mut Lanes, x: &Lanes, n: usize) {
 
 /// Rotation in the (u, w) plane by the argument lanes `x`, with sin and cos given.
 /// r = R p; ṙ = R (ṗ + θ̇ K p); r̈ = R (p̈ + 2θ̇ K ṗ + θ̈ K p − θ̇² p), K (u, w) = (−w, u).
-fn rotate(u: &mut Lanes, w: &mut Lanes, x: &Lanes, sin: &[f64], cos: &[f64], n: usize) {
+fn rotate(
+    u: &mut Lanes,
+    w: &mut Lanes,
+    x: &Lanes,
+    sin: &[f64; BLOCK],
+    cos: &[f64; BLOCK],
+    n: usize,
+) {
+    let n = n.min(BLOCK);
     for k in 0..n {
         let (s, c) = (sin[k], cos[k]);
         let (w1, w2) = (x.d1[k], x.d2[k]);
@@ -148,6 +158,7 @@ fn apply(
 
 /// Rotation in the (u, w) plane by a constant angle: r, v and a all simply turn.
 fn rotate_fixed(u: &mut Lanes, w: &mut Lanes, (s, c): (f64, f64), n: usize) {
+    let n = n.min(BLOCK);
     for (a, b) in [
         (&mut u.value, &mut w.value),
         (&mut u.d1, &mut w.d1),
@@ -176,21 +187,24 @@ impl Chain {
             motion(&law.motion, t, lanes);
         }
         // The point in the last member's frame.
-        for k in 0..n {
-            let p = match self.point_fixed() {
-                Some(p) => p,
-                None => {
-                    s.jets.clear();
-                    s.jets.extend(
-                        s.joints
-                            .iter()
-                            .map(|l| Jet::new(l.value[k], l.d1[k], l.d2[k])),
-                    );
-                    self.point_jet(&s.jets, t[k], &mut s.stack)
-                }
-            };
+        if let Some(p) = self.point_fixed() {
             for (axis, lanes) in s.point.p.iter_mut().enumerate() {
-                (lanes.value[k], lanes.d1[k], lanes.d2[k]) = (p.r[axis], p.v[axis], p.a[axis]);
+                lanes.value[..n].fill(p.r[axis]);
+                lanes.d1[..n].fill(p.v[axis]);
+                lanes.d2[..n].fill(p.a[axis]);
+            }
+        } else {
+            for k in 0..n {
+                s.jets.clear();
+                s.jets.extend(
+                    s.joints
+                        .iter()
+                        .map(|l| Jet::new(l.value[k], l.d1[k], l.d2[k])),
+                );
+                let p = self.point_jet(&s.jets, t[k], &mut s.stack);
+                for (axis, lanes) in s.point.p.iter_mut().enumerate() {
+                    (lanes.value[k], lanes.d1[k], lanes.d2[k]) = (p.r[axis], p.v[axis], p.a[axis]);
+                }
             }
         }
         for op in self.applied() {
@@ -256,19 +270,34 @@ impl Chain {
             }
             self.sample_block(&times[..n], &mut s);
             let [x, y, z] = &s.point.p;
-            out.t.extend_from_slice(&times[..n]);
+            // `(r + v + a).is_finite()` of each sample, read from the block while it is in
+            // the cache rather than from the output.
+            let finite = (0..n).fold(true, |all, k| {
+                all & (x.value[k] + x.d1[k] + x.d2[k]).is_finite()
+                    & (y.value[k] + y.d1[k] + y.d2[k]).is_finite()
+                    & (z.value[k] + z.d1[k] + z.d2[k]).is_finite()
+            });
+            let n_good = if finite {
+                n
+            } else {
+                (0..n)
+                    .find(|&k| {
+                        !(DVec3::new(x.value[k], y.value[k], z.value[k])
+                            + DVec3::new(x.d1[k], y.d1[k], z.d1[k])
+                            + DVec3::new(x.d2[k], y.d2[k], z.d2[k]))
+                        .is_finite()
+                    })
+                    .unwrap_or(n)
+            };
+            out.t.extend_from_slice(&times[..n_good]);
             out.r
-                .extend((0..n).map(|k| DVec3::new(x.value[k], y.value[k], z.value[k])));
+                .extend((0..n_good).map(|k| DVec3::new(x.value[k], y.value[k], z.value[k])));
             out.v
-                .extend((0..n).map(|k| DVec3::new(x.d1[k], y.d1[k], z.d1[k])));
+                .extend((0..n_good).map(|k| DVec3::new(x.d1[k], y.d1[k], z.d1[k])));
             out.a
-                .extend((0..n).map(|k| DVec3::new(x.d2[k], y.d2[k], z.d2[k])));
-            let bad = (start..start + n).find(|&i| !(out.r[i] + out.v[i] + out.a[i]).is_finite());
-            if let Some(i) = bad {
-                out.truncate(i);
-                return Err(NotFiniteError {
-                    t: times[i - start],
-                });
+                .extend((0..n_good).map(|k| DVec3::new(x.d2[k], y.d2[k], z.d2[k])));
+            if n_good < n {
+                return Err(NotFiniteError { t: times[n_good] });
             }
             start += n;
         }

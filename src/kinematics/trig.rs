@@ -40,14 +40,20 @@ pub fn sin_cos_slice(x: &[f64], s: &mut [f64], c: &mut [f64]) {
     }
 }
 
+/// 1.5·2^52: adding it to |y| < 2^51 rounds y to the nearest integer (ties to even), in
+/// the low bits of the sum's mantissa; subtracting it again gives that integer as a float.
+const ROUND: f64 = 6_755_399_441_055_744.0;
+
 /// sin and cos for |x| < `LIMIT`.
+///
+/// Float arithmetic and bit operations only (no float-to-integer conversion, no
+/// branch), so that a loop over it vectorises with SSE2 and wasm's SIMD128.
 #[inline(always)]
 fn kernel(x: f64) -> (f64, f64) {
-    // Round to nearest by truncating after adding ±0.5 (no libm call for `round`).
-    #[allow(clippy::cast_possible_truncation)] // ok: |x| < LIMIT
-    let ki = (x * (1.0 / FRAC_PI_2) + 0.5_f64.copysign(x)) as i64;
-    #[allow(clippy::cast_precision_loss)] // ok: |ki| < 2^19
-    let k = ki as f64;
+    let shifted = x * (1.0 / FRAC_PI_2) + ROUND;
+    let k = shifted - ROUND;
+    // k mod 4, two's complement, in the low bits (|k| < 2^19).
+    let q = shifted.to_bits();
     let r = ((x - k * PIO2_HI) - k * PIO2_MID) - k * PIO2_LO;
     let r2 = r * r;
     // Taylor series on |r| ≤ π/4; the first omitted terms are below 5e-17 (sin) and
@@ -55,10 +61,12 @@ fn kernel(x: f64) -> (f64, f64) {
     let sr = r + r * r2 * poly(r2, &SIN);
     let cr = 1.0 - 0.5 * r2 + r2 * r2 * poly(r2, &COS);
     // Quadrant q = k mod 4: sin x = (sr, cr, −sr, −cr)[q], cos x = (cr, −sr, −cr, sr)[q].
-    let odd = ki & 1 != 0;
-    let (a, b) = if odd { (cr, sr) } else { (sr, cr) };
-    let sin = if ki & 2 != 0 { -a } else { a };
-    let cos = if (ki + 1) & 2 != 0 { -b } else { b };
+    let odd = 0u64.wrapping_sub(q & 1);
+    let (sr, cr) = (sr.to_bits(), cr.to_bits());
+    let a = (cr & odd) | (sr & !odd);
+    let b = (sr & odd) | (cr & !odd);
+    let sin = f64::from_bits(a ^ ((q & 2) << 62));
+    let cos = f64::from_bits(b ^ ((q.wrapping_add(1) & 2) << 62));
     (sin, cos)
 }
 
