@@ -22,4 +22,12 @@ pub mod steps;
 pub mod symbolic;
 #[cfg(target_arch = "wasm32")]
 pub mod ui;
+/// The page's plain-Rust parts, built and tested natively too (the page itself, [`ui`]
+/// on wasm32, is Leptos): how numbers are printed, the typed time, the page's state.
+#[cfg(not(target_arch = "wasm32"))]
+pub mod ui {
+    pub mod format;
+    pub mod page;
+    pub mod time_input;
+}
 pub mod workbench;

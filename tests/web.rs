@@ -8,7 +8,6 @@
 use chainlab::kinematics::{member_pair_label, transform_label, Chain};
 use chainlab::model::{load_builtin, BUILTIN};
 use chainlab::ui::format::fixed;
-use chainlab::ui::time_input::{clamp_text, parse_time, TimeError};
 use chainlab::ui::{App, ColumnVector, Matrix};
 use glam::{DMat4, DVec3, DVec4};
 use leptos::mount::mount_to;
@@ -471,56 +470,7 @@ async fn column_vector_cells_have_stable_ids() {
     root.remove();
 }
 
-#[wasm_bindgen_test]
-fn fixed_prints_six_decimals_and_never_negative_zero() {
-    assert_eq!(fixed(0.25), "0.250000");
-    assert_eq!(fixed(1.0 / 3.0), "0.333333");
-    assert_eq!(fixed(-0.5), "-0.500000");
-    assert_eq!(fixed(-0.0), "0.000000");
-    assert_eq!(fixed(-4e-7), "0.000000");
-    assert_eq!(fixed(-6e-7), "-0.000001");
-    assert_eq!(fixed(-123.0), "-123.000000");
-    assert_eq!(fixed(f64::NAN), "NaN");
-}
-
-#[wasm_bindgen_test]
-fn times_are_read_strictly_and_checked_against_the_grid() {
-    let grid = (1.0, 0.001, 30.0);
-    assert_eq!(parse_time("2.5", grid), Ok(2.5));
-    assert_eq!(parse_time(" 2,5 ", grid), Ok(2.5));
-    assert_eq!(parse_time("1e1", grid), Ok(10.0));
-    assert_eq!(parse_time("30", grid), Ok(30.0));
-    assert_eq!(parse_time("", grid), Err(TimeError::Empty));
-    assert_eq!(parse_time("  ", grid), Err(TimeError::Empty));
-    assert!(matches!(
-        parse_time("abc", grid),
-        Err(TimeError::NotANumber { .. })
-    ));
-    assert!(matches!(
-        parse_time("inf", grid),
-        Err(TimeError::NotANumber { .. })
-    ));
-    assert!(matches!(
-        parse_time("NaN", grid),
-        Err(TimeError::NotANumber { .. })
-    ));
-    assert!(matches!(
-        parse_time("1,000.5", grid),
-        Err(TimeError::NotANumber { .. })
-    ));
-    assert_eq!(
-        parse_time("0.5", grid),
-        Err(TimeError::OutOfRange {
-            t: 0.5,
-            t0: 1.0,
-            t1: 30.0
-        })
-    );
-    assert_eq!(clamp_text("25", (0.0, 0.01, 10.0)).as_deref(), Some("10"));
-    assert_eq!(clamp_text("-3", (0.0, 0.01, 10.0)).as_deref(), Some("0"));
-    assert_eq!(clamp_text("5", (0.0, 0.01, 10.0)), None);
-    assert_eq!(clamp_text("abc", (0.0, 0.01, 10.0)), None);
-}
+// How numbers are printed and times read: plain Rust, tested natively (tests/page.rs).
 
 // ---- Figures (src/ui/plots.rs) ----
 

@@ -30,6 +30,11 @@ pub fn ExercisePanel(
     on_open: Callback<Option<Arc<OpenExercise>>>,
     /// Called with an error of a shipped exercise (which the tests rule out).
     on_error: Callback<OpenError>,
+    /// Whether the exercise is fixed by the page's host (the embed): then only its title
+    /// and statement are shown, without the "Work on" select, the share link, the SCORM
+    /// package and leaving it.
+    #[prop(optional)]
+    fixed: bool,
 ) -> impl IntoView {
     let i18n = I18n::get();
     // Which shipped exercise is open, by its text.
@@ -108,10 +113,16 @@ pub fn ExercisePanel(
                 let ex = ex.clone();
                 move || ex.file.statement().text(language.get()).to_string()
             };
+            let title = view! {
+                <h3 data-testid="ex-title">{ex.file.title().to_string()}</h3>
+                <p class="ex-statement" data-testid="ex-statement">{statement}</p>
+            };
+            if fixed {
+                return view! { <div class="ex-open">{title}</div> }.into_any();
+            }
             view! {
                 <div class="ex-open">
-                    <h3 data-testid="ex-title">{ex.file.title().to_string()}</h3>
-                    <p class="ex-statement" data-testid="ex-statement">{statement}</p>
+                    {title}
                     <p class="ex-share">
                         <label>
                             {i18n.tr("exercise.panel.share_link")}
@@ -153,15 +164,11 @@ pub fn ExercisePanel(
                     </button>
                 </div>
             }
+            .into_any()
         })
     };
-
-    view! {
-        <section class="exercise" aria-labelledby="ex-heading">
-            <h2 id="ex-heading">{tr("exercise.panel.heading")}</h2>
-            {move || error.get().map(|e| view! {
-                <p class="error" role="alert" data-testid="ex-error">{move || e.message(i18n.cat())}</p>
-            })}
+    let pick_exercise = (!fixed).then(|| {
+        view! {
             <p>
                 <label for="exercise">{tr("exercise.panel.work_on")}</label>
                 " "
@@ -175,6 +182,16 @@ pub fn ExercisePanel(
                         </option>
                 </select>
             </p>
+        }
+    });
+
+    view! {
+        <section class="exercise" aria-labelledby="ex-heading">
+            <h2 id="ex-heading">{tr("exercise.panel.heading")}</h2>
+            {move || error.get().map(|e| view! {
+                <p class="error" role="alert" data-testid="ex-error">{move || e.message(i18n.cat())}</p>
+            })}
+            {pick_exercise}
             {details}
         </section>
     }

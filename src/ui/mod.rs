@@ -4,8 +4,9 @@
 //! and what [`Chain::evaluate`](crate::kinematics::Chain::evaluate) returns at the chosen
 //! time; they compute nothing the core can. One file per component:
 //!
-//! - [`App`] (`app.rs`): the whole page and its state (where the chain comes from, typed
-//!   time), and the address it was opened with;
+//! - [`App`] (`app/`): the whole page: the address it was opened with, its model (a signal
+//!   per field of [`page::PageState`] and of where the chain comes from), its side effects
+//!   in `Effect`s (storage, host messages), and its two columns as small components;
 //! - [`Source`] and [`OpenExercise`] (`source.rs`): a model, the student's own chain or an
 //!   exercise, and opening the exercise of a share link or of a file beside the page;
 //! - [`ExercisePanel`] (`exercise_panel.rs`): the exercise's title, statement and share link;
@@ -34,8 +35,9 @@
 //! - [`JointValues`] (`joint_values.rs`): q, q̇, q̈ of each joint;
 //! - [`Matrix`] (`matrix.rs`) and [`ColumnVector`] (`column_vector.rs`): numeric tables.
 //!
-//! Two small pure helpers: [`format`] (numbers with a fixed number of decimals) and
-//! [`time_input`] (reading the typed time).
+//! Plain Rust, also built natively and tested by `cargo test` (tests/page.rs): [`format`]
+//! (numbers with a fixed number of decimals), [`time_input`] (reading the typed time) and
+//! [`page`] (the page's state apart from its view: time, grid, player, parameters, panels).
 
 mod app;
 mod chain_editor;
@@ -58,6 +60,7 @@ mod matrix;
 mod model_info;
 mod model_picker;
 mod offline;
+pub mod page;
 pub mod panels;
 mod parameter_sliders;
 mod plots;

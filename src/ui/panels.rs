@@ -6,70 +6,24 @@ use wasm_bindgen::JsCast;
 
 use super::language::tr;
 
-/// One of the page's panels.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Panel {
-    /// The workbench (with the model and exercise pickers and the statement).
-    Work,
-    /// The chain: its description, elementary matrices and numbers at the current time.
-    Chain,
-    /// Every step multiplied out.
-    Symbolic,
-    /// The workspace M reaches.
-    Workspace,
-    /// The chain editor.
-    Editor,
-    /// The MATLAB/Octave and Python scripts.
-    Exports,
-}
+pub use super::page::{tab_move, Panel};
 
-impl Panel {
-    /// Its name in ids and test ids (`tab-<id>`, `panel-<id>`).
-    #[must_use]
-    pub fn id(self) -> &'static str {
-        match self {
-            Self::Work => "work",
-            Self::Chain => "chain",
-            Self::Symbolic => "symbolic",
-            Self::Workspace => "workspace",
-            Self::Editor => "editor",
-            Self::Exports => "exports",
-        }
-    }
-
-    /// Its tab's name, following the language switch.
-    fn label(self) -> impl Fn() -> &'static str + Copy + Send + Sync + 'static {
-        match self {
-            Self::Work => tr("layout.tab.work"),
-            Self::Chain => tr("layout.tab.chain"),
-            Self::Symbolic => tr("layout.tab.symbolic"),
-            Self::Workspace => tr("layout.tab.workspace"),
-            Self::Editor => tr("layout.tab.editor"),
-            Self::Exports => tr("layout.tab.exports"),
-        }
-    }
-
-    /// A longer name, shown on hovering the tab.
-    fn title(self) -> Option<impl Fn() -> &'static str + Copy + Send + Sync + 'static> {
-        match self {
-            Self::Editor => Some(tr("page.open_editor")),
-            _ => None,
-        }
+/// A panel's tab's name, following the language switch.
+fn label(panel: Panel) -> impl Fn() -> &'static str + Copy + Send + Sync + 'static {
+    match panel {
+        Panel::Work => tr("layout.tab.work"),
+        Panel::Chain => tr("layout.tab.chain"),
+        Panel::Symbolic => tr("layout.tab.symbolic"),
+        Panel::Workspace => tr("layout.tab.workspace"),
+        Panel::Editor => tr("layout.tab.editor"),
+        Panel::Exports => tr("layout.tab.exports"),
     }
 }
 
-/// Where an arrow, Home or End key moves in a tab list of `len` tabs from `at`
-/// (wrapping at the ends), or `None` for another key.
-#[must_use]
-pub fn tab_move(key: &str, at: usize, len: usize) -> Option<usize> {
-    if len == 0 {
-        return None;
-    }
-    match key {
-        "ArrowRight" | "ArrowDown" => Some((at + 1) % len),
-        "ArrowLeft" | "ArrowUp" => Some((at + len - 1) % len),
-        "Home" => Some(0),
-        "End" => Some(len - 1),
+/// A longer name of a panel, shown on hovering its tab.
+fn title(panel: Panel) -> Option<impl Fn() -> &'static str + Copy + Send + Sync + 'static> {
+    match panel {
+        Panel::Editor => Some(tr("page.open_editor")),
         _ => None,
     }
 }
@@ -114,11 +68,11 @@ pub fn PanelTabs(
                     aria-controls=format!("panel-{}", p.id())
                     aria-selected=move || (selected.get() == p).to_string()
                     tabindex=move || if selected.get() == p { "0" } else { "-1" }
-                    title=p.title()
+                    title=title(p)
                     on:click=move |_| selected.set(p)
                     on:keydown=on_key
                 >
-                    {p.label()}
+                    {label(p)}
                 </button>
             }
         })

@@ -4,8 +4,9 @@
 //
 // Every shipped exercise (exercises/*.toml), opened with `?embed=1` in a 1000 px wide
 // frame, shows its statement, the workbench, the 3D view and the trajectory figure, and is
-// at most 1,400 px tall (an exercise with [variants] for the student of the link); `&show=numbers,figures` adds the numbers' tab and the figure
-// picker. Screenshot: tests/e2e/artifacts/embed-rr-paper.png.
+// at most 1,400 px tall (an exercise with [variants] for the student of the link), with
+// nothing to pick another exercise or model, leave, share or package it (the host fixes
+// it); `&show=numbers,figures` adds the numbers' tab and the figure picker. Screenshot: tests/e2e/artifacts/embed-rr-paper.png.
 
 import { mkdir, readdir } from 'node:fs/promises';
 import path from 'node:path';
@@ -41,6 +42,11 @@ async function main() {
           check(height <= MAX_HEIGHT, `embedded ${name} is ${height} px tall at 1000 px wide (at most ${MAX_HEIGHT})`);
           check((await page.locator('[role=tablist]').count()) === 0, `embedded ${name} shows tabs nobody asked for`);
           check((await page.getByTestId('show-fig4').count()) === 0, `embedded ${name} shows the figure picker`);
+          // The host fixes the exercise: nothing to pick another, leave it, share or package it.
+          for (const id of ['ex-pick', 'ex-leave', 'ex-link', 'ex-copy', 'ex-scorm', 'tab-editor']) {
+            check((await page.getByTestId(id).count()) === 0, `embedded ${name} shows [data-testid=${id}]`);
+          }
+          check((await page.locator('#model').count()) === 0, `embedded ${name} shows the Model select`);
           if (name === 'rr-paper.toml') await page.screenshot({ path: path.join(artifacts, 'embed-rr-paper.png'), fullPage: true });
           console.log(`embed ${name}: ${height} px tall`);
         }

@@ -7,7 +7,9 @@
 // they are: not clipped by a scrolling column), and stay so while the student types
 // through T_12 and presses Play; the window itself never scrolls. At 390×844 and 360×740
 // nothing is wider than the screen, the workbench comes before the view, and the view
-// folds away. Screenshots: tests/e2e/artifacts/layout-1280x800.png, layout-390x844.png.
+// folds away. The panel chosen (the chain editor) stays across reloads in free practice,
+// while an exercise link opens on its workbench.
+// Screenshots: tests/e2e/artifacts/layout-1280x800.png, layout-390x844.png.
 
 import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
@@ -125,6 +127,30 @@ async function main() {
         const kept = await page.getByLabel(cellLabel('T_12', 16, 1), { exact: true }).inputValue();
         check(kept === 'sin(q1)', `the workbench lost what was typed across tab switches ("${kept}")`);
         console.log('tabs: arrows, Home and End move and focus; panels keep their state');
+
+        // The panel chosen stays across reloads in free practice (a teacher building a chain
+        // in the editor); an exercise link opens on its workbench, and does not forget it.
+        const selectedTab = () => page.evaluate(() => document.querySelector('[role=tab][aria-selected=true]')?.id);
+        await page.goto(url, { waitUntil: 'load' });
+        await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+        await page.getByTestId('tab-editor').click();
+        await page.getByTestId('ce-status').waitFor({ timeout: 10000 });
+        await page.reload({ waitUntil: 'load' });
+        await page.getByTestId('tab-editor').waitFor({ timeout: 20000 });
+        check((await selectedTab()) === 'tab-editor', `after a reload the ${await selectedTab()} tab is selected, not the chain editor`);
+        await page.getByTestId('ce-status').waitFor({ timeout: 10000 });
+        check(await page.getByTestId('panel-work').isHidden(), 'after a reload the workbench shows beside the chain editor');
+        await page.goto(url + EXERCISE, { waitUntil: 'load' });
+        await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+        check((await selectedTab()) === 'tab-work', `an exercise link opens on the ${await selectedTab()} tab`);
+        await page.goto(url, { waitUntil: 'load' });
+        await page.getByTestId('tab-editor').waitFor({ timeout: 20000 });
+        check((await selectedTab()) === 'tab-editor', `free practice after an exercise opens on ${await selectedTab()}, not the editor chosen`);
+        await page.getByTestId('tab-work').click();
+        await page.reload({ waitUntil: 'load' });
+        await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+        check((await selectedTab()) === 'tab-work', 'the workbench chosen again is not kept');
+        console.log('tabs: the chosen panel stays across reloads; an exercise link opens on its workbench');
         console.log('1280×800: grid, 3D view and trajectory in sight while typing T_12 and playing');
 
         for (const [width, height] of [

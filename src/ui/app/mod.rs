@@ -1,0 +1,164 @@
+//! The whole page: the address it was opened with, its model ([`Page`], `model.rs`) and
+//! side effects (`effects.rs`, `storage.rs`), and its two columns: the workbench and the
+//! other panels in tabs (`work_column.rs`), the 3D view with the player and the
+//! trajectory (`view_column.rs`). What the state does is decided by the pure
+//! [`PageState`](super::page::PageState).
+
+mod effects;
+mod model;
+mod storage;
+mod view_column;
+mod work_column;
+
+use std::sync::Arc;
+
+use leptos::prelude::*;
+
+use super::embed;
+use super::language::{
+    remember_language, remembered_language, set_document_language, tr, LanguageSwitch,
+};
+use super::page::{EmbedParts, Opening, Panel};
+pub use super::page::{DEFAULT_MODEL, OWN_CHAIN};
+use super::source::{open_reference, OpenError, OpenExercise};
+use crate::exercise::address::read;
+use crate::kinematics::Chain;
+use crate::workbench::HostMessage;
+use model::Page;
+use view_column::ViewColumn;
+use work_column::WorkColumn;
+
+/// What the page does when the student picks, opens or builds something (all `Copy`).
+#[derive(Clone, Copy)]
+struct Actions {
+    /// A model picked in the "Model" select.
+    select: Callback<String>,
+    /// An exercise opened (`None`: left).
+    open: Callback<Option<Arc<OpenExercise>>>,
+    /// A shipped exercise that cannot be read.
+    exercise_error: Callback<OpenError>,
+    /// The editor's "Use this chain".
+    use_chain: Callback<Chain>,
+    /// Where the workbench's messages go: the embedding host, the LMS (`None`: nowhere).
+    on_event: Option<Callback<HostMessage>>,
+}
+
+/// How the page was opened (the address, read once).
+#[derive(Clone)]
+struct Opened {
+    /// `?embed=1`: the compact page inside a course page.
+    embedded: bool,
+    /// The panels the page has, in the order of their tabs.
+    panels: Vec<Panel>,
+    /// The student the address names (`?student=`), for an exercise with `[variants]`.
+    student: Option<String>,
+}
+
+/// The page. Its state is where the chain comes from ([`Source`](super::Source): a model,
+/// the student's own chain, an exercise), the time and grid typed, the player and what is
+/// set by hand; every number on it comes from
+/// [`Chain::evaluate`](crate::kinematics::Chain::evaluate).
+#[component]
+pub fn App() -> impl IntoView {
+    let location = window().location();
+    let search = location.search().unwrap_or_default();
+    let (address, address_errors) = read(&search, &location.hash().unwrap_or_default());
+    let embedded = address.embed;
+    // SCORM: inside an LMS (`?lms=scorm12`, `scorm2004`) the page also reports there and
+    // keeps the work there (src/ui/lms.rs). Before the exercise opens.
+    let scorm = super::lms::connect(&search);
+    let language = RwSignal::new(address.language.unwrap_or_else(remembered_language));
+    Effect::new(move |_| remember_language(language.get()));
+    provide_context::<Signal<crate::i18n::Language>>(language.into());
+    Effect::new(move |_| set_document_language(language.get()));
+
+    let parts = if embedded {
+        EmbedParts::from_query(&search)
+    } else {
+        EmbedParts::all()
+    };
+    let panels = Panel::shown(embedded, parts);
+    // The page opens where the student left it (their own chain, the model and the panel
+    // chosen), unless it is embedded or opened for an exercise (then on its workbench).
+    let reopens = !embedded && address.exercise.is_none();
+    let opening = Opening::choose(
+        reopens,
+        storage::restore_own_chain,
+        super::model_picker::remembered_model,
+    );
+    let panel = if reopens {
+        Panel::opening(storage::remembered_panel().as_deref(), &panels)
+    } else {
+        Panel::Work
+    };
+    let error = (!address_errors.is_empty()).then_some(OpenError::Address(address_errors));
+    let page = Page::new(opening, address.exercise.is_some(), error, panel);
+
+    let on_event = (embedded || scorm).then(|| {
+        Callback::new(move |m: HostMessage| {
+            if embedded {
+                embed::post(&m);
+            }
+            super::lms::report(&m); // SCORM
+        })
+    });
+    let link = StoredValue::new(address.student.clone());
+    let actions = Actions {
+        select: Callback::new(move |name| page.select(name)),
+        open: Callback::new(move |ex| link.with_value(|l| page.open(ex, l.as_deref()))),
+        exercise_error: Callback::new(move |e| page.shown.exercise_error.set(Some(e))),
+        use_chain: Callback::new(move |chain| page.use_chain(chain)),
+        on_event,
+    };
+
+    if !embedded {
+        effects::remember(page, reopens);
+    }
+    effects::keep_state(page);
+    if let Some(on_event) = on_event {
+        effects::announce(page, on_event);
+    }
+    if embedded {
+        embed::report_height();
+    }
+    if let Some(reference) = address.exercise {
+        let shown = page.shown;
+        open_reference(
+            reference,
+            move |ex| {
+                shown.pending.set(false);
+                let ex = link.with_value(|l| super::student::resolve(Arc::new(ex), l.as_deref()));
+                if !ex.needs_student() {
+                    super::lms::restore(&ex.key); // SCORM: the LMS's copy of the work first
+                }
+                actions.open.run(Some(ex));
+            },
+            move |e| {
+                shown.pending.set(false);
+                shown.exercise_error.set(Some(e));
+            },
+        );
+    }
+
+    let opened = Opened {
+        embedded,
+        panels,
+        student: address.student,
+    };
+    let header = (!embedded).then(|| {
+        view! {
+            <header>
+                <h1>"Chainlab"</h1>
+                <p class="subtitle">{tr("page.subtitle")}</p>
+                <LanguageSwitch language=language/>
+            </header>
+        }
+    });
+    view! {
+        {header}
+        <main class="app" class:embedded=embedded>
+            <WorkColumn page=page actions=actions opened=opened language=language/>
+            <ViewColumn page=page parts=parts/>
+        </main>
+    }
+}
