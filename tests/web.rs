@@ -49,10 +49,11 @@ struct Page {
 
 impl Page {
     async fn open() -> Self {
-        // A first visit: no model remembered from another test's page (the page keeps
-        // the chosen model across reloads).
+        // A first visit: no model or tab remembered from another test's page (the page
+        // keeps the chosen model and tab across reloads).
         if let Some(store) = web_sys::window().and_then(|w| w.local_storage().ok().flatten()) {
             let _ = store.remove_item("chainlab.page.model");
+            let _ = store.remove_item("chainlab.page.panel");
         }
         let root = fresh_root();
         let handle = mount_to(root.clone(), App);
