@@ -330,3 +330,44 @@ fn a_test_that_differs_fails_with_what_differs() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stdout(&o).contains("no [[tests]]"), "{}", stdout(&o));
 }
+
+#[test]
+fn an_exercise_that_varies_without_a_seed_is_warned_about_and_still_runs() {
+    let dir = Scratch::new("seed");
+    let shipped = std::fs::read_to_string(EXERCISE).unwrap();
+    let seed_line = shipped
+        .lines()
+        .find(|l| l.starts_with("seed = "))
+        .expect("the shipped exercise has a seed");
+    let unseeded = dir.write("unseeded.toml", &shipped.replace(seed_line, ""));
+    let answers = dir.write("ana.toml", "student = \"ana\"\n[answers]\n");
+    let warning = "[variants] has no seed, so the file's whole text stands for it";
+    let runs: [Vec<&str>; 3] = [
+        vec!["variant", &unseeded, "--student", "ana"],
+        vec!["grade", &unseeded, &answers],
+        vec!["test", &unseeded],
+    ];
+    for args in &runs {
+        let o = chainlab(args);
+        let err = stderr(&o);
+        assert!(
+            err.contains(&format!("chainlab: warning: {unseeded}: {warning}"))
+                && err.contains(
+                    "Set `seed = \"...\"` under [variants] before handing the exercise out"
+                ),
+            "{args:?}: {err}"
+        );
+        // A warning, not a failure: the command does its work.
+        assert!(!stdout(&o).is_empty(), "{args:?}");
+    }
+    // `chainlab scorm` hands the exercise out: it warns before anything else.
+    let o = chainlab(&["scorm", &unseeded, "--dist", "no-such-dist", "-o", "x.zip"]);
+    assert!(stderr(&o).contains(warning), "{}", stderr(&o));
+    // The shipped exercise has its seed: no warning.
+    let o = chainlab(&["variant", EXERCISE, "--student", "ana"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+    // Nor does an exercise that does not vary.
+    let o = chainlab(&["test", "exercises/rr-paper.toml"]);
+    assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+}

@@ -741,6 +741,7 @@ mod cli {
                 .map_err(|e| Failure::Input(format!("{name}: cannot read the file: {e}")))?;
             let exercise = chainlab::exercise::load(&text)
                 .map_err(|e| Failure::Input(format!("{name}: {e}")))?;
+            warn_unseeded(Path::new(name), &exercise);
             (exercise, text)
         } else {
             let Some(shipped) = chainlab::exercise::builtin_exercise(name) else {
@@ -876,6 +877,17 @@ mod cli {
         chainlab::exercise::load(&text).map_err(|e| Failure::Input(format!("{shown}: {e}")))
     }
 
+    /// Says on stderr when `exercise` varies without a `seed` (its students' numbers
+    /// would change with any edit of the file); the command goes on.
+    fn warn_unseeded(path: &Path, exercise: &chainlab::exercise::ExerciseFile) {
+        if let Some(warning) = exercise.variants().unseeded_warning() {
+            report_error(&format!(
+                "chainlab: warning: {}: {warning}\n",
+                path.display()
+            ));
+        }
+    }
+
     fn json_text(value: &serde_json::Value) -> Result<String, Failure> {
         let mut json = serde_json::to_string_pretty(value)
             .map_err(|e| Failure::Output(format!("cannot write JSON: {e}")))?;
@@ -886,6 +898,7 @@ mod cli {
     fn variant(args: &VariantArgs) -> Result<(), Failure> {
         use chainlab::exercise::grade::variant_json;
         let exercise = load_exercise(&args.exercise)?;
+        warn_unseeded(&args.exercise, &exercise);
         let v = exercise
             .for_student(&args.student)
             .map_err(|e| Failure::Input(format!("{}: {e}", args.exercise.display())))?;
@@ -937,6 +950,7 @@ mod cli {
     /// Grades answer files; `Ok(false)` when some file could not be graded.
     fn grade(args: &GradeArgs) -> Result<bool, Failure> {
         let exercise = load_exercise(&args.exercise)?;
+        warn_unseeded(&args.exercise, &exercise);
         let mut files = Vec::with_capacity(args.answers.len());
         let mut unread = Vec::new();
         for path in &args.answers {
@@ -985,6 +999,7 @@ mod cli {
         for path in &args.exercises {
             let shown = path.display();
             let exercise = load_exercise(path)?;
+            warn_unseeded(path, &exercise);
             let outcomes = chainlab::exercise::grade::run_tests(&exercise)
                 .map_err(|e| Failure::Input(format!("{shown}: {e}")))?;
             if outcomes.is_empty() {

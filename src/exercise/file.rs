@@ -1082,6 +1082,7 @@ fn variants(
         return Ok(Variants {
             version: VARIANTS_VERSION,
             key: fingerprint,
+            seeded: false,
             variables: Vec::new(),
         });
     };
@@ -1214,6 +1215,7 @@ fn variants(
     Ok(Variants {
         version,
         key,
+        seeded: v.seed.is_some(),
         variables,
     })
 }

@@ -157,6 +157,9 @@ pub struct Variants {
     pub version: i64,
     /// The text that stands for the exercise in the seed: its `seed`, or its fingerprint.
     pub key: String,
+    /// Whether the exercise gives its own `seed`: without it the fingerprint (the whole
+    /// text) stands for it, and any edit of the file gives every student new numbers.
+    pub seeded: bool,
     /// What varies, in the file's order (parameters, motion, times).
     pub variables: Vec<Variable>,
 }
@@ -166,6 +169,17 @@ impl Variants {
     #[must_use]
     pub fn is_empty(&self) -> bool {
         self.variables.is_empty()
+    }
+
+    /// A warning for the teacher when students' numbers would change with any edit of
+    /// the file: something varies and the exercise has no `seed`.
+    #[must_use]
+    pub fn unseeded_warning(&self) -> Option<&'static str> {
+        (!self.is_empty() && !self.seeded).then_some(
+            "[variants] has no seed, so the file's whole text stands for it: any edit (a \
+             typo in the statement, a hint, a test) gives every student new numbers. Set \
+             `seed = \"...\"` under [variants] before handing the exercise out",
+        )
     }
 
     /// The seed of the student `student`.

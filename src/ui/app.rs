@@ -440,7 +440,7 @@ pub fn App() -> impl IntoView {
             view! {
                 <TimeControl bounds=bounds_or_model text=t_text status=t_input t=t playing=playing/>
                 <Scene chain=chain.clone() sampled=sampled pose=pose t=t answer=drawn_answer/>
-                <Plots chain=chain.clone() sampled=sampled at=at figures=figures picker=parts.figures student=drawn_answer.curve/>
+                <Plots chain=chain.clone() sampled=sampled at=at figures=figures picker=parts.figures student=drawn_answer.curve withheld=Signal::from(disclosure)/>
                 {parts.joints.then(|| view! { <JointSliders chain=chain.clone() t=t manual=manual playing=playing/> })}
                 {(parts.joints && sliders_allowed()).then(|| view! { <ParameterSliders chain=chain values=parameters/> })}
             }

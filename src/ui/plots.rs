@@ -1,18 +1,20 @@
 //! The paper's figures on canvases: the student picks which to show; each follows the
 //! current time with its markers and can be saved as SVG or PNG; the trajectory can be
-//! saved as CSV.
+//! saved as CSV. An exercise that forbids revealing keeps back the figures and the CSV
+//! that hold the numbers its unanswered numeric steps ask ([`Disclosure`]).
 
 use leptos::html::Canvas;
 use leptos::prelude::*;
 
 use super::download::{download_text, download_url};
 use super::language::{tr, I18n};
-use crate::i18n::Catalogue;
+use crate::i18n::{msg, Catalogue};
 use crate::kinematics::Chain;
 use crate::plot::{
     svg_figure, FigureCanvas, FigureSet, Instant, PlotError, Sampled, StudentCurve, Thinning,
 };
 use crate::report::trajectory_csv;
+use crate::workbench::Disclosure;
 
 /// Why a figure cannot be shown or saved (kept typed, so that its message follows the
 /// language switch).
@@ -95,9 +97,15 @@ pub fn Plots(
     /// The student's answer for r_1M, v_1M or a_1M, drawn dashed over the figures.
     #[prop(optional, into)]
     student: Option<Signal<Option<StudentCurve>>>,
+    /// What the page may show: an exercise that forbids revealing keeps back the
+    /// figures (and the CSV) of the steps its unanswered numeric steps ask.
+    #[prop(optional, into)]
+    withheld: Option<Signal<Disclosure>>,
 ) -> impl IntoView {
     let student = student.unwrap_or_else(|| Signal::derive(|| None));
     let i18n = I18n::get();
+    let withheld = withheld.unwrap_or_else(|| Signal::stored(Disclosure::everything()));
+    let csv_withheld = Signal::derive(move || withheld.with(Disclosure::withholds_numbers));
     let model = chain.spec().name.clone();
     // The captions name the model shown, by its title in the reader's language.
     let spec = StoredValue::new(chain.spec().clone());
@@ -143,6 +151,9 @@ pub fn Plots(
         .collect_view();
     let csv_name = format!("{model}-trajectory.csv");
     let save_csv = move |_| {
+        if csv_withheld.get_untracked() {
+            return;
+        }
         let result = sampled.with_untracked(|s| trajectory_csv(&chain, &s.trajectory));
         let outcome = match result {
             Ok(text) => download_text(&csv_name, "text/csv", &text),
@@ -177,10 +188,32 @@ pub fn Plots(
     let shown = FigureSet::ALL
         .into_iter()
         .map(|set| {
-            let model = model.clone();
+            let model = StoredValue::new(model.clone());
+            let kept_back = move || withheld.with(|d| d.figure_withheld(set).map(<[String]>::to_vec));
+            let note = move || {
+                kept_back().map(|asked| {
+                    let step = match set {
+                        FigureSet::Velocity => "v_1M",
+                        FigureSet::Acceleration => "a_1M",
+                        _ => "r_1M",
+                    };
+                    msg("teach.figure.withheld")
+                        .with("figure", set.name_in(i18n.cat()))
+                        .with("step", step)
+                        .with_list("asked", &asked)
+                        .render(i18n.cat())
+                })
+            };
             view! {
                 <Show when=move || figures.with(|f| f.contains(&set))>
-                    <FigureView set=set model=model.clone() title=title sampled=sampled at=at student=student/>
+                    <Show
+                        when=move || kept_back().is_none()
+                        fallback=move || view! {
+                            <p class="hidden-note" data-testid=format!("figure-withheld-{}", set.id())>{note}</p>
+                        }
+                    >
+                        <FigureView set=set model=model.get_value() title=title sampled=sampled at=at student=student/>
+                    </Show>
                 </Show>
             }
         })
@@ -197,10 +230,20 @@ pub fn Plots(
             <p class="grid-note">
                 <span data-testid="trajectory-summary">{summary}</span>
                 " "
-                <button type="button" data-testid="save-csv" on:click=save_csv>
+                <button
+                    type="button"
+                    data-testid="save-csv"
+                    on:click=save_csv
+                    disabled=move || csv_withheld.get()
+                    aria-describedby=move || csv_withheld.get().then_some("csv-withheld")
+                >
                     {tr("figures.save_csv")}
                 </button>
                 " "
+                {move || csv_withheld.get().then(|| view! {
+                    <span class="hidden-note" id="csv-withheld" data-testid="csv-withheld">{tr("teach.csv.withheld")}</span>
+                    " "
+                })}
                 <span class="message" role="status">
                     {move || {
                         status

@@ -5,11 +5,17 @@
 //! scripts) until the student has answered it correctly. Numbers at the current time are
 //! not solutions and stay, but for the steps asked as numbers (`r_1M@t`): until the
 //! student has answered one, the numbers of its step (r_1M) are kept back at every time
-//! (the numbers at a time near t would give the answer away).
+//! (the numbers at a time near t would give the answer away), and so are the figures
+//! that plot them and the trajectory's CSV (which holds r_1M, v_1M and a_1M at every
+//! sample of the grid, the asked time among them). Asking the full product T_1n as
+//! numbers keeps r_1M back too: r_1M = T_1n·r_nM is T_1n's last column when M is the
+//! last member's origin.
 
 use std::collections::{BTreeMap, BTreeSet};
 
 use super::exercise::Exercise;
+use crate::kinematics::member_pair_label;
+use crate::plot::FigureSet;
 use crate::symbolic::check::{NumericCheck, StepCheck};
 
 /// The steps whose symbolic solution the page must not show yet.
@@ -76,13 +82,40 @@ impl Disclosure {
         if exercise.reveal_allowed() {
             return self;
         }
+        let t_1n = member_pair_label("T", 1, exercise.chain().members());
         for asked in exercise.numeric().unanswered(checks) {
-            self.numbers
-                .entry(asked.step.step.name.clone())
-                .or_default()
-                .push(asked.name.clone());
+            let step = &asked.step.step.name;
+            let mut kept = vec![step.clone()];
+            if *step == t_1n {
+                kept.push("r_1M".to_string());
+            }
+            for name in kept {
+                let list = self.numbers.entry(name).or_default();
+                if !list.contains(&asked.name) {
+                    list.push(asked.name.clone());
+                }
+            }
         }
         self
+    }
+
+    /// Whether the numbers of some step are kept back: then the trajectory's CSV, which
+    /// holds r_1M, v_1M and a_1M at every sample, is not offered.
+    #[must_use]
+    pub fn withholds_numbers(&self) -> bool {
+        !self.numbers.is_empty()
+    }
+
+    /// The numeric steps that keep figure `set` back (the position figures plot r_1M,
+    /// the velocity figure v_1M, the acceleration figure a_1M), if any.
+    #[must_use]
+    pub fn figure_withheld(&self, set: FigureSet) -> Option<&[String]> {
+        let step = match set {
+            FigureSet::Fig4 | FigureSet::Fig7 | FigureSet::Fig8 | FigureSet::Fig11 => "r_1M",
+            FigureSet::Velocity => "v_1M",
+            FigureSet::Acceleration => "a_1M",
+        };
+        self.numbers_withheld(step)
     }
 
     /// The numeric steps that keep the numbers of `step` (`r_1M`) back, if any.
@@ -180,16 +213,65 @@ mod tests {
             Some(&["v_1M@t".to_string()][..])
         );
         assert_eq!(shown.numbers_withheld("a_1M"), None);
+        // The figures and the CSV hold those numbers at every time: they are kept back.
+        assert!(shown.withholds_numbers());
+        for set in [
+            FigureSet::Fig4,
+            FigureSet::Fig7,
+            FigureSet::Fig8,
+            FigureSet::Fig11,
+        ] {
+            assert_eq!(
+                shown.figure_withheld(set),
+                Some(&["r_1M@t".to_string()][..])
+            );
+        }
+        assert_eq!(
+            shown.figure_withheld(FigureSet::Velocity),
+            Some(&["v_1M@t".to_string()][..])
+        );
+        assert_eq!(shown.figure_withheld(FigureSet::Acceleration), None);
         let right = ex.numeric().solution("r_1M@t").unwrap();
         let check = ex.numeric().check("r_1M@t", &right).unwrap().unwrap();
         numeric.insert("r_1M@t".to_string(), check);
         let shown = Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &numeric);
         assert_eq!(shown.numbers_withheld("r_1M"), None);
         assert!(shown.numbers_withheld("v_1M").is_some());
+        assert_eq!(shown.figure_withheld(FigureSet::Fig7), None);
+        assert!(shown.figure_withheld(FigureSet::Velocity).is_some());
+        let right = ex.numeric().solution("v_1M@t").unwrap();
+        let check = ex.numeric().check("v_1M@t", &right).unwrap().unwrap();
+        numeric.insert("v_1M@t".to_string(), check);
+        let shown = Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &numeric);
+        assert!(!shown.withholds_numbers() && shown.figure_withheld(FigureSet::Velocity).is_none());
         // An exercise that allows revealing keeps nothing back.
         let open = homework(true);
         assert!(!Disclosure::of(&open, &BTreeMap::new())
             .with_numbers(&open, &BTreeMap::new())
             .hides_anything());
+    }
+
+    #[test]
+    fn the_full_product_asked_as_numbers_keeps_r_1m_back_too() {
+        let text = "chainlab-exercise = 1\ntitle = \"H\"\nmodel = \"rr-paper\"\n\
+                    steps = [\"T_12@1\", \"T_13@2\"]\nreveal = false\nstatement = \"x\"\n";
+        let ex = Exercise::from_file(&crate::exercise::load(text).unwrap()).unwrap();
+        let shown = Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &BTreeMap::new());
+        assert_eq!(
+            shown.numbers_withheld("T_13"),
+            Some(&["T_13@2".to_string()][..])
+        );
+        // r_1M = T_13·r_3M: T_13's last column when M is member 3's origin.
+        assert_eq!(
+            shown.numbers_withheld("r_1M"),
+            Some(&["T_13@2".to_string()][..])
+        );
+        assert!(shown.figure_withheld(FigureSet::Fig4).is_some());
+        // T_12 is not the full product: r_1M does not hold it.
+        assert_eq!(
+            shown.numbers_withheld("T_12"),
+            Some(&["T_12@1".to_string()][..])
+        );
+        assert_eq!(shown.numbers_withheld("T_23"), None);
     }
 }
