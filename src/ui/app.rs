@@ -450,7 +450,7 @@ pub fn App() -> impl IntoView {
         shown_chain().map(|chain| {
             view! {
                 <ModelInfo spec=chain.spec().clone() description_shown=Signal::derive(move || !hides.get())/>
-                <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select lesson_shown=r_1m_shown/>
+                <CompanionNote model=chain.spec().name.clone() t=t on_select=on_select lesson_shown=r_1m_shown numbers_shown=Signal::derive(move || disclosure.with(|d| d.numbers_withheld("r_1M").is_none()))/>
                 <ChainOperations chain=chain.clone()/>
                 <Results chain=chain t=t kinematics=kinematics withheld=Signal::from(disclosure)/>
                 <GridControl texts=grid_texts status=grid_input grid=grid defaults=model_bounds/>

@@ -22,6 +22,10 @@ pub fn CompanionNote(
     /// forbids revealing hides until the student has answered it.
     #[prop(into, default = Signal::stored(true))]
     lesson_shown: Signal<bool>,
+    /// Whether r_1M's numbers may be shown: an exercise that forbids revealing and asks
+    /// them at a time (`r_1M@2.5`) keeps them back (dashes) until they are answered.
+    #[prop(into, default = Signal::stored(true))]
+    numbers_shown: Signal<bool>,
 ) -> impl IntoView {
     let i18n = I18n::get();
     let Some(c) = companion(&model) else {
@@ -31,6 +35,9 @@ pub fn CompanionNote(
         return ().into_any();
     };
     let r = move |chain: &crate::kinematics::Chain| {
+        if !numbers_shown.get() {
+            return "[—, —, —]".to_string();
+        }
         chain.evaluate(t.get()).map_or_else(
             |e| e.message(i18n.cat()),
             |k| {

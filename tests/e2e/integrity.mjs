@@ -153,7 +153,8 @@ async function assertNumbersHidden(page, numbers, when) {
   for (const x of numbers) {
     if (Math.abs(x) < 1e-9 || x === 1) continue; // 0 and the homogeneous 1 say nothing
     for (const form of [x.toFixed(6), x.toPrecision(4)]) {
-      check(!all.includes(form), `${when}: the page holds ${form}, an entry of the answer`);
+      const at = all.indexOf(form);
+      check(at < 0, `${when}: the page holds ${form}, an entry of the answer: …${all.slice(Math.max(0, at - 120), at + 40)}…`);
     }
   }
 }

@@ -100,20 +100,14 @@ pub(super) fn status(bench: Bench, name: &str) -> Option<StepStatus> {
 }
 
 /// The numeric steps that keep the numbers of `step` (`r_1M`) back, in an exercise
-/// that forbids revealing, while they are not answered (tracked).
+/// that forbids revealing, while they are not answered (tracked): as
+/// [`crate::workbench::Disclosure::with_numbers`] says, for the numbers panel too.
 pub(super) fn withheld(bench: Bench, step: &str) -> Option<Vec<String>> {
     bench.exercise.with_value(|ex| {
-        if ex.reveal_allowed() {
-            return None;
-        }
-        let names: Vec<String> = bench.numeric.with(|c| {
-            ex.numeric()
-                .unanswered(c)
-                .filter(|a| a.step.step.name == step)
-                .map(|a| a.name.clone())
-                .collect()
-        });
-        (!names.is_empty()).then_some(names)
+        let shown = bench
+            .numeric
+            .with(|c| crate::workbench::Disclosure::everything().with_numbers(ex, c));
+        shown.numbers_withheld(step).map(<[String]>::to_vec)
     })
 }
 
