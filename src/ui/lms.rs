@@ -84,6 +84,15 @@ fn describe(e: &JsValue) -> String {
     if let Some(e) = e.dyn_ref::<js_sys::Error>() {
         return String::from(e.to_string());
     }
+    // An error made in the LMS's window is not an `Error` of this one (each window has
+    // its own): read its name and message as properties.
+    let property = |name: &str| Reflect::get(e, &JsValue::from_str(name)).ok()?.as_string();
+    if let Some(message) = property("message") {
+        return match property("name") {
+            Some(name) if !name.is_empty() => format!("{name}: {message}"),
+            _ => message,
+        };
+    }
     e.as_string()
         .or_else(|| js_sys::JSON::stringify(e).ok().map(String::from))
         .unwrap_or_else(|| "an exception".into())

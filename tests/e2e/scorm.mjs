@@ -13,7 +13,7 @@
 // fresh browser profile (no localStorage) launches the package with the saved cmi
 // (loadFromJSON): the work is back, and finishing the exercise reports passed / 100.
 // Last, an LMS whose commit fails: the page shows the LMS's error code in words, and the
-// student keeps working. Screenshots go to tests/e2e/artifacts/scorm-*.png.
+// student keeps working; and one whose commit throws: the exception, in its words. Screenshots go to tests/e2e/artifacts/scorm-*.png.
 
 import { execFileSync } from 'node:child_process';
 import { copyFile, mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
@@ -49,7 +49,8 @@ const EDITIONS = {
 
 /** The host page: the LMS's API on its window, restored from `window.__saved` when the
  * test gives one, the SCO in an iframe named "sco". `?fail-commit` makes every commit
- * fail with error 101, as an LMS whose server cannot be reached. */
+ * fail with error 101, as an LMS whose server cannot be reached; `?throw-commit` makes it
+ * throw, as a broken LMS wrapper does. */
 function hostPage(edition, launch) {
   const e = EDITIONS[edition];
   return `<!doctype html>
@@ -59,6 +60,12 @@ function hostPage(edition, launch) {
 <script>
   const api = ${e.make};
   if (window.__saved) api.loadFromJSON(window.__saved);
+  if (location.search.includes('throw-commit')) {
+    const commit = ${edition === '1.2' ? "'LMSCommit'" : "'Commit'"};
+    api[commit] = function () {
+      throw new TypeError('the LMS wrapper has lost its connection');
+    };
+  }
   if (location.search.includes('fail-commit')) {
     const commit = ${edition === '1.2' ? "'LMSCommit'" : "'Commit'"};
     api[commit] = function () {
@@ -209,6 +216,28 @@ async function edition(url, version) {
   });
 }
 
+/** An LMS whose commit throws a JavaScript exception: the page says so in words, keeps
+ * the work in localStorage and goes on. */
+async function throwingLms(url) {
+  await withBrowser(async (context) => {
+    const page = context.pages()[0] || (await context.newPage());
+    const noProblems = watch(page);
+    await page.goto(`${url}hostpkg12.html?throw-commit`, { waitUntil: 'load' });
+    const frame = await sco(page);
+    await doStep(page, frame, 0);
+    await waitForText(frame, 'lms-problem', 'LMSCommit("")', 'a commit that throws is shown');
+    const shown = await text(frame, 'lms-problem');
+    check(shown.includes('the LMS wrapper has lost its connection'), `the exception in words: ${shown}`);
+    check(shown.includes('kept in this browser'), `where the work is: ${shown}`);
+    await doStep(page, frame, 1);
+    await waitForText(frame, 'wb-progress', '2 of 6 steps correct', 'working on after the exception');
+    const stored = await frame.evaluate(() => localStorage.getItem('chainlab.workbench') || '');
+    check(stored.includes('cos(q2)'), 'the work is in localStorage');
+    noProblems('an LMS whose commit throws');
+    console.log(`an LMS whose commit throws: "${shown}"; the student works on`);
+  });
+}
+
 async function failingLms(url) {
   await withBrowser(async (context) => {
     const page = context.pages()[0] || (await context.newPage());
@@ -253,6 +282,7 @@ async function main() {
     try {
       for (const version of Object.keys(EDITIONS)) await edition(url, version);
       await failingLms(url);
+      await throwingLms(url);
     } finally {
       server.close();
     }
