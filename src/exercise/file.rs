@@ -1184,6 +1184,7 @@ fn variants(
         return Ok(Variants {
             version: VARIANTS_VERSION,
             key: fingerprint,
+            seeded: false,
             variables: Vec::new(),
         });
     };
@@ -1316,6 +1317,7 @@ fn variants(
     Ok(Variants {
         version,
         key,
+        seeded: v.seed.is_some(),
         variables,
     })
 }
