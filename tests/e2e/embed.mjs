@@ -5,12 +5,16 @@
 // Every shipped exercise (exercises/*.toml), opened with `?embed=1` in a 1000 px wide
 // frame, shows its statement, the workbench, the 3D view and the trajectory figure, and is
 // at most 1,400 px tall (an exercise with [variants] for the student of the link); `&show=numbers,figures` adds the numbers' tab and the figure
-// picker. Screenshot: tests/e2e/artifacts/embed-rr-paper.png.
+// picker. A course site (embed-example.html) hears a student complete the R-R exercise:
+// `step-checked` after each Check (step, correct, revealed, progress) and
+// `exercise-complete` with the score, without a reveal and with r_1M revealed.
+// Screenshot: tests/e2e/artifacts/embed-rr-paper.png.
 
 import { mkdir, readdir } from 'node:fs/promises';
 import path from 'node:path';
 
-import { check, distFromArgs, repo, run, serve, watchProblems, withBrowser } from './support.mjs';
+import { STEPS, assertAccepted, cellLabel, openStep } from './paper_rr.mjs';
+import { check, distFromArgs, repo, run, serve, waitForText, watchProblems, withBrowser } from './support.mjs';
 
 const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
 const MAX_HEIGHT = 1400;
@@ -21,6 +25,107 @@ async function open(page, url, query) {
   await page.locator('canvas[id^="canvas-fig"]').first().waitFor({ timeout: 10000 });
   await page.locator('#scene').waitFor({ timeout: 10000 });
   await page.getByTestId('ex-statement').waitFor({ timeout: 10000 });
+}
+
+/** The messages the host page (embed-example.html) received, in order. */
+function messages(page) {
+  return page.evaluate(() => [...document.querySelectorAll('#log li')].map((li) => JSON.parse(li.textContent)));
+}
+
+/** Waits until the host has received `n` messages of `type`; returns them all. */
+async function waitForMessages(page, type, n, what) {
+  try {
+    await page.waitForFunction(
+      ([t, k]) => [...document.querySelectorAll('#log li')].filter((li) => JSON.parse(li.textContent).type === t).length >= k,
+      [type, n],
+      { timeout: 15000 },
+    );
+  } catch {
+    const got = (await messages(page)).map((m) => m.type);
+    check(false, `${what}: the host got ${got.join(', ') || 'nothing'}, not ${n} ${type}`);
+  }
+  return (await messages(page)).filter((m) => m.type === type);
+}
+
+/** Types the cells of a step of the paper's R-R into the framed page and checks it (Enter). */
+async function typeStep(page, frame, name, cells) {
+  await openStep(frame, name);
+  await frame.getByLabel(cellLabel(name, cells.length, 0), { exact: true }).click();
+  for (let i = 0; i < cells.length; i++) {
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type(cells[i]);
+    await page.keyboard.press(i + 1 < cells.length ? 'Tab' : 'Enter');
+  }
+}
+
+/**
+ * A course site (the shipped host page, embed-example.html) and a student who completes
+ * the paper's R-R exercise in its frame: each Check posts `step-checked` with the step,
+ * whether it is correct and revealed, and the progress; the last step done posts
+ * `exercise-complete` with the score, 1 when every step is the student's own, 5/6 with
+ * r_1M revealed (and r_1M named).
+ */
+async function courseSite(url, reveal) {
+  await withBrowser(
+    async (context) => {
+      const page = context.pages()[0] || (await context.newPage());
+      const problems = watchProblems(page);
+      page.on('dialog', (d) => d.accept());
+      await page.goto(`${url}embed-example.html`, { waitUntil: 'load' });
+      await page.frameLocator('#chainlab').getByTestId('wb-progress').waitFor({ timeout: 20000 });
+      const frame = page.frames().find((f) => f.url().includes('embed=1'));
+      check(frame, 'the host page has no Chainlab frame');
+      await waitForText(frame, 'wb-progress', '0 of 6 steps correct', 'the exercise in the frame');
+
+      // A wrong T_12 first: checked, not correct, nothing counted.
+      const [, t12] = STEPS[0];
+      await typeStep(page, frame, 'T_12', t12.map((c, i) => (i === 1 ? 'sin(q1)' : c)));
+      let checked = await waitForMessages(page, 'step-checked', 1, 'a wrong T_12');
+      const wrong = checked[0];
+      check(
+        wrong.step === 'T_12' && wrong.correct === false && wrong.revealed === false &&
+          JSON.stringify(wrong.progress) === JSON.stringify({ correct: 0, revealed: 0, total: 6 }),
+        `a wrong T_12 posts ${JSON.stringify(wrong)}`,
+      );
+      const own = reveal ? STEPS.slice(0, 5) : STEPS;
+      for (const [k, [name, cells]] of own.entries()) {
+        await typeStep(page, frame, name, cells);
+        await assertAccepted(frame, name, cells.length);
+        checked = await waitForMessages(page, 'step-checked', k + 2, name);
+        const m = checked[k + 1];
+        check(
+          m.step === name && m.correct === true && m.revealed === false && m.exercise.startsWith('exercise:') &&
+            JSON.stringify(m.progress) === JSON.stringify({ correct: k + 1, revealed: 0, total: 6 }),
+          `${name} correct posts ${JSON.stringify(m)}`,
+        );
+      }
+      if (reveal) {
+        await openStep(frame, 'r_1M');
+        await frame.getByTestId('wb-reveal-step').click();
+        checked = await waitForMessages(page, 'step-checked', 7, 'r_1M revealed');
+        const m = checked[6];
+        check(
+          m.step === 'r_1M' && m.correct === true && m.revealed === true &&
+            JSON.stringify(m.progress) === JSON.stringify({ correct: 5, revealed: 1, total: 6 }),
+          `r_1M revealed posts ${JSON.stringify(m)}`,
+        );
+      }
+      const [done] = await waitForMessages(page, 'exercise-complete', 1, 'the last step');
+      const want = reveal
+        ? { score: 5 / 6, correct: 5, total: 6, revealed: ['r_1M'] }
+        : { score: 1, correct: 6, total: 6, revealed: [] };
+      check(
+        Math.abs(done.score - want.score) < 1e-12 && done.correct === want.correct && done.total === want.total &&
+          JSON.stringify(done.revealed) === JSON.stringify(want.revealed) && done.exercise === checked[0].exercise,
+        `exercise-complete is ${JSON.stringify(done)}, not ${JSON.stringify(want)}`,
+      );
+      check((await messages(page)).filter((m) => m.type === 'exercise-complete').length === 1, 'exercise-complete posted twice');
+      await waitForText(page, 'score', reveal ? 'Complete: score 83 % (revealed: r_1M)' : 'Complete: score 100 %', 'the host page');
+      check(problems.length === 0, `problems:\n  ${problems.join('\n  ')}`);
+      console.log(`course site: ${checked.length} step-checked, then exercise-complete ${JSON.stringify(done)}`);
+    },
+    { viewport: { width: 1280, height: 800 } },
+  );
 }
 
 async function main() {
@@ -54,6 +159,8 @@ async function main() {
       },
       { viewport: { width: 1000, height: 800 } },
     );
+    await courseSite(url, false);
+    await courseSite(url, true);
   } finally {
     server.close();
   }

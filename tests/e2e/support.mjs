@@ -200,3 +200,19 @@ export function run(main, name) {
     },
   );
 }
+
+/**
+ * Waits until the page has drawn `n` animation frames: the positive signal before asserting
+ * that something did not change (a player still running moves the time at every frame).
+ */
+export async function animationFrames(page, n = 10) {
+  await page.evaluate(
+    (count) =>
+      new Promise((resolve) => {
+        let left = count;
+        const frame = () => (--left <= 0 ? resolve() : requestAnimationFrame(frame));
+        requestAnimationFrame(frame);
+      }),
+    n,
+  );
+}
