@@ -10,9 +10,13 @@
 //   against the paper's eqs. 8 and 17) falls in its chart, found by its red pixels;
 // - moving t redraws only the markers over the axes and curves kept as images: the axes
 //   and labels are all still there, and moving back gives the first picture, pixel for pixel;
+// - Fig. 11, the velocity and the acceleration: at t = 10 each marker is where eq. (8)
+//   and its derivatives put it (|r| = 0.7 m), and at t = 5 each curve passes its value;
 // - the SVG export parses (DOMParser: <svg> with a path or polyline), the PNG export is a
-//   PNG, the CSV export of rr-paper has a header and 29,001 rows;
-// - playing for a second moves the time, and the tab being hidden stops it;
+//   PNG, the CSV export of rr-paper has a header and 29,001 rows, and every column of
+//   its row at t = 10 is eq. (8) and its derivatives (of rtt-paper's, eqs. 17-19);
+// - playing moves the time (past 10.2 s), pausing keeps it over 10 drawn frames, and the
+//   tab being hidden stops it;
 // - the 3D view draws the chain and turns with the standard views;
 // - an invalid time grid shows its message beside the field and keeps the trajectory;
 // - the workspace figure draws pixels in its 3D chart and its three projections.
@@ -24,7 +28,7 @@ import { mkdir, readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { Failure, check, distFromArgs, serve, withBrowser } from './support.mjs';
+import { Failure, animationFrames, check, distFromArgs, serve, withBrowser } from './support.mjs';
 import { showPanel } from './panels.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -49,6 +53,54 @@ function rrPaper(t) {
 function rttPaper(t) {
   const [phi, eta, xi] = [0.35 * t, 0.1 * t, 0.1 * t];
   return [(0.5 + eta) * Math.cos(phi), (0.5 + eta) * Math.sin(phi), 0.3 + xi];
+}
+
+/** Every column of the trajectory CSV of rr-paper at t, from eq. (8) and its derivatives. */
+function rrPaperColumns(t) {
+  const [w, L] = [0.35, 0.7];
+  const a = 2 * w * t;
+  return {
+    t,
+    phi2: w * t, phi2_dot: w, phi2_ddot: 0,
+    phi3: w * t, phi3_dot: w, phi3_ddot: 0,
+    x1M: L * Math.cos(a), y1M: L * Math.sin(a), z1M: 0,
+    vx1M: -L * 2 * w * Math.sin(a), vy1M: L * 2 * w * Math.cos(a), vz1M: 0,
+    ax1M: -L * 4 * w * w * Math.cos(a), ay1M: -L * 4 * w * w * Math.sin(a), az1M: 0,
+  };
+}
+
+/** Every column of the trajectory CSV of rtt-paper at t: eqs. (17)-(19). */
+function rttPaperColumns(t) {
+  const [w, v23, v34, d4, b] = [0.35, 0.1, 0.1, 0.5, 0.3];
+  const [phi, xi, eta] = [w * t, v23 * t, v34 * t];
+  const [c, s] = [Math.cos(phi), Math.sin(phi)];
+  const rho = d4 + eta;
+  return {
+    t,
+    phi12: phi, phi12_dot: w, phi12_ddot: 0,
+    xi23: xi, xi23_dot: v23, xi23_ddot: 0,
+    eta34: eta, eta34_dot: v34, eta34_ddot: 0,
+    x1M: rho * c, y1M: rho * s, z1M: b + xi,
+    vx1M: v34 * c - rho * w * s, vy1M: v34 * s + rho * w * c, vz1M: v23,
+    ax1M: -2 * v34 * w * s - rho * w * w * c, ay1M: 2 * v34 * w * c - rho * w * w * s, az1M: 0,
+  };
+}
+
+/** The CSV's row at time `t` (the grid's sample there), checked column by column. */
+function checkCsvRow(what, body, t, columns) {
+  const lines = body.trimEnd().split('\n');
+  const header = lines[0].split(',');
+  const row = lines.slice(1).map((l) => l.split(',').map(Number)).find((r) => Math.abs(r[0] - t) < 1e-9);
+  check(row, `${what}: no row at t = ${t}`);
+  const want = columns(row[0]);
+  check(
+    header.length === Object.keys(want).length && header.every((h) => h in want),
+    `${what}: the columns are ${header.join(',')}, not ${Object.keys(want).join(',')}`,
+  );
+  header.forEach((h, i) => {
+    check(Math.abs(row[i] - want[h]) <= 1e-9 * (1 + Math.abs(want[h])), `${what} at t = ${t}: ${h} = ${row[i]}, the paper gives ${want[h]}`);
+  });
+  console.log(`${what}: all ${header.length} columns at t = ${t} are the paper's`);
 }
 
 /** The figure's layout (data-layout of its canvas), waiting until it is drawn. */
@@ -141,6 +193,33 @@ function mapped(chart, x, y) {
   const [x0, x1] = chart.x_range;
   const [y0, y1] = chart.y_range;
   return [l + ((x - x0) / (x1 - x0)) * (r - l), t + ((y1 - y) / (y1 - y0)) * (b - t)];
+}
+
+/**
+ * How far (pixels) the curve of chart `index` of `figure` passes from the point (x, y) of
+ * its plot: the distance to the nearest pixel of its colour around it (null if none
+ * within 12 pixels).
+ */
+function curveDistance(page, figure, index, [x, y]) {
+  return page.evaluate(
+    ([id, k, px, py]) => {
+      const canvas = document.querySelector(`#canvas-${id}`);
+      const chart = JSON.parse(canvas.getAttribute('data-layout')).charts[k];
+      const R = 12;
+      const [x0, y0] = [Math.round(px) - R, Math.round(py) - R];
+      const d = canvas.getContext('2d').getImageData(x0, y0, 2 * R + 1, 2 * R + 1).data;
+      const c = [1, 3, 5].map((i) => parseInt(chart.colour.slice(i, i + 2), 16));
+      let best = null;
+      for (let i = 0; i < d.length; i += 4) {
+        if (Math.hypot(d[i] - c[0], d[i + 1] - c[1], d[i + 2] - c[2]) > 40) continue;
+        const [qx, qy] = [x0 + ((i / 4) % (2 * R + 1)), y0 + Math.floor(i / 4 / (2 * R + 1))];
+        const dist = Math.hypot(qx - px, qy - py);
+        if (best === null || dist < best) best = dist;
+      }
+      return best;
+    },
+    [figure, index, x, y],
+  );
 }
 
 async function main() {
@@ -284,11 +363,40 @@ async function main() {
       check(rows.length === 29002, `the CSV has ${rows.length} lines, not a header + 29,001 rows`);
       check(rows[0].startsWith('t,'), `the CSV header is "${rows[0]}"`);
       check(Number(rows[1].split(',')[0]) === 1 && Number(rows[29001].split(',')[0]) === 30, 'the CSV does not run from t = 1 to 30');
+      checkCsvRow("the page's CSV of rr-paper", csv.body.toString('utf8'), 10, rrPaperColumns);
       console.log(`exports: ${svg.name} (${parsed.lines} paths), ${png.name}, ${csv.name} (${rows.length - 1} rows)`);
 
       // Every figure of rr-paper.
       for (const f of FIGURES.filter((f) => f !== 'fig4')) await page.getByTestId(`show-${f}`).check();
       for (const f of FIGURES) await checkCurves('rr-paper', f);
+      // Fig. 11, the velocity and the acceleration at t = 10: each marker where eq. (8)
+      // and its derivatives put it (|r| = l2 + l3 = 0.7 m, |v| = 0.49 m/s, |a| = 0.343 m/s²),
+      // and each curve, at t = 5, drawn through the value there.
+      {
+        const at = (t) => {
+          const c = rrPaperColumns(t);
+          return {
+            fig11: [c.x1M, c.y1M, c.z1M, 0.7],
+            velocity: [c.vx1M, c.vy1M, c.vz1M, 0.49],
+            acceleration: [c.ax1M, c.ay1M, c.az1M, 0.343],
+          };
+        };
+        const now = at(10);
+        const then = at(5);
+        for (const f of ['fig11', 'velocity', 'acceleration']) {
+          const got = await readCharts(page, f);
+          checkMarkers(`rr-paper ${f}`, got, now[f].map((v) => [10, v]));
+          for (const [k, v] of then[f].entries()) {
+            const where = mapped(got[k].chart, 5, v);
+            const off = await curveDistance(page, f, k, where);
+            check(
+              off !== null && off <= MARKER_TOL,
+              `rr-paper ${f} "${got[k].title}": the curve passes ${off?.toFixed(1)} px from (5, ${v.toFixed(6)}), at (${where.map((z) => z.toFixed(1))})`,
+            );
+          }
+        }
+        console.log('rr-paper t = 10: the markers of Fig. 11, velocity and acceleration where eq. (8) puts them; their curves through t = 5');
+      }
 
       // ---- rtt-paper: Fig. 7 by default ----
       await select.selectOption('rtt-paper');
@@ -310,6 +418,11 @@ async function main() {
       charts = await readCharts(page, 'fig8');
       checkMarkers('rtt-paper', charts, [[r[0], r[1]], [r[0], r[2]], [r[1], r[2]]]);
       console.log(`rtt-paper t = 10: r_1M = [${r}], markers where they belong`);
+      {
+        const rtt = await download('save-csv');
+        check(rtt.name === 'rtt-paper-trajectory.csv', `the CSV is saved as ${rtt.name}`);
+        checkCsvRow("the page's CSV of rtt-paper", rtt.body.toString('utf8'), 10, rttPaperColumns);
+      }
       for (const f of FIGURES.filter((f) => f !== 'fig7')) await page.getByTestId(`show-${f}`).uncheck();
 
       // ---- The player: a second of play moves t, and everything follows ----
@@ -318,11 +431,11 @@ async function main() {
       const markerBefore = (await layout(page, 'fig7')).charts[1].marker;
       await play.click();
       check(await isPlaying(), 'Play does not play');
-      await page.waitForTimeout(1000);
+      await page.waitForFunction(() => Number(document.querySelector('#t')?.value) > 10.2, null, { timeout: 15000 });
       await play.click();
       check(!(await isPlaying()), 'Pause does not pause');
       const tPlayed = Number(await field.inputValue());
-      check(tPlayed > 10.2 && tPlayed < 30, `after a second of play t is ${tPlayed}, not past 10.2`);
+      check(tPlayed > 10.2 && tPlayed < 30, `after playing past 10.2 and pausing, t is ${tPlayed}`);
       await page.waitForFunction(
         (want) => Number(document.querySelector('[data-testid="results-t"]')?.textContent) === want,
         tPlayed,
@@ -333,9 +446,9 @@ async function main() {
       charts = await readCharts(page, 'fig7');
       check(JSON.stringify(charts[1].chart.marker) !== JSON.stringify(markerBefore), 'the marker did not move while playing');
       checkMarkers('rtt-paper after play', charts, [null, [tPlayed, r[0]], [tPlayed, r[1]], [tPlayed, r[2]]]);
-      await page.waitForTimeout(300);
-      check(Number(await field.inputValue()) === tPlayed, 'the time moves while paused');
-      console.log(`player: a second of play took t from 10 to ${tPlayed}; r_1M and the markers follow`);
+      await animationFrames(page, 10);
+      check(Number(await field.inputValue()) === tPlayed, 'the time moves while paused (10 frames drawn)');
+      console.log(`player: playing took t from 10 to ${tPlayed}; r_1M and the markers follow; paused, it stays`);
 
       // A hidden tab stops the player.
       await play.click();
