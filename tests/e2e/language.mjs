@@ -16,7 +16,7 @@ import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { check, distFromArgs, run, serve, waitForText, watchProblems, withBrowser } from './support.mjs';
+import { animationFrames, check, distFromArgs, run, serve, waitForText, watchProblems, withBrowser } from './support.mjs';
 import { showPanel } from './panels.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -118,7 +118,12 @@ async function main() {
         await page.getByTestId('wb-summary').waitFor({ timeout: 5000 });
         await page.locator('[data-testid="wb-cell-1"] input').fill('sin(q1');
         await page.getByTestId('wb-check').click();
-        await page.waitForTimeout(300);
+        // The check of the unreadable entry is shown, in this language, before the page's
+        // texts are read for English: the cell's spoken verdict is the catalogue's.
+        const unreadable = catalogues[language]['workbench.verdict.unreadable'];
+        check(unreadable && unreadable !== catalogues.en['workbench.verdict.unreadable'], `${language} has no own word for "unreadable"`);
+        await waitForText(page, 'wb-verdict-1', unreadable, `the unreadable entry's verdict in ${language}`, 5000);
+        await animationFrames(page, 2);
         await page.screenshot({ path: path.join(artifacts, `language-${language}.png`), fullPage: true });
 
         const tells = englishTells(catalogues.en, catalogues[language]);

@@ -13,7 +13,7 @@ import { mkdir } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { Failure, check, distFromArgs, serve, withBrowser } from './support.mjs';
+import { Failure, animationFrames, check, distFromArgs, serve, withBrowser } from './support.mjs';
 import { showPanel } from './panels.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -145,7 +145,7 @@ async function main() {
       );
       const messageText = (await message.textContent()).trim();
       check(messageText.includes('abc') && messageText.includes('not a number'), `unexpected message: "${messageText}"`);
-      await page.waitForTimeout(200);
+      await animationFrames(page, 10);
       check((await field.inputValue()) === 'abc', `the field now shows "${await field.inputValue()}", not the typed "abc"`);
       check((await field.getAttribute('aria-invalid')) === 'true', 'the field is not marked aria-invalid');
       compare('r_1M (eq. 17) while the text is invalid', await read('r_1M'), r1m(3), 3);
