@@ -10,7 +10,8 @@
 // draws three frames and M where eq. (8) puts it. "Use this chain" hands it to the page;
 // the student then types the matrices of eqs. (4)-(7) in the workbench and sees every
 // step accepted. The chain file downloaded is the chain. After a RELOAD the chain and the
-// work are still there. Any console error or page error fails the test. Screenshots go
+// work are still there. Then l2 = 0.5 m, an arm no built-in model has: "Use this chain"
+// moves the page's r_1M to eq. (8) with 0.8 m. Any console error or page error fails the test. Screenshots go
 // to tests/e2e/artifacts/editor-*.png.
 
 import { mkdir, readFile } from 'node:fs/promises';
@@ -87,6 +88,34 @@ async function useChain(page) {
     { timeout: 10000 },
   ).catch(() => {});
   check(await pageOnOwnChain(page), 'after "Use this chain" the model picker does not show "your chain"');
+}
+
+/**
+ * An arm no built-in model has: the R-R just built with l2 = 0.5 m, so M turns on a circle
+ * of l2 + l3 = 0.8 m (the paper's R-R and every other built-in differ). "Use this chain"
+ * must put the page's numbers on it: r_1M at the time shown becomes eq. (8) with 0.8 m.
+ */
+async function useADifferentArm(page) {
+  const read = async () => [0, 1, 2].map(async (i) => Number(await text(page, `r_1M-${i}`)));
+  const before = await Promise.all(await read());
+  const t = Number(await text(page, 'results-t'));
+  const old = [0.7 * Math.cos(0.7 * t), 0.7 * Math.sin(0.7 * t), 0];
+  check(before.every((x, k) => Math.abs(x - old[k]) < 1e-6), `before the change r_1M at t = ${t} is ${before}, not eq. (8)'s ${old}`);
+  await showPanel(page, 'editor');
+  await typeInto(page, 'Parameter 1, value', '0.5');
+  await waitForText(page, 'ce-status', '✓ This chain is valid', 'the arm with l2 = 0.5 m');
+  await page.getByTestId('ce-use').click();
+  const want = [0.8 * Math.cos(0.7 * t), 0.8 * Math.sin(0.7 * t), 0];
+  try {
+    await page.waitForFunction(
+      (w) => w.every((x, k) => Math.abs(Number(document.querySelector(`[data-testid="r_1M-${k}"]`)?.textContent) - x) < 1e-6),
+      want,
+      { timeout: 20000 },
+    );
+  } catch {
+    check(false, `after "Use this chain" with l2 = 0.5 m, r_1M at t = ${t} is ${await Promise.all(await read())}, not ${want}`);
+  }
+  console.log(`an arm no built-in has (l2 = 0.5 m): "Use this chain" moved r_1M at t = ${t} from [${before}] to [${want.map((x) => x.toFixed(6))}]`);
 }
 
 async function main() {
@@ -263,6 +292,8 @@ async function main() {
         await showPanel(page, 'editor');
         await editor.screenshot({ path: path.join(artifacts, 'editor-4-after-reload.png') });
         console.log('reload: the chain as typed and the work on it are still there');
+
+        await useADifferentArm(page);
 
         noProblems('during the test');
         console.log('editor e2e: all checks passed');
