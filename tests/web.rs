@@ -696,6 +696,21 @@ async fn sleep(ms: i32) {
     wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
 }
 
+/// Waits until the browser has drawn `n` animation frames: the positive signal before
+/// asserting that something did not change (a player still running would have moved at
+/// each of them; the workspace computes a slice between frames).
+async fn animation_frames(n: usize) {
+    for _ in 0..n {
+        let promise = js_sys::Promise::new(&mut |resolve, _reject| {
+            web_sys::window()
+                .unwrap()
+                .request_animation_frame(&resolve)
+                .unwrap();
+        });
+        wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
+    }
+}
+
 /// Waits, a tick at a time, until `done` holds (at most 10 s: a slow machine is given
 /// time, never a deadline).
 async fn until(what: &str, mut done: impl FnMut() -> bool) {
@@ -754,7 +769,7 @@ async fn play_moves_the_time_and_everything_follows_pause_stops_it() {
     assert_eq!(page.text("results-t"), fixed(t));
     page.assert_matches_core(&load_builtin("rtt-paper").unwrap(), t);
     assert_ne!(page.layout("fig7")["charts"][1]["marker"], marker_before);
-    sleep(200).await;
+    animation_frames(10).await;
     assert_eq!(
         page.field().value(),
         t.to_string(),
@@ -792,11 +807,15 @@ async fn playing_to_the_end_stops_there_or_loops() {
     page.click("play").await;
     until("the player to stop at the end", || !page.playing()).await;
     assert_eq!(page.field().value(), "30");
-    // Play at the end starts from the beginning.
+    // Play at the end starts from the beginning: without a loop the time can only go
+    // down by starting over (at ×2, from 1 s, it would need 14 s to come back to 29).
     page.click("play").await;
-    let t = page.time();
+    until("the player to start again from the beginning", || {
+        page.time() < 29.0
+    })
+    .await;
     page.click("play").await;
-    assert!(t < 1.5, "{t}");
+    assert!(page.time() < 29.0, "{}", page.time());
 
     page.type_time("29.9").await;
     let looping: HtmlInputElement = page.find("[data-testid=\"loop\"]");
@@ -825,7 +844,7 @@ async fn a_hidden_tab_stops_the_player() {
     js_sys::Reflect::delete_property(&document, &"hidden".into()).unwrap();
     assert!(stopped, "still playing in a hidden tab");
     let t = page.field().value();
-    sleep(100).await;
+    animation_frames(10).await;
     assert_eq!(page.field().value(), t);
 }
 
@@ -836,7 +855,7 @@ async fn another_model_stops_the_player() {
     page.pick("rtt-paper").await;
     assert!(!page.playing());
     let t = page.field().value();
-    sleep(100).await;
+    animation_frames(10).await;
     assert_eq!(page.field().value(), t);
 }
 
@@ -1179,7 +1198,7 @@ async fn cancel_stops_the_workspace_and_keeps_what_was_computed() {
     page.click("workspace-cancel").await;
     let status = page.text("workspace-status");
     assert!(status.starts_with("Cancelled at"), "{status}");
-    sleep(100).await;
+    animation_frames(10).await;
     assert_eq!(
         page.text("workspace-status"),
         status,
