@@ -35,6 +35,7 @@ import argparse
 import json
 import math
 import pathlib
+import shlex
 import subprocess
 import sys
 import tomllib
@@ -513,11 +514,12 @@ def main():
     p.add_argument(
         "--chainlab",
         default=str(ROOT / "target" / "debug" / "chainlab"),
-        help="the chainlab binary, for `chainlab variant` (default: target/debug/chainlab)",
+        help="the chainlab command, for `chainlab variant` (default: target/debug/chainlab;\n"
+        "e.g. 'cargo run --quiet --bin chainlab --')",
     )
     p.add_argument("exercises", nargs="*", help="only these exercises (rr-paper, ...); default: all")
     a = p.parse_args()
-    files = generate([a.chainlab], a.exercises)
+    files = generate(shlex.split(a.chainlab), a.exercises)
     if a.check:
         stale = [f for f, body in files.items() if not f.exists() or f.read_text(encoding="utf-8") != body]
         for f in stale:

@@ -35,7 +35,7 @@ cargo test --locked || {
 }
 
 step "the answer fixtures are what scripts/fixtures.py (sympy) generates"
-python3 scripts/fixtures.py --check
+python3 scripts/fixtures.py --check   # runs target/debug/chainlab variant, built by cargo test
 
 step "the shipped exercises' own [[tests]]"
 cargo run --locked --quiet --bin chainlab -- test exercises/*.toml
