@@ -3,9 +3,14 @@
 //! The page itself drives them in the browser (tests/web.rs, tests/e2e/).
 
 use chainlab::exercise::load_builtin_exercise;
+use chainlab::i18n::Language;
 use chainlab::kinematics::Chain;
 use chainlab::model::load_builtin;
-use chainlab::ui::format::{fixed, shortest};
+use chainlab::ui::format::{fixed_in, shortest};
+
+fn fixed(x: f64) -> String {
+    fixed_in(x, Language::English)
+}
 use chainlab::ui::page::{
     drawn_chain, evaluate, grid_or, own_title, ready_message, sliders_allowed, tab_move, time_or,
     EmbedParts, Opening, PageState, Panel, DEFAULT_MODEL,
@@ -29,6 +34,9 @@ fn fixed_prints_six_decimals_and_never_negative_zero() {
     assert_eq!(fixed(-6e-7), "-0.000001");
     assert_eq!(fixed(-123.0), "-123.000000");
     assert_eq!(fixed(f64::NAN), "NaN");
+    // A reader of Slovak reads a decimal comma (what is typed keeps its dot: `shortest`).
+    assert_eq!(fixed_in(-0.5, Language::Slovak), "-0,500000");
+    assert_eq!(fixed_in(-0.0, Language::Slovak), "0,000000");
 }
 
 #[test]
