@@ -1855,3 +1855,23 @@ proptest! {
         }
     }
 }
+
+/// Found by `cargo fuzz run check` (2026-12-17): the statement's φ2 may be typed with
+/// either Unicode phi (φ U+03C6 or ϕ U+03D5), so `φ2 - ϕ2` is phi2 − phi2 = 0, the entry
+/// (4, 2) of T_13, exactly.
+#[test]
+fn both_phis_read_as_the_same_angle() {
+    let c = checker("rr-paper", false);
+    let v = entry(&c, "T_13", Position::Matrix(3, 1), "φ2-ϕ2");
+    assert!(
+        matches!(
+            v,
+            EntryVerdict::Correct {
+                decided_by: DecidedBy::Exact
+            }
+        ),
+        "{v:?}"
+    );
+    let v = entry(&c, "T_13", Position::Matrix(0, 0), "cos(ϕ2 + φ₃)");
+    assert!(v.is_correct(), "{v:?}");
+}

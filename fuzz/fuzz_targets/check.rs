@@ -48,11 +48,19 @@ fuzz_target!(|data: &[u8]| {
     assert_eq!(entry.text, text);
     let reference = symbolic.partial()[1].get(row, col).expect("a 4×4 matrix");
 
-    // What the checker read: MATLAB's .* ./ .^ as * / ^, labels renamed.
-    let read = text
+    // What the checker read: MATLAB's .* ./ .^ as * / ^, the statement's display names
+    // (φ2 or ϕ2 with either phi, φ₂, π) in ASCII, labels renamed. An entry whose names
+    // the chain does not know is unreadable, so spelling out the letters in the text is
+    // enough for every entry judged right or wrong.
+    let mut read = text
         .replace(".*", " *")
         .replace("./", " /")
-        .replace(".^", " ^");
+        .replace(".^", " ^")
+        .replace(['φ', 'ϕ'], "phi")
+        .replace('π', "pi");
+    for (i, sub) in ('₀'..='₉').enumerate() {
+        read = read.replace(sub, &i.to_string());
+    }
     match (&entry.verdict, parse(&read)) {
         (EntryVerdict::Unreadable { error }, _) => {
             assert!(error.column >= 1 && error.column <= text.chars().count() + 1);
