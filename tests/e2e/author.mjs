@@ -17,7 +17,7 @@
 import { mkdir, readFile } from 'node:fs/promises';
 import path from 'node:path';
 
-import { check, distFromArgs, repo, run, serve, text, waitForText, watchProblems, withBrowser } from './support.mjs';
+import { check, distFromArgs, Failure, repo, run, serve, text, waitForText, watchProblems, withBrowser } from './support.mjs';
 import { showPanel } from './panels.mjs';
 
 const artifacts = path.join(repo, 'tests', 'e2e', 'artifacts');
@@ -54,9 +54,11 @@ async function focusedLabel(page) {
 }
 
 async function waitForFocus(page, label, after) {
-  await page.waitForFunction((l) => document.activeElement?.getAttribute('aria-label') === l, label, { timeout: 5000 }).catch(() => {});
-  const got = await focusedLabel(page);
-  check(got === label, `after ${after} the focus is on "${got}", not on "${label}"`);
+  await page
+    .waitForFunction((l) => document.activeElement?.getAttribute('aria-label') === l, label, { timeout: 5000 })
+    .catch(async () => {
+      throw new Failure(`after ${after} the focus is on "${await focusedLabel(page)}", not on "${label}"`);
+    });
 }
 
 /** What the editor's form holds, to compare two browsers. */
@@ -84,8 +86,11 @@ async function main() {
         await page.goto(url, { waitUntil: 'load' });
         await openEditor(page);
         const start = page.getByTestId('ce-start-from');
-        await page.waitForFunction(() => document.querySelector('[data-testid="ce-start-from"]')?.value === 'page', null, { timeout: 10000 }).catch(() => {});
-        check((await start.inputValue()) === 'page', `"Start from" shows "${await start.inputValue()}" while the form holds the page's chain`);
+        await page
+          .waitForFunction(() => document.querySelector('[data-testid="ce-start-from"]')?.value === 'page', null, { timeout: 10000 })
+          .catch(async () => {
+            throw new Failure(`"Start from" shows "${await start.inputValue()}" while the form holds the page's chain`);
+          });
 
         // q1 in T_12 before a joint q1 exists: the message offers to add it.
         await typeInto(page, 'T_12, matrix 1, argument', 'q1');
@@ -105,9 +110,11 @@ async function main() {
         await typeInto(page, 'T_23, matrix 2, argument', 'l4');
         await page.getByTestId('ce-add-parameter-l4').click();
         const params = await page.getByTestId('chain-editor').locator('.ce-parameter, [data-testid^="ce-parameter-"]').count();
-        await page.waitForFunction(() => /Parameter \d+, value/.test(document.activeElement?.getAttribute('aria-label') || ''), null, { timeout: 5000 }).catch(() => {});
-        const valueLabel = await focusedLabel(page);
-        check(/Parameter \d+, value/.test(valueLabel || ''), `after "Add a parameter l4" the focus is on "${valueLabel}" (${params} parameter rows)`);
+        await page
+          .waitForFunction(() => /Parameter \d+, value/.test(document.activeElement?.getAttribute('aria-label') || ''), null, { timeout: 5000 })
+          .catch(async () => {
+            throw new Failure(`after "Add a parameter l4" the focus is on "${await focusedLabel(page)}" (${params} parameter rows)`);
+          });
         await page.keyboard.type('0.2');
         await waitForText(page, 'ce-status', '✓ This chain is valid', 'after adding q1 and l4');
         await page.getByTestId('chain-editor').screenshot({ path: path.join(artifacts, 'author-1-symbols-added.png') });
