@@ -7,7 +7,7 @@
 
 use chainlab::kinematics::{member_pair_label, transform_label, Chain};
 use chainlab::model::{load_builtin, BUILTIN};
-use chainlab::ui::format::fixed;
+use chainlab::ui::format::fixed_in;
 use chainlab::ui::{App, ColumnVector, Matrix};
 use glam::{DMat4, DVec3, DVec4};
 use leptos::mount::mount_to;
@@ -15,6 +15,11 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{Event, EventInit, HtmlElement, HtmlInputElement, HtmlSelectElement};
+
+/// A number as the English page prints it for reading (six decimals, never -0).
+fn fixed(x: f64) -> String {
+    fixed_in(x, chainlab::i18n::Language::English)
+}
 
 wasm_bindgen_test_configure!(run_in_browser);
 

@@ -17,7 +17,7 @@ use super::decimate::{dedupe_pixels, thin_by_distance};
 use super::figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector};
 use super::range::{time_range, Extremes};
 use super::shared::Shared;
-use crate::i18n::{english, Catalogue};
+use crate::i18n::{english, Catalogue, Language};
 use crate::kinematics::{PointJet, Trajectory};
 
 /// The font of titles and labels (the browser's or the SVG viewer's sans-serif).
@@ -203,7 +203,7 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
         .zip(root.split_evenly(set.grid()))
         .zip(ranges)
     {
-        let axes = draw_chart_axes(&area, spec, ranges)?;
+        let axes = draw_chart_axes(&area, spec, ranges, cat.language())?;
         let points = draw_chart_curve(root, &axes, trajectory, &shared, thinning)?;
         let marker = draw_chart_marker(root, &axes, at)?;
         charts.push(axes.layout(points, marker));
@@ -449,7 +449,7 @@ pub fn draw_axes<DB: DrawingBackend>(
         .into_iter()
         .zip(root.split_evenly(set.grid()))
         .zip(ranges)
-        .map(|((spec, area), r)| draw_chart_axes(&area, spec, *r))
+        .map(|((spec, area), r)| draw_chart_axes(&area, spec, *r, cat.language()))
         .collect::<Result<_, _>>()?;
     Ok(FigureAxes { set, charts })
 }
@@ -508,15 +508,16 @@ fn draw_chart_axes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: ChartSpec,
     ranges: ChartRanges,
+    language: Language,
 ) -> Result<ChartAxes, PlotError> {
     let (plot, coord, ranges) = match (spec.kind, ranges.z) {
         (ChartKind::Space, Some(z)) => {
-            let (plot, coord) = draw_space_axes(area, &spec, (ranges.x, ranges.y, z))?;
+            let (plot, coord) = draw_space_axes(area, &spec, (ranges.x, ranges.y, z), language)?;
             (plot, coord, ranges)
         }
-        (ChartKind::Time(_), _) => draw_flat_axes(area, &spec, &ranges, 7, false)?,
+        (ChartKind::Time(_), _) => draw_flat_axes(area, &spec, &ranges, 7, false, language)?,
         // A trajectory's projection: a metre is as long across as up (a circle is round).
-        _ => draw_flat_axes(area, &spec, &ranges, 6, true)?,
+        _ => draw_flat_axes(area, &spec, &ranges, 6, true, language)?,
     };
     Ok(ChartAxes {
         spec,
@@ -524,6 +525,13 @@ fn draw_chart_axes<DB: DrawingBackend>(
         plot,
         coord,
     })
+}
+
+/// A tick label for a reader of `language` (`0.5`, `0,5`): [`tick_label`] with the
+/// language's decimal separator.
+#[must_use]
+pub fn tick_label_in(v: f64, language: Language) -> String {
+    crate::i18n::with_decimal_separator(&tick_label(v), language)
 }
 
 /// A tick label: plotters' own, but a value that rounds to zero is `0.0`, never `-0.0`.
@@ -566,6 +574,7 @@ fn draw_flat_axes<DB: DrawingBackend>(
     ranges: &ChartRanges,
     x_labels: usize,
     equal: bool,
+    language: Language,
 ) -> Result<([i32; 4], Coord, ChartRanges), PlotError> {
     // As plotters' `ChartBuilder::caption` lays it out (margins, then the title), so that
     // the plotting area is known before its ranges are chosen.
@@ -595,8 +604,8 @@ fn draw_flat_axes<DB: DrawingBackend>(
         .max_light_lines(1)
         .x_labels(x_labels)
         .y_labels(6)
-        .x_label_formatter(&|v| tick_label(*v))
-        .y_label_formatter(&|v| tick_label(*v))
+        .x_label_formatter(&|v| tick_label_in(*v, language))
+        .y_label_formatter(&|v| tick_label_in(*v, language))
         .label_style(text_style(11))
         .axis_desc_style(text_style(12))
         .axis_style(TEXT)
@@ -616,6 +625,7 @@ pub(super) fn space_chart<'a, DB: DrawingBackend>(
     area: &'a DrawingArea<DB, Shift>,
     title: &str,
     (xr, yr, zr): ((f64, f64), (f64, f64), (f64, f64)),
+    language: Language,
 ) -> Result<
     ChartContext<'a, DB, Cartesian3d<RangedCoordf64, RangedCoordf64, RangedCoordf64>>,
     PlotError,
@@ -640,9 +650,9 @@ pub(super) fn space_chart<'a, DB: DrawingBackend>(
         .x_labels(4)
         .y_labels(4)
         .z_labels(4)
-        .x_formatter(&|v| tick_label(*v))
-        .y_formatter(&|v| tick_label(*v))
-        .z_formatter(&|v| tick_label(*v))
+        .x_formatter(&|v| tick_label_in(*v, language))
+        .y_formatter(&|v| tick_label_in(*v, language))
+        .z_formatter(&|v| tick_label_in(*v, language))
         .draw()
         .map_err(failed)?;
     draw_space_labels(&chart, area, (xr, yr, zr))?;
@@ -654,8 +664,9 @@ fn draw_space_axes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &ChartSpec,
     ranges: ((f64, f64), (f64, f64), (f64, f64)),
+    language: Language,
 ) -> Result<([i32; 4], Coord), PlotError> {
-    let chart = space_chart(area, &spec.title, ranges)?;
+    let chart = space_chart(area, &spec.title, ranges, language)?;
     Ok((
         plot_rect(chart.plotting_area()),
         Coord::Space(chart.as_coord_spec().clone()),
@@ -885,6 +896,43 @@ mod tests {
     }
 
     #[test]
+    fn tick_labels_are_in_the_readers_format() {
+        let chain = load_builtin("rr-paper").unwrap();
+        let trajectory = chain.sample(&chain.grid()).unwrap();
+        let labels = |svg: &str| -> Vec<String> {
+            svg.split("<text")
+                .skip(1)
+                .filter_map(|t| {
+                    Some(
+                        t.split_once('>')?
+                            .1
+                            .split_once("</text>")?
+                            .0
+                            .trim()
+                            .to_string(),
+                    )
+                })
+                .filter(|t| t.starts_with(|c: char| c == '-' || c.is_ascii_digit()))
+                .collect()
+        };
+        let en = labels(&svg_figure(FigureSet::Fig4, &trajectory, None, english()).unwrap());
+        let sk = labels(
+            &svg_figure(
+                FigureSet::Fig4,
+                &trajectory,
+                None,
+                crate::i18n::catalogue(Language::Slovak),
+            )
+            .unwrap(),
+        );
+        assert!(en.iter().any(|t| t.contains('.')), "{en:?}");
+        assert_eq!(
+            sk,
+            en.iter().map(|t| t.replace('.', ",")).collect::<Vec<_>>()
+        );
+    }
+
+    #[test]
     fn every_figure_of_every_paper_model_draws_into_svg() {
         for name in ["rr-paper", "rtt-paper", "rrtr-basket"] {
             let chain = load_builtin(name).unwrap();
@@ -1012,6 +1060,11 @@ mod tests {
         assert_eq!(tick_label(-1e-17), tick_label(0.0));
         assert!(!tick_label(-1e-17).starts_with('-'));
         assert_eq!(tick_label(-0.5), "-0.5");
+        assert_eq!(tick_label_in(-0.5, Language::Slovak), "-0,5");
+        assert_eq!(
+            tick_label_in(-1e-17, Language::Ukrainian),
+            tick_label_in(0.0, Language::Ukrainian)
+        );
     }
 
     #[test]

@@ -9,12 +9,12 @@ use plotters::prelude::*;
 
 use super::decimate::unique_pixels;
 use super::draw::{
-    colour, failed, plot_rect, space_chart, text_style, up_z, ChartLayout, FigureLayout, PlotError,
-    TEXT,
+    colour, failed, plot_rect, space_chart, text_style, tick_label_in, up_z, ChartLayout,
+    FigureLayout, PlotError, TEXT,
 };
 use super::figure::{Part, Quantity, Rgb};
 use super::range::padded_range;
-use crate::i18n::Catalogue;
+use crate::i18n::{Catalogue, Language};
 
 /// The workspace figure's size in pixels (width, height): four charts, 2 × 2.
 pub const WORKSPACE_SIZE: (u32, u32) = (960, 640);
@@ -51,7 +51,14 @@ pub fn draw_workspace<DB: DrawingBackend>(
     {
         let (x, y) = (qx.symbol(), qy.symbol());
         let title = cat.fill("figures.chart.projection", &[("x", &x), ("y", &y)]);
-        charts.push(draw_cloud_plane(area, &title, (qx, qy), c, points)?);
+        charts.push(draw_cloud_plane(
+            area,
+            &title,
+            (qx, qy),
+            c,
+            points,
+            cat.language(),
+        )?);
     }
     root.present().map_err(failed)?;
     Ok(FigureLayout {
@@ -91,6 +98,7 @@ fn draw_cloud_plane<DB: DrawingBackend>(
     (qx, qy): (Quantity, Quantity),
     c: Rgb,
     points: &[DVec3],
+    language: Language,
 ) -> Result<ChartLayout, PlotError> {
     let xr = padded_range(points.iter().map(|p| qx.of(*p)));
     let yr = padded_range(points.iter().map(|p| qy.of(*p)));
@@ -108,6 +116,8 @@ fn draw_cloud_plane<DB: DrawingBackend>(
         .y_desc(qy.label())
         .x_labels(6)
         .y_labels(6)
+        .x_label_formatter(&|v| tick_label_in(*v, language))
+        .y_label_formatter(&|v| tick_label_in(*v, language))
         .label_style(text_style(11))
         .axis_desc_style(text_style(12))
         .axis_style(TEXT)
@@ -144,7 +154,7 @@ fn draw_cloud_space<DB: DrawingBackend>(
     let title = cat.text("figures.chart.workspace");
     let c = Rgb::BLUE;
     let [xr, yr, zr] = [X, Y, Z].map(|q| padded_range(points.iter().map(|p| q.of(*p))));
-    let mut chart = space_chart(area, title, (xr, yr, zr))?;
+    let mut chart = space_chart(area, title, (xr, yr, zr), cat.language())?;
     let rect = plot_rect(chart.plotting_area());
     let coord = chart.as_coord_spec();
     let kept = unique_pixels(
