@@ -91,7 +91,11 @@ pub fn ExerciseFigure(
             cat.fill("author.figure.caption", &args)
         }
     };
+    // Behind its name, so that the statement's reader opens it and the workbench's grid
+    // stays on a laptop's first screen beside the view (which shows the same chain moving).
     view! {
+        <details class="ex-figure-box" data-testid="ex-figure-box">
+        <summary>{move || i18n.cat().text("author.figure.label")}</summary>
         <figure class="ex-figure" data-testid="ex-figure" id="fig-1">
             <canvas
                 node_ref=canvas
@@ -103,5 +107,6 @@ pub fn ExerciseFigure(
             ></canvas>
             <figcaption data-testid="ex-figure-caption">{caption}</figcaption>
         </figure>
+        </details>
     }
 }
