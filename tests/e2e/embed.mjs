@@ -23,7 +23,9 @@ const MAX_HEIGHT = 1400;
 async function open(page, url, query) {
   await page.goto(`${url}?embed=1&${query}`, { waitUntil: 'load' });
   await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
-  await page.locator('canvas[id^="canvas-fig"]').first().waitFor({ timeout: 10000 });
+  // The trajectory figure, or (an exercise that asks its numbers, reveal = false) the line
+  // saying it is kept back until they are answered.
+  await page.locator('canvas[id^="canvas-fig"], [data-testid^="figure-withheld-"]').first().waitFor({ timeout: 10000 });
   await page.locator('#scene').waitFor({ timeout: 10000 });
   await page.getByTestId('ex-statement').waitFor({ timeout: 10000 });
 }
