@@ -5,6 +5,7 @@
 //! Pure: the page passes the chain file the editor writes and what was typed.
 
 use super::share::{decode, encode, ShareError, SHARE_PREFIX};
+use crate::model::draft::toml_string;
 
 /// The prefix of a version-1 chain link's data (after the `#`).
 pub const CHAIN_LINK_PREFIX: &str = "c1.";
@@ -98,9 +99,12 @@ impl ExerciseDraft {
         let mut out = String::new();
         out.push_str("# An exercise made in Chainlab's chain editor (docs/exercise-format.md).\n");
         out.push_str("chainlab-exercise = 1\n");
-        out.push_str(&format!("title = {}\n", basic(self.title.trim())));
-        out.push_str(&format!("statement = {}\n", basic(self.statement.trim())));
-        let steps: Vec<String> = self.steps.iter().map(|s| basic(s)).collect();
+        out.push_str(&format!("title = {}\n", toml_string(self.title.trim())));
+        out.push_str(&format!(
+            "statement = {}\n",
+            toml_string(self.statement.trim())
+        ));
+        let steps: Vec<String> = self.steps.iter().map(|s| toml_string(s)).collect();
         out.push_str(&format!("steps = [{}]\n", steps.join(", ")));
         out.push_str(&format!("reveal = {}\n", self.reveal));
         if self.labels {
@@ -127,31 +131,12 @@ impl ExerciseDraft {
         if !hints.is_empty() {
             out.push_str("\n[hints]\n");
             for (step, list) in hints {
-                let list: Vec<String> = list.into_iter().map(basic).collect();
-                out.push_str(&format!("{} = [{}]\n", basic(step), list.join(", ")));
+                let list: Vec<String> = list.into_iter().map(toml_string).collect();
+                out.push_str(&format!("{} = [{}]\n", toml_string(step), list.join(", ")));
             }
         }
         out
     }
-}
-
-/// A TOML basic string.
-fn basic(s: &str) -> String {
-    let mut out = String::with_capacity(s.len() + 2);
-    out.push('"');
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\t' => out.push_str("\\t"),
-            '\r' => out.push_str("\\r"),
-            c if c.is_control() => out.push_str(&format!("\\u{:04X}", u32::from(c))),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
 }
 
 /// The body of a TOML multi-line basic string holding `text` (ending in a newline).

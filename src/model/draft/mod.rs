@@ -61,6 +61,7 @@ pub use caption::{elementary_caption, elementary_caption_in, elementary_matrix_t
 pub use error::{DraftError, Problem};
 pub use field::Field;
 pub use storage::{restore, RestoredDraft, StoredDraftError, DRAFT_FORMAT_VERSION};
+pub(crate) use toml::quote as toml_string;
 
 /// How a member's transform T_i,i+1 is written.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

@@ -140,8 +140,8 @@ impl Draft {
     }
 }
 
-/// A TOML basic string.
-fn quote(s: &str) -> String {
+/// A TOML basic string (also the exercise maker's, `exercise::author`).
+pub(crate) fn quote(s: &str) -> String {
     let mut out = String::with_capacity(s.len() + 2);
     out.push('"');
     for c in s.chars() {
