@@ -8,10 +8,12 @@
 // T_12."; the finding names T_12. Then T_12 typed with the statement's display name φ2 is
 // accepted; an unknown symbol (ψ1) makes its cell unreadable with how to write it, not ✗,
 // and the step says nothing about the rotation block; the velocity without the chain
-// rule's factor is diagnosed on its cell. Any console or page error fails the test.
+// rule's factor is diagnosed on its cell; in Slovak and Ukrainian that slip and the
+// position given for the velocity are said in the reader's language, as the catalogue
+// writes them. Any console or page error fails the test.
 // Screenshots: tests/e2e/artifacts/depth-*.png at 1280×800 and 390×844.
 
-import { mkdir } from 'node:fs/promises';
+import { mkdir, readFile } from 'node:fs/promises';
 import path from 'node:path';
 
 import { STEPS, assertAccepted, cellLabel, openStep } from './paper_rr.mjs';
@@ -38,6 +40,48 @@ async function fill(page, name, cells) {
 
 async function status(page, name) {
   return page.getByTestId(`wb-go-${name}`).getAttribute('data-status');
+}
+
+/** The `one` (or only) form of `key` in the catalogue section `depth` of `language`. */
+async function catalogued(language, key) {
+  const file = await readFile(path.join(repo, 'src', 'i18n', language, 'depth.toml'), 'utf8');
+  const line = file.split('\n').find((l) => l.startsWith(`${key} = `));
+  if (!line) throw new Error(`no ${key} in src/i18n/${language}/depth.toml`);
+  return line.match(/(?:one = )?"([^"]*)"/)[1];
+}
+
+/** The page writes a diagnosis as a sentence: its first letter upper case. */
+const sentence = (s) => s.charAt(0).toUpperCase() + s.slice(1);
+
+/** In Slovak and Ukrainian the page says the derivative slips in the reader's language. */
+async function inOtherLanguages(context, url) {
+  for (const language of ['sk', 'uk']) {
+    const page = await context.newPage();
+    const problems = watchProblems(page);
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await page.goto(`${url}?lang=${language}`, { waitUntil: 'load' });
+    await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+    await page.getByTestId('wb-labels').check();
+    const said = [];
+    for (const [cells, key, fill_in] of [
+      [['-(l2+l3)*sin(q1+q2)', '(l2+l3)*(q1_dot+q2_dot)*cos(q1+q2)', '0', '0'], 'chain_factor_missing', { factors: '(q1_dot + q2_dot)' }],
+      [['(l2+l3)*cos(q1+q2)', '(l2+l3)*sin(q1+q2)', '0', '0'], 'not_differentiated', { step: 'r_1M' }],
+    ]) {
+      let expected = await catalogued(language, key);
+      for (const [name, value] of Object.entries(fill_in)) expected = expected.replace(`{${name}}`, value);
+      // The cells' labels are in the reader's language: found by their place instead.
+      await openStep(page, 'v_1M');
+      const inputs = page.getByTestId(/^wb-cell-\d+$/).locator('input');
+      for (let i = 0; i < cells.length; i++) await inputs.nth(i).fill(cells[i]);
+      await inputs.nth(cells.length - 1).press('Enter');
+      await waitForText(page, 'wb-message-0', sentence(expected), `${language}: v_1M with ${key}`);
+      said.push(sentence(expected));
+    }
+    await page.locator('section.workbench').screenshot({ path: path.join(artifacts, `depth-4-${language}.png`) });
+    check(problems.length === 0, `in ${language}:\n  ${problems.join('\n  ')}`);
+    console.log(`${language}: ${said.map((s) => `"${s}"`).join(', ')}`);
+    await page.close();
+  }
 }
 
 async function main() {
@@ -100,6 +144,7 @@ async function main() {
       console.log('v_1M without (q1_dot + q2_dot): said on its cell');
 
       check(problems.length === 0, `during the test:\n  ${problems.join('\n  ')}`);
+      await inOtherLanguages(context, url);
       console.log('depth e2e: all checks passed');
     });
   } finally {
