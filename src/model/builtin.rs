@@ -1,5 +1,7 @@
 //! The models shipped with Chainlab, compiled into the binary from `models/*.toml`.
 
+use std::sync::OnceLock;
+
 use super::file::{load, ModelError};
 use crate::i18n::{msg, Message};
 use crate::kinematics::Chain;
@@ -57,8 +59,12 @@ pub fn builtin_names() -> Vec<&'static str> {
 /// # Ok::<(), chainlab::model::ModelError>(())
 /// ```
 pub fn load_builtin(name: &str) -> Result<Chain, ModelError> {
-    match builtin(name) {
-        Some(b) => load(b.source),
+    // Each file is read once: the page asks for every model at its start (the picker's
+    // titles, the editor's "Start from"), which read them all again each time before.
+    static READ: [OnceLock<Result<Chain, ModelError>>; BUILTIN.len()] =
+        [const { OnceLock::new() }; BUILTIN.len()];
+    match BUILTIN.iter().position(|b| b.name == name) {
+        Some(i) => READ[i].get_or_init(|| load(BUILTIN[i].source)).clone(),
         None => Err(ModelError {
             line: 0,
             column: 0,

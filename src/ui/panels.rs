@@ -83,6 +83,11 @@ pub fn PanelTabs(
 }
 
 /// The panel `panel`: kept on the page, hidden while another tab is selected.
+///
+/// The panel shown first is built with the page; the others just after it, in a task
+/// of their own, so that the first screen takes input without waiting for the panels
+/// behind their tabs (about a sixth of the page's start). A panel selected before then
+/// is built at once. Once built, a panel stays, with what was typed in it.
 #[component]
 pub fn PanelBox(
     /// Which panel this is.
@@ -92,6 +97,33 @@ pub fn PanelBox(
     /// Its contents.
     children: Children,
 ) -> impl IntoView {
+    let built = RwSignal::new(selected.get_untracked() == panel);
+    if !built.get_untracked() {
+        // `try_`: the page may be gone by then (a test unmounts it); `built` is set once
+        // only, since setting it again would make the contents again.
+        set_timeout(
+            move || {
+                if built.try_get_untracked() == Some(false) {
+                    built.try_set(true);
+                }
+            },
+            std::time::Duration::ZERO,
+        );
+    }
+    Effect::new(move |_| {
+        if selected.get() == panel && !built.get_untracked() {
+            built.set(true);
+        }
+    });
+    let children = StoredValue::new_local(Some(children));
+    // Runs again only when `built` turns true: the contents are made once.
+    let contents = move || {
+        built
+            .get()
+            .then(|| children.try_update_value(Option::take).flatten())
+            .flatten()
+            .map(|make| make())
+    };
     view! {
         <div
             class="tab-panel"
@@ -102,7 +134,7 @@ pub fn PanelBox(
             tabindex="0"
             hidden=move || selected.get() != panel
         >
-            {children()}
+            {contents}
         </div>
     }
 }
