@@ -1,0 +1,255 @@
+//! Drawing a figure with plotters, for any backend: the page's canvas, an SVG string.
+//!
+//! Every chart has its title, axis labels with units, a grid, the curve thinned to the
+//! pixels it is drawn into, and a red marker at the current time. By job: the ranges of
+//! the axes ([`figure_ranges`], `ranges.rs`), the three layers of a chart and the types
+//! they hand over (`layers.rs`), the axes of a 2D chart (`flat.rs`) and of the 3D one
+//! (`space.rs`), the curve (`curve.rs`) and the marker (`marker.rs`); the figure as a
+//! whole and its SVG are here.
+
+use std::fmt;
+
+use glam::DVec3;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::Serialize;
+
+use super::figure::{FigureSet, Quantity, Rgb, Vector};
+use super::shared::Shared;
+use crate::i18n::{english, Catalogue};
+use crate::kinematics::{PointJet, Trajectory};
+
+mod curve;
+mod flat;
+mod layers;
+mod marker;
+mod ranges;
+mod space;
+#[cfg(test)]
+mod tests;
+
+use curve::draw_chart_curve;
+pub use flat::{tick_label, tick_label_in};
+use layers::draw_chart_axes;
+pub use layers::{draw_axes, draw_curves, draw_markers, FigureAxes};
+pub(super) use layers::{plot_rect, ChartAxes, Coord};
+use marker::draw_chart_marker;
+pub use ranges::{equal_scales, figure_ranges, figure_ranges_with, ChartRanges};
+pub(super) use space::{space_chart, up_z};
+
+/// The font of titles and labels (the browser's or the SVG viewer's sans-serif).
+const FONT: &str = "sans-serif";
+
+/// The current instant: the time and M's position, velocity and acceleration there (what
+/// the page shows in its tables).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Instant {
+    /// The time, seconds.
+    pub t: f64,
+    /// r_1M, v_1M, a_1M.
+    pub point: PointJet,
+}
+
+impl Instant {
+    fn vector(&self, q: Quantity) -> DVec3 {
+        match q.vector {
+            Vector::Position => self.point.r,
+            Vector::Velocity => self.point.v,
+            Vector::Acceleration => self.point.a,
+        }
+    }
+
+    fn value(&self, q: Quantity) -> f64 {
+        q.of(self.vector(q))
+    }
+}
+
+/// Where a chart was drawn, in backend pixels (what a test or a pointer needs to find
+/// the curve and the marker again).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ChartLayout {
+    /// The chart's title.
+    pub title: String,
+    /// `time`, `plane` or `space`.
+    pub kind: &'static str,
+    /// The plotting area: left, top, right, bottom (right and bottom exclusive).
+    pub plot: [i32; 4],
+    /// The horizontal axis range (for `space`: x1M).
+    pub x_range: [f64; 2],
+    /// The vertical axis range (for `space`: y1M).
+    pub y_range: [f64; 2],
+    /// The curve's colour, `#rrggbb`.
+    pub colour: String,
+    /// The number of vertices of the drawn curve (after thinning).
+    pub points: usize,
+    /// The centre of the marker at the current time, if one was drawn.
+    pub marker: Option<[i32; 2]>,
+}
+
+/// Where each chart of a figure was drawn, in the order of [`FigureSet::charts`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FigureLayout {
+    /// The figure's id, e.g. `fig4`.
+    pub figure: &'static str,
+    /// The charts.
+    pub charts: Vec<ChartLayout>,
+}
+
+/// Why a figure cannot be drawn.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PlotError {
+    /// The trajectory has no samples.
+    NoSamples,
+    /// The backend failed (a canvas that is gone, ...).
+    Drawing(String),
+    /// The browser gives no 2D context to draw on a canvas.
+    NoContext,
+    /// No offscreen canvas can be made.
+    NoOffscreen,
+    /// A canvas cannot be copied onto another.
+    NoCopy,
+}
+
+impl PlotError {
+    /// What is wrong, in the language of `cat`.
+    #[must_use]
+    pub fn message(&self, cat: &'static Catalogue) -> String {
+        match self {
+            Self::NoSamples => cat.text("figures.error.no_samples").to_string(),
+            Self::Drawing(e) => cat.fill("figures.error.drawing", &[("error", e)]),
+            Self::NoContext => {
+                let e = cat.text("figures.error.no_context");
+                cat.fill("figures.error.drawing", &[("error", e)])
+            }
+            Self::NoOffscreen => {
+                let e = cat.text("figures.error.no_offscreen");
+                cat.fill("figures.error.drawing", &[("error", e)])
+            }
+            Self::NoCopy => {
+                let e = cat.text("figures.error.no_copy");
+                cat.fill("figures.error.drawing", &[("error", e)])
+            }
+        }
+    }
+}
+
+impl fmt::Display for PlotError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message(english()))
+    }
+}
+
+impl std::error::Error for PlotError {}
+
+pub(super) fn failed<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
+    PlotError::Drawing(e.to_string())
+}
+
+pub(super) fn colour(c: Rgb) -> RGBColor {
+    RGBColor(c.0, c.1, c.2)
+}
+
+/// The colour of all text: dark grey, so that no text is taken for a black curve.
+pub(super) const TEXT: RGBColor = RGBColor(51, 51, 51);
+
+pub(super) fn text_style(size: u32) -> TextStyle<'static> {
+    TextStyle::from((FONT, size).into_font()).color(&TEXT)
+}
+
+/// Draws the figure `set` of `trajectory` onto `root` (filled white first), with markers
+/// at `at`.
+///
+/// # Errors
+/// [`PlotError::NoSamples`] for an empty trajectory (the area is left white), or
+/// [`PlotError::Drawing`] if the backend fails.
+pub fn draw_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    set: FigureSet,
+    trajectory: &Trajectory,
+    at: Option<&Instant>,
+    cat: &'static Catalogue,
+) -> Result<FigureLayout, PlotError> {
+    draw_figure_thinned(root, set, trajectory, at, Thinning::PerPixel, cat)
+}
+
+/// Whether a curve is thinned to its pixels before it is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Thinning {
+    /// Only the samples that change the picture (what the page does).
+    PerPixel,
+    /// Every sample (to compare, in the benchmarks).
+    None,
+}
+
+/// [`draw_figure`] with the thinning chosen.
+///
+/// Each chart is drawn in three layers, in this order: its axes (title, frame, grid,
+/// ticks, labels), its curve and its marker. The page's canvases keep the axes (and the
+/// curves while only the time moves) as images and draw only what changed (`FigureCanvas`
+/// in the wasm32 build); drawn here in one go, the SVG export is the same picture through
+/// the same code.
+///
+/// # Errors
+/// As [`draw_figure`].
+pub fn draw_figure_thinned<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    set: FigureSet,
+    trajectory: &Trajectory,
+    at: Option<&Instant>,
+    thinning: Thinning,
+    cat: &'static Catalogue,
+) -> Result<FigureLayout, PlotError> {
+    root.fill(&WHITE).map_err(failed)?;
+    if trajectory.is_empty() {
+        root.present().map_err(failed)?;
+        return Err(PlotError::NoSamples);
+    }
+    let shared = Shared::new();
+    let ranges = figure_ranges_with(set, trajectory, &shared);
+    let mut charts = Vec::new();
+    for ((spec, area), ranges) in set
+        .charts_in(cat)
+        .into_iter()
+        .zip(root.split_evenly(set.grid()))
+        .zip(ranges)
+    {
+        let axes = draw_chart_axes(&area, spec, ranges, cat.language())?;
+        let points = draw_chart_curve(root, &axes, trajectory, &shared, thinning)?;
+        let marker = draw_chart_marker(root, &axes, at)?;
+        charts.push(axes.layout(points, marker));
+    }
+    root.present().map_err(failed)?;
+    Ok(FigureLayout {
+        figure: set.id(),
+        charts,
+    })
+}
+
+/// The figure `set` as an SVG document of [`FigureSet::size`], its titles in the language
+/// of `cat`.
+///
+/// # Errors
+/// As [`draw_figure`].
+///
+/// # Examples
+/// ```
+/// use chainlab::plot::{svg_figure, FigureSet};
+/// let chain = chainlab::model::load_builtin("rr-paper")?;
+/// let trajectory = chain.sample(&chain.grid())?;
+/// let svg = svg_figure(FigureSet::Fig4, &trajectory, None, chainlab::i18n::english())?;
+/// assert!(svg.starts_with("<svg") && svg.contains("x1M = x1M(t)"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn svg_figure(
+    set: FigureSet,
+    trajectory: &Trajectory,
+    at: Option<&Instant>,
+    cat: &'static Catalogue,
+) -> Result<String, PlotError> {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, set.size()).into_drawing_area();
+        draw_figure(&root, set, trajectory, at, cat)?;
+    }
+    Ok(out)
+}
