@@ -10,7 +10,7 @@ mod matjet;
 mod motion;
 pub(crate) mod program;
 mod sampler;
-mod trig;
+pub(crate) mod trig;
 mod units;
 
 pub use chain::{

@@ -6,7 +6,10 @@
 //! labels, with [`Naming`]), the rates `q1_dot`, `q1_ddot`, `t`, and with `shorthand` the
 //! textbook's `c1`, `s12`. Entries that are empty, do not parse or name something else
 //! are skipped (each with its reason); the others are compiled once into the same postfix
-//! programs the chain runs on, so a whole time grid costs one pass.
+//! programs the chain runs on (for one instant), and together into one graph that shares
+//! what the entries have in common (for a whole time grid, `batch.rs`).
+
+mod batch;
 
 use std::collections::HashMap;
 
@@ -59,6 +62,8 @@ enum Entry {
 #[derive(Debug, Clone, PartialEq)]
 pub struct DrawnAnswer {
     entries: Vec<Entry>,
+    /// The drawn entries as one graph, for a whole time grid.
+    batch: batch::Batch,
     /// the number of joints n: the program's joint slots are q (0..n), q̇ (n..2n), q̈ (2n..3n)
     joints: usize,
 }
@@ -89,15 +94,20 @@ impl DrawnAnswer {
         names.insert("t".to_string(), Binding::Time);
         let joint_names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
         let defined = |s: &str| names.contains_key(s);
+        let mut batch = batch::Batch::new(n);
         let entries = texts
             .iter()
             .map(|text| {
                 if text.trim().is_empty() {
+                    batch.skip();
                     return Entry::Skipped(Skipped::Empty);
                 }
                 let expr = match parse(text) {
                     Ok(e) => naming.to_chain(&e),
-                    Err(e) => return Entry::Skipped(Skipped::Unreadable(e)),
+                    Err(e) => {
+                        batch.skip();
+                        return Entry::Skipped(Skipped::Unreadable(e));
+                    }
                 };
                 let expr = if shorthand {
                     expand_shorthand(&expr, &joint_names, &defined)
@@ -105,15 +115,25 @@ impl DrawnAnswer {
                     expr
                 };
                 match Program::compile(&expr, &names) {
-                    Ok(p) => Entry::Drawn(p),
-                    Err(u) => Entry::Skipped(Skipped::Unknown {
-                        name: naming.display(u.name).into_owned(),
-                        column: u.column,
-                    }),
+                    Ok(p) => {
+                        batch.add(&expr, &names);
+                        Entry::Drawn(p)
+                    }
+                    Err(u) => {
+                        batch.skip();
+                        Entry::Skipped(Skipped::Unknown {
+                            name: naming.display(u.name).into_owned(),
+                            column: u.column,
+                        })
+                    }
                 }
             })
             .collect();
-        Self { entries, joints: n }
+        Self {
+            entries,
+            batch,
+            joints: n,
+        }
     }
 
     /// The entries not drawn, with their index and reason.
@@ -200,24 +220,15 @@ impl DrawnAnswer {
     }
 
     /// The first three entries of a vector answer over `grid`: x, y, z per sample, NaN
-    /// where an entry is skipped or not finite (a drawing leaves a gap there).
+    /// where an entry is skipped or not finite (a drawing leaves a gap there). What the
+    /// entries share is computed once per sample, a block of samples at a time; the values
+    /// are those of [`DrawnAnswer::at`] up to the rounding of the sines and cosines
+    /// (those of the trajectory sampler, within 2 ulp of the standard library's).
     #[must_use]
     pub fn sample_vector(&self, chain: &Chain, grid: &TimeGrid) -> Vec<[f64; 3]> {
-        let mut scratch = Scratch::default();
-        let mut row = vec![f64::NAN; self.entries.len()];
-        grid.times()
-            .map(|t| {
-                self.at_into(chain, t, &mut scratch, &mut row);
-                std::array::from_fn(|k| {
-                    let x = row.get(k).copied().unwrap_or(f64::NAN);
-                    if x.is_finite() {
-                        x
-                    } else {
-                        f64::NAN
-                    }
-                })
-            })
-            .collect()
+        let mut out = Vec::with_capacity(grid.len());
+        self.batch.sample(chain, grid.times(), &mut out);
+        out
     }
 }
 
