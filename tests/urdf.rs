@@ -448,6 +448,54 @@ fn bad_files_are_errors_that_say_where() {
     }
 }
 
+/// Every error and note is a catalogue message: the page shows it in the reader's
+/// language, with the line and the element in that language's words.
+#[test]
+fn errors_and_notes_are_shown_in_the_readers_language() {
+    use chainlab::i18n::{catalogue, Language};
+    let text =
+        with_joints(r#"<joint name="j1" type="ball"><parent link="a"/><child link="b"/></joint>"#);
+    let e = import_urdf(&text, &UrdfOptions::default()).unwrap_err();
+    assert_eq!(e.message.key(), "urdf.error.unknown_type");
+    for (language, expected) in [
+        (
+            Language::Slovak,
+            "riadok 5, <joint name=\"j1\">: neznámy typ kĺbu 'ball'",
+        ),
+        (
+            Language::Ukrainian,
+            "рядок 5, <joint name=\"j1\">: невідомий тип суглоба 'ball'",
+        ),
+    ] {
+        let shown = e.describe(catalogue(language));
+        assert!(shown.starts_with(expected), "{language}: {shown}");
+    }
+    let e = import_urdf(&with_joints(""), &UrdfOptions::default()).unwrap_err();
+    assert!(
+        e.describe(catalogue(Language::Slovak))
+            .starts_with("články tvoria niekoľko stromov (korene: a, b, c)"),
+        "{e}"
+    );
+    let u = import_urdf(&urdf_text("puma560_robot.urdf"), &UrdfOptions::default()).unwrap();
+    let slovak: Vec<String> = u
+        .notes
+        .iter()
+        .map(|n| n.render(catalogue(Language::Slovak)))
+        .collect();
+    assert!(
+        slovak
+            .iter()
+            .any(|n| n.contains("náklon (roll) 1.570796325 sa číta ako pi/2")),
+        "{slovak:?}"
+    );
+    assert!(
+        slovak.iter().any(|n| n.starts_with("vynechané prvky")),
+        "{slovak:?}"
+    );
+    // The chain file's comments stay English, the file's own language.
+    assert!(u.toml.contains("# joint '"), "{}", u.toml);
+}
+
 #[test]
 fn fixed_joints_fold_limits_become_ranges_and_mimics_follow() {
     let text = r#"<robot name="gripper arm">
@@ -486,12 +534,14 @@ fn fixed_joints_fold_limits_become_ranges_and_mimics_follow() {
     assert!(
         u.notes
             .iter()
-            .any(|n| n.contains("the yaw 3.14159265 is read as pi")),
+            .any(|n| n.to_string().contains("the yaw 3.14159265 is read as pi")),
         "{:?}",
         u.notes
     );
     assert!(
-        u.notes.iter().any(|n| n.contains("'grip' mimics 'lift-1'")),
+        u.notes
+            .iter()
+            .any(|n| n.to_string().contains("'grip' mimics 'lift-1'")),
         "{:?}",
         u.notes
     );

@@ -9,7 +9,7 @@
 // that is not XML says where and changes nothing; so does a joint whose axis is along no
 // coordinate axis (the joint and its line named) and a file over 1 MB (the limit named),
 // dropped or picked. "Use this chain" hands the robot to the
-// page. No request leaves the browser while files are opened; any console error fails the
+// page. In Slovak the errors and notes of the import are Slovak (line, joint, reason). No request leaves the browser while files are opened; any console error fails the
 // test. Screenshots at 1280×800 and 390×844 go to tests/e2e/artifacts/urdf-*.png.
 
 import { mkdir, readFile } from 'node:fs/promises';
@@ -131,6 +131,29 @@ async function main() {
       await page.setViewportSize({ width: 390, height: 844 });
       await page.getByTestId('ce-urdf').scrollIntoViewIfNeeded();
       await page.screenshot({ path: path.join(artifacts, 'urdf-2-puma-390.png') });
+
+      // In Slovak the import's own messages are Slovak too: the line, the joint and what
+      // is wrong, not the English text inside a Slovak sentence.
+      await page.setViewportSize({ width: 1280, height: 800 });
+      await page.goto(`${url}?lang=sk`, { waitUntil: 'load' });
+      await openEditor(page);
+      await dropFile(page, 'tilted.urdf', tilted);
+      await waitForText(
+        page,
+        'ce-urdf-status',
+        'tilted.urdf sa nedá otvoriť: riadok 3, <joint name="wrist">: os (0 0.6 0.8) nemá smer x, y ani z',
+        'the tilted axis in Slovak',
+      );
+      await page.getByTestId('ce-urdf-file').setInputFiles(irb140);
+      await waitForText(page, 'ce-urdf-status', 'strom pod \'base_link\' má niekoľko koncových článkov (base, tool0)', 'the leaves in Slovak');
+      await page.getByTestId('ce-urdf-tip').selectOption('tool0');
+      await waitForText(page, 'ce-urdf-status', 'Otvorený irb140.urdf', 'the IRB 140 opened in Slovak');
+      await dropFile(page, 'puma560_robot.urdf', puma);
+      await waitForText(page, 'ce-urdf-status', 'náklon (roll) 1.570796325 sa číta ako pi/2', 'the rounded angle said in Slovak');
+      await waitForText(page, 'ce-urdf-status', 'vynechané prvky (nie sú kinematika)', 'the ignored elements said in Slovak');
+      const slovak = await text(page, 'ce-urdf-status');
+      check(!/ is read as | ignored |is not along/.test(slovak), `English left in the Slovak status: ${slovak}`);
+      console.log(`in Slovak: ${slovak.slice(0, 160)}…`);
       check(problems.length === 0, `problems:\n  ${problems.join('\n  ')}`);
       console.log('urdf e2e: all checks passed');
     });

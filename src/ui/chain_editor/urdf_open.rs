@@ -6,8 +6,9 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
 use super::super::language::{tr, I18n};
+use crate::i18n::{msg, Message};
 use crate::model::draft::Draft;
-use crate::model::urdf::{urdf_draft, UrdfOptions, MAX_URDF_BYTES};
+use crate::model::urdf::{too_big, urdf_draft, UrdfError, UrdfOptions, MAX_URDF_BYTES};
 
 /// What the last file gave.
 #[derive(Clone, Debug, PartialEq)]
@@ -18,23 +19,22 @@ enum Opened {
         members: usize,
         base: String,
         tip: String,
-        notes: Vec<String>,
+        notes: Vec<Message>,
     },
     /// Cannot be imported, and why (with the leaves to choose a tip from, if that is it).
-    Failed {
-        file: String,
-        error: String,
-        leaves: Vec<String>,
-    },
+    Failed { file: String, error: UrdfError },
 }
 
 /// Reads `file` as text, then calls `then` (in the browser's next turn).
-fn read_file(file: web_sys::File, then: impl FnOnce(Result<String, String>) + 'static) {
+fn read_file(file: web_sys::File, then: impl FnOnce(Result<String, UrdfError>) + 'static) {
+    let failed = |message| UrdfError {
+        line: 0,
+        element: String::new(),
+        message,
+        leaves: Vec::new(),
+    };
     if file.size() > MAX_URDF_BYTES as f64 {
-        then(Err(format!(
-            "the file is {:.1} MB: a URDF file may be at most 1 MB",
-            file.size() / 1e6
-        )));
+        then(Err(failed(too_big(file.size()))));
         return;
     }
     let promise = file.text();
@@ -43,7 +43,7 @@ fn read_file(file: web_sys::File, then: impl FnOnce(Result<String, String>) + 's
             .await
             .ok()
             .and_then(|v| v.as_string())
-            .ok_or_else(|| "the browser could not read the file".to_string());
+            .ok_or_else(|| failed(msg("urdf.error.unreadable")));
         then(text);
     });
 }
@@ -84,11 +84,7 @@ pub(super) fn UrdfOpen(
                     notes: imported.notes,
                 }));
             }
-            Err(e) => opened.set(Some(Opened::Failed {
-                file: name,
-                error: e.to_string(),
-                leaves: e.leaves,
-            })),
+            Err(error) => opened.set(Some(Opened::Failed { file: name, error })),
         }
     };
     let open = move |file: web_sys::File| {
@@ -98,11 +94,7 @@ pub(super) fn UrdfOpen(
                 import(name.clone(), &text, None);
                 last.set_value(Some((name, text)));
             }
-            Err(error) => opened.set(Some(Opened::Failed {
-                file: name,
-                error,
-                leaves: Vec::new(),
-            })),
+            Err(error) => opened.set(Some(Opened::Failed { file: name, error })),
         });
     };
     let on_pick = move |ev: web_sys::Event| {
@@ -161,18 +153,22 @@ pub(super) fn UrdfOpen(
                 );
                 if !notes.is_empty() {
                     text.push(' ');
+                    let notes: Vec<String> = notes.iter().map(|n| n.render(cat)).collect();
                     text.push_str(&cat.fill("urdf.notes", &[("notes", &notes.join("; "))]));
                 }
                 text
             }
-            Some(Opened::Failed { file, error, .. }) => {
-                cat.fill("urdf.failed", &[("file", file.as_str()), ("error", error)])
+            Some(Opened::Failed { file, error }) => {
+                let error = error.describe(cat);
+                cat.fill("urdf.failed", &[("file", file.as_str()), ("error", &error)])
             }
         })
     };
     let leaves = move || {
         opened.with(|o| match o {
-            Some(Opened::Failed { leaves, .. }) if !leaves.is_empty() => Some(leaves.clone()),
+            Some(Opened::Failed { error, .. }) if !error.leaves.is_empty() => {
+                Some(error.leaves.clone())
+            }
             _ => None,
         })
     };
