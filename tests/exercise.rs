@@ -442,8 +442,9 @@ fn every_asked_step_has_a_solution_the_checker_accepts() {
     }
 }
 
-/// The shipped exercises carry `[[tests]]` since 2026-12-17; the students' work on them
-/// is kept under the keys it had before (the fingerprints of the files as they were).
+/// The shipped exercises carry `[[tests]]` since 2026-12-17, and their titles and hints
+/// in three languages since later that day; the students' work on them is kept under the
+/// keys it had before (the fingerprints of the files as they were).
 #[test]
 fn the_shipped_exercises_keep_their_work_keys_from_before_their_tests() {
     for (name, key) in [
@@ -452,6 +453,7 @@ fn the_shipped_exercises_keep_their_work_keys_from_before_their_tests() {
         ("rr-paper", "81e516abae75d47f"),
         ("rrtr-basket", "43dad01a0223a890"),
         ("rtt-paper", "3c1cd7f7bea4ec44"),
+        ("rtt-variants", "386e4fedf056e32d"),
         ("scara", "1c3edec3b0dc13f5"),
     ] {
         let text = std::fs::read_to_string(format!("exercises/{name}.toml")).unwrap();

@@ -194,12 +194,34 @@ pub fn fingerprint(text: &str) -> String {
     format!("{h:016x}")
 }
 
+/// Shipped exercises edited without changing what a student does, and the key their
+/// students' work had before, which it keeps: the key of the text now → the key before.
+/// 2026-12-17: every shipped exercise's title and hints given in Slovak and Ukrainian.
+const KEPT_WORK_KEYS: &[(&str, &str)] = &[
+    ("4c1a1a7a264f3836", "8e4dbfcda74d4c99"), // planar-3r
+    ("98d7867207f6c32e", "1434ec45a3aff079"), // puma560
+    ("bdb92859d80de5f4", "81e516abae75d47f"), // rr-paper
+    ("0189d94ef6947c04", "43dad01a0223a890"), // rrtr-basket
+    ("4505153cecb4bf37", "3c1cd7f7bea4ec44"), // rtt-paper
+    ("2bb25a9590482933", "386e4fedf056e32d"), // rtt-variants
+    ("368ce20606195934", "1c3edec3b0dc13f5"), // scara
+];
+
 /// The key of the student's work on an exercise: the [`fingerprint`] of its text up to its
 /// first `[[tests]]` table (and the comments and blank lines just before it). The tests
 /// are the author's checks, not what the student does: adding or changing them keeps the
-/// students' work where it was.
+/// students' work where it was. A shipped exercise whose texts were translated keeps the
+/// key it had before ([`KEPT_WORK_KEYS`]).
 #[must_use]
 pub fn work_fingerprint(text: &str) -> String {
+    let key = text_work_fingerprint(text);
+    match KEPT_WORK_KEYS.iter().find(|(now, _)| *now == key) {
+        Some((_, before)) => (*before).to_string(),
+        None => key,
+    }
+}
+
+fn text_work_fingerprint(text: &str) -> String {
     let mut end = text.len();
     let mut offset = 0;
     for line in text.split_inclusive('\n') {
