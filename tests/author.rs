@@ -113,3 +113,93 @@ fn an_exercise_made_in_the_editor_loads_with_the_chainlab_program() {
     let script = String::from_utf8_lossy(&out.stdout);
     assert!(script.contains("R-T-T, as built in the editor"), "{script}");
 }
+
+#[test]
+fn an_exercise_made_in_several_languages_is_read_in_each_and_by_the_chainlab_program() {
+    use chainlab::exercise::author::Texts;
+    let chain_file = Draft::from_chain(&load_builtin("rr-paper").unwrap())
+        .to_toml()
+        .unwrap();
+    let texts = |en: &str, sk: &str, uk: &str| {
+        Texts(vec![
+            (Language::English, en.into()),
+            (Language::Slovak, sk.into()),
+            (Language::Ukrainian, uk.into()),
+        ])
+    };
+    let draft = ExerciseDraft {
+        title: texts("The R-R arm", "Rameno R-R", "Маніпулятор R-R"),
+        statement: texts("Find T_12.", "Určte T_12.\nPotom r_1M.", "  "),
+        steps: vec!["T_12".into(), "r_1M".into()],
+        hints: vec![(
+            "T_12".into(),
+            vec![
+                texts(
+                    "A rotation about z.",
+                    "Rotácia okolo z.",
+                    "Поворот навколо z.",
+                ),
+                // Only Slovak for the second hint: the others see it in Slovak.
+                texts("", "Rov. (4).", ""),
+            ],
+        )],
+        reveal: true,
+        labels: false,
+    };
+    let text = draft.to_toml(&chain_file);
+    assert!(
+        text.contains(
+            "title = { en = \"The R-R arm\", sk = \"Rameno R-R\", uk = \"Маніпулятор R-R\" }"
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains("statement = { en = \"Find T_12.\", sk = \"Určte T_12.\\nPotom r_1M.\" }"),
+        "a blank language is left out: {text}"
+    );
+    let ex = load(&text).unwrap();
+    assert_eq!(ex.title_in(Language::Ukrainian), "Маніпулятор R-R");
+    assert_eq!(
+        ex.statement().text(Language::Slovak),
+        "Určte T_12.\nPotom r_1M."
+    );
+    assert_eq!(ex.statement().text(Language::Ukrainian), "Find T_12.");
+    assert_eq!(
+        ex.hints_in("T_12", Language::Slovak),
+        ["Rotácia okolo z.", "Rov. (4)."]
+    );
+    assert_eq!(
+        ex.hints_in("T_12", Language::English),
+        ["A rotation about z.", "Rov. (4)."]
+    );
+    // The command line reads the file: it lists the steps and checks against it.
+    let dir = std::env::temp_dir().join(format!("chainlab-author-langs-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("rr-exercise.toml");
+    std::fs::write(&file, &text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_chainlab"))
+        .args(["export", "--exercise"])
+        .arg(&file)
+        .args(["--format", "python"])
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("The R-R arm"));
+    // Only English: plain strings, as a hand-written file has them.
+    let plain = ExerciseDraft {
+        title: "R-R".into(),
+        statement: "Find T_12.".into(),
+        steps: vec!["T_12".into()],
+        ..ExerciseDraft::default()
+    };
+    let text = plain.to_toml(&chain_file);
+    assert!(
+        text.contains("title = \"R-R\"\nstatement = \"Find T_12.\"\n"),
+        "{text}"
+    );
+}

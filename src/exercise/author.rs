@@ -1,10 +1,12 @@
 //! What the chain editor makes for a teacher: a link that opens a chain (`#c1.<data>`,
 //! packed as an exercise's share link) and an exercise file written around a chain
-//! (the steps chosen, a statement, hints).
+//! (the steps chosen, a title, a statement and hints, each in one or more of the page's
+//! languages).
 //!
 //! Pure: the page passes the chain file the editor writes and what was typed.
 
 use super::share::{decode, encode, ShareError, SHARE_PREFIX};
+use crate::i18n::Language;
 use crate::model::draft::toml_string;
 
 /// The prefix of a version-1 chain link's data (after the `#`).
@@ -53,17 +55,114 @@ pub fn is_chain_link(fragment: &str) -> bool {
         .starts_with(CHAIN_LINK_PREFIX)
 }
 
+/// A text as typed in one or more of the page's languages: a title, a statement or a
+/// hint. Blank ones are not given; a language given twice counts once (the first).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Texts(pub Vec<(Language, String)>);
+
+impl Texts {
+    /// The texts given (trimmed, not blank), in the order of [`Language::ALL`].
+    #[must_use]
+    pub fn given(&self) -> Vec<(Language, &str)> {
+        Language::ALL
+            .into_iter()
+            .filter_map(|l| {
+                self.0
+                    .iter()
+                    .find(|(m, t)| *m == l && !t.trim().is_empty())
+                    .map(|(_, t)| (l, t.trim()))
+            })
+            .collect()
+    }
+
+    /// Whether no language has a text.
+    #[must_use]
+    pub fn is_blank(&self) -> bool {
+        self.given().is_empty()
+    }
+
+    /// As the exercise format writes it: a string when only English is given (or
+    /// nothing: `""`), else a table of languages, `{ en = "…", sk = "…" }`.
+    #[must_use]
+    pub fn to_toml(&self) -> String {
+        match self.given().as_slice() {
+            [] => toml_string(""),
+            [(Language::English, text)] => toml_string(text),
+            given => {
+                let parts: Vec<String> = given
+                    .iter()
+                    .map(|(l, t)| format!("{} = {}", l.code(), toml_string(t)))
+                    .collect();
+                format!("{{ {} }}", parts.join(", "))
+            }
+        }
+    }
+}
+
+/// Hints typed one a line in each language: the n-th non-blank line of each language is
+/// the n-th hint (a hint given in fewer languages where one has fewer lines).
+///
+/// # Examples
+/// ```
+/// use chainlab::exercise::author::{hints_by_line, Texts};
+/// use chainlab::exercise::Language;
+/// let typed = Texts(vec![
+///     (Language::English, "A rotation.\n\nEq. (4).".into()),
+///     (Language::Slovak, "Rotácia.".into()),
+/// ]);
+/// let hints = hints_by_line(&typed);
+/// assert_eq!(hints[0].given(), [(Language::English, "A rotation."), (Language::Slovak, "Rotácia.")]);
+/// assert_eq!(hints[1].given(), [(Language::English, "Eq. (4).")]);
+/// ```
+#[must_use]
+pub fn hints_by_line(typed: &Texts) -> Vec<Texts> {
+    let lines: Vec<(Language, Vec<&str>)> = typed
+        .given()
+        .into_iter()
+        .map(|(l, text)| {
+            let lines = text.lines().map(str::trim).filter(|h| !h.is_empty());
+            (l, lines.collect())
+        })
+        .collect();
+    let n = lines.iter().map(|(_, h)| h.len()).max().unwrap_or(0);
+    (0..n)
+        .map(|i| {
+            Texts(
+                lines
+                    .iter()
+                    .filter_map(|(l, h)| h.get(i).map(|t| (*l, (*t).to_string())))
+                    .collect(),
+            )
+        })
+        .collect()
+}
+
+impl From<&str> for Texts {
+    /// An English text.
+    fn from(text: &str) -> Self {
+        Self(vec![(Language::English, text.to_string())])
+    }
+}
+
+impl From<String> for Texts {
+    /// An English text.
+    fn from(text: String) -> Self {
+        Self(vec![(Language::English, text)])
+    }
+}
+
 /// An exercise as the editor's "Make an exercise" form holds it.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct ExerciseDraft {
-    /// The title.
-    pub title: String,
-    /// What is asked (one text, shown whatever the reader's language).
-    pub statement: String,
+    /// The title, in the languages it is given in.
+    pub title: Texts,
+    /// What is asked, in the languages it is given in.
+    pub statement: Texts,
     /// The steps asked, in order.
     pub steps: Vec<String>,
-    /// Hints per step (steps not asked are left out), each in order.
-    pub hints: Vec<(String, Vec<String>)>,
+    /// Hints per step (steps not asked are left out), each in order and in the languages
+    /// it is given in.
+    pub hints: Vec<(String, Vec<Texts>)>,
     /// Whether the student may reveal a step's solution.
     pub reveal: bool,
     /// Whether answers are written with the joints' labels (q1, q2).
@@ -72,17 +171,22 @@ pub struct ExerciseDraft {
 
 impl ExerciseDraft {
     /// The exercise file (`chainlab-exercise = 1`) asking this of the chain in
-    /// `chain_file`, given inline (`chain = """…"""`). Empty hints are left out. Read it
-    /// with [`load`](super::load) to know whether it is valid.
+    /// `chain_file`, given inline (`chain = """…"""`). Title, statement and hints are
+    /// written as strings or as tables of languages ([`Texts::to_toml`]); blank hints
+    /// are left out. Read it with [`load`](super::load) to know whether it is valid.
     ///
     /// # Examples
     /// ```
-    /// use chainlab::exercise::author::ExerciseDraft;
+    /// use chainlab::exercise::author::{ExerciseDraft, Texts};
+    /// use chainlab::exercise::Language;
     /// let chain = chainlab::model::draft::Draft::from_chain(&chainlab::model::load_builtin("rr-paper")?)
     ///     .to_toml()
     ///     .map_err(|_| "the R-R's draft is valid")?;
     /// let draft = ExerciseDraft {
-    ///     title: "The R-R".into(),
+    ///     title: Texts(vec![
+    ///         (Language::English, "The R-R".into()),
+    ///         (Language::Slovak, "Manipulátor R-R".into()),
+    ///     ]),
     ///     statement: "Find T_12 and r_1M.".into(),
     ///     steps: vec!["T_12".into(), "r_1M".into()],
     ///     hints: vec![("T_12".into(), vec!["A rotation about z.".into()])],
@@ -91,6 +195,7 @@ impl ExerciseDraft {
     /// };
     /// let exercise = chainlab::exercise::load(&draft.to_toml(&chain))?;
     /// assert_eq!(exercise.asked(), ["T_12", "r_1M"]);
+    /// assert_eq!(exercise.title_in(Language::Slovak), "Manipulátor R-R");
     /// assert_eq!(exercise.hints("T_12"), ["A rotation about z."]);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
@@ -99,11 +204,8 @@ impl ExerciseDraft {
         let mut out = String::new();
         out.push_str("# An exercise made in Chainlab's chain editor (docs/exercise-format.md).\n");
         out.push_str("chainlab-exercise = 1\n");
-        out.push_str(&format!("title = {}\n", toml_string(self.title.trim())));
-        out.push_str(&format!(
-            "statement = {}\n",
-            toml_string(self.statement.trim())
-        ));
+        out.push_str(&format!("title = {}\n", self.title.to_toml()));
+        out.push_str(&format!("statement = {}\n", self.statement.to_toml()));
         let steps: Vec<String> = self.steps.iter().map(|s| toml_string(s)).collect();
         out.push_str(&format!("steps = [{}]\n", steps.join(", ")));
         out.push_str(&format!("reveal = {}\n", self.reveal));
@@ -114,24 +216,17 @@ impl ExerciseDraft {
             "chain = \"\"\"\n{}\"\"\"\n",
             multiline(chain_file)
         ));
-        let hints: Vec<(&String, Vec<&str>)> = self
+        let hints: Vec<(&String, Vec<&Texts>)> = self
             .hints
             .iter()
             .filter(|(step, _)| self.steps.contains(step))
-            .map(|(step, list)| {
-                let list = list
-                    .iter()
-                    .map(|h| h.trim())
-                    .filter(|h| !h.is_empty())
-                    .collect::<Vec<_>>();
-                (step, list)
-            })
-            .filter(|(_, list)| !list.is_empty())
+            .map(|(step, list)| (step, list.iter().filter(|h| !h.is_blank()).collect()))
+            .filter(|(_, list): &(&String, Vec<&Texts>)| !list.is_empty())
             .collect();
         if !hints.is_empty() {
             out.push_str("\n[hints]\n");
             for (step, list) in hints {
-                let list: Vec<String> = list.into_iter().map(toml_string).collect();
+                let list: Vec<String> = list.into_iter().map(Texts::to_toml).collect();
                 out.push_str(&format!("{} = [{}]\n", toml_string(step), list.join(", ")));
             }
         }
@@ -207,7 +302,7 @@ mod tests {
                 .map(|s| s.name)
                 .collect();
             let draft = ExerciseDraft {
-                title: format!("The \"{name}\" chain \\ as built"),
+                title: format!("The \"{name}\" chain \\ as built").into(),
                 statement: "Find every step.\nThen compare with Fig. 1.".into(),
                 steps: steps.clone(),
                 hints: vec![
@@ -223,7 +318,10 @@ mod tests {
             let text = draft.to_toml(&file);
             let exercise = load(&text).unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));
             assert_eq!(exercise.asked(), steps.as_slice(), "{name}");
-            assert_eq!(exercise.title(), draft.title);
+            assert_eq!(
+                exercise.title(),
+                format!("The \"{name}\" chain \\ as built")
+            );
             assert_eq!(
                 exercise.statement().text(Language::Slovak),
                 "Find every step.\nThen compare with Fig. 1."

@@ -41,7 +41,8 @@ sections!(
     "steps",
     "urdf",
     "view",
-    "author"
+    "author",
+    "ux7"
 );
 
 /// One message: a text, or one text per plural category for a counted message.

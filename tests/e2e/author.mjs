@@ -8,13 +8,17 @@
 // it (the transform keeps q1); typing l4 offers "Add a parameter l4". "Use this chain"
 // says so in a status line. "Share this chain" gives a link; opened in ANOTHER browser
 // (a fresh profile) it shows the same chain in the editor and on the page. "Make an
-// exercise from this chain" (two steps ticked, a statement, a hint) gives a file that
-// loads on the page (served beside it) and a link that opens the same exercise. An
+// exercise from this chain" (two steps ticked, a statement, a hint, each typed in
+// English, then in Slovak and Ukrainian by choosing the language) gives a file with
+// tables of languages that `chainlab` reads and that loads on the page (served beside
+// it) in each language, and a link that opens the same exercise. An
 // exercise with Slovak title and hints shows them in Slovak; numbers read with a decimal
 // comma in Slovak, the editor's motion laws are in Slovak. Screenshots go to
 // tests/e2e/artifacts/author-*.png.
 
-import { mkdir, readFile } from 'node:fs/promises';
+import { execFileSync } from 'node:child_process';
+import { mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
 
 import { check, distFromArgs, Failure, repo, run, serve, text, waitForText, watchProblems, withBrowser } from './support.mjs';
@@ -145,12 +149,45 @@ async function main() {
         }
         await page.getByTestId('ce-make-hints-T_12').fill('A rotation about z by q1.');
         await waitForText(page, 'ce-make-status', '✓ The exercise reads: 2 steps, 1 hint.', 'the exercise made');
+        // The same texts in Slovak and Ukrainian: a language chosen, its fields typed; the
+        // English ones are kept.
+        check(await page.getByTestId('ce-make-lang-en').isChecked(), 'the maker does not start in the page\'s language (English)');
+        await page.getByTestId('ce-make-lang-sk').check();
+        check((await page.getByTestId('ce-make-title').inputValue()) === '', 'the Slovak title starts with the English text');
+        await page.getByTestId('ce-make-title').fill('Moje rameno: dva kroky');
+        await page.getByTestId('ce-make-statement').fill('Určte T_12 a r_1M vášho ramena.');
+        await page.getByTestId('ce-make-hints-T_12').fill('Rotácia okolo osi z o q1.');
+        await page.getByTestId('ce-make-lang-uk').check();
+        await page.getByTestId('ce-make-title').fill('Мій маніпулятор: два кроки');
+        await page.getByTestId('ce-make-hints-T_12').fill('Поворот навколо осі z на q1.');
+        await page.getByTestId('ce-make-lang-en').check();
+        check((await page.getByTestId('ce-make-title').inputValue()) === 'My arm: two steps', 'the English title was lost switching languages');
+        check((await page.getByTestId('ce-make-hints-T_12').inputValue()) === 'A rotation about z by q1.', 'the English hint was lost switching languages');
+        await waitForText(page, 'ce-make-status', 'Texts in English, Slovenčina and Українська.', 'the languages written');
+        await waitForText(page, 'ce-make-status', '2 steps, 1 hint.', 'one hint in three languages is one hint');
         const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('ce-make-download').click()]);
         exerciseFile = await readFile(await download.path(), 'utf8');
         check(download.suggestedFilename().endsWith('-exercise.toml'), `the file is ${download.suggestedFilename()}`);
-        for (const want of ['chainlab-exercise = 1', 'steps = ["T_12", "r_1M"]', '"T_12" = ["A rotation about z by q1."]', 'chain = """']) {
+        for (const want of [
+          'chainlab-exercise = 1',
+          'title = { en = "My arm: two steps", sk = "Moje rameno: dva kroky", uk = "Мій маніпулятор: два кроки" }',
+          'statement = { en = "Find T_12 and r_1M of your arm.", sk = "Určte T_12 a r_1M vášho ramena." }',
+          'steps = ["T_12", "r_1M"]',
+          '"T_12" = [{ en = "A rotation about z by q1.", sk = "Rotácia okolo osi z o q1.", uk = "Поворот навколо осі z на q1." }]',
+          'chain = """',
+        ]) {
           check(exerciseFile.includes(want), `the exercise file has no ${want}:\n${exerciseFile}`);
         }
+        // The command line reads the file the page wrote: its steps, in English.
+        const scratch = await mkdtemp(path.join(tmpdir(), 'chainlab-author-'));
+        await writeFile(path.join(scratch, 'made.toml'), exerciseFile);
+        const listed = execFileSync('cargo', ['run', '--quiet', '--bin', 'chainlab', '--', 'variant', path.join(scratch, 'made.toml'), '--student', 'x'], {
+          cwd: repo,
+          encoding: 'utf8',
+        });
+        check(listed.includes('My arm: two steps'), `chainlab variant on the made file printed:\n${listed}`);
+        await rm(scratch, { recursive: true, force: true });
+        console.log('the made file, in three languages, reads with chainlab');
         exerciseLink = await page.getByTestId('ce-make-link').inputValue();
         check(exerciseLink.startsWith(`${url}#e1.`), `the exercise link is ${exerciseLink.slice(0, 80)}`);
         await page.getByTestId('ce-make').screenshot({ path: path.join(artifacts, 'author-2-exercise-made.png') });
@@ -161,6 +198,18 @@ async function main() {
         await page.goto(`${url}?exercise=fixtures/made.toml`, { waitUntil: 'load' });
         await waitForText(page, 'ex-title', 'My arm: two steps', 'the made file on the page', 30000);
         await waitForText(page, 'wb-progress', '0 of 2 steps correct', 'the made file\'s steps', 30000);
+        for (const [lang, title, statement, hint] of [
+          ['sk', 'Moje rameno: dva kroky', 'Určte T_12 a r_1M vášho ramena.', 'Rotácia okolo osi z o q1.'],
+          ['uk', 'Мій маніпулятор: два кроки', 'Find T_12 and r_1M of your arm.', 'Поворот навколо осі z на q1.'],
+        ]) {
+          await page.goto(`${url}?exercise=fixtures/made.toml&lang=${lang}`, { waitUntil: 'load' });
+          await waitForText(page, 'ex-title', title, `the made file in ${lang}`, 30000);
+          await waitForText(page, 'ex-statement', statement, `the made file's statement in ${lang} (else English)`);
+          await page.getByTestId('wb-go-T_12').click();
+          await page.getByTestId('wb-hint').click();
+          await waitForText(page, 'wb-hints', hint, `the made file's hint in ${lang}`);
+        }
+        console.log('the made file shows its Slovak and Ukrainian title and hint, the statement in English where none is given');
         check(problems.length === 0, `problems:\n  ${problems.join('\n  ')}`);
       },
       { launch: { acceptDownloads: true } },

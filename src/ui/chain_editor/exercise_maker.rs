@@ -1,5 +1,7 @@
 //! "Make an exercise from this chain": the steps to ask (ticked, in the paper's order), a
-//! title, a statement and hints per step; the exercise file
+//! title, a statement and hints per step, each in any of the page's languages (a
+//! language is chosen and its texts typed; the file has tables of languages); the
+//! exercise file
 //! ([`ExerciseDraft::to_toml`]) is read back through [`crate::exercise::load`] as it is
 //! typed, and downloaded or given as an exercise link. What is typed is kept in
 //! `localStorage`.
@@ -10,8 +12,8 @@ use super::super::download::download_text;
 use super::super::language::{tr, I18n};
 use super::share::link_to;
 use super::Editor;
-use crate::exercise::author::ExerciseDraft;
-use crate::exercise::{encode, load, ExerciseError};
+use crate::exercise::author::{hints_by_line, ExerciseDraft, Texts};
+use crate::exercise::{encode, load, ExerciseError, Language};
 use crate::ui::local_store::{self, Kept};
 
 /// Where the form is kept.
@@ -37,19 +39,79 @@ impl Said {
     }
 }
 
+/// A text as typed, per language code (`en`); what a form stored before there were
+/// languages (a plain text) is English.
+#[derive(Clone, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(from = "TypedAsStored")]
+struct Typed(std::collections::BTreeMap<String, String>);
+
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum TypedAsStored {
+    Languages(std::collections::BTreeMap<String, String>),
+    English(String),
+}
+
+impl From<TypedAsStored> for Typed {
+    fn from(stored: TypedAsStored) -> Self {
+        match stored {
+            TypedAsStored::Languages(map) => Self(map),
+            TypedAsStored::English(text) => Self([("en".to_string(), text)].into()),
+        }
+    }
+}
+
+impl Typed {
+    fn get(&self, language: Language) -> String {
+        self.0.get(language.code()).cloned().unwrap_or_default()
+    }
+
+    fn set(&mut self, language: Language, text: String) {
+        self.0.insert(language.code().to_string(), text);
+    }
+
+    fn texts(&self) -> Texts {
+        Texts(
+            Language::ALL
+                .into_iter()
+                .map(|l| (l, self.get(l)))
+                .collect(),
+        )
+    }
+
+    /// One hint per line in each language ([`hints_by_line`]).
+    fn hints(&self) -> Vec<Texts> {
+        hints_by_line(&self.texts())
+    }
+}
+
 /// The form as stored (what the teacher typed).
 #[derive(Clone, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 struct Form {
-    title: String,
-    statement: String,
+    title: Typed,
+    statement: Typed,
     /// The steps asked; `None` until the teacher first ticks or unticks one (then every
     /// step of the chain is asked).
     steps: Option<Vec<String>>,
-    /// Per step, its hints as typed, one a line.
-    hints: Vec<(String, String)>,
+    /// Per step, its hints as typed per language, one a line.
+    hints: Vec<(String, Typed)>,
     no_reveal: bool,
     labels: bool,
+}
+
+impl Form {
+    /// The languages with some text typed.
+    fn languages(&self) -> Vec<Language> {
+        Language::ALL
+            .into_iter()
+            .filter(|&l| {
+                !self.title.get(l).trim().is_empty()
+                    || !self.statement.get(l).trim().is_empty()
+                    || self.hints.iter().any(|(_, h)| !h.get(l).trim().is_empty())
+            })
+            .collect()
+    }
 }
 
 fn load_form() -> Form {
@@ -71,6 +133,8 @@ pub(super) fn ExerciseMaker(
 ) -> impl IntoView {
     let i18n = I18n::get();
     let form = RwSignal::new(load_form());
+    // The language whose texts the fields show: the page's, to begin with.
+    let writing = RwSignal::new(i18n.language());
     Effect::new(move |first_done: Option<()>| {
         form.with(|f| {
             if first_done.is_some() {
@@ -111,24 +175,27 @@ pub(super) fn ExerciseMaker(
         let chain_file = ed.draft.with(|d| d.to_toml()).ok()?;
         let steps = asked.get();
         let text = form.with(|f| {
-            let title = if f.title.trim().is_empty() {
-                ed.draft.with(|d| {
-                    if d.title.trim().is_empty() {
-                        d.name.trim().to_string()
-                    } else {
-                        d.title.trim().to_string()
-                    }
-                })
+            let title = f.title.texts();
+            let title = if title.is_blank() {
+                ed.draft
+                    .with(|d| {
+                        if d.title.trim().is_empty() {
+                            d.name.trim().to_string()
+                        } else {
+                            d.title.trim().to_string()
+                        }
+                    })
+                    .into()
             } else {
-                f.title.clone()
+                title
             };
             ExerciseDraft {
                 title,
-                statement: f.statement.clone(),
+                statement: f.statement.texts(),
                 hints: f
                     .hints
                     .iter()
-                    .map(|(s, h)| (s.clone(), h.lines().map(str::to_string).collect()))
+                    .map(|(s, h)| (s.clone(), h.hints()))
                     .collect(),
                 steps,
                 reveal: !f.no_reveal,
@@ -150,7 +217,21 @@ pub(super) fn ExerciseMaker(
             Some((_, Ok((steps, hints)))) => {
                 let steps = cat.count("author.make.steps", *steps as u64, &[]);
                 let hints = cat.count("author.make.hints", *hints as u64, &[]);
-                cat.fill("author.make.valid", &[("steps", &steps), ("hints", &hints)])
+                let mut text =
+                    cat.fill("author.make.valid", &[("steps", &steps), ("hints", &hints)]);
+                let languages: Vec<String> = form
+                    .with(Form::languages)
+                    .into_iter()
+                    .map(|l| l.endonym().to_string())
+                    .collect();
+                if !languages.is_empty() {
+                    text.push(' ');
+                    text.push_str(&cat.fill(
+                        "ux7.make.written_in",
+                        &[("languages", &cat.list(&languages))],
+                    ));
+                }
+                text
             }
             Some((_, Err(e))) => cat.fill("author.make.invalid", &[("error", &e.what(cat))]),
         })
@@ -202,20 +283,47 @@ pub(super) fn ExerciseMaker(
         form.update(|f| f.steps = Some(next));
     };
     let hints_of = move |name: &str| {
+        let language = writing.get();
         form.with(|f| {
             f.hints
                 .iter()
                 .find(|(s, _)| s == name)
-                .map(|(_, h)| h.clone())
+                .map(|(_, h)| h.get(language))
                 .unwrap_or_default()
         })
     };
     let set_hints = move |name: String, text: String| {
+        let language = writing.get_untracked();
         form.update(|f| match f.hints.iter_mut().find(|(s, _)| *s == name) {
-            Some((_, h)) => *h = text,
-            None => f.hints.push((name, text)),
+            Some((_, h)) => h.set(language, text),
+            None => {
+                let mut h = Typed::default();
+                h.set(language, text);
+                f.hints.push((name, h));
+            }
         });
     };
+    // One radio button per language of the page, marked when it has text.
+    let languages = Language::ALL
+        .into_iter()
+        .map(|l| {
+            let has_text = move || form.with(|f| f.languages().contains(&l));
+            view! {
+                <label class="ce-make-lang">
+                    <input
+                        type="radio"
+                        name="ce-make-lang"
+                        data-testid=format!("ce-make-lang-{}", l.code())
+                        prop:checked=move || writing.get() == l
+                        on:change=move |_| writing.set(l)
+                    />
+                    " "
+                    <span lang=l.code()>{l.endonym()}</span>
+                    {move || has_text().then_some(" ✓")}
+                </label>
+            }
+        })
+        .collect_view();
     let steps_view = move || {
         all_steps
             .get()
@@ -266,6 +374,7 @@ pub(super) fn ExerciseMaker(
                                 aria-label=hint_label.clone()
                                 placeholder=tr("author.make.hints_placeholder")
                                 data-testid=hints_id.clone()
+                                lang=move || writing.get().code()
                                 prop:value=value.clone()
                                 on:input=on_input.clone()
                             ></textarea>
@@ -279,6 +388,10 @@ pub(super) fn ExerciseMaker(
     view! {
         <details class="ce-make" data-testid="ce-make">
             <summary>{tr("author.make.heading")}</summary>
+            <fieldset class="ce-make-langs">
+                <legend>{tr("ux7.make.language")}</legend>
+                {languages}
+            </fieldset>
             <p>
                 <label>
                     {tr("author.make.title")}
@@ -288,10 +401,11 @@ pub(super) fn ExerciseMaker(
                         size="40"
                         data-testid="ce-make-title"
                         placeholder=move || ed.draft.with(|d| if d.title.trim().is_empty() { d.name.clone() } else { d.title.clone() })
-                        prop:value=move || form.with(|f| f.title.clone())
+                        lang=move || writing.get().code()
+                        prop:value=move || form.with(|f| f.title.get(writing.get()))
                         on:input=move |ev| {
                             let v = event_target_value(&ev);
-                            form.update(|f| f.title = v);
+                            form.update(|f| f.title.set(writing.get_untracked(), v));
                         }
                     />
                 </label>
@@ -305,10 +419,11 @@ pub(super) fn ExerciseMaker(
                     cols="60"
                     data-testid="ce-make-statement"
                     placeholder=tr("author.make.statement_placeholder")
-                    prop:value=move || form.with(|f| f.statement.clone())
+                    lang=move || writing.get().code()
+                    prop:value=move || form.with(|f| f.statement.get(writing.get()))
                     on:input=move |ev| {
                         let v = event_target_value(&ev);
-                        form.update(|f| f.statement = v);
+                        form.update(|f| f.statement.set(writing.get_untracked(), v));
                     }
                 ></textarea>
             </p>
