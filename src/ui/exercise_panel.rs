@@ -1,5 +1,6 @@
 //! The exercise: pick a shipped one, or see the one a link or a file opened: its title
-//! and statement (as text, never HTML), its share link, and leaving it.
+//! and statement (as text, never HTML), and behind "Share / hand in" (closed on every
+//! opening) its share link, its SCORM package and leaving it.
 
 use std::sync::Arc;
 
@@ -130,45 +131,50 @@ pub fn ExercisePanel(
                 <div class="ex-open">
                     {title}
                     <super::exercise_figure::ExerciseFigure chain=ex.file.chain().clone()/>
-                    <p class="ex-share">
-                        <label>
-                            {i18n.tr("exercise.panel.share_link")}
+                    // The teacher's controls after the workbench's way in: closed, so that
+                    // on a phone the grid is not below a screen of links and buttons.
+                    <details class="ex-hand-in" data-testid="ex-hand-in">
+                        <summary data-testid="ex-hand-in-summary">{i18n.tr("ux7.hand_in")}</summary>
+                        <p class="ex-share">
+                            <label>
+                                {i18n.tr("exercise.panel.share_link")}
+                                " "
+                                <input
+                                    type="text"
+                                    readonly
+                                    data-testid="ex-link"
+                                    prop:value=link
+                                    on:focus=move |ev| {
+                                        use wasm_bindgen::JsCast;
+                                        if let Some(input) = ev
+                                            .target()
+                                            .and_then(|t| t.dyn_into::<web_sys::HtmlInputElement>().ok())
+                                        {
+                                            input.select();
+                                        }
+                                    }
+                                />
+                            </label>
                             " "
-                            <input
-                                type="text"
-                                readonly
-                                data-testid="ex-link"
-                                prop:value=link
-                                on:focus=move |ev| {
-                                    use wasm_bindgen::JsCast;
-                                    if let Some(input) = ev
-                                        .target()
-                                        .and_then(|t| t.dyn_into::<web_sys::HtmlInputElement>().ok())
-                                    {
-                                        input.select();
-                                    }
-                                }
-                            />
-                        </label>
-                        " "
-                        <button type="button" data-testid="ex-copy" on:click=copy>{i18n.tr("exercise.panel.copy")}</button>
-                        " "
-                        <span role="status">
-                            {move || {
-                                copied.get().map(|ok| {
-                                    if ok {
-                                        i18n.cat().text("exercise.panel.copied")
-                                    } else {
-                                        i18n.cat().text("exercise.panel.copy_refused")
-                                    }
-                                })
-                            }}
-                        </span>
-                    </p>
-                    <super::scorm_download::ScormDownload exercise=ex.clone()/>
-                    <button type="button" data-testid="ex-leave" on:click=move |_| on_open.run(None)>
-                        {i18n.tr("exercise.panel.leave")}
-                    </button>
+                            <button type="button" data-testid="ex-copy" on:click=copy>{i18n.tr("exercise.panel.copy")}</button>
+                            " "
+                            <span role="status">
+                                {move || {
+                                    copied.get().map(|ok| {
+                                        if ok {
+                                            i18n.cat().text("exercise.panel.copied")
+                                        } else {
+                                            i18n.cat().text("exercise.panel.copy_refused")
+                                        }
+                                    })
+                                }}
+                            </span>
+                        </p>
+                        <super::scorm_download::ScormDownload exercise=ex.clone()/>
+                        <button type="button" data-testid="ex-leave" on:click=move |_| on_open.run(None)>
+                            {i18n.tr("exercise.panel.leave")}
+                        </button>
+                    </details>
                 </div>
             }
             .into_any()

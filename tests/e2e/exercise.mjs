@@ -6,10 +6,13 @@
 // The built site is served under a sub-path only (/courses/kinematics/), as a course
 // server would. A student opens `?exercise=exercises/planar-3r.toml`: the title, the
 // statement (as text), the exercise's own 6 steps, a hint, and r_1M typed in the
-// shorthand the exercise accepts; then the exercise's share link, in a fresh tab, opens
+// shorthand the exercise accepts; its share link, SCORM package and Leave are behind a
+// closed "Share / hand in" (opened with Enter and Space; screenshots at 390×844 and
+// 1280×800); then the exercise's share link, in a fresh tab, opens
 // the same exercise with the same work, and its chain saved as a Python script runs.
 // A link made here (raw deflate + base64url, as
-// docs/exercise-format.md says) opens a Slovak statement. Malformed links and files, a
+// docs/exercise-format.md says) opens a Slovak statement. The shipped rr-paper with
+// ?lang=sk and ?lang=uk shows its title and T_12's hint in that language. Malformed links and files, a
 // missing file and a file on another site each give their named error, and the page
 // still works. The example host page (embed-example.html) embeds the page and receives
 // its height and the step-checked message. A widget that imports only chainlab.js
@@ -133,6 +136,39 @@ async function main() {
         check(lines[0] === 't,x1M,y1M,z1M' && lines.length === 2002, `the Python script printed ${lines.length} lines starting "${lines[0]}"`);
         console.log(`export: ${download.suggestedFilename()} runs in python3 and prints ${lines.length - 1} samples`);
 
+        // The teacher's controls are behind "Share / hand in", closed: the workbench
+        // comes first. The disclosure opens and closes from the keyboard.
+        const handIn = page.getByTestId('ex-hand-in');
+        check(!(await handIn.evaluate((d) => d.open)), '"Share / hand in" is open on a fresh exercise');
+        for (const id of ['ex-link', 'ex-copy', 'ex-scorm', 'ex-leave']) {
+          check(!(await page.getByTestId(id).isVisible()), `${id} shows before "Share / hand in" is opened`);
+        }
+        await page.setViewportSize({ width: 390, height: 844 });
+        const summary = page.getByTestId('ex-hand-in-summary');
+        const top = async (locator) => (await locator.boundingBox()).y;
+        await page.getByTestId('wb-progress').waitFor();
+        const gridTop = await top(page.locator('[data-testid="wb-progress"]'));
+        const summaryBox = await summary.boundingBox();
+        check(summaryBox.height < 60, `the closed "Share / hand in" is ${summaryBox.height} px tall on a phone`);
+        await page.screenshot({ path: path.join(artifacts, 'exercise-4-hand-in-closed-390.png'), fullPage: false });
+        await summary.focus();
+        await page.keyboard.press('Enter');
+        await page.getByTestId('ex-link').waitFor({ state: 'visible', timeout: 5000 });
+        for (const id of ['ex-copy', 'ex-scorm', 'ex-leave']) {
+          check(await page.getByTestId(id).isVisible(), `${id} is not shown once "Share / hand in" is open`);
+        }
+        check((await top(page.locator('[data-testid="wb-progress"]'))) > gridTop, 'opening "Share / hand in" did not put its controls before the workbench');
+        await page.screenshot({ path: path.join(artifacts, 'exercise-5-hand-in-open-390.png'), fullPage: false });
+        await page.setViewportSize({ width: 1280, height: 800 });
+        await page.screenshot({ path: path.join(artifacts, 'exercise-6-hand-in-open-1280.png'), fullPage: false });
+        await summary.focus();
+        await page.keyboard.press('Enter');
+        await page.getByTestId('ex-link').waitFor({ state: 'hidden', timeout: 5000 });
+        await summary.focus();
+        await page.keyboard.press(' ');
+        await page.getByTestId('ex-link').waitFor({ state: 'visible', timeout: 5000 });
+        console.log(`"Share / hand in": closed at first (${summaryBox.height} px on a phone), opened and closed by Enter and Space`);
+
         const link = await page.getByTestId('ex-link').inputValue();
         check(link.startsWith(`${url}#e1.`), `the share link "${link.slice(0, 80)}…" is not ${url}#e1.…`);
         await cspClean('an exercise file');
@@ -148,6 +184,25 @@ async function main() {
         second.noProblems('a share link');
         await second.page.close();
         console.log('its share link: the same exercise and the same work (1 of 6) in a fresh tab');
+      }
+
+      // 2b. A shipped exercise in Slovak and in Ukrainian: its title and its hints.
+      for (const [lang, title, hint] of [
+        ['sk', 'Manipulátor R-R: poloha bodu M maticovou metódou', 'T_Z6 je základná rotácia okolo osi z'],
+        ['uk', 'Маніпулятор R-R: положення точки M матричним методом', 'T_Z6 — основна матриця повороту навколо осі z'],
+      ]) {
+        const { page, noProblems } = await newPage(context);
+        await page.goto(`${url}?exercise=exercises/rr-paper.toml&lang=${lang}`, { waitUntil: 'load' });
+        await waitForText(page, 'ex-title', title, `the ${lang} title`, 30000);
+        await page.getByTestId('wb-go-T_12').click();
+        await page.getByTestId('wb-hint').click();
+        await waitForText(page, 'wb-hints', hint, `the ${lang} hint of T_12`);
+        const hints = await text(page, 'wb-hints');
+        check(!hints.includes('basic rotation'), `the English hint shows in ${lang}: ${hints}`);
+        if (lang === 'sk') await page.screenshot({ path: path.join(artifacts, 'exercise-7-slovak-title-hint.png') });
+        noProblems(`rr-paper in ${lang}`);
+        await page.close();
+        console.log(`rr-paper in ${lang}: "${title}", hint "${hint}…"`);
       }
 
       // 3. A link made outside the page, with two languages.

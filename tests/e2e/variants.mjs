@@ -126,6 +126,8 @@ async function scorm(dist, url, root, ana) {
       const page = await context.newPage();
       const problems = watchProblems(page);
       await page.goto(`${url}?exercise=${EXERCISE}&student=ana`);
+      // The package is behind "Share / hand in", closed on a fresh exercise.
+      await page.getByTestId('ex-hand-in-summary').click({ timeout: 60000 });
       await page.getByTestId('ex-scorm').waitFor({ timeout: 60000 });
       await page.waitForFunction(() => !document.querySelector('[data-testid="ex-scorm"]').disabled);
       const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('ex-scorm').click()]);
@@ -205,6 +207,7 @@ async function scorm(dist, url, root, ana) {
     await withBrowser(async (context) => {
       const page = await context.newPage();
       await page.goto(`${site.url}?exercise=${EXERCISE}&student=ana`);
+      await page.getByTestId('ex-hand-in-summary').click({ timeout: 60000 });
       await page.getByTestId('ex-scorm').waitFor({ timeout: 60000 });
       await page.waitForFunction(() => document.querySelector('[data-testid="ex-scorm"]').disabled);
       await waitForText(page, 'ex-scorm-status', 'cannot package itself', 'the reason the button is disabled');
