@@ -66,6 +66,7 @@ mod diagnose;
 mod diagnosis;
 mod differentiation;
 mod expansion;
+mod explain;
 mod file;
 mod follow;
 mod notation;
@@ -83,6 +84,7 @@ mod verdict;
 pub use answer::{Answer, AnswerError, Position};
 pub use checker::{CheckError, Checker, CheckerOptions, Reference, Substituted};
 pub use diagnosis::{DegreeConversion, Diagnosis, Rounding, StepDiagnosis, Substitution};
+pub use explain::{explains, specificity, step_findings};
 pub use file::{
     resolve_target, AnswerCheck, AnswerFile, AnswerFileError, FileAnswer, FileCheck,
     NumericContext, Outcome, ANSWERS_FORMAT_VERSION,

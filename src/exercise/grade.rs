@@ -9,8 +9,8 @@ use serde_json::{json, Value};
 
 use super::file::{ExerciseFile, Variant};
 use crate::check::{
-    step_values, Alternative, AnswerCheck, AnswerFile, CheckerOptions, FileCheck, NumericContext,
-    NumericDiagnosis, NumericVerdict, Outcome,
+    explains, specificity, step_findings, step_values, Alternative, AnswerCheck, AnswerFile,
+    CheckerOptions, FileCheck, NumericContext, NumericDiagnosis, NumericVerdict, Outcome,
 };
 use crate::kinematics::{Chain, MotionLaw};
 use crate::steps::NumericStep;
@@ -79,6 +79,10 @@ pub struct StepGrade {
     pub status: StepStatus,
     /// The diagnoses, kind and message, each once, of the whole answer and its entries.
     pub diagnoses: Vec<(String, String)>,
+    /// What the text of the grades says of the step, as the page does: the step's
+    /// findings first, then for each wrong entry that none of them explains its most
+    /// specific diagnosis; each once.
+    pub said: Vec<String>,
 }
 
 impl StepGrade {
@@ -229,6 +233,38 @@ fn answers_of<'a>(
         .collect()
 }
 
+/// What the grades' text says of `a`: one best sentence per mistake, as the page.
+fn said_of(a: &AnswerCheck, out: &mut Vec<String>) {
+    let mut push = |message: String| {
+        if !out.contains(&message) {
+            out.push(message);
+        }
+    };
+    match &a.outcome {
+        Outcome::Checked(c) => {
+            for d in step_findings(c) {
+                push(d.to_string());
+            }
+            for e in &c.entries {
+                if c.diagnoses.iter().any(|d| explains(d, e.position)) {
+                    continue;
+                }
+                if let Some(best) = e.verdict.diagnoses().iter().min_by_key(|d| specificity(d)) {
+                    push(best.to_string());
+                }
+            }
+        }
+        Outcome::Numeric(_) => {
+            let mut all = Vec::new();
+            diagnoses_of(a, &mut all);
+            for (_, m) in all {
+                push(m);
+            }
+        }
+        Outcome::Unreadable(_) | Outcome::NoNumbers(_) => {}
+    }
+}
+
 fn diagnoses_of(a: &AnswerCheck, out: &mut Vec<(String, String)>) {
     let mut push = |kind: &str, message: String| {
         if !out.iter().any(|(k, m)| k == kind && *m == message) {
@@ -272,8 +308,10 @@ pub fn step_grades(exercise: &ExerciseFile, check: &FileCheck) -> Vec<StepGrade>
             let numeric = exercise.numeric_steps().iter().find(|n| n.name() == *name);
             let answers = answers_of(check, name, numeric);
             let mut diagnoses = Vec::new();
+            let mut said = Vec::new();
             for a in &answers {
                 diagnoses_of(a, &mut diagnoses);
+                said_of(a, &mut said);
             }
             let carried = |a: &&AnswerCheck| {
                 matches!(&a.outcome, Outcome::Checked(c) if c.carried_forward().is_some())
@@ -310,6 +348,7 @@ pub fn step_grades(exercise: &ExerciseFile, check: &FileCheck) -> Vec<StepGrade>
                 step: name.clone(),
                 status,
                 diagnoses,
+                said,
             }
         })
         .collect()
@@ -666,7 +705,7 @@ impl ClassGrade {
                     _ => '?',
                 };
                 out.push_str(&format!("  {mark} {} {}", g.step, g.status.name()));
-                let messages: Vec<&str> = g.diagnoses.iter().map(|(_, m)| m.as_str()).collect();
+                let messages: Vec<&str> = g.said.iter().map(String::as_str).collect();
                 if !messages.is_empty() {
                     out.push_str(": ");
                     out.push_str(&messages.join("; "));
@@ -842,6 +881,44 @@ mod tests {
                 .contains("revealed is a list of step names"),
             "{:?}",
             class.problems
+        );
+    }
+
+    /// The text says a transposed rotation once, as the page: the step's finding, not
+    /// again for each of the six entries it explains (the CSV and JSON keep every kind).
+    #[test]
+    fn the_text_says_the_steps_finding_and_not_each_entry_it_explains() {
+        let exercise = crate::exercise::load(
+            "chainlab-exercise = 1\ntitle = \"t\"\nstatement = \"s\"\nmodel = \"rr-conventional\"\nsteps = [\"T_12\", \"r_1M\"]\n",
+        )
+        .unwrap();
+        let files = vec![(
+            "bob.toml".to_string(),
+            "chainlab-answers = 1\nstudent = \"bob\"\nlabels = true\n[answers]\nT_12 = \"[cos(q1) sin(q1) 0 0; -sin(q1) cos(q1) 0 0; 0 0 1 0; 0 0 0 1]\"\nr_1M = \"[l2*cos(q1)+l3*cos(q2); l2*sin(q1)+l3*sin(q1+q2); 0; 1]\"\n"
+                .to_string(),
+        )];
+        let class = grade_class(&exercise, &files).unwrap();
+        let t12 = &class.students[0].steps[0];
+        assert_eq!(t12.step, "T_12");
+        assert!(
+            t12.said.iter().any(|m| m.contains("transposed")),
+            "{:?}",
+            t12.said
+        );
+        assert!(
+            !t12.said.iter().any(|m| m.contains("sign of this entry")),
+            "the entries the transposed block explains are said again: {:?}",
+            t12.said
+        );
+        assert!(t12.kinds().contains(&"sign-reversed"), "{:?}", t12.kinds());
+        // Where no finding of the step explains an entry, the entry's own best one is said.
+        let r = &class.students[0].steps[1];
+        assert_eq!(r.said.len(), 1, "{:?}", r.said);
+        assert!(r.said[0].contains("q2 alone"), "{:?}", r.said);
+        let text = class.to_text("t");
+        assert!(
+            text.contains("transposed") && !text.contains("sign of this entry"),
+            "{text}"
         );
     }
 }
