@@ -462,19 +462,19 @@ fn eq_16_t14_and_r1m_in_paper_form() {
         trig_parentheses: TrigParentheses::Always,
         ..MathStyle::default()
     };
-    let t14 = style.latex_paper_matrix(q.t_1n().unwrap(), &n);
+    let t14 = Notation::Latex(style).paper_matrix(q.t_1n().unwrap(), &n);
     assert_eq!(
         paper_braces(&t14),
         r"\begin{bmatrix} \cos(\varphi_{12}) & -\sin(\varphi_{12}) & 0 & \eta_{34} \cos(\varphi_{12}) \\ \sin(\varphi_{12}) & \cos(\varphi_{12}) & 0 & \eta_{34} \sin(\varphi_{12}) \\ 0 & 0 & 1 & \xi_{23} \\ 0 & 0 & 0 & 1 \end{bmatrix}"
     );
-    let r = style.latex_paper_vector(q.r_1m(), &n);
+    let r = Notation::Latex(style).paper_vector(q.r_1m(), &n);
     assert_eq!(
         paper_braces(&r),
         r"\begin{bmatrix} d_4 \cos(\varphi_{12}) + \eta_{34} \cos(\varphi_{12}) \\ d_4 \sin(\varphi_{12}) + \eta_{34} \sin(\varphi_{12}) \\ b + \xi_{23} \\ 1 \end{bmatrix}"
     );
     // The elementary matrices of eq. (16): T_Z3(xi23) and T_Z1(eta34).
     assert_eq!(
-        style.latex_paper_matrix(&p.transforms()[1], &n),
+        Notation::Latex(style).paper_matrix(&p.transforms()[1], &n),
         r"\begin{bmatrix} 1 & 0 & 0 & 0 \\ 0 & 1 & 0 & 0 \\ 0 & 0 & 1 & \xi_{23} \\ 0 & 0 & 0 & 1 \end{bmatrix}"
     );
 }
@@ -733,8 +733,10 @@ fn a_form_too_long_for_the_parser_is_laid_out_term_by_term() {
     assert!(parse(&render(&f)).is_err(), "the test needs a long form");
     let e = PaperExpr::from_form(&f);
     assert_eq!(Form::from_expr(&e.to_expr()).unwrap(), f);
-    assert!(latex_form(&f, &Naming::names()).contains(r"q_{1}^{4}"));
-    assert_mathml(&mathml_form(&f, &Naming::names()));
+    assert!(Notation::LATEX
+        .form(&f, &Naming::names())
+        .contains(r"q_{1}^{4}"));
+    assert_mathml(&Notation::MATHML.form(&f, &Naming::names()));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -800,7 +802,11 @@ fn latex_names() {
         ("_x", r"\mathit{\_x}"),
     ];
     for (name, tex) in cases {
-        assert_eq!(latex_paper(&PaperExpr::symbol(name), &n), tex, "{name}");
+        assert_eq!(
+            Notation::LATEX.expr(&PaperExpr::symbol(name), &n),
+            tex,
+            "{name}"
+        );
     }
 }
 
@@ -827,14 +833,14 @@ fn latex_operators_fractions_and_parentheses() {
         ("0", "0"),
     ];
     for (text, tex) in cases {
-        assert_eq!(latex_paper(&paper(text), &n), tex, "{text}");
+        assert_eq!(Notation::LATEX.expr(&paper(text), &n), tex, "{text}");
     }
     let juxtaposed = MathStyle {
         multiplication: Multiplication::Juxtaposition,
         ..MathStyle::default()
     };
     assert_eq!(
-        juxtaposed.latex_paper(&paper("a*b*cos(q)"), &n),
+        Notation::Latex(juxtaposed).expr(&paper("a*b*cos(q)"), &n),
         r"a b \cos q"
     );
 }
@@ -845,7 +851,7 @@ fn latex_eq_18() {
     let s = SymbolicChain::new(&chain).unwrap();
     let n = Naming::names();
     let v = s.v_1m().entries();
-    let tex: Vec<String> = v.iter().map(|f| latex_form(f, &n)).collect();
+    let tex: Vec<String> = v.iter().map(|f| Notation::LATEX.form(f, &n)).collect();
     assert_eq!(
         tex,
         [
@@ -863,15 +869,15 @@ fn latex_eq_18() {
         multiplication: Multiplication::Cdot,
     };
     assert_eq!(
-        paper_braces(&paper_style.latex_form(&v[0], &n)),
+        paper_braces(&Notation::Latex(paper_style).form(&v[0], &n)),
         r"\dot{\eta}_{34} \cdot \cos(\varphi_{12}) - (d_4 + \eta_{34}) \cdot \dot{\varphi}_{12} \cdot \sin(\varphi_{12})"
     );
     assert_eq!(
-        paper_braces(&paper_style.latex_form(&v[1], &n)),
+        paper_braces(&Notation::Latex(paper_style).form(&v[1], &n)),
         r"(d_4 + \eta_{34}) \cdot \dot{\varphi}_{12} \cdot \cos(\varphi_{12}) + \dot{\eta}_{34} \cdot \sin(\varphi_{12})"
     );
     assert_eq!(
-        latex_vector(s.v_1m(), &n),
+        Notation::LATEX.vector(s.v_1m(), &n),
         format!(
             r"\begin{{bmatrix}} {} \\ {} \\ \dot{{\xi}}_{{23}} \\ 0 \end{{bmatrix}}",
             tex[0], tex[1]
@@ -879,7 +885,7 @@ fn latex_eq_18() {
     );
     // With the labels.
     assert_eq!(
-        latex_form(&v[0], &Naming::labels(&chain)),
+        Notation::LATEX.form(&v[0], &Naming::labels(&chain)),
         r"\dot{q}_{3} \cos q_{1} - (d_{4} + q_{3})\,\dot{q}_{1} \sin q_{1}"
     );
 }
@@ -890,10 +896,13 @@ fn latex_eq_19() {
     let s = SymbolicChain::new(&chain).unwrap();
     let a = s.a_1m().entries();
     assert_eq!(
-        latex_form(&a[0], &Naming::names()),
+        Notation::LATEX.form(&a[0], &Naming::names()),
         r"(\ddot{\eta}_{34} - (d_{4} + \eta_{34})\,\dot{\varphi}_{12}^{2}) \cos \varphi_{12} - ((d_{4} + \eta_{34})\,\ddot{\varphi}_{12} + 2 \dot{\eta}_{34}\,\dot{\varphi}_{12}) \sin \varphi_{12}"
     );
-    assert_eq!(latex_form(&a[2], &Naming::names()), r"\ddot{\xi}_{23}");
+    assert_eq!(
+        Notation::LATEX.form(&a[2], &Naming::names()),
+        r"\ddot{\xi}_{23}"
+    );
 }
 
 #[test]
@@ -903,15 +912,15 @@ fn latex_matrices() {
     let p = PaperChain::new(&chain).unwrap();
     let l = Naming::labels(&chain);
     assert_eq!(
-        latex_paper_matrix(&p.transforms()[1], &l),
+        Notation::LATEX.paper_matrix(&p.transforms()[1], &l),
         r"\begin{bmatrix} \cos q_{2} & -\sin q_{2} & 0 & \cos(q_{2})\,l_{2} \\ \sin q_{2} & \cos q_{2} & 0 & \sin(q_{2})\,l_{2} \\ 0 & 0 & 1 & 0 \\ 0 & 0 & 0 & 1 \end{bmatrix}"
     );
     assert_eq!(
-        latex_matrix(s.t_1n().unwrap(), &l),
+        Notation::LATEX.matrix(s.t_1n().unwrap(), &l),
         r"\begin{bmatrix} \cos(q_{1} + q_{2}) & -\sin(q_{1} + q_{2}) & 0 & l_{2} \cos(q_{1} + q_{2}) \\ \sin(q_{1} + q_{2}) & \cos(q_{1} + q_{2}) & 0 & l_{2} \sin(q_{1} + q_{2}) \\ 0 & 0 & 1 & 0 \\ 0 & 0 & 0 & 1 \end{bmatrix}"
     );
     assert_eq!(
-        latex_paper_vector(p.r_1m(), &l),
+        Notation::LATEX.paper_vector(p.r_1m(), &l),
         r"\begin{bmatrix} (\cos(q_{1}) \cos(q_{2}) - \sin(q_{1}) \sin(q_{2}))\,l_{3} + \cos(q_{1}) \cos(q_{2})\,l_{2} - \sin(q_{1}) \sin(q_{2})\,l_{2} \\ (\sin(q_{1}) \cos(q_{2}) + \cos(q_{1}) \sin(q_{2}))\,l_{3} + \sin(q_{1}) \cos(q_{2})\,l_{2} + \cos(q_{1}) \sin(q_{2})\,l_{2} \\ 0 \\ 1 \end{bmatrix}"
     );
 }
@@ -932,20 +941,20 @@ fn mathml_is_well_formed_for_every_result() {
                 },
             ] {
                 for (label, ms, mp) in matrix_pairs(&s, &p) {
-                    let text = assert_mathml(&style.mathml_matrix(ms, &naming));
+                    let text = assert_mathml(&Notation::MathMl(style).matrix(ms, &naming));
                     assert!(!text.is_empty(), "{name} {label}");
-                    assert_mathml(&style.mathml_paper_matrix(mp, &naming));
+                    assert_mathml(&Notation::MathMl(style).paper_matrix(mp, &naming));
                 }
                 for v in [s.r_nm(), s.r_1m(), s.v_1m(), s.a_1m()] {
-                    assert_mathml(&style.mathml_vector(v, &naming));
+                    assert_mathml(&Notation::MathMl(style).vector(v, &naming));
                     for f in v.entries() {
-                        assert_mathml(&style.mathml_form(f, &naming));
+                        assert_mathml(&Notation::MathMl(style).form(f, &naming));
                     }
                 }
                 for v in [p.r_nm(), p.r_1m()] {
-                    assert_mathml(&style.mathml_paper_vector(v, &naming));
+                    assert_mathml(&Notation::MathMl(style).paper_vector(v, &naming));
                     for e in v.entries() {
-                        assert_mathml(&style.mathml_paper(e, &naming));
+                        assert_mathml(&Notation::MathMl(style).expr(e, &naming));
                     }
                 }
             }
@@ -956,7 +965,7 @@ fn mathml_is_well_formed_for_every_result() {
 #[test]
 fn mathml_typesetting() {
     let n = Naming::names();
-    let m = |text: &str| mathml_paper(&paper(text), &n);
+    let m = |text: &str| Notation::MATHML.expr(&paper(text), &n);
     let open = r#"<math xmlns="http://www.w3.org/1998/Math/MathML">"#;
     assert_eq!(
         m("phi12_dot"),
@@ -991,7 +1000,7 @@ fn mathml_typesetting() {
     assert_eq!(m("tool"), format!("{open}<mi>tool</mi></math>"));
     let chain = load_builtin("rr-paper").unwrap();
     let p = PaperChain::new(&chain).unwrap();
-    let t12 = mathml_paper_matrix(&p.transforms()[0], &Naming::labels(&chain));
+    let t12 = Notation::MATHML.paper_matrix(&p.transforms()[0], &Naming::labels(&chain));
     assert!(t12.starts_with(&format!("{open}<mrow><mo>[</mo><mtable><mtr><mtd>")));
     assert!(t12.ends_with("</mtd></mtr></mtable><mo>]</mo></mrow></math>"));
     assert_eq!(t12.matches("<mtr>").count(), 4);
@@ -1003,7 +1012,7 @@ fn mathml_typesetting() {
 fn mathml_escapes_names() {
     let n = Naming::names();
     let nasty = PaperExpr::symbol("a<b>&c\"d'");
-    let markup = mathml_paper(&nasty, &n);
+    let markup = Notation::MATHML.expr(&nasty, &n);
     let text = assert_mathml(&markup);
     assert!(markup.contains("a&lt;b&gt;&amp;c&quot;d&#39;"), "{markup}");
     assert!(text.contains("&lt;"));
@@ -1011,16 +1020,19 @@ fn mathml_escapes_names() {
     let chain = load_builtin("rr-paper").unwrap();
     let p = PaperChain::new(&chain).unwrap();
     let evil = Naming::names().with("phi2", "<script>alert(1)</script>");
-    let markup = mathml_paper_vector(p.r_1m(), &evil);
+    let markup = Notation::MATHML.paper_vector(p.r_1m(), &evil);
     assert_mathml(&markup);
     assert!(!markup.contains("<script"), "{markup}");
     // Through a form whose symbol is not an identifier (laid out term by term).
     let f = Form::symbol(Symbol::new("x<y&z"));
-    let markup = mathml_form(&f, &n);
+    let markup = Notation::MATHML.form(&f, &n);
     assert_mathml(&markup);
     assert!(markup.contains("x&lt;y&amp;z"), "{markup}");
     // LaTeX escapes its own specials.
-    assert_eq!(latex_paper(&PaperExpr::symbol("x&y"), &n), r"\mathit{x\&y}");
+    assert_eq!(
+        Notation::LATEX.expr(&PaperExpr::symbol("x&y"), &n),
+        r"\mathit{x\&y}"
+    );
     // The checker itself rejects what it should.
     for bad in [
         "<math><mi>a</mi>",
@@ -1055,13 +1067,13 @@ fn matlab_text_round_trips() {
         for (label, ms, mp) in matrix_pairs(&s, &p) {
             let expected: Vec<Vec<Form>> = ms.rows().iter().map(|r| r.to_vec()).collect();
             for spacing in [Spacing::Compact, Spacing::Spaced] {
-                let paper_text = matlab_paper_matrix(mp, &names, spacing);
+                let paper_text = Notation::Matlab(spacing).paper_matrix(mp, &names);
                 assert_eq!(
                     read_matlab(&paper_text),
                     expected,
                     "{name} {label}: {paper_text}"
                 );
-                let simple_text = matlab_matrix(ms, &names, spacing);
+                let simple_text = Notation::Matlab(spacing).matrix(ms, &names);
                 assert_eq!(
                     read_matlab(&simple_text),
                     expected,
@@ -1073,16 +1085,19 @@ fn matlab_text_round_trips() {
             let expected: Vec<Vec<Form>> = vs.entries().iter().map(|f| vec![f.clone()]).collect();
             for spacing in [Spacing::Compact, Spacing::Spaced] {
                 assert_eq!(
-                    read_matlab(&matlab_paper_vector(vp, &names, spacing)),
+                    read_matlab(&Notation::Matlab(spacing).paper_vector(vp, &names)),
                     expected
                 );
-                assert_eq!(read_matlab(&matlab_vector(vs, &names, spacing)), expected);
+                assert_eq!(
+                    read_matlab(&Notation::Matlab(spacing).vector(vs, &names)),
+                    expected
+                );
             }
         }
         for v in [s.v_1m(), s.a_1m()] {
             let expected: Vec<Vec<Form>> = v.entries().iter().map(|f| vec![f.clone()]).collect();
             assert_eq!(
-                read_matlab(&matlab_vector(v, &names, Spacing::Spaced)),
+                read_matlab(&Notation::Matlab(Spacing::Spaced).vector(v, &names)),
                 expected,
                 "{name}"
             );
@@ -1094,22 +1109,22 @@ fn matlab_text_round_trips() {
 fn matlab_text_of_the_rr() {
     let (_, p, l) = rr();
     assert_eq!(
-        matlab_paper_matrix(&p.transforms()[1], &l, Spacing::Compact),
+        Notation::Matlab(Spacing::Compact).paper_matrix(&p.transforms()[1], &l),
         "[cos(q2), -sin(q2), 0, cos(q2)*l2; sin(q2), cos(q2), 0, sin(q2)*l2; 0, 0, 1, 0; 0, 0, 0, 1]"
     );
     assert_eq!(
-        matlab_paper_vector(p.r_nm(), &l, Spacing::Compact),
+        Notation::Matlab(Spacing::Compact).paper_vector(p.r_nm(), &l),
         "[l3; 0; 0; 1]"
     );
     let chain = load_builtin("rr-paper").unwrap();
     let s = SymbolicChain::new(&chain).unwrap();
     assert_eq!(
-        matlab_vector(s.r_1m(), &l, Spacing::Spaced),
+        Notation::Matlab(Spacing::Spaced).vector(s.r_1m(), &l),
         "[(l2 + l3)*cos(q1 + q2); (l2 + l3)*sin(q1 + q2); 0; 1]"
     );
     // MATLAB's own syntax from Fig. 2a reads back to the same matrix.
     let fig_2a = "[cos(q1) -sin(q1) 0 0;sin(q1) cos(q1) 0 0;0 0 1 0;0 0 0 1]";
-    let t12 = matlab_paper_matrix(&p.transforms()[0], &l, Spacing::Compact);
+    let t12 = Notation::Matlab(Spacing::Compact).paper_matrix(&p.transforms()[0], &l);
     assert_eq!(read_matlab(fig_2a), read_matlab(&t12));
 }
 
@@ -1194,10 +1209,10 @@ proptest! {
             MathStyle::default(),
             MathStyle { trig_parentheses: TrigParentheses::Always, multiplication: Multiplication::Cdot },
         ] {
-            for markup in [style.mathml_form(&f, &Naming::names()), style.mathml_paper(&paper(&text), &Naming::names())] {
+            for markup in [Notation::MathMl(style).form(&f, &Naming::names()), Notation::MathMl(style).expr(&paper(&text), &Naming::names())] {
                 prop_assert!(well_formed_mathml(&markup).is_ok(), "{}: {}", text, markup);
             }
-            let tex = style.latex_paper(&paper(&text), &Naming::names());
+            let tex = Notation::Latex(style).expr(&paper(&text), &Naming::names());
             prop_assert_eq!(tex.matches('{').count(), tex.matches('}').count());
             prop_assert_eq!(tex.matches('(').count(), tex.matches(')').count());
         }

@@ -72,32 +72,31 @@ pub(crate) struct Slips {
     pub(crate) reference: Form,
 }
 
-/// The rate of an angle: w = Σ kᵢ·q̇ᵢ (t ↦ 1, parameters ↦ 0).
-fn rate_of(f: &Frequency, time: &TimeDependence) -> Result<Form, SymbolicError> {
-    let mut w = Form::zero();
+/// The terms kᵢ·q̇ᵢ of an angle's rate (t ↦ 1, parameters ↦ 0 and left out).
+fn rate_terms(f: &Frequency, time: &TimeDependence) -> Result<Vec<Form>, SymbolicError> {
+    let mut terms = Vec::new();
     for &(s, k) in f.components() {
-        let r = match time.rate(s) {
+        terms.push(match time.rate(s) {
             Rate::Zero => continue,
             Rate::One => Form::constant(k),
             Rate::Symbol(ds) => Form::symbol(ds).scaled(k)?,
-        };
-        w = w.checked_add(&r)?;
+        });
     }
-    Ok(w)
+    Ok(terms)
+}
+
+/// The rate of an angle: w = Σ kᵢ·q̇ᵢ.
+fn rate_of(f: &Frequency, time: &TimeDependence) -> Result<Form, SymbolicError> {
+    rate_terms(f, time)?
+        .iter()
+        .try_fold(Form::zero(), |w, r| w.checked_add(r))
 }
 
 /// Σ (kᵢ·q̇ᵢ)², for (a + b)² written a² + b².
 fn sum_of_squares(f: &Frequency, time: &TimeDependence) -> Result<Form, SymbolicError> {
-    let mut w = Form::zero();
-    for &(s, k) in f.components() {
-        let r = match time.rate(s) {
-            Rate::Zero => continue,
-            Rate::One => Form::constant(k),
-            Rate::Symbol(ds) => Form::symbol(ds).scaled(k)?,
-        };
-        w = w.checked_add(&r.checked_mul(&r)?)?;
-    }
-    Ok(w)
+    rate_terms(f, time)?
+        .iter()
+        .try_fold(Form::zero(), |w, r| w.checked_add(&r.checked_mul(r)?))
 }
 
 /// How many components of the angle vary with time.
@@ -437,11 +436,7 @@ pub(crate) fn exact(r: &Form, time: &TimeDependence) -> Result<(Form, Form), Sym
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::expr::parse;
-
-    fn form(text: &str) -> Form {
-        Form::from_expr(&parse(text).unwrap()).unwrap()
-    }
+    use crate::symbolic::testing::form;
 
     #[test]
     fn the_rules_without_a_slip_are_the_exact_derivative() {

@@ -234,11 +234,7 @@ fn rename_text(rendered: &str, monomial: &Monomial, naming: &Naming) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::expr::parse;
-
-    fn form(text: &str) -> Form {
-        Form::from_expr(&parse(text).unwrap()).unwrap()
-    }
+    use crate::symbolic::testing::form;
 
     #[test]
     fn the_paper_writes_products_of_single_angles() {

@@ -98,11 +98,7 @@ pub(crate) fn negate_symbols(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::expr::parse;
-
-    fn form(text: &str) -> Form {
-        Form::from_expr(&parse(text).unwrap()).unwrap()
-    }
+    use crate::symbolic::testing::form;
 
     #[test]
     fn negation_is_exact_substitution() {

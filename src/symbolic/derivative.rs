@@ -194,11 +194,7 @@ pub fn time_derivative(form: &Form, time: &TimeDependence) -> Result<Form, Symbo
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::expr::parse;
-
-    fn form(text: &str) -> Form {
-        Form::from_expr(&parse(text).unwrap()).unwrap()
-    }
+    use crate::symbolic::testing::form;
 
     #[test]
     fn names() {

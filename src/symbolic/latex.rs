@@ -1,12 +1,12 @@
-//! LaTeX for symbolic results, simplified or in the paper's expanded form: `phi12` is
-//! `\varphi_{12}`, `l2` is `l_{2}`, `phi12_dot` is `\dot{\varphi}_{12}`, matrices are
-//! `bmatrix`es (amsmath).
+//! LaTeX for symbolic results ([`Notation::Latex`](super::Notation::Latex)), simplified
+//! or in the paper's expanded form: `phi12` is `\varphi_{12}`, `l2` is `l_{2}`,
+//! `phi12_dot` is `\dot{\varphi}_{12}`, matrices are `bmatrix`es (amsmath).
 
 use super::paper::{
-    anatomy, layout, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, PaperMatrix,
-    PaperTerm, PaperVector, Separator, Subscript, TermLayout,
+    anatomy, layout, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, PaperTerm,
+    Separator, Subscript, TermLayout,
 };
-use super::{Form, Matrix4, Naming, Vector4};
+use super::Naming;
 use crate::expr::Function;
 
 /// A character of a name, safe in math mode.
@@ -208,114 +208,29 @@ impl Writer<'_> {
     }
 }
 
-/// A `bmatrix` of rows of cells.
-fn bmatrix(rows: &[Vec<String>]) -> String {
-    let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();
+/// An expression as written (paper form, or a simplified form's layout) in LaTeX,
+/// typeset in `style`.
+pub(super) fn expr(style: &MathStyle, expr: &PaperExpr, naming: &Naming) -> String {
+    let mut w = Writer {
+        naming,
+        style,
+        out: String::new(),
+    };
+    w.expr(expr);
+    w.out
+}
+
+/// Rows of cells as a `bmatrix`.
+pub(super) fn bmatrix(style: &MathStyle, rows: &[&[PaperExpr]], naming: &Naming) -> String {
+    let body: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            let cells: Vec<String> = r.iter().map(|e| expr(style, e, naming)).collect();
+            cells.join(" & ")
+        })
+        .collect();
     format!(
         "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
         body.join(" \\\\ ")
     )
-}
-
-impl MathStyle {
-    /// An expression as written (paper form, or a simplified form's layout) in LaTeX.
-    #[must_use]
-    pub fn latex_paper(&self, expr: &PaperExpr, naming: &Naming) -> String {
-        let mut w = Writer {
-            naming,
-            style: self,
-            out: String::new(),
-        };
-        w.expr(expr);
-        w.out
-    }
-
-    /// A simplified form in LaTeX, laid out as [`render`](super::render) writes it.
-    #[must_use]
-    pub fn latex_form(&self, form: &Form, naming: &Naming) -> String {
-        self.latex_paper(&PaperExpr::from_form(form), naming)
-    }
-
-    /// A paper-form matrix as a `bmatrix`.
-    #[must_use]
-    pub fn latex_paper_matrix(&self, m: &PaperMatrix, naming: &Naming) -> String {
-        let rows: Vec<Vec<String>> = m
-            .rows()
-            .iter()
-            .map(|r| r.iter().map(|e| self.latex_paper(e, naming)).collect())
-            .collect();
-        bmatrix(&rows)
-    }
-
-    /// A simplified matrix as a `bmatrix`.
-    #[must_use]
-    pub fn latex_matrix(&self, m: &Matrix4, naming: &Naming) -> String {
-        self.latex_paper_matrix(&PaperMatrix::from_matrix(m), naming)
-    }
-
-    /// A paper-form vector as a one-column `bmatrix`.
-    #[must_use]
-    pub fn latex_paper_vector(&self, v: &PaperVector, naming: &Naming) -> String {
-        let rows: Vec<Vec<String>> = v
-            .entries()
-            .iter()
-            .map(|e| vec![self.latex_paper(e, naming)])
-            .collect();
-        bmatrix(&rows)
-    }
-
-    /// A simplified vector as a one-column `bmatrix`.
-    #[must_use]
-    pub fn latex_vector(&self, v: &Vector4, naming: &Naming) -> String {
-        self.latex_paper_vector(&PaperVector::from_vector(v), naming)
-    }
-}
-
-/// A simplified form in LaTeX (default [`MathStyle`]).
-///
-/// # Examples
-/// Eq. (18), the x component of v_1M of the R-T-T:
-/// ```
-/// use chainlab::symbolic::{latex_form, Naming, SymbolicChain};
-/// let chain = chainlab::model::load_builtin("rtt-paper")?;
-/// let s = SymbolicChain::new(&chain)?;
-/// assert_eq!(
-///     latex_form(&s.v_1m().entries()[0], &Naming::names()),
-///     r"\dot{\eta}_{34} \cos \varphi_{12} - (d_{4} + \eta_{34})\,\dot{\varphi}_{12} \sin \varphi_{12}"
-/// );
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-#[must_use]
-pub fn latex_form(form: &Form, naming: &Naming) -> String {
-    MathStyle::default().latex_form(form, naming)
-}
-
-/// An expression as written (the paper's expanded form) in LaTeX (default [`MathStyle`]).
-#[must_use]
-pub fn latex_paper(expr: &PaperExpr, naming: &Naming) -> String {
-    MathStyle::default().latex_paper(expr, naming)
-}
-
-/// A simplified matrix as `\begin{bmatrix} … \end{bmatrix}` (default [`MathStyle`]).
-#[must_use]
-pub fn latex_matrix(m: &Matrix4, naming: &Naming) -> String {
-    MathStyle::default().latex_matrix(m, naming)
-}
-
-/// A paper-form matrix as `\begin{bmatrix} … \end{bmatrix}` (default [`MathStyle`]).
-#[must_use]
-pub fn latex_paper_matrix(m: &PaperMatrix, naming: &Naming) -> String {
-    MathStyle::default().latex_paper_matrix(m, naming)
-}
-
-/// A simplified vector as a one-column `bmatrix` (default [`MathStyle`]).
-#[must_use]
-pub fn latex_vector(v: &Vector4, naming: &Naming) -> String {
-    MathStyle::default().latex_vector(v, naming)
-}
-
-/// A paper-form vector as a one-column `bmatrix` (default [`MathStyle`]).
-#[must_use]
-pub fn latex_paper_vector(v: &PaperVector, naming: &Naming) -> String {
-    MathStyle::default().latex_paper_vector(v, naming)
 }

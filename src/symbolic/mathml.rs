@@ -1,13 +1,13 @@
-//! Presentation MathML for the page: the same typesetting as [`super::latex_form`]
-//! (`<msub>` subscripts, `<mover accent="true">` dots, `<mfrac>` fractions, `<mtable>`
-//! matrices in brackets). Every text that comes from a name or a number is escaped, so
+//! Presentation MathML for the page ([`Notation::MathMl`](super::Notation::MathMl)): the
+//! same typesetting as LaTeX (`<msub>` subscripts, `<mover accent="true">` dots,
+//! `<mfrac>` fractions, `<mtable>` matrices in brackets). Every text that comes from a name or a number is escaped, so
 //! the result can be inserted into a page as markup.
 
 use super::paper::{
-    anatomy, layout, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, PaperMatrix,
-    PaperTerm, PaperVector, Separator, Subscript, TermLayout,
+    anatomy, layout, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, PaperTerm,
+    Separator, Subscript, TermLayout,
 };
-use super::{Form, Matrix4, Naming, Vector4};
+use super::Naming;
 use crate::expr::Function;
 
 /// The opening tag of every result.
@@ -270,19 +270,27 @@ impl Writer<'_> {
     }
 }
 
-impl MathStyle {
-    fn mathml_body(&self, naming: &Naming, f: impl FnOnce(&mut Writer<'_>)) -> String {
-        let mut w = Writer {
-            naming,
-            style: self,
-            out: String::from(MATH_OPEN),
-        };
-        f(&mut w);
-        w.out.push_str("</math>");
-        w.out
-    }
+/// `write`'s element inside `<math>`.
+fn math(style: &MathStyle, naming: &Naming, write: impl FnOnce(&mut Writer<'_>)) -> String {
+    let mut w = Writer {
+        naming,
+        style,
+        out: String::from(MATH_OPEN),
+    };
+    write(&mut w);
+    w.out.push_str("</math>");
+    w.out
+}
 
-    fn table(w: &mut Writer<'_>, rows: &[&[PaperExpr]]) {
+/// An expression as written (paper form, or a simplified form's layout) as a `<math>`
+/// element, typeset in `style`.
+pub(super) fn expr(style: &MathStyle, expr: &PaperExpr, naming: &Naming) -> String {
+    math(style, naming, |w| w.expr(expr))
+}
+
+/// Rows of cells as a `<math>` element: an `<mtable>` in brackets.
+pub(super) fn table(style: &MathStyle, rows: &[&[PaperExpr]], naming: &Naming) -> String {
+    math(style, naming, |w| {
         w.out.push_str("<mrow>");
         w.operator("[");
         w.out.push_str("<mtable>");
@@ -298,93 +306,5 @@ impl MathStyle {
         w.out.push_str("</mtable>");
         w.operator("]");
         w.out.push_str("</mrow>");
-    }
-
-    /// An expression as written (paper form, or a simplified form's layout) as a
-    /// `<math>` element.
-    #[must_use]
-    pub fn mathml_paper(&self, expr: &PaperExpr, naming: &Naming) -> String {
-        self.mathml_body(naming, |w| w.expr(expr))
-    }
-
-    /// A simplified form as a `<math>` element.
-    #[must_use]
-    pub fn mathml_form(&self, form: &Form, naming: &Naming) -> String {
-        self.mathml_paper(&PaperExpr::from_form(form), naming)
-    }
-
-    /// A paper-form matrix as a `<math>` element: an `<mtable>` in brackets.
-    #[must_use]
-    pub fn mathml_paper_matrix(&self, m: &PaperMatrix, naming: &Naming) -> String {
-        let rows: Vec<&[PaperExpr]> = m.rows().iter().map(|r| r.as_slice()).collect();
-        self.mathml_body(naming, |w| Self::table(w, &rows))
-    }
-
-    /// A simplified matrix as a `<math>` element: an `<mtable>` in brackets.
-    #[must_use]
-    pub fn mathml_matrix(&self, m: &Matrix4, naming: &Naming) -> String {
-        self.mathml_paper_matrix(&PaperMatrix::from_matrix(m), naming)
-    }
-
-    /// A paper-form vector as a `<math>` element: a one-column `<mtable>` in brackets.
-    #[must_use]
-    pub fn mathml_paper_vector(&self, v: &PaperVector, naming: &Naming) -> String {
-        let rows: Vec<&[PaperExpr]> = v.entries().iter().map(std::slice::from_ref).collect();
-        self.mathml_body(naming, |w| Self::table(w, &rows))
-    }
-
-    /// A simplified vector as a `<math>` element: a one-column `<mtable>` in brackets.
-    #[must_use]
-    pub fn mathml_vector(&self, v: &Vector4, naming: &Naming) -> String {
-        self.mathml_paper_vector(&PaperVector::from_vector(v), naming)
-    }
-}
-
-/// A simplified form as a `<math>` element (default [`MathStyle`]).
-///
-/// # Examples
-/// ```
-/// use chainlab::symbolic::{mathml_form, Naming, SymbolicChain};
-/// let chain = chainlab::model::load_builtin("rtt-paper")?;
-/// let s = SymbolicChain::new(&chain)?;
-/// let m = mathml_form(&s.v_1m().entries()[2], &Naming::names());
-/// assert_eq!(
-///     m,
-///     "<math xmlns=\"http://www.w3.org/1998/Math/MathML\"><msub><mover accent=\"true\"><mi>ξ</mi><mo>˙</mo></mover><mn>23</mn></msub></math>"
-/// );
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-#[must_use]
-pub fn mathml_form(form: &Form, naming: &Naming) -> String {
-    MathStyle::default().mathml_form(form, naming)
-}
-
-/// An expression as written (the paper's expanded form) as a `<math>` element.
-#[must_use]
-pub fn mathml_paper(expr: &PaperExpr, naming: &Naming) -> String {
-    MathStyle::default().mathml_paper(expr, naming)
-}
-
-/// A simplified matrix as a `<math>` element with an `<mtable>` in brackets.
-#[must_use]
-pub fn mathml_matrix(m: &Matrix4, naming: &Naming) -> String {
-    MathStyle::default().mathml_matrix(m, naming)
-}
-
-/// A paper-form matrix as a `<math>` element with an `<mtable>` in brackets.
-#[must_use]
-pub fn mathml_paper_matrix(m: &PaperMatrix, naming: &Naming) -> String {
-    MathStyle::default().mathml_paper_matrix(m, naming)
-}
-
-/// A simplified vector as a `<math>` element with a one-column `<mtable>`.
-#[must_use]
-pub fn mathml_vector(v: &Vector4, naming: &Naming) -> String {
-    MathStyle::default().mathml_vector(v, naming)
-}
-
-/// A paper-form vector as a `<math>` element with a one-column `<mtable>`.
-#[must_use]
-pub fn mathml_paper_vector(v: &PaperVector, naming: &Naming) -> String {
-    MathStyle::default().mathml_paper_vector(v, naming)
+    })
 }

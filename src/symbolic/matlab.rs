@@ -1,64 +1,12 @@
-//! MATLAB-syntax text to copy: matrices as `[a, b, c, d; …]`, vectors as `[x; y; z; 1]`
-//! (each cell reads back with [`crate::expr::split_matrix`] and [`crate::expr::parse`]),
-//! and the way MATLAB echoes a result, as in Fig. 3 (`T12 =` and one `[ …]` line a row).
+//! The way MATLAB echoes a result, as in Fig. 3 (`T12 =` and one `[ …]` line a row).
+//! MATLAB text to paste (`[a, b, c, d; …]`) is [`Notation::Matlab`](super::Notation).
 
 use super::paper::{render_paper, PaperExpr, PaperMatrix, PaperVector, Spacing};
 use super::Naming;
-use super::{Matrix4, Vector4};
 
 /// The width of MATLAB's command window: an echoed row longer than this continues on
 /// the next line after a comma, as the rows of T13 do in Fig. 3.
 pub const MATLAB_WIDTH: usize = 80;
-
-fn cells(rows: &[&[PaperExpr]], naming: &Naming, spacing: Spacing) -> Vec<Vec<String>> {
-    rows.iter()
-        .map(|r| r.iter().map(|e| render_paper(e, naming, spacing)).collect())
-        .collect()
-}
-
-fn bracketed(rows: &[Vec<String>]) -> String {
-    let body: Vec<String> = rows.iter().map(|r| r.join(", ")).collect();
-    format!("[{}]", body.join("; "))
-}
-
-/// A paper-form matrix as MATLAB text, `[cos(q1), -sin(q1), 0, 0; …]`.
-///
-/// # Examples
-/// ```
-/// use chainlab::expr::parse;
-/// use chainlab::kinematics::Elementary;
-/// use chainlab::symbolic::{matlab_paper_matrix, paper_elementary, Naming, Spacing};
-/// let m = paper_elementary(Elementary::Z6, &parse("q1")?);
-/// assert_eq!(
-///     matlab_paper_matrix(&m, &Naming::names(), Spacing::Compact),
-///     "[cos(q1), -sin(q1), 0, 0; sin(q1), cos(q1), 0, 0; 0, 0, 1, 0; 0, 0, 0, 1]"
-/// );
-/// # Ok::<(), chainlab::expr::ParseError>(())
-/// ```
-#[must_use]
-pub fn matlab_paper_matrix(m: &PaperMatrix, naming: &Naming, spacing: Spacing) -> String {
-    let rows: Vec<&[PaperExpr]> = m.rows().iter().map(|r| r.as_slice()).collect();
-    bracketed(&cells(&rows, naming, spacing))
-}
-
-/// A simplified matrix as MATLAB text, `[cos(phi2 + phi3), …; …]`.
-#[must_use]
-pub fn matlab_matrix(m: &Matrix4, naming: &Naming, spacing: Spacing) -> String {
-    matlab_paper_matrix(&PaperMatrix::from_matrix(m), naming, spacing)
-}
-
-/// A paper-form vector as a MATLAB column, `[x; y; z; 1]`.
-#[must_use]
-pub fn matlab_paper_vector(v: &PaperVector, naming: &Naming, spacing: Spacing) -> String {
-    let rows: Vec<&[PaperExpr]> = v.entries().iter().map(std::slice::from_ref).collect();
-    bracketed(&cells(&rows, naming, spacing))
-}
-
-/// A simplified vector as a MATLAB column, `[x; y; z; 1]`.
-#[must_use]
-pub fn matlab_vector(v: &Vector4, naming: &Naming, spacing: Spacing) -> String {
-    matlab_paper_vector(&PaperVector::from_vector(v), naming, spacing)
-}
 
 /// A matrix as MATLAB echoes it (Fig. 3): `name =`, then each row as
 /// `[ a, b, c, d]`, continued on the next line after a comma where it would pass

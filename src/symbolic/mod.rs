@@ -34,8 +34,7 @@
 //! - [`in_time`]: a result with the motion laws substituted, a function of t;
 //! - [`PaperChain`]: the paper's expanded form, the naive matrix product as MATLAB's
 //!   `syms` prints it (the R-R reads exactly as Fig. 3);
-//! - LaTeX ([`latex_matrix`], ...), MathML for the page ([`mathml_matrix`], ...) and
-//!   MATLAB text to copy ([`matlab_matrix`], ...) of both forms.
+//! - [`Notation`]: LaTeX, MathML for the page and MATLAB text to copy, of both forms.
 //!
 //! # Examples
 //! Eq. (18) of the paper, v_1M of the R-T-T, against two ways a student may write it:
@@ -70,6 +69,7 @@ mod matlab;
 mod matrix;
 mod monomial;
 mod naming;
+mod notation;
 mod paper;
 mod random;
 mod rational;
@@ -89,21 +89,14 @@ pub(crate) use form::Key;
 pub use form::{Form, Term, Trig, MAX_TERMS};
 pub use frequency::Frequency;
 pub use from_expr::{chain_cos_sin, cos_sin, SnappedAngle, MAX_EXPONENT, SNAP_TOLERANCE};
-pub use latex::{
-    latex_form, latex_matrix, latex_paper, latex_paper_matrix, latex_paper_vector, latex_vector,
-};
 pub use laws::{in_time, InTime};
-pub use mathml::{
-    mathml_form, mathml_matrix, mathml_paper, mathml_paper_matrix, mathml_paper_vector,
-    mathml_vector,
-};
 pub use matlab::{
-    matlab_display_matrix, matlab_display_scalar, matlab_display_vector, matlab_matrix,
-    matlab_paper_matrix, matlab_paper_vector, matlab_vector, MATLAB_WIDTH,
+    matlab_display_matrix, matlab_display_scalar, matlab_display_vector, MATLAB_WIDTH,
 };
 pub use matrix::{Matrix4, Vector4};
 pub use monomial::Monomial;
 pub use naming::{rename_symbols, Naming};
+pub use notation::Notation;
 pub use paper::{
     paper_elementary, render_paper, render_simplified, FactorOrder, MathStyle, Multiplication,
     PaperChain, PaperExpr, PaperFactor, PaperMatrix, PaperTerm, PaperVector, Spacing,
@@ -113,3 +106,14 @@ pub use rational::Rational;
 pub use render::{render, render_frequency, render_monomial, TrigGroup};
 pub use steps::{Rendering, Shown, SymbolicSteps};
 pub use symbol::Symbol;
+
+/// What the unit tests of the exact algebra share.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::Form;
+
+    /// The canonical form of `text`, which must parse and be in the exact class.
+    pub(crate) fn form(text: &str) -> Form {
+        Form::from_expr(&crate::expr::parse(text).unwrap()).unwrap()
+    }
+}

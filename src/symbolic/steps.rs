@@ -4,11 +4,8 @@
 use crate::kinematics::Chain;
 use crate::steps::{Step, StepKind};
 use crate::symbolic::{
-    latex_matrix, latex_paper_matrix, latex_paper_vector, latex_vector, mathml_matrix,
-    mathml_paper_matrix, mathml_paper_vector, mathml_vector, matlab_display_matrix,
-    matlab_display_vector, matlab_matrix, matlab_paper_matrix, matlab_paper_vector, matlab_vector,
-    Matrix4, Naming, PaperChain, PaperMatrix, PaperVector, Spacing, SymbolicChain, SymbolicError,
-    Vector4,
+    matlab_display_matrix, matlab_display_vector, Matrix4, Naming, Notation, PaperChain,
+    PaperMatrix, PaperVector, Spacing, SymbolicChain, SymbolicError, Vector4,
 };
 
 /// How a symbolic result is written: shown on the page, revealed as a solution, printed
@@ -114,31 +111,23 @@ impl SymbolicSteps {
     #[must_use]
     pub fn show(&self, step: &Step, rendering: Rendering, naming: &Naming) -> Option<Shown> {
         let expanded = rendering == Rendering::Expanded;
+        let shown = |write: &dyn Fn(Notation) -> String, rendering: Rendering| Shown {
+            mathml: write(Notation::MATHML),
+            latex: write(Notation::LATEX),
+            matlab: write(Notation::MATLAB),
+            rendering,
+        };
         Some(match self.find(step)? {
-            Found::Matrix(_, Some(paper)) if expanded => Shown {
-                mathml: mathml_paper_matrix(paper, naming),
-                latex: latex_paper_matrix(paper, naming),
-                matlab: matlab_paper_matrix(paper, naming, Spacing::Compact),
-                rendering: Rendering::Expanded,
-            },
-            Found::Vector(_, Some(paper)) if expanded => Shown {
-                mathml: mathml_paper_vector(paper, naming),
-                latex: latex_paper_vector(paper, naming),
-                matlab: matlab_paper_vector(paper, naming, Spacing::Compact),
-                rendering: Rendering::Expanded,
-            },
-            Found::Matrix(m, _) => Shown {
-                mathml: mathml_matrix(m, naming),
-                latex: latex_matrix(m, naming),
-                matlab: matlab_matrix(m, naming, Spacing::Compact),
-                rendering: Rendering::Simplified,
-            },
-            Found::Vector(v, _) => Shown {
-                mathml: mathml_vector(v, naming),
-                latex: latex_vector(v, naming),
-                matlab: matlab_vector(v, naming, Spacing::Compact),
-                rendering: Rendering::Simplified,
-            },
+            Found::Matrix(_, Some(paper)) if expanded => shown(
+                &|n: Notation| n.paper_matrix(paper, naming),
+                Rendering::Expanded,
+            ),
+            Found::Vector(_, Some(paper)) if expanded => shown(
+                &|n: Notation| n.paper_vector(paper, naming),
+                Rendering::Expanded,
+            ),
+            Found::Matrix(m, _) => shown(&|n: Notation| n.matrix(m, naming), Rendering::Simplified),
+            Found::Vector(v, _) => shown(&|n: Notation| n.vector(v, naming), Rendering::Simplified),
         })
     }
 }

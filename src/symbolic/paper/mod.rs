@@ -23,9 +23,8 @@
 //! same entry of [`SymbolicChain`](crate::symbolic::SymbolicChain).
 //!
 //! The same tree carries the layout of a simplified form ([`PaperExpr::from_form`]), so
-//! the text, LaTeX ([`crate::symbolic::latex_form`]), MathML
-//! ([`crate::symbolic::mathml_form`]) and MATLAB ([`crate::symbolic::matlab_matrix`])
-//! renderings of both forms share one walk.
+//! the text and every [`Notation`](crate::symbolic::Notation) (LaTeX, MathML, MATLAB) of
+//! both forms share one walk.
 
 mod chain;
 mod matrix;
