@@ -8,7 +8,7 @@ use chainlab::i18n::english;
 use chainlab::kinematics::{DhConvention, Elementary, MotionLaw, TransformSpec, Unit};
 use chainlab::model::draft::{
     elementary_caption, elementary_matrix_text, restore, Coefficient, DhEntry, Draft, Field, Law,
-    MemberKind, StoredDraftError, DRAFT_FORMAT_VERSION,
+    MemberKind, StoredProblem, DRAFT_FORMAT_VERSION,
 };
 use chainlab::model::{load, load_builtin, BUILTIN};
 
@@ -446,16 +446,22 @@ fn stored_drafts_have_a_version_and_unreadable_ones_are_refused() {
     assert_eq!(restore(Some(&json)).draft, Some(d));
     assert_eq!(restore(None).draft, None);
     let r = restore(Some("{\"version\": 1, \"members\": 7"));
-    assert!(matches!(r.error, Some(StoredDraftError::NotJson { .. })));
+    assert!(matches!(
+        r.error.map(|e| e.problem),
+        Some(StoredProblem::NotJson { .. })
+    ));
     assert_eq!(
-        restore(Some("{\"version\": 9}")).error,
-        Some(StoredDraftError::UnsupportedVersion { found: 9 })
+        restore(Some("{\"version\": 9}")).error.map(|e| e.problem),
+        Some(StoredProblem::UnsupportedVersion { found: 9 })
     );
-    assert_eq!(restore(Some("{}")).error, Some(StoredDraftError::NoVersion));
+    assert_eq!(
+        restore(Some("{}")).error.map(|e| e.problem),
+        Some(StoredProblem::NoVersion)
+    );
     let bad = json.replace("\"T_Z6\"", "\"T_Z9\"");
     let r = restore(Some(&bad));
     assert!(
-        matches!(&r.error, Some(StoredDraftError::Invalid { message }) if message.contains("T_Z9")),
+        matches!(&r.error, Some(e) if matches!(&e.problem, StoredProblem::Invalid { message } if message.contains("T_Z9"))),
         "{r:?}"
     );
 }

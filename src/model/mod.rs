@@ -5,6 +5,7 @@ mod builtin;
 pub mod draft;
 pub(crate) mod entries;
 mod file;
+pub mod stored;
 pub mod urdf;
 
 pub use builtin::{builtin, builtin_names, companion, load_builtin, Builtin, Companion, BUILTIN};

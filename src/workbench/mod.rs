@@ -47,6 +47,7 @@ pub mod paste;
 pub mod progress;
 pub mod work;
 
+pub use crate::model::stored::{StoredError, StoredProblem};
 pub use disclosure::Disclosure;
 pub use drawn::{curve_points, ghost_frame, DrawnAnswer, NotDrawn, Skipped, TypedStep};
 pub use exercise::{cell_count, Exercise};
@@ -56,4 +57,4 @@ pub use navigation::{arrow_move, Direction, Move};
 pub use numeric::NumericSteps;
 pub use paste::Paste;
 pub use progress::{Progress, StepStatus};
-pub use work::{ModelWork, Restored, Reveal, StepWork, Work, WorkError, WORK_FORMAT_VERSION};
+pub use work::{ModelWork, Restored, Reveal, StepWork, Work, WORK_FORMAT_VERSION};

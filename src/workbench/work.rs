@@ -6,9 +6,10 @@
 //! reading newer work ignores them.
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::fmt;
 
 use serde::{Deserialize, Serialize};
+
+use crate::model::stored::{read_versioned, Stored, StoredError};
 
 /// The version of the stored JSON this code writes and reads.
 pub const WORK_FORMAT_VERSION: u32 = 1;
@@ -150,44 +151,6 @@ impl Default for Work {
     }
 }
 
-/// Why stored text is not work this version can read.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum WorkError {
-    /// Not JSON at all.
-    NotJson {
-        /// The JSON parser's message.
-        message: String,
-    },
-    /// JSON without a numeric `version` field.
-    NoVersion,
-    /// A version this code does not know (written by a newer page, say).
-    UnsupportedVersion {
-        /// The stored version.
-        found: u64,
-    },
-    /// The right version, but the fields are not what it has.
-    Invalid {
-        /// The parser's message.
-        message: String,
-    },
-}
-
-impl fmt::Display for WorkError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotJson { message } => write!(f, "the stored work is not JSON: {message}"),
-            Self::NoVersion => f.write_str("the stored work has no version"),
-            Self::UnsupportedVersion { found } => write!(
-                f,
-                "the stored work has version {found}, this page reads version {WORK_FORMAT_VERSION}"
-            ),
-            Self::Invalid { message } => write!(f, "the stored work is not readable: {message}"),
-        }
-    }
-}
-
-impl std::error::Error for WorkError {}
-
 /// What [`Work::restore`] found in storage.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Restored {
@@ -195,7 +158,7 @@ pub struct Restored {
     pub work: Work,
     /// Why the stored text could not be read, if it could not: the caller keeps that
     /// text aside (under another key) rather than overwriting it.
-    pub error: Option<WorkError>,
+    pub error: Option<StoredError>,
 }
 
 impl Work {
@@ -225,33 +188,22 @@ impl Work {
     /// Reads stored JSON.
     ///
     /// # Errors
-    /// A [`WorkError`] when the text is not JSON, has no version or another version, or
+    /// A [`StoredError`] when the text is not JSON, has no version or another version, or
     /// its fields are not those of this version.
     ///
     /// # Examples
     /// ```
-    /// use chainlab::workbench::{Work, WorkError};
+    /// use chainlab::workbench::{StoredError, StoredProblem, Work};
     /// let mut work = Work::default();
     /// work.model_mut("rr-paper").step_mut("T_12").set_cell(0, "cos(q1)");
     /// assert_eq!(Work::from_json(&work.to_json())?, work);
-    /// assert_eq!(Work::from_json(r#"{"version": 99}"#), Err(WorkError::UnsupportedVersion { found: 99 }));
-    /// # Ok::<(), WorkError>(())
+    /// let e = Work::from_json(r#"{"version": 99}"#).unwrap_err();
+    /// assert_eq!(e.problem, StoredProblem::UnsupportedVersion { found: 99 });
+    /// assert_eq!(e.to_string(), "the stored work has version 99, this page reads version 1");
+    /// # Ok::<(), StoredError>(())
     /// ```
-    pub fn from_json(text: &str) -> Result<Self, WorkError> {
-        let value: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| WorkError::NotJson {
-                message: e.to_string(),
-            })?;
-        let version = value
-            .get("version")
-            .and_then(serde_json::Value::as_u64)
-            .ok_or(WorkError::NoVersion)?;
-        if version != u64::from(WORK_FORMAT_VERSION) {
-            return Err(WorkError::UnsupportedVersion { found: version });
-        }
-        serde_json::from_value(value).map_err(|e| WorkError::Invalid {
-            message: e.to_string(),
-        })
+    pub fn from_json(text: &str) -> Result<Self, StoredError> {
+        read_versioned(text, Stored::Work, WORK_FORMAT_VERSION)
     }
 
     /// The work to continue with, from what storage holds (`None`: nothing stored).
@@ -311,7 +263,10 @@ mod tests {
             let r = Work::restore(Some(text));
             assert_eq!(r.work, Work::default(), "{text}");
             let e = r.error.unwrap_or_else(|| panic!("{text} read"));
-            assert!(format!("{e:?}").starts_with(kind), "{text}: {e:?}");
+            assert!(
+                format!("{:?}", e.problem).starts_with(kind),
+                "{text}: {e:?}"
+            );
             assert!(e.to_string().starts_with("the stored work"), "{e}");
         }
         assert_eq!(Work::restore(None).error, None);

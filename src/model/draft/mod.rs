@@ -57,10 +57,11 @@ mod storage;
 mod toml;
 mod validate;
 
+pub use crate::model::stored::{StoredError, StoredProblem};
 pub use caption::{elementary_caption, elementary_caption_in, elementary_matrix_text};
 pub use error::{DraftError, Problem};
 pub use field::Field;
-pub use storage::{restore, RestoredDraft, StoredDraftError, DRAFT_FORMAT_VERSION};
+pub use storage::{restore, RestoredDraft, DRAFT_FORMAT_VERSION};
 pub(crate) use toml::quote as toml_string;
 
 /// How a member's transform T_i,i+1 is written.
@@ -807,7 +808,11 @@ mod tests {
             elementary_caption_in(Elementary::Z6, sk),
             "T_Z6 rotácia okolo z"
         );
-        let stored = StoredDraftError::UnsupportedVersion { found: 9 };
+        let stored = StoredError {
+            stored: crate::model::stored::Stored::Chain,
+            reads: DRAFT_FORMAT_VERSION,
+            problem: StoredProblem::UnsupportedVersion { found: 9 },
+        };
         assert!(stored
             .to_string()
             .starts_with("the stored chain has version 9"));
