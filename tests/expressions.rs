@@ -8,8 +8,8 @@ mod support;
 
 use chainlab::expr::{parse, BinaryOp, Expr, Function, ParseError};
 use chainlab::kinematics::{
-    parse_operation, Chain, ChainError, DhConvention, DhRow, Elementary, MotionLaw, NotFiniteError,
-    Place, TimeGrid, TransformSpec,
+    parse_operation, Chain, ChainError, DhConvention, DhEntry, DhRow, Elementary, MotionLaw,
+    NotFiniteError, Place, TimeGrid, TransformSpec,
 };
 use proptest::prelude::*;
 use support::*;
@@ -460,7 +460,7 @@ fn unknown_symbol_in_a_dh_field_names_the_field() {
     });
     let e = rejected(s);
     assert!(
-        matches!(&e, ChainError::UnknownSymbol { place: Place::Dh { transform: 3, field: "alpha" }, name, column: 8, .. } if name == "qq"),
+        matches!(&e, ChainError::UnknownSymbol { place: Place::Dh { transform: 3, field: DhEntry::Alpha }, name, column: 8, .. } if name == "qq"),
         "{e:?}"
     );
     assert_shown(&e, "T_45, DH alpha");
@@ -502,7 +502,7 @@ fn syntax_errors_name_their_place() {
         e.place(),
         Place::Dh {
             transform: 0,
-            field: "a"
+            field: DhEntry::A
         }
     );
     assert_eq!(e.column(), Some(1));

@@ -6,7 +6,7 @@ use std::fmt;
 
 use glam::{DMat4, DVec3, DVec4};
 
-use super::dh::{expansion, DhRow};
+use super::dh::{expansion, DhEntry, DhRow};
 use super::elementary::{parse_operation, Elementary};
 use super::grid::{GridError, TimeGrid};
 use super::jet::Jet;
@@ -125,8 +125,8 @@ pub enum Place {
     Dh {
         /// transform index, 0 is T_12
         transform: usize,
-        /// `theta`, `d`, `a` or `alpha`
-        field: &'static str,
+        /// θ, d, a or α
+        field: DhEntry,
     },
     /// Component 0, 1 or 2 (x, y, z) of the point M.
     Point(usize),
@@ -148,7 +148,7 @@ impl Place {
                 .with("n", op + 1),
             Self::Dh { transform, field } => msg("results.place.dh")
                 .with("transform", transform_label(*transform))
-                .with("field", field),
+                .with("field", field.name()),
             Self::Point(c) => msg("results.place.point").with("axis", ["x", "y", "z"][(*c).min(2)]),
             Self::Time => msg("results.place.time"),
             Self::Chain => msg("results.place.chain"),
@@ -168,10 +168,26 @@ impl fmt::Display for Place {
     }
 }
 
-/// Why a name cannot be used: a reserved one.
-const RESERVED_REASON: &str = "it is reserved (t is time, pi is π, the others are functions)";
-/// Why a name cannot be used: not an identifier.
-const IDENTIFIER_REASON: &str = "a name starts with a letter and has only letters, digits and '_'";
+/// Why a name is not allowed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BadNameReason {
+    /// `t` (time), `pi` (π) or a function's name.
+    Reserved,
+    /// Not an identifier: a name starts with a letter and has only letters, digits and
+    /// `_`.
+    NotAnIdentifier,
+}
+
+impl BadNameReason {
+    /// Why, in the language of `cat`.
+    #[must_use]
+    pub fn message_in(self, cat: &'static Catalogue) -> &'static str {
+        match self {
+            Self::Reserved => cat.text("results.chain_error.reserved"),
+            Self::NotAnIdentifier => cat.text("results.chain_error.identifier"),
+        }
+    }
+}
 
 /// Why a chain cannot be built.
 #[derive(Debug, Clone, PartialEq)]
@@ -208,7 +224,7 @@ pub enum ChainError {
         /// the name
         name: String,
         /// why
-        reason: &'static str,
+        reason: BadNameReason,
     },
     /// A number is NaN or infinite.
     NotFinite {
@@ -270,11 +286,7 @@ impl ChainError {
                 cat.fill("results.chain_error.duplicate", &[("name", name)])
             }
             Self::BadName { name, reason, .. } => {
-                let reason = match *reason {
-                    RESERVED_REASON => cat.text("results.chain_error.reserved"),
-                    IDENTIFIER_REASON => cat.text("results.chain_error.identifier"),
-                    other => other,
-                };
+                let reason = reason.message_in(cat);
                 let args = [("name", name.as_str()), ("reason", reason)];
                 cat.fill("results.chain_error.bad_name", &args)
             }
@@ -471,12 +483,12 @@ fn check_name(name: &str, place: &Place) -> Result<(), ChainError> {
         })
     };
     if RESERVED.contains(&name) {
-        return bad(RESERVED_REASON);
+        return bad(BadNameReason::Reserved);
     }
     let mut chars = name.chars();
     let first_ok = chars.next().is_some_and(|c| c.is_alphabetic() || c == '_');
     if !first_ok || !chars.all(|c| c.is_alphanumeric() || c == '_') {
-        return bad(IDENTIFIER_REASON);
+        return bad(BadNameReason::NotAnIdentifier);
     }
     Ok(())
 }

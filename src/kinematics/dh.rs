@@ -41,22 +41,92 @@ pub struct DhRow {
     pub alpha: String,
 }
 
-/// The four fields of a row, by name, in the order their matrices are multiplied.
-pub(crate) fn expansion(row: &DhRow) -> [(&'static str, Elementary, &str); 4] {
-    match row.convention {
-        DhConvention::Standard => [
-            ("theta", Elementary::Z6, row.theta.as_str()),
-            ("d", Elementary::Z3, row.d.as_str()),
-            ("a", Elementary::Z1, row.a.as_str()),
-            ("alpha", Elementary::Z4, row.alpha.as_str()),
-        ],
-        DhConvention::Modified => [
-            ("alpha", Elementary::Z4, row.alpha.as_str()),
-            ("a", Elementary::Z1, row.a.as_str()),
-            ("theta", Elementary::Z6, row.theta.as_str()),
-            ("d", Elementary::Z3, row.d.as_str()),
-        ],
+/// The four entries of a DH row.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DhEntry {
+    /// θ
+    Theta,
+    /// d
+    D,
+    /// a
+    A,
+    /// α
+    Alpha,
+}
+
+impl DhEntry {
+    /// All four, in the order θ, d, a, α.
+    pub const ALL: [Self; 4] = [Self::Theta, Self::D, Self::A, Self::Alpha];
+
+    /// The chain file's name: `theta`, `d`, `a`, `alpha`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Theta => "theta",
+            Self::D => "d",
+            Self::A => "a",
+            Self::Alpha => "alpha",
+        }
     }
+
+    /// The elementary matrix it is the argument of: θ T_Z6, d T_Z3, a T_Z1, α T_Z4.
+    #[must_use]
+    pub fn elementary(self) -> Elementary {
+        match self {
+            Self::Theta => Elementary::Z6,
+            Self::D => Elementary::Z3,
+            Self::A => Elementary::Z1,
+            Self::Alpha => Elementary::Z4,
+        }
+    }
+
+    /// Of four things in the order θ, d, a, α, the one of this entry.
+    pub fn pick<T>(self, [theta, d, a, alpha]: [T; 4]) -> T {
+        match self {
+            Self::Theta => theta,
+            Self::D => d,
+            Self::A => a,
+            Self::Alpha => alpha,
+        }
+    }
+
+    /// Its place in the order θ, d, a, α (in [`ALL`](Self::ALL)).
+    #[must_use]
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The symbol: θ, d, a, α.
+    #[must_use]
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Self::Theta => "θ",
+            Self::D => "d",
+            Self::A => "a",
+            Self::Alpha => "α",
+        }
+    }
+
+    /// The entry the chain file calls `name`.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|e| e.name() == name)
+    }
+}
+
+/// The four fields of a row, in the order their matrices are multiplied.
+pub(crate) fn expansion(row: &DhRow) -> [(DhEntry, Elementary, &str); 4] {
+    let order = match row.convention {
+        DhConvention::Standard => [DhEntry::Theta, DhEntry::D, DhEntry::A, DhEntry::Alpha],
+        DhConvention::Modified => [DhEntry::Alpha, DhEntry::A, DhEntry::Theta, DhEntry::D],
+    };
+    order.map(|e| {
+        (
+            e,
+            e.elementary(),
+            e.pick([&row.theta, &row.d, &row.a, &row.alpha]).as_str(),
+        )
+    })
 }
 
 /// The closed-form DH matrix, as textbooks print it (used to check the expansion).

@@ -18,13 +18,56 @@ pub struct TimeGrid {
     last: f64,
 }
 
+/// One of the three numbers of a grid: a field of the page's grid and the editor's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum GridField {
+    /// The start time t0.
+    T0,
+    /// The step dt.
+    Dt,
+    /// The end time t1.
+    T1,
+}
+
+impl GridField {
+    /// All three, in the order they are shown.
+    pub const ALL: [Self; 3] = [Self::T0, Self::Dt, Self::T1];
+
+    /// `t0`, `dt` or `t1` (also the suffix of the field's id).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::T0 => "t0",
+            Self::Dt => "dt",
+            Self::T1 => "t1",
+        }
+    }
+
+    /// Its place in the order t0, dt, t1 (in [`ALL`](Self::ALL)).
+    #[must_use]
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The field a [`GridError`] is about: the one named, dt for a step that is not
+    /// positive or that makes too many samples, t1 for an end before the start.
+    #[must_use]
+    pub fn of(error: &GridError) -> Self {
+        match error {
+            GridError::NotFinite { field } => *field,
+            GridError::StepNotPositive { .. } | GridError::TooManySamples { .. } => Self::Dt,
+            GridError::EndBeforeStart { .. } => Self::T1,
+        }
+    }
+}
+
 /// Why a grid cannot be made.
 #[derive(Debug, Clone, PartialEq)]
 pub enum GridError {
     /// t0, dt or t1 is NaN or infinite.
     NotFinite {
-        /// which of `t0`, `dt`, `t1`
-        field: &'static str,
+        /// which of t0, dt, t1
+        field: GridField,
     },
     /// dt ≤ 0.
     StepNotPositive {
@@ -50,7 +93,9 @@ impl GridError {
     #[must_use]
     pub fn message(&self, cat: &'static Catalogue) -> String {
         match self {
-            Self::NotFinite { field } => cat.fill("time.error.not_finite", &[("field", field)]),
+            Self::NotFinite { field } => {
+                cat.fill("time.error.not_finite", &[("field", field.name())])
+            }
             Self::StepNotPositive { dt } => {
                 cat.fill("time.error.step_not_positive", &[("dt", &dt.to_string())])
             }
@@ -89,7 +134,7 @@ impl TimeGrid {
     /// # Ok::<(), chainlab::kinematics::GridError>(())
     /// ```
     pub fn new(t0: f64, dt: f64, t1: f64) -> Result<Self, GridError> {
-        for (field, v) in [("t0", t0), ("dt", dt), ("t1", t1)] {
+        for (field, v) in GridField::ALL.into_iter().zip([t0, dt, t1]) {
             if !v.is_finite() {
                 return Err(GridError::NotFinite { field });
             }
@@ -214,7 +259,9 @@ mod tests {
         ));
         assert!(matches!(
             TimeGrid::new(f64::NAN, 0.1, 1.0),
-            Err(GridError::NotFinite { field: "t0" })
+            Err(GridError::NotFinite {
+                field: GridField::T0
+            })
         ));
     }
 }

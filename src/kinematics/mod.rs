@@ -14,12 +14,13 @@ mod trig;
 mod units;
 
 pub use chain::{
-    member_pair_label, transform_label, Chain, ChainError, ChainSpec, Joint, Kinematics,
-    NotFiniteError, Operation, Parameter, Place, Trajectory, Transform, TransformSpec, Wording,
+    member_pair_label, transform_label, BadNameReason, Chain, ChainError, ChainSpec, Joint,
+    Kinematics, NotFiniteError, Operation, Parameter, Place, Trajectory, Transform, TransformSpec,
+    Wording,
 };
-pub use dh::{dh_matrix, DhConvention, DhRow};
+pub use dh::{dh_matrix, DhConvention, DhEntry, DhRow};
 pub use elementary::{parse_operation, Axis, Elementary};
-pub use grid::{GridError, TimeGrid, MAX_SAMPLES};
+pub use grid::{GridError, GridField, TimeGrid, MAX_SAMPLES};
 pub use jet::Jet;
 pub use matjet::{MatJet, PointJet};
 pub use motion::MotionLaw;

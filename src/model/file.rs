@@ -575,17 +575,14 @@ fn chain_error(src: &Source<'_>, spans: &Spans, e: &ChainError) -> ModelError {
             format!("transforms[{transform}].ops[{op}]"),
         ),
         Place::Dh { transform, field } => {
-            let k = ["theta", "d", "a", "alpha"]
-                .iter()
-                .position(|f| *f == field)
-                .unwrap_or(0);
+            let k = field.index();
             (
                 spans
                     .dh
                     .get(transform)
                     .and_then(|d| d.as_ref())
                     .map_or(0..0, |d| d[k].clone()),
-                format!("transforms[{transform}].dh.{field}"),
+                format!("transforms[{transform}].dh.{}", field.name()),
             )
         }
         Place::Point(c) => (

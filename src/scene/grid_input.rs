@@ -6,46 +6,7 @@ use std::fmt;
 use crate::i18n::{english, Catalogue};
 use crate::kinematics::{GridError, TimeGrid};
 
-/// One of the three fields of the time grid.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum GridField {
-    /// The start time t0.
-    T0,
-    /// The step dt.
-    Dt,
-    /// The end time t1.
-    T1,
-}
-
-impl GridField {
-    /// All three, in the order they are shown.
-    pub const ALL: [Self; 3] = [Self::T0, Self::Dt, Self::T1];
-
-    /// `t0`, `dt` or `t1` (also the suffix of the field's id).
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::T0 => "t0",
-            Self::Dt => "dt",
-            Self::T1 => "t1",
-        }
-    }
-
-    /// The field a [`GridError`] is about: the one named, dt for a step that is not
-    /// positive or that makes too many samples, t1 for an end before the start.
-    #[must_use]
-    pub fn of(error: &GridError) -> Self {
-        match error {
-            GridError::NotFinite { field } => match *field {
-                "t0" => Self::T0,
-                "t1" => Self::T1,
-                _ => Self::Dt,
-            },
-            GridError::StepNotPositive { .. } | GridError::TooManySamples { .. } => Self::Dt,
-            GridError::EndBeforeStart { .. } => Self::T1,
-        }
-    }
-}
+pub use crate::kinematics::GridField;
 
 /// What is wrong with a typed grid.
 #[derive(Debug, Clone, PartialEq)]

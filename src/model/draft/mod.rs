@@ -57,6 +57,7 @@ mod storage;
 mod toml;
 mod validate;
 
+pub use crate::kinematics::DhEntry;
 pub use crate::model::stored::{StoredError, StoredProblem};
 pub use caption::{elementary_caption, elementary_caption_in, elementary_matrix_text};
 pub use error::{DraftError, Problem};
@@ -109,70 +110,16 @@ pub struct DhDraft {
     pub alpha: String,
 }
 
-/// The four entries of a DH row.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum DhEntry {
-    /// θ
-    Theta,
-    /// d
-    D,
-    /// a
-    A,
-    /// α
-    Alpha,
-}
-
-impl DhEntry {
-    /// All four, in the order θ, d, a, α.
-    pub const ALL: [Self; 4] = [Self::Theta, Self::D, Self::A, Self::Alpha];
-
-    /// The chain file's name: `theta`, `d`, `a`, `alpha`.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Theta => "theta",
-            Self::D => "d",
-            Self::A => "a",
-            Self::Alpha => "alpha",
-        }
-    }
-
-    /// The symbol: θ, d, a, α.
-    #[must_use]
-    pub fn symbol(self) -> &'static str {
-        match self {
-            Self::Theta => "θ",
-            Self::D => "d",
-            Self::A => "a",
-            Self::Alpha => "α",
-        }
-    }
-
-    fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|e| e.name() == name)
-    }
-}
-
 impl DhDraft {
     /// The text of entry `e`.
     #[must_use]
     pub fn entry(&self, e: DhEntry) -> &str {
-        match e {
-            DhEntry::Theta => &self.theta,
-            DhEntry::D => &self.d,
-            DhEntry::A => &self.a,
-            DhEntry::Alpha => &self.alpha,
-        }
+        e.pick([&self.theta, &self.d, &self.a, &self.alpha])
     }
 
     /// The text of entry `e`, to change.
     pub fn entry_mut(&mut self, e: DhEntry) -> &mut String {
-        match e {
-            DhEntry::Theta => &mut self.theta,
-            DhEntry::D => &mut self.d,
-            DhEntry::A => &mut self.a,
-            DhEntry::Alpha => &mut self.alpha,
-        }
+        e.pick([&mut self.theta, &mut self.d, &mut self.a, &mut self.alpha])
     }
 }
 

@@ -1,8 +1,8 @@
 //! A draft read into a chain: every number converted ([`Draft::to_spec`]), the chain
 //! built through the core and its errors mapped to the fields they are in ([`Draft::build`]).
 
-use super::field::TIME_FIELDS;
 use super::*;
+use crate::kinematics::GridField;
 
 /// The start of the names that stand in for bad ones while the other problems are looked
 /// for (a name nobody types).
@@ -146,16 +146,7 @@ impl Draft {
             &[Some(t0), Some(dt), Some(t1)] => match TimeGrid::new(t0, dt, t1) {
                 Ok(_) => Some((t0, dt, t1)),
                 Err(e) => {
-                    let field = match e {
-                        GridError::NotFinite { field } => TIME_FIELDS
-                            .iter()
-                            .position(|f| *f == field)
-                            .map_or(Field::Time(1), Field::Time),
-                        GridError::StepNotPositive { .. } | GridError::TooManySamples { .. } => {
-                            Field::Time(1)
-                        }
-                        GridError::EndBeforeStart { .. } => Field::Time(2),
-                    };
+                    let field = Field::Time(GridField::of(&e).index());
                     errors.push(error(field, Problem::Grid(e)));
                     None
                 }
@@ -231,7 +222,7 @@ impl Draft {
             Place::Dh { transform, field } => (
                 Field::Dh {
                     member: transform,
-                    entry: DhEntry::from_name(field).unwrap_or(DhEntry::Theta),
+                    entry: field,
                 },
                 0,
             ),
@@ -321,13 +312,7 @@ fn blank(spec: &mut ChainSpec, place: &Place) -> bool {
         }
         Place::Dh { transform, field } => match spec.transforms.get_mut(transform) {
             Some(TransformSpec::Dh(row)) => {
-                let slot = match field {
-                    "theta" => &mut row.theta,
-                    "d" => &mut row.d,
-                    "a" => &mut row.a,
-                    _ => &mut row.alpha,
-                };
-                *slot = "0".into();
+                *field.pick([&mut row.theta, &mut row.d, &mut row.a, &mut row.alpha]) = "0".into();
                 true
             }
             _ => false,
