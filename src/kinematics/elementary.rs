@@ -58,7 +58,94 @@ impl Axis {
     }
 }
 
+/// The plane a rotation turns: rows and columns `u` and `w` of its matrix, with
+/// (u, w, axis) right-handed (T_Z4: y, z; T_Z5: z, x; T_Z6: x, y).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Plane {
+    /// The first axis of the plane, as an index (0 = x).
+    pub u: usize,
+    /// The second axis.
+    pub w: usize,
+}
+
+impl Plane {
+    /// Puts a rotation into `m` (the identity elsewhere): `cos` at (u, u) and (w, w),
+    /// `minus_sin` at (u, w), `sin` at (w, u).
+    pub fn place<T: Clone>(self, m: &mut [[T; 4]; 4], cos: T, sin: T, minus_sin: T) {
+        let Self { u, w } = self;
+        m[u][u] = cos.clone();
+        m[u][w] = minus_sin;
+        m[w][u] = sin;
+        m[w][w] = cos;
+    }
+}
+
+/// Where an elementary matrix's argument goes: the one statement of Brát's T_Z1..T_Z6
+/// that every reader fills in (the symbolic engine, the paper's typesetting, the
+/// exporters, the editor's matrix text; the numeric [`Elementary::matrix`] is tested
+/// against it).
+///
+/// # Examples
+/// ```
+/// use chainlab::kinematics::{Elementary, Layout, Plane};
+/// assert_eq!(Elementary::Z2.layout(), Layout::Translation { row: 1 });
+/// let Layout::Rotation(plane) = Elementary::Z5.layout() else { unreachable!() };
+/// let mut m = [["1", "0", "0", "0"], ["0", "1", "0", "0"], ["0", "0", "1", "0"], ["0", "0", "0", "1"]];
+/// plane.place(&mut m, "c", "s", "-s");
+/// assert_eq!(m[0], ["c", "0", "s", "0"]);
+/// assert_eq!(m[2], ["-s", "0", "c", "0"]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Layout {
+    /// A translation: the argument in row `row` of the last column.
+    Translation {
+        /// The row (0 = x).
+        row: usize,
+    },
+    /// A rotation in a plane.
+    Rotation(Plane),
+}
+
+impl Layout {
+    /// `kind`'s matrix as cells of `T`: the identity of `one` and `zero`, with the
+    /// argument `arg` of a translation or the `cos`, `sin`, `minus_sin` of a rotation's
+    /// argument (each asked for only where the layout has it).
+    pub fn cells<T: Clone>(
+        self,
+        one: T,
+        zero: T,
+        arg: impl FnOnce() -> T,
+        trig: impl FnOnce() -> (T, T, T),
+    ) -> [[T; 4]; 4] {
+        let mut m: [[T; 4]; 4] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| if i == j { one.clone() } else { zero.clone() })
+        });
+        match self {
+            Self::Translation { row } => m[row][3] = arg(),
+            Self::Rotation(plane) => {
+                let (cos, sin, minus_sin) = trig();
+                plane.place(&mut m, cos, sin, minus_sin);
+            }
+        }
+        m
+    }
+}
+
 impl Elementary {
+    /// Where its argument goes in its matrix.
+    #[must_use]
+    pub fn layout(self) -> Layout {
+        let rotation = |u, w| Layout::Rotation(Plane { u, w });
+        match self {
+            Self::Z1 => Layout::Translation { row: 0 },
+            Self::Z2 => Layout::Translation { row: 1 },
+            Self::Z3 => Layout::Translation { row: 2 },
+            Self::Z4 => rotation(1, 2),
+            Self::Z5 => rotation(2, 0),
+            Self::Z6 => rotation(0, 1),
+        }
+    }
+
     /// All six, in Brát's order.
     pub const ALL: [Self; 6] = [Self::Z1, Self::Z2, Self::Z3, Self::Z4, Self::Z5, Self::Z6];
 
@@ -293,6 +380,39 @@ pub fn parse_operation(text: &str) -> Result<(Elementary, Expr), ParseError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_numeric_matrices_are_the_layout_filled_in() {
+        for kind in Elementary::ALL {
+            for x in [0.0_f64, 0.7, -2.9, 1.3e-3] {
+                let cells = kind
+                    .layout()
+                    .cells(1.0, 0.0, || x, || (x.cos(), x.sin(), -x.sin()));
+                let m = kind.matrix(x);
+                for (i, row) in cells.iter().enumerate() {
+                    for (j, cell) in row.iter().enumerate() {
+                        let got = m.col(j)[i];
+                        assert!(
+                            (got - cell).abs() < 1e-15,
+                            "{kind:?}({x}) [{i}][{j}]: {got} vs {cell}"
+                        );
+                    }
+                }
+            }
+            // The layout's row or plane is the kind's axis.
+            let axis = match kind.axis() {
+                Axis::X => 0,
+                Axis::Y => 1,
+                Axis::Z => 2,
+            };
+            match kind.layout() {
+                Layout::Translation { row } => assert_eq!(row, axis, "{kind:?}"),
+                Layout::Rotation(Plane { u, w }) => {
+                    assert_eq!(((u + 1) % 3, (w + 1) % 3), (w, axis), "{kind:?}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn fast_path_equals_matrix_product() {

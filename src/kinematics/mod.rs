@@ -19,7 +19,7 @@ pub use chain::{
     Wording,
 };
 pub use dh::{dh_matrix, DhConvention, DhEntry, DhRow};
-pub use elementary::{parse_operation, Axis, Elementary};
+pub use elementary::{parse_operation, Axis, Elementary, Layout, Plane};
 pub use grid::{GridError, GridField, TimeGrid, MAX_SAMPLES};
 pub use jet::Jet;
 pub use matjet::{MatJet, PointJet};

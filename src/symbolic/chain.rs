@@ -7,7 +7,7 @@ use super::form::Form;
 use super::from_expr::{chain_cos_sin, SnappedAngle};
 use super::matrix::{Matrix4, Vector4};
 use crate::expr::Expr;
-use crate::kinematics::{Chain, Elementary, Place};
+use crate::kinematics::{Chain, Elementary, Layout, Place};
 
 /// A chain multiplied out symbolically.
 ///
@@ -60,32 +60,18 @@ fn elementary_matrix_snapped(
     kind: Elementary,
     arg: &Expr,
 ) -> Result<(Matrix4, Option<SnappedAngle>), SymbolicError> {
-    let mut m = Matrix4::identity();
-    let mut rows = m.rows().clone();
+    let mut rows = Matrix4::identity().rows().clone();
     let mut snapped = None;
-    if kind.is_rotation() {
-        let (c, s, snap) = chain_cos_sin(arg)?;
-        snapped = snap;
-        // Rows and columns of the plane of rotation (u, w) with (u, w, axis) right-handed.
-        let (u, w) = match kind {
-            Elementary::Z4 => (1, 2),
-            Elementary::Z5 => (2, 0),
-            _ => (0, 1),
-        };
-        rows[u][u] = c.clone();
-        rows[u][w] = s.negated();
-        rows[w][u] = s;
-        rows[w][w] = c;
-    } else {
-        let row = match kind {
-            Elementary::Z1 => 0,
-            Elementary::Z2 => 1,
-            _ => 2,
-        };
-        rows[row][3] = Form::from_expr(arg)?;
+    match kind.layout() {
+        Layout::Rotation(plane) => {
+            let (c, s, snap) = chain_cos_sin(arg)?;
+            snapped = snap;
+            let minus_s = s.negated();
+            plane.place(&mut rows, c, s, minus_s);
+        }
+        Layout::Translation { row } => rows[row][3] = Form::from_expr(arg)?,
     }
-    m = Matrix4::from_rows(rows);
-    Ok((m, snapped))
+    Ok((Matrix4::from_rows(rows), snapped))
 }
 
 impl SymbolicChain {

@@ -37,26 +37,16 @@ pub fn elementary_matrix_text(kind: Elementary, arg: &str) -> [[String; 4]; 4] {
         .chars()
         .all(|c| c.is_alphanumeric() || c == '_' || c == '.');
     let wrapped = if simple { a.clone() } else { format!("({a})") };
-    let (c, s, ms) = (
-        format!("cos({a})"),
-        format!("sin({a})"),
-        format!("-sin({a})"),
-    );
-    let mut m: [[String; 4]; 4] =
-        std::array::from_fn(|i| std::array::from_fn(|j| if i == j { "1" } else { "0" }.into()));
-    match kind {
-        Elementary::Z1 => m[0][3] = wrapped,
-        Elementary::Z2 => m[1][3] = wrapped,
-        Elementary::Z3 => m[2][3] = wrapped,
-        Elementary::Z4 => {
-            (m[1][1], m[1][2], m[2][1], m[2][2]) = (c.clone(), ms, s, c);
-        }
-        Elementary::Z5 => {
-            (m[0][0], m[0][2], m[2][0], m[2][2]) = (c.clone(), s, ms, c);
-        }
-        Elementary::Z6 => {
-            (m[0][0], m[0][1], m[1][0], m[1][1]) = (c.clone(), ms, s, c);
-        }
-    }
-    m
+    kind.layout().cells(
+        "1".to_string(),
+        "0".to_string(),
+        || wrapped,
+        || {
+            (
+                format!("cos({a})"),
+                format!("sin({a})"),
+                format!("-sin({a})"),
+            )
+        },
+    )
 }

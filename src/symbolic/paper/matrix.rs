@@ -3,7 +3,7 @@
 
 use super::tree::{FactorOrder, PaperExpr};
 use crate::expr::{Expr, Function};
-use crate::kinematics::Elementary;
+use crate::kinematics::{Elementary, Layout};
 use crate::symbolic::error::SymbolicError;
 use crate::symbolic::{Matrix4, Vector4};
 
@@ -230,25 +230,13 @@ fn trig(function: Function, arg: &Expr) -> PaperExpr {
 #[must_use]
 pub fn paper_elementary(kind: Elementary, arg: &Expr) -> PaperMatrix {
     let mut m = PaperMatrix::identity();
-    if kind.is_rotation() {
-        let (c, s) = (trig(Function::Cos, arg), trig(Function::Sin, arg));
-        // Rows and columns of the plane of rotation (u, w) with (u, w, axis) right-handed.
-        let (u, w) = match kind {
-            Elementary::Z4 => (1, 2),
-            Elementary::Z5 => (2, 0),
-            _ => (0, 1),
-        };
-        m.rows[u][u] = c.clone();
-        m.rows[u][w] = s.negated();
-        m.rows[w][u] = s;
-        m.rows[w][w] = c;
-    } else {
-        let row = match kind {
-            Elementary::Z1 => 0,
-            Elementary::Z2 => 1,
-            _ => 2,
-        };
-        m.rows[row][3] = PaperExpr::from_expr(arg);
+    match kind.layout() {
+        Layout::Rotation(plane) => {
+            let (c, s) = (trig(Function::Cos, arg), trig(Function::Sin, arg));
+            let minus_s = s.negated();
+            plane.place(&mut m.rows, c, s, minus_s);
+        }
+        Layout::Translation { row } => m.rows[row][3] = PaperExpr::from_expr(arg),
     }
     m
 }
