@@ -3,7 +3,12 @@
 //! radian value (`cos(q1 + 90*pi/180)`); if that is correct, the student used degrees.
 
 use super::diagnosis::DegreeConversion;
-use crate::expr::{BinaryOp, Expr, Function};
+use crate::expr::{BinaryOp, Expr, Function, Operand};
+
+/// Whether `function` is a sine, cosine or tangent, whose argument is an angle.
+fn is_trig(function: Function) -> bool {
+    matches!(function, Function::Sin | Function::Cos | Function::Tan)
+}
 
 /// Whether `value` looks like an angle in degrees: a multiple of 15 from 15 to 360.
 fn degree_like(value: f64) -> bool {
@@ -74,31 +79,14 @@ fn walk(e: &Expr, additive: bool, out: &mut Vec<DegreeConversion>) -> Expr {
                 Box::new(number(180.0, "180".into())),
             )
         }
-        Expr::Number { .. } | Expr::Pi { .. } | Expr::Symbol { .. } => e.clone(),
-        Expr::Neg { arg, column } => Expr::Neg {
-            arg: Box::new(walk(arg, additive, out)),
-            column: *column,
-        },
-        Expr::Call {
-            function,
-            arg,
-            column,
-        } => {
-            let trig = matches!(function, Function::Sin | Function::Cos | Function::Tan);
-            Expr::Call {
-                function: *function,
-                arg: Box::new(walk(arg, trig, out)),
-                column: *column,
-            }
-        }
-        Expr::Binary(op, a, b) => {
-            let keep = additive && matches!(op, BinaryOp::Add | BinaryOp::Sub);
-            Expr::Binary(
-                *op,
-                Box::new(walk(a, keep, out)),
-                Box::new(walk(b, keep, out)),
-            )
-        }
+        _ => e.map_operands(|operand, at| {
+            let additive = match at {
+                Operand::Negated => additive,
+                Operand::Argument(function) => is_trig(function),
+                Operand::Side(op) => additive && matches!(op, BinaryOp::Add | BinaryOp::Sub),
+            };
+            walk(operand, additive, out)
+        }),
     }
 }
 
@@ -181,37 +169,12 @@ fn strip(e: &Expr, inside: bool, found: &mut Vec<String>) -> Expr {
                     )
                 });
             }
-            match e {
-                Expr::Binary(op, a, b) => Expr::Binary(
-                    *op,
-                    Box::new(strip(a, inside, found)),
-                    Box::new(strip(b, inside, found)),
-                ),
-                _ => e.clone(),
-            }
+            e.map_operands(|operand, _| strip(operand, inside, found))
         }
-        Expr::Number { .. } | Expr::Pi { .. } | Expr::Symbol { .. } => e.clone(),
-        Expr::Neg { arg, column } => Expr::Neg {
-            arg: Box::new(strip(arg, inside, found)),
-            column: *column,
-        },
-        Expr::Call {
-            function,
-            arg,
-            column,
-        } => {
-            let trig = matches!(function, Function::Sin | Function::Cos | Function::Tan);
-            Expr::Call {
-                function: *function,
-                arg: Box::new(strip(arg, inside || trig, found)),
-                column: *column,
-            }
-        }
-        Expr::Binary(op, a, b) => Expr::Binary(
-            *op,
-            Box::new(strip(a, inside, found)),
-            Box::new(strip(b, inside, found)),
-        ),
+        _ => e.map_operands(|operand, at| {
+            let inside = inside || matches!(at, Operand::Argument(f) if is_trig(f));
+            strip(operand, inside, found)
+        }),
     }
 }
 

@@ -24,25 +24,7 @@ pub fn expand_shorthand(expr: &Expr, joints: &[String], is_defined: &dyn Fn(&str
         Expr::Symbol { name, column } => {
             shorthand(name, *column, joints, is_defined).unwrap_or_else(|| expr.clone())
         }
-        Expr::Number { .. } | Expr::Pi { .. } => expr.clone(),
-        Expr::Neg { arg, column } => Expr::Neg {
-            arg: Box::new(expand_shorthand(arg, joints, is_defined)),
-            column: *column,
-        },
-        Expr::Call {
-            function,
-            arg,
-            column,
-        } => Expr::Call {
-            function: *function,
-            arg: Box::new(expand_shorthand(arg, joints, is_defined)),
-            column: *column,
-        },
-        Expr::Binary(op, a, b) => Expr::Binary(
-            *op,
-            Box::new(expand_shorthand(a, joints, is_defined)),
-            Box::new(expand_shorthand(b, joints, is_defined)),
-        ),
+        _ => expr.map_operands(|e, _| expand_shorthand(e, joints, is_defined)),
     }
 }
 

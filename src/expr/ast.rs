@@ -98,7 +98,65 @@ impl Function {
     }
 }
 
+/// Where an operand stands in its expression, for [`Expr::map_operands`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Operand {
+    /// Under a unary minus.
+    Negated,
+    /// The argument of a call of this function.
+    Argument(Function),
+    /// A side of this binary operation.
+    Side(BinaryOp),
+}
+
 impl Expr {
+    /// The expression with each of its operands `e` replaced by `f(e, where it stands)`,
+    /// the left side before the right; a number, `pi` or a name, which have none, as
+    /// they are. The walks that rewrite an expression are written with it.
+    ///
+    /// # Examples
+    /// The names inside a call's argument, found by a walk that rebuilds the expression:
+    /// ```
+    /// use chainlab::expr::{parse, Expr, Operand};
+    /// fn names_in_calls(e: &Expr, inside: bool, out: &mut Vec<String>) -> Expr {
+    ///     if let (Expr::Symbol { name, .. }, true) = (e, inside) {
+    ///         out.push(name.clone());
+    ///     }
+    ///     e.map_operands(|operand, at| {
+    ///         let inside = inside || matches!(at, Operand::Argument(_));
+    ///         names_in_calls(operand, inside, out)
+    ///     })
+    /// }
+    /// let e = parse("l2*cos(q1 + q2) + l3")?;
+    /// let mut names = Vec::new();
+    /// assert_eq!(names_in_calls(&e, false, &mut names), e);
+    /// assert_eq!(names, ["q1", "q2"]);
+    /// # Ok::<(), chainlab::expr::ParseError>(())
+    /// ```
+    #[must_use]
+    pub fn map_operands(&self, mut f: impl FnMut(&Expr, Operand) -> Expr) -> Expr {
+        match self {
+            Self::Number { .. } | Self::Pi { .. } | Self::Symbol { .. } => self.clone(),
+            Self::Neg { arg, column } => Self::Neg {
+                arg: Box::new(f(arg, Operand::Negated)),
+                column: *column,
+            },
+            Self::Call {
+                function,
+                arg,
+                column,
+            } => Self::Call {
+                function: *function,
+                arg: Box::new(f(arg, Operand::Argument(*function))),
+                column: *column,
+            },
+            Self::Binary(op, a, b) => {
+                let a = f(a, Operand::Side(*op));
+                Self::Binary(*op, Box::new(a), Box::new(f(b, Operand::Side(*op))))
+            }
+        }
+    }
+
     /// The column (1-based) where this expression starts.
     #[must_use]
     pub fn column(&self) -> usize {
@@ -147,24 +205,7 @@ impl Expr {
             Self::Symbol { .. } | Self::Number { .. } | Self::Pi { .. } => {
                 with(self).unwrap_or_else(|| self.clone())
             }
-            Self::Neg { arg, column } => Self::Neg {
-                arg: Box::new(arg.map_leaves(with)),
-                column: *column,
-            },
-            Self::Call {
-                function,
-                arg,
-                column,
-            } => Self::Call {
-                function: *function,
-                arg: Box::new(arg.map_leaves(with)),
-                column: *column,
-            },
-            Self::Binary(op, a, b) => Self::Binary(
-                *op,
-                Box::new(a.map_leaves(with)),
-                Box::new(b.map_leaves(with)),
-            ),
+            _ => self.map_operands(|operand, _| operand.map_leaves(with)),
         }
     }
 

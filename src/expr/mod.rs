@@ -9,6 +9,6 @@ mod ast;
 mod matrix;
 mod parse;
 
-pub use ast::{BinaryOp, Expr, Function};
+pub use ast::{BinaryOp, Expr, Function, Operand};
 pub use matrix::{split_matrix, Cell};
 pub use parse::{parse, ParseError, MAX_OPERATORS};
