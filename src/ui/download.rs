@@ -40,16 +40,9 @@ pub fn download_url(name: &str, url: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Starts the download of `text` as a file `name` of type `mime`.
-///
-/// # Errors
-/// The browser's reason, in words.
-pub fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
-    let parts = Array::of1(&JsValue::from_str(text));
-    let options = BlobPropertyBag::new();
-    options.set_type(mime);
-    let blob =
-        Blob::new_with_str_sequence_and_options(&parts, &options).map_err(|e| describe(&e))?;
+/// Starts the download of `blob` as a file `name`.
+fn download_blob(name: &str, blob: Result<Blob, JsValue>) -> Result<(), String> {
+    let blob = blob.map_err(|e| describe(&e))?;
     let url = Url::create_object_url_with_blob(&blob).map_err(|e| describe(&e))?;
     let result = download_url(name, &url);
     // Revoked later, not at once: the download reads the URL after the click.
@@ -62,24 +55,30 @@ pub fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
     result
 }
 
+/// Starts the download of `text` as a file `name` of type `mime`.
+///
+/// # Errors
+/// The browser's reason, in words.
+pub fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
+    let parts = Array::of1(&JsValue::from_str(text));
+    let options = BlobPropertyBag::new();
+    options.set_type(mime);
+    download_blob(
+        name,
+        Blob::new_with_str_sequence_and_options(&parts, &options),
+    )
+}
+
 /// Starts the download of `bytes` as a file `name` of type `mime` (a zip, say).
 ///
 /// # Errors
 /// The browser's reason, in words.
 pub fn download_bytes(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
-    let array = web_sys::js_sys::Uint8Array::from(bytes);
-    let parts = Array::of1(&array);
+    let parts = Array::of1(&web_sys::js_sys::Uint8Array::from(bytes));
     let options = BlobPropertyBag::new();
     options.set_type(mime);
-    let blob =
-        Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(|e| describe(&e))?;
-    let url = Url::create_object_url_with_blob(&blob).map_err(|e| describe(&e))?;
-    let result = download_url(name, &url);
-    set_timeout(
-        move || {
-            let _ = Url::revoke_object_url(&url);
-        },
-        Duration::from_secs(30),
-    );
-    result
+    download_blob(
+        name,
+        Blob::new_with_u8_array_sequence_and_options(&parts, &options),
+    )
 }

@@ -3,10 +3,9 @@
 //! the paper's figures (x1, y1, z1, x2, …), M and its path; seen from above when the chain
 //! moves in the x-y plane, as the paper draws the R-R.
 
+use crate::ui::canvas::canvas_2d;
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use wasm_bindgen::JsCast;
-use web_sys::CanvasRenderingContext2d;
 
 use super::format::shortest_in;
 use super::language::I18n;
@@ -39,15 +38,7 @@ pub fn ExerciseFigure(
     let frames = pose.as_ref().map_or(0, |p| p.frames.len());
     let drawn = StoredValue::new((chain.clone(), pose));
     Effect::new(move |_| {
-        let Some(element) = canvas.get() else {
-            return;
-        };
-        let Some(ctx) = element
-            .get_context("2d")
-            .ok()
-            .flatten()
-            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-        else {
+        let Some((element, ctx)) = canvas_2d(canvas) else {
             return;
         };
         drawn.with_value(|(chain, pose)| {

@@ -40,6 +40,7 @@
 //! [`page`] (the page's state apart from its view: time, grid, player, parameters, panels).
 
 mod app;
+mod canvas;
 mod chain_editor;
 mod chain_operations;
 mod column_vector;

@@ -6,11 +6,11 @@
 use glam::{DMat4, DVec2, DVec3};
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use wasm_bindgen::JsCast;
 use web_sys::CanvasRenderingContext2d;
 
 use std::sync::Arc;
 
+use super::canvas::canvas_2d;
 use super::language::{tr, I18n};
 use crate::check::Position;
 use crate::kinematics::{Chain, Kinematics, TimeGrid, Trajectory};
@@ -228,15 +228,7 @@ pub fn Scene(
         let camera = camera.get();
         let pose = pose.get();
         let t = t.get();
-        let Some(element) = canvas.get() else {
-            return;
-        };
-        let Some(ctx) = element
-            .get_context("2d")
-            .ok()
-            .flatten()
-            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-        else {
+        let Some((element, ctx)) = canvas_2d(canvas) else {
             return;
         };
         let projection = Projection::new(

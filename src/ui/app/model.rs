@@ -127,17 +127,9 @@ pub struct Motion {
 impl Motion {
     fn new(chain: Memo<Result<Chain, ModelError>>) -> Self {
         let state = chain.with_untracked(|c| PageState::new(c.as_ref().ok()));
-        let PageState {
-            grid_texts,
-            t_text,
-            playing,
-            manual,
-            parameters,
-            figures,
-        } = state;
-        let grid_texts = grid_texts.map(RwSignal::new);
-        let parameters = RwSignal::new(parameters);
-        let manual = RwSignal::new(manual);
+        let grid_texts = state.grid_texts.map(RwSignal::new);
+        let parameters = RwSignal::new(state.parameters);
+        let manual = RwSignal::new(state.manual);
         let model_bounds =
             Memo::new(move |_| chain.with(|c| c.as_ref().ok().map(|c| c.grid().bounds())));
         let drawn = Memo::new(move |_| {
@@ -157,7 +149,7 @@ impl Motion {
         });
         let bounds = Memo::new(move |_| grid.get().map(|g| g.bounds()));
         let start = bounds.get_untracked().map_or(0.0, |(t0, _, _)| t0);
-        let t_text = RwSignal::new(t_text);
+        let t_text = RwSignal::new(state.t_text);
         let t_input = Memo::new(move |_| {
             let text = t_text.get();
             match bounds.get() {
@@ -189,10 +181,10 @@ impl Motion {
         Self {
             grid_texts,
             t_text,
-            playing: RwSignal::new(playing),
+            playing: RwSignal::new(state.playing),
             manual,
             parameters,
-            figures: RwSignal::new(figures),
+            figures: RwSignal::new(state.figures),
             model_bounds,
             drawn,
             grid_input,

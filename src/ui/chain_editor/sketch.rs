@@ -2,10 +2,9 @@
 //! the grid's first instant, with M's path faint behind, drawn by the 3D view's
 //! [`draw_scene`] on a small canvas.
 
+use crate::ui::canvas::canvas_2d;
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use wasm_bindgen::JsCast;
-use web_sys::CanvasRenderingContext2d;
 
 use super::super::language::{tr, I18n};
 use crate::kinematics::{Chain, TimeGrid, Trajectory};
@@ -47,15 +46,7 @@ pub(super) fn Sketch(
     let canvas = NodeRef::<Canvas>::new();
     Effect::new(move |_| {
         let chain = chain.get();
-        let Some(element) = canvas.get() else {
-            return;
-        };
-        let Some(ctx) = element
-            .get_context("2d")
-            .ok()
-            .flatten()
-            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-        else {
+        let Some((element, ctx)) = canvas_2d(canvas) else {
             return;
         };
         let Some(chain) = chain else {
