@@ -199,6 +199,22 @@ fn scalar_text(value: &DeValue<'_>) -> Option<String> {
 }
 
 /// `revealed = ["r_1M", "r_1M@t"]`: the names of the steps whose solution was shown.
+/// A `true` or `false` at the key `name`.
+fn read_bool(
+    src: &Source<'_>,
+    name: &str,
+    value: &Spanned<DeValue<'_>>,
+) -> Result<bool, AnswerFileError> {
+    match value.get_ref() {
+        DeValue::Boolean(b) => Ok(*b),
+        other => Err(src.error(
+            value.span(),
+            name,
+            format!("{name} is true or false, not {}", type_name(other)),
+        )),
+    }
+}
+
 fn read_revealed(
     src: &Source<'_>,
     value: &Spanned<DeValue<'_>>,
@@ -295,26 +311,8 @@ impl AnswerFile {
                         ))
                     }
                 },
-                "labels" => match value.get_ref() {
-                    DeValue::Boolean(b) => labels = *b,
-                    other => {
-                        return Err(src.error(
-                            value.span(),
-                            name,
-                            format!("labels is true or false, not {}", type_name(other)),
-                        ))
-                    }
-                },
-                "shorthand" => match value.get_ref() {
-                    DeValue::Boolean(b) => shorthand = *b,
-                    other => {
-                        return Err(src.error(
-                            value.span(),
-                            name,
-                            format!("shorthand is true or false, not {}", type_name(other)),
-                        ))
-                    }
-                },
+                "labels" => labels = read_bool(&src, name, value)?,
+                "shorthand" => shorthand = read_bool(&src, name, value)?,
                 "revealed" => revealed = read_revealed(&src, value)?,
                 "answers" => table = Some((value, key.span())),
                 _ => {

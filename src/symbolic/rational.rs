@@ -26,6 +26,23 @@ pub struct Rational {
     den: i128,
 }
 
+/// Stein's binary gcd of two nonzero unsigned integers, for any width.
+macro_rules! binary_gcd {
+    ($a:expr, $b:expr) => {{
+        let (a, mut b) = ($a, $b);
+        let shift = (a | b).trailing_zeros();
+        let mut a = a >> a.trailing_zeros();
+        while b != 0 {
+            b >>= b.trailing_zeros();
+            if a > b {
+                std::mem::swap(&mut a, &mut b);
+            }
+            b -= a;
+        }
+        a << shift
+    }};
+}
+
 /// Greatest common divisor (binary algorithm; 64-bit when both fit).
 fn gcd(a: u128, b: u128) -> u128 {
     if a == 0 {
@@ -35,33 +52,9 @@ fn gcd(a: u128, b: u128) -> u128 {
         return a;
     }
     if let (Ok(a), Ok(b)) = (u64::try_from(a), u64::try_from(b)) {
-        return u128::from(gcd64(a, b));
+        return u128::from(binary_gcd!(a, b));
     }
-    let shift = (a | b).trailing_zeros();
-    let mut a = a >> a.trailing_zeros();
-    let mut b = b;
-    while b != 0 {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-    }
-    a << shift
-}
-
-fn gcd64(a: u64, b: u64) -> u64 {
-    let shift = (a | b).trailing_zeros();
-    let mut a = a >> a.trailing_zeros();
-    let mut b = b;
-    while b != 0 {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-    }
-    a << shift
+    binary_gcd!(a, b)
 }
 
 /// `gcd(|a|, b)` for `b > 0`, as an `i128` (it divides `b`, so it fits).

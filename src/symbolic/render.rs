@@ -312,18 +312,7 @@ fn layout(poly: &[(Rational, Monomial)]) -> Sum {
             terms.push((c.is_negative(), poly_term(*c, &m)));
             continue;
         }
-        let coefficients: Vec<Rational> = q.iter().map(|(c, _)| *c).collect();
-        let k = pulled_content(&coefficients);
-        let inner = Sum {
-            terms: q
-                .iter()
-                .map(|(c, m)| {
-                    let c = c.checked_div(k).unwrap_or(*c);
-                    (c.is_negative(), poly_term(c, m))
-                })
-                .collect(),
-        };
-        let (prefix, suffix) = factor_parts(k);
+        let (inner, (prefix, suffix)) = with_content_pulled(q.iter().map(|(c, m)| (*c, m)));
         let rate_text = if rates.is_one() {
             String::new()
         } else {
@@ -335,6 +324,24 @@ fn layout(poly: &[(Rational, Monomial)]) -> Sum {
         ));
     }
     Sum { terms }
+}
+
+/// Σ c·m with the content k of the coefficients pulled out: the sum of (c/k)·m, and
+/// k's text before and after it (`2*(…)`, `(…)/3`).
+fn with_content_pulled<'m>(
+    terms: impl Iterator<Item = (Rational, &'m Monomial)> + Clone,
+) -> (Sum, (String, String)) {
+    let coefficients: Vec<Rational> = terms.clone().map(|(c, _)| c).collect();
+    let k = pulled_content(&coefficients);
+    let sum = Sum {
+        terms: terms
+            .map(|(c, m)| {
+                let c = c.checked_div(k).unwrap_or(c);
+                (c.is_negative(), poly_term(c, m))
+            })
+            .collect(),
+    };
+    (sum, factor_parts(k))
 }
 
 /// `(Q)*(Σ k_T·T)` when every rate class has a multiple of the same polynomial Q of two
@@ -370,18 +377,7 @@ fn proportional(classes: &[(Monomial, Vec<(Rational, Monomial)>)]) -> Option<Sum
             .map(|(c, m)| (c.is_negative(), poly_term(*c, m)))
             .collect(),
     };
-    let coefficients: Vec<Rational> = factors.iter().map(|(c, _)| *c).collect();
-    let k = pulled_content(&coefficients);
-    let r_sum = Sum {
-        terms: factors
-            .iter()
-            .map(|(c, m)| {
-                let c = c.checked_div(k).unwrap_or(*c);
-                (c.is_negative(), poly_term(c, m))
-            })
-            .collect(),
-    };
-    let (prefix, suffix) = factor_parts(k);
+    let (r_sum, (prefix, suffix)) = with_content_pulled(factors.iter().map(|(c, m)| (*c, *m)));
     Some(Sum {
         terms: vec![(
             r_sum.is_negative(),
