@@ -143,6 +143,7 @@ async function main() {
         for (const id of ['ex-link', 'ex-copy', 'ex-scorm', 'ex-leave']) {
           check(!(await page.getByTestId(id).isVisible()), `${id} shows before "Share / hand in" is opened`);
         }
+        await showPanel(page, 'work');
         await page.setViewportSize({ width: 390, height: 844 });
         const summary = page.getByTestId('ex-hand-in-summary');
         const top = async (locator) => (await locator.boundingBox()).y;
@@ -200,6 +201,9 @@ async function main() {
         const hints = await text(page, 'wb-hints');
         check(!hints.includes('basic rotation'), `the English hint shows in ${lang}: ${hints}`);
         if (lang === 'sk') await page.screenshot({ path: path.join(artifacts, 'exercise-7-slovak-title-hint.png') });
+        // ?lang= is remembered: back to English for what follows.
+        await page.goto(`${url}?lang=en`, { waitUntil: 'load' });
+        await page.waitForFunction(() => document.querySelector('[data-testid="language"]')?.value === 'en', null, { timeout: 20000 });
         noProblems(`rr-paper in ${lang}`);
         await page.close();
         console.log(`rr-paper in ${lang}: "${title}", hint "${hint}…"`);
