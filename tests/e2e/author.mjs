@@ -206,7 +206,9 @@ async function main() {
           await waitForText(page, 'ex-title', title, `the made file in ${lang}`, 30000);
           await waitForText(page, 'ex-statement', statement, `the made file's statement in ${lang} (else English)`);
           await page.getByTestId('wb-go-T_12').click();
-          await page.getByTestId('wb-hint').click();
+          // The hint opened in Slovak stays open (opened hints are kept): in Ukrainian it
+          // is there already, in Ukrainian.
+          if (lang === 'sk') await page.getByTestId('wb-hint').click();
           await waitForText(page, 'wb-hints', hint, `the made file's hint in ${lang}`);
         }
         console.log('the made file shows its Slovak and Ukrainian title and hint, the statement in English where none is given');
