@@ -8,10 +8,14 @@
 // through T_12 and presses Play; the window itself never scrolls. At 390×844 and 360×740
 // nothing is wider than the screen, the workbench comes before the view, and the view
 // folds away. The panel chosen (the chain editor) stays across reloads in free practice,
-// while an exercise link opens on its workbench.
-// Screenshots: tests/e2e/artifacts/layout-1280x800.png, layout-390x844.png.
+// while an exercise link opens on its workbench. Then every shipped exercise
+// (exercises/*.toml; an exercise with variants for one student) opens at 1280×800 with the
+// first cell of its grid, the 3D view and its trajectory figure (or the line saying the
+// figure is kept back) in sight, and at 390×844 no wider than the screen.
+// Screenshots: tests/e2e/artifacts/layout-1280x800.png, layout-390x844.png, and
+// layout-<exercise>-1280x800.png, layout-<exercise>-390x844.png for each exercise.
 
-import { mkdir } from 'node:fs/promises';
+import { mkdir, readdir } from 'node:fs/promises';
 import path from 'node:path';
 
 import { STEPS, cellLabel, openStep } from './paper_rr.mjs';
@@ -24,9 +28,9 @@ const EXERCISE = '?exercise=exercises/rr-paper.toml';
 async function inSight(page) {
   return page.evaluate(() => {
     const parts = {
-      'first grid cell': document.querySelector('[aria-label="T_12 row 1 column 1"]'),
+      'first grid cell': document.querySelector('[data-testid="wb-grid"] input'),
       '3D view': document.querySelector('#scene'),
-      'trajectory figure': document.querySelector('canvas[id^="canvas-fig"]'),
+      'trajectory figure': document.querySelector('canvas[id^="canvas-fig"], [data-testid^="figure-withheld-"]'),
     };
     const out = {};
     for (const [name, el] of Object.entries(parts)) {
@@ -45,13 +49,36 @@ async function inSight(page) {
   });
 }
 
-async function assertInSight(page, when) {
+/** What is out of sight (empty when the grid's first cell, the view and the figure are in it). */
+async function outOfSight(page, when) {
   const seen = await inSight(page);
+  const out = [];
   for (const [name, state] of Object.entries(seen)) {
     if (name === 'scrolled') continue;
-    check(state === 'ok', `${when}: the ${name} is not in sight at 1280×800 (${state})`);
+    if (state !== 'ok') out.push(`${when}: the ${name} is not in sight at 1280×800 (${state})`);
   }
-  check(seen.scrolled === 0, `${when}: the window scrolled by ${seen.scrolled} px`);
+  if (seen.scrolled !== 0) out.push(`${when}: the window scrolled by ${seen.scrolled} px`);
+  return out;
+}
+
+async function assertInSight(page, when) {
+  const out = await outOfSight(page, when);
+  check(out.length === 0, out.join('; '));
+}
+
+/** The query of every shipped exercise (one student's numbers where it has variants). */
+async function shippedExercises() {
+  const names = (await readdir(path.join(repo, 'exercises'))).filter((n) => n.endsWith('.toml')).sort();
+  check(names.length >= 7, `only ${names.length} exercises in exercises/`);
+  return names.map((n) => ({ name: n.replace(/\.toml$/, ''), query: `?exercise=exercises/${n}&student=layout-test` }));
+}
+
+/** Opens an exercise and waits for its workbench and its trajectory figure (or note). */
+async function openExercise(page, url, query) {
+  await page.goto(url + query, { waitUntil: 'load' });
+  await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+  await page.locator('[data-testid="wb-grid"] input').first().waitFor({ timeout: 10000 });
+  await page.locator('canvas[id^="canvas-fig"], [data-testid^="figure-withheld-"]').first().waitFor({ timeout: 10000 });
 }
 
 async function overflow(page) {
@@ -178,6 +205,24 @@ async function main() {
           await page.locator('#scene').waitFor({ state: 'visible', timeout: 5000 });
           console.log(`${width} px: no horizontal scroll, the workbench first, the view folds`);
         }
+
+        // Every shipped exercise, at a laptop's screen and a phone's (every screenshot
+        // taken before the failures found are reported).
+        const failures = [];
+        for (const { name, query } of await shippedExercises()) {
+          await page.setViewportSize({ width: 1280, height: 800 });
+          await openExercise(page, url, query);
+          await page.screenshot({ path: path.join(artifacts, `layout-${name}-1280x800.png`) });
+          const out = await outOfSight(page, `exercise ${name}`);
+          failures.push(...out);
+          await page.setViewportSize({ width: 390, height: 844 });
+          await openExercise(page, url, query);
+          await page.screenshot({ path: path.join(artifacts, `layout-${name}-390x844.png`) });
+          const o = await overflow(page);
+          if (o.scroll > o.client) failures.push(`exercise ${name} at 390 px: the page is ${o.scroll} px wide (wider: ${o.wide.join(', ')})`);
+          else if (out.length === 0) console.log(`exercise ${name}: grid, 3D view and trajectory in sight at 1280×800; no horizontal scroll at 390 px`);
+        }
+        check(failures.length === 0, failures.join('\n  '));
         check(problems.length === 0, `problems:\n  ${problems.join('\n  ')}`);
       },
       { viewport: { width: 1280, height: 800 } },
