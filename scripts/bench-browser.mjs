@@ -3,7 +3,10 @@
 // for a few seconds (Fig. 4 alone, then all six figures shown) and reports its frames as
 // requestAnimationFrame saw them; then drags the l2 parameter slider the same way.
 //
-//   trunk build --release && node scripts/bench-browser.mjs dist
+//   trunk build --release && node scripts/bench-browser.mjs dist [filter] [--cases-only]
+//
+// With a filter, the bench page times only the cases whose name contains it
+// (`index.html?bench&only=<filter>`); --cases-only skips the real page's parts.
 //
 // Playback: the page's own player (the Play button) moves t at speed 1 on rr-paper; a
 // second requestAnimationFrame loop records each frame's timestamp for a few seconds, first
@@ -115,8 +118,18 @@ async function sliding(page, url, shown) {
   );
   const intervals = frames.slice(1).map((ts, i) => ts - frames[i]);
   const seconds = (frames[frames.length - 1] - frames[0]) / 1000;
+  // The figures on the screen (the page redraws the others when it is idle).
+  const inView = await page.evaluate(() =>
+    [...document.querySelectorAll('canvas[id^="canvas-"]')]
+      .filter((c) => {
+        const r = c.getBoundingClientRect();
+        return r.bottom > 0 && r.top < innerHeight && r.right > 0 && r.left < innerWidth && r.height > 0;
+      })
+      .map((c) => c.id.replace('canvas-', '')),
+  );
   return {
     shown,
+    in_view: inView,
     model: 'rr-paper',
     slider: 'l2',
     frames: frames.length,
@@ -127,7 +140,10 @@ async function sliding(page, url, shown) {
 }
 
 async function main() {
-  const dist = await distFromArgs('node scripts/bench-browser.mjs <dist directory>');
+  const dist = await distFromArgs('node scripts/bench-browser.mjs <dist directory> [filter] [--cases-only]');
+  const args = process.argv.slice(3);
+  const casesOnly = args.includes('--cases-only');
+  const only = args.find((a) => !a.startsWith('--'));
   const { server, url } = await serve(dist);
   try {
     await withBrowser(async (context) => {
@@ -135,13 +151,17 @@ async function main() {
       const errors = [];
       page.on('pageerror', (e) => errors.push(e.message));
       page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-      await page.goto(`${url}?bench`);
+      await page.goto(only ? `${url}?bench&only=${encodeURIComponent(only)}` : `${url}?bench`);
       await page.waitForFunction(() => document.querySelector('#bench-json')?.textContent.trim().length > 0, null, {
         timeout: 300_000,
       });
       check(errors.length === 0, `errors on the bench page: ${errors.join(' | ')}`);
       const json = await page.textContent('#bench-json');
       const version = await context.browser()?.version?.();
+      if (casesOnly) {
+        console.log(JSON.stringify({ browser: version || 'chromium', results: JSON.parse(json) }, null, 2));
+        return;
+      }
       const player = await context.newPage();
       player.on('pageerror', (e) => errors.push(e.message));
       const playing = [await playback(player, url, ['fig4']), await playback(player, url, FIGURES)];

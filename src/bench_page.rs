@@ -16,8 +16,8 @@ use crate::bench::{cases, measure, Case, Stats};
 use crate::kinematics::{Chain, TimeGrid, Trajectory};
 use crate::model::load_builtin;
 use crate::plot::{
-    draw_figure_thinned, forget_text_sizes, FigureCanvas, FigureSet, HairlineCanvas, Instant,
-    Shared, Thinning,
+    draw_axes, draw_figure_thinned, figure_ranges, forget_text_sizes, FigureCanvas, FigureSet,
+    HairlineCanvas, Instant, Shared, Thinning,
 };
 use crate::scene::{parameter_values, with_parameters, Bounds, Camera, Pose, StandardView};
 use crate::ui::{draw_scene, SCENE_SIZE};
@@ -339,6 +339,39 @@ fn frame_cases() -> Vec<Case> {
                 }),
             ));
         }
+        // The axes alone: every chart's axes drawn anew for the ranges of the two chains in
+        // turn (what a frame whose ranges all change spends on them).
+        let trajectories: Vec<Trajectory> = [&chain, &other]
+            .iter()
+            .filter_map(|c| c.sample(&grid).ok())
+            .collect();
+        if let Some(figures) = Figures::new(sets) {
+            let ranges: Vec<Vec<Vec<_>>> = trajectories
+                .iter()
+                .map(|t| sets.iter().map(|&set| figure_ranges(set, t)).collect())
+                .collect();
+            let mut run = 0_usize;
+            out.push(Case::new(
+                format!("axes alone: {shown}, new ranges at every run"),
+                None,
+                Box::new(move || {
+                    run += 1;
+                    let Some(r) = ranges.get(run % ranges.len().max(1)) else {
+                        return;
+                    };
+                    for ((set, canvas, _), ranges) in figures.canvases.iter().zip(r) {
+                        if let Some(backend) = HairlineCanvas::new(canvas) {
+                            let root = backend.into_drawing_area();
+                            let _ = root.fill(&plotters::style::WHITE);
+                            let _ =
+                                black_box(draw_axes(&root, *set, ranges, crate::i18n::english()));
+                            let _ = root.present();
+                        }
+                    }
+                    Flush.paint(figures.canvases.iter().map(|c| &c.1));
+                }),
+            ));
+        }
         // Playing: no re-sampling; t moves by a 60 Hz frame at speed 1.
         let mut buffer = Trajectory::default();
         let _ = chain.sample_into(&grid, &mut buffer);
@@ -364,6 +397,20 @@ fn frame_cases() -> Vec<Case> {
     out
 }
 
+/// The `only=` part of the page's address, decoded: the bench times the cases whose name
+/// contains it (all without one).
+fn only() -> Option<String> {
+    let search = web_sys::window()?.location().search().ok()?;
+    let value = search
+        .trim_start_matches('?')
+        .split('&')
+        .find_map(|p| p.strip_prefix("only="))?;
+    js_sys::decode_uri_component(&value.replace('+', " "))
+        .ok()
+        .and_then(|s| s.as_string())
+        .filter(|s| !s.is_empty())
+}
+
 /// Runs every case once the page is shown, then lists the medians against the goals.
 #[component]
 pub fn BenchPage() -> impl IntoView {
@@ -375,6 +422,9 @@ pub fn BenchPage() -> impl IntoView {
             let now = move || performance.as_ref().map_or(0.0, web_sys::Performance::now);
             let mut all = cases();
             all.extend(frame_cases());
+            if let Some(only) = only() {
+                all.retain(|c| c.name.contains(&only));
+            }
             let stats = all
                 .iter_mut()
                 .map(|case| measure(case, &now, 15, 1000.0))

@@ -12,7 +12,7 @@ use chainlab::model::load_builtin;
 use chainlab::plot::{
     draw_figure, FigureCanvas, FigureLayout, FigureSet, HairlineCanvas, Instant, Shared, Thinning,
 };
-use chainlab::scene::{joint_ranges, tidy};
+use chainlab::scene::{joint_ranges, parameter_values, tidy, with_parameters};
 use chainlab::ui::JointSliders;
 use leptos::mount::mount_to;
 use leptos::prelude::*;
@@ -147,6 +147,55 @@ fn a_figure_drawn_in_layers_is_the_picture_drawn_whole() {
         assert!(c.is_err(), "{set:?}");
         let again = layered.draw(&rr_trajectory, &shared[5], 5, Some(&at10));
         assert!(again.0 == first.0, "{set:?}: after an empty trajectory");
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_parameter_moving_redraws_the_charts_whose_ranges_changed_as_drawn_whole() {
+    // l2 of the paper's R-R moves as a slider moves it: the ranges are at round steps, so
+    // most charts keep theirs and only the others' axes are drawn anew over the kept image.
+    let rr = load_builtin("rr-paper").unwrap();
+    let mut values = parameter_values(&rr);
+    let l2 = rr
+        .spec()
+        .parameters
+        .iter()
+        .position(|p| p.name == "l2")
+        .unwrap();
+    let shared: Vec<Shared> = (0..12).map(|_| Shared::new()).collect();
+    for set in FigureSet::ALL {
+        let mut layered = Layered::new(set);
+        let mut some_kept = false;
+        let mut some_changed = false;
+        let mut before: Option<FigureLayout> = None;
+        for (k, factor) in [1.0, 1.01, 1.1, 1.12, 0.6].into_iter().enumerate() {
+            values[l2] = 0.4 * factor;
+            let chain = with_parameters(&rr, &values).unwrap();
+            let trajectory = chain.sample(&chain.grid()).unwrap();
+            let at = instant(&chain, 10.0);
+            let revision = u64::try_from(k).unwrap() + 1;
+            let got = layered.draw(&trajectory, &shared[k], revision, Some(&at));
+            let expected = whole(set, &trajectory, Some(&at));
+            assert!(
+                got.0 == expected.0,
+                "{set:?}: l2 × {factor} differs from the whole drawing"
+            );
+            assert_eq!(got.1, expected.1, "{set:?}");
+            if let Some(b) = &before {
+                for (a, c) in b.charts.iter().zip(&got.1.charts) {
+                    if a.y_range == c.y_range && a.x_range == c.x_range {
+                        some_kept = true;
+                    } else {
+                        some_changed = true;
+                    }
+                }
+            }
+            before = Some(got.1);
+        }
+        assert!(
+            some_kept && some_changed,
+            "{set:?}: kept {some_kept}, changed {some_changed}"
+        );
     }
 }
 

@@ -12,7 +12,7 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::draw::{
     draw_axes, draw_curves, draw_figure_thinned, draw_markers, failed, figure_ranges_with,
-    ChartRanges, FigureAxes, FigureLayout, Instant, PlotError, Thinning,
+    redraw_axes, ChartRanges, FigureAxes, FigureLayout, Instant, PlotError, Thinning,
 };
 use super::figure::FigureSet;
 use super::hairline_canvas::HairlineCanvas;
@@ -196,6 +196,18 @@ fn axes_for<'a>(
         {
             kept
         }
+        // Some charts' ranges changed (a parameter slider moved): those charts only.
+        Some(mut kept)
+            if (kept.canvas.width(), kept.canvas.height()) == size
+                && kept.language == cat.language()
+                && kept.ranges.len() == ranges.len() =>
+        {
+            let root = backend(&kept.canvas)?.into_drawing_area();
+            redraw_axes(&root, &mut kept.axes, &kept.ranges, &ranges, cat)?;
+            root.present().map_err(failed)?;
+            kept.ranges = ranges;
+            kept
+        }
         old => {
             let canvas = match old {
                 Some(old) if (old.canvas.width(), old.canvas.height()) == size => old.canvas,
@@ -204,6 +216,7 @@ fn axes_for<'a>(
             let root = backend(&canvas)?.into_drawing_area();
             root.fill(&WHITE).map_err(failed)?;
             let axes = draw_axes(&root, set, &ranges, cat)?;
+            root.present().map_err(failed)?;
             AxesLayer {
                 canvas,
                 language: cat.language(),

@@ -27,13 +27,13 @@ pub use decimate::{
 };
 pub use draw::{
     draw_axes, draw_curves, draw_figure, draw_figure_thinned, draw_markers, equal_scales,
-    figure_ranges, figure_ranges_with, svg_figure, tick_label, ChartLayout, ChartRanges,
-    FigureAxes, FigureLayout, Instant, PlotError, Thinning,
+    figure_ranges, figure_ranges_with, redraw_axes, svg_figure, tick_label, ChartLayout,
+    ChartRanges, FigureAxes, FigureLayout, Instant, PlotError, Thinning,
 };
 pub use figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector, TIME_LABEL};
 #[cfg(target_arch = "wasm32")]
 pub use hairline_canvas::{forget_text_sizes, HairlineCanvas};
-pub use range::{padded_range, time_range};
+pub use range::{at_round_steps, padded_range, time_range};
 pub use shared::Shared;
 pub use student::{dashes, draw_student, StudentCurve, STUDENT};
 pub use workspace::{draw_workspace, svg_workspace, WORKSPACE_SIZE};

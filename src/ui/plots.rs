@@ -261,6 +261,12 @@ pub fn Plots(
 /// One figure on a canvas, redrawn when the trajectory or the current time changes, with
 /// its caption and its SVG and PNG exports. After each drawing the canvas carries
 /// `data-layout`: where each chart, curve and marker is, as JSON.
+///
+/// A change redraws the figures in view first; a figure scrolled out of view (or in the
+/// folded view) is redrawn after them in the same frame while the frame has time left
+/// ([`FRAME_BUDGET_MS`]), else when the browser is idle: moving a slider with every
+/// figure shown, the frame the student sees holds what is on the screen, and the others
+/// follow when the slider rests (or at once when one scrolls into view).
 #[component]
 pub fn FigureView(
     /// Which figure.
@@ -292,15 +298,19 @@ pub fn FigureView(
         old.map_or(0, |r| r.wrapping_add(1))
     });
     let layers = StoredValue::new_local(FigureCanvas::new(set));
-    Effect::new(move |_| {
-        let at = at.get();
-        let revision = revision.get();
-        student.with(|s| layers.update_value(|l| l.set_student(s.clone())));
-        let cat = i18n.cat();
-        let Some(element) = canvas.get() else {
+    // Draws what the signals hold now (nothing once the figure is gone).
+    let draw = move || {
+        let (Some(at), Some(revision), Some(element)) = (
+            at.try_get_untracked(),
+            revision.try_get_untracked(),
+            canvas.get_untracked(),
+        ) else {
             return;
         };
-        let drawn = sampled.with(|s| {
+        let cat = untrack(|| i18n.cat());
+        let curve = student.try_with_untracked(Clone::clone).flatten();
+        layers.try_update_value(|l| l.set_student(curve));
+        let drawn = sampled.try_with_untracked(|s| {
             layers.try_update_value(|l| {
                 l.draw(
                     &element,
@@ -312,21 +322,44 @@ pub fn FigureView(
                 )
             })
         });
-        let Some(drawn) = drawn else {
+        let Some(Some(drawn)) = drawn else {
             return;
         };
         match drawn {
             Ok(layout) => {
                 let json = serde_json::to_string(&layout).unwrap_or_default();
                 let _ = element.set_attribute("data-layout", &json);
-                if problem.with_untracked(Option::is_some) {
-                    problem.set(None);
+                if problem.try_with_untracked(Option::is_some) == Some(true) {
+                    let _ = problem.try_set(None);
                 }
             }
             Err(e) => {
                 let _ = element.remove_attribute("data-layout");
-                problem.set(Some(FigureProblem::Draw(e)));
+                let _ = problem.try_set(Some(FigureProblem::Draw(e)));
             }
+        }
+    };
+    let in_view = RwSignal::new(true);
+    let idle = StoredValue::new_local(false);
+    observe_in_view(canvas, in_view);
+    Effect::new(move |_| {
+        at.track();
+        revision.track();
+        student.track();
+        sampled.track();
+        let _ = i18n.cat();
+        let _ = canvas.get();
+        frame_started();
+        if in_view.get() {
+            draw();
+        } else if !idle.get_value() {
+            // One drawing pending at a time: it draws whatever is current when it runs.
+            idle.set_value(true);
+            after_those_in_view(Box::new(move || {
+                if idle.try_update_value(|p| *p = false).is_some() {
+                    draw();
+                }
+            }));
         }
     });
     let svg_name = set.file_name(&model, "svg");
@@ -343,6 +376,8 @@ pub fn FigureView(
     };
     let png_name = set.file_name(&model, "png");
     let save_png = move |_| {
+        // A figure out of view may wait for an idle moment: the picture saved is current.
+        draw();
         let outcome = save_png(canvas.get_untracked(), &png_name);
         problem.set(outcome.err().map(FigureProblem::Png));
     };
@@ -382,4 +417,161 @@ pub fn FigureView(
             }}
         </figure>
     }
+}
+
+/// Keeps `in_view` telling whether the canvas is on the screen (not scrolled away, not in
+/// a folded or hidden part), from the browser's `IntersectionObserver`; without one it
+/// stays `true`.
+fn observe_in_view(canvas: NodeRef<Canvas>, in_view: RwSignal<bool>) {
+    use wasm_bindgen::closure::Closure;
+    use wasm_bindgen::JsCast;
+    let kept = StoredValue::new_local(None::<(Observer, Closure<dyn FnMut(js_sys::Array)>)>);
+    Effect::new(move |_| {
+        let Some(element) = canvas.get() else {
+            return;
+        };
+        if kept.with_value(Option::is_some) {
+            return;
+        }
+        let callback = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+            // The last entry is the newest state.
+            if let Some(entry) = entries.iter().last() {
+                let entry: ObserverEntry = entry.unchecked_into();
+                let _ = in_view.try_set(entry.is_intersecting());
+            }
+        });
+        if let Ok(observer) = Observer::new(callback.as_ref().unchecked_ref()) {
+            observer.observe(&element);
+            kept.set_value(Some((observer, callback)));
+        }
+    });
+    on_cleanup(move || {
+        if let Some(Some((observer, _))) = kept.try_update_value(Option::take) {
+            observer.disconnect();
+        }
+    });
+}
+
+/// How long the drawings that one change starts may take before the figures out of view
+/// wait for an idle moment, ms: the part of a 60 Hz frame left to them after
+/// re-sampling, the 3D view and the figures in view.
+pub const FRAME_BUDGET_MS: f64 = 6.0;
+
+thread_local! {
+    /// When the drawings of the current change started (until the next task).
+    static FRAME_START: std::cell::Cell<Option<f64>> = const { std::cell::Cell::new(None) };
+    /// The drawings of figures out of view, waiting for those in view.
+    static WAITING: std::cell::RefCell<Vec<Box<dyn FnOnce()>>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+/// Notes the start of a change's drawings (the first figure's), forgotten at the next task.
+fn frame_started() {
+    if FRAME_START.with(std::cell::Cell::get).is_some() {
+        return;
+    }
+    FRAME_START.with(|f| f.set(Some(now_ms())));
+    if let Some(window) = web_sys::window() {
+        let reset = wasm_bindgen::closure::Closure::once_into_js(|| {
+            FRAME_START.with(|f| f.set(None));
+        });
+        let _ = window.set_timeout_with_callback(wasm_bindgen::JsCast::unchecked_ref(&reset));
+    }
+}
+
+/// Runs `draw` after the figures in view have drawn (the effects of this change run
+/// first), in this frame if it has time left, else when the browser is idle.
+fn after_those_in_view(draw: Box<dyn FnOnce()>) {
+    let first = WAITING.with(|w| {
+        let mut w = w.borrow_mut();
+        w.push(draw);
+        w.len() == 1
+    });
+    if !first {
+        return;
+    }
+    let run = wasm_bindgen::closure::Closure::once_into_js(|| {
+        let waiting = WAITING.with(|w| std::mem::take(&mut *w.borrow_mut()));
+        for draw in waiting {
+            let start = FRAME_START
+                .with(std::cell::Cell::get)
+                .unwrap_or_else(now_ms);
+            if now_ms() - start < FRAME_BUDGET_MS {
+                draw();
+            } else {
+                when_idle(draw);
+            }
+        }
+    });
+    // A microtask: after the effects already queued (every figure's, for this change).
+    if let Some(window) = web_sys::window() {
+        window.queue_microtask(wasm_bindgen::JsCast::unchecked_ref(&run));
+    }
+}
+
+/// How long an idle moment must be for a figure to be drawn in it, ms (a figure takes
+/// a few; idle moments between the frames of a drag are shorter).
+const IDLE_NEEDED_MS: f64 = 12.0;
+
+/// Runs `f` in the first idle moment of at least [`IDLE_NEEDED_MS`] (when the frames
+/// being drawn leave one: after a drag, not between its frames), or soon if the browser
+/// has no idle callbacks.
+fn when_idle(f: impl FnOnce() + 'static) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let f: Box<dyn FnOnce()> = Box::new(f);
+    let callback =
+        wasm_bindgen::closure::Closure::once_into_js(move |given: wasm_bindgen::JsValue| {
+            let deadline: &IdleDeadline = wasm_bindgen::JsCast::unchecked_ref(&given);
+            if given.is_undefined()
+                || deadline.time_remaining() >= IDLE_NEEDED_MS
+                || deadline.did_timeout()
+            {
+                f();
+            } else {
+                when_idle(f);
+            }
+        });
+    let callback: &js_sys::Function = wasm_bindgen::JsCast::unchecked_ref(&callback);
+    if window.request_idle_callback(callback).is_err() {
+        let _ = window.set_timeout_with_callback(callback);
+    }
+}
+
+#[wasm_bindgen::prelude::wasm_bindgen]
+extern "C" {
+    /// The browser's `IntersectionObserver` (bound here: web-sys's needs features this
+    /// crate does not turn on).
+    #[wasm_bindgen(js_name = IntersectionObserver)]
+    type Observer;
+
+    #[wasm_bindgen(constructor, js_class = "IntersectionObserver", catch)]
+    fn new(callback: &js_sys::Function) -> Result<Observer, wasm_bindgen::JsValue>;
+
+    #[wasm_bindgen(method, js_class = "IntersectionObserver")]
+    fn observe(this: &Observer, target: &web_sys::Element);
+
+    #[wasm_bindgen(method, js_class = "IntersectionObserver")]
+    fn disconnect(this: &Observer);
+
+    /// What an idle callback is given.
+    type IdleDeadline;
+
+    #[wasm_bindgen(method, js_name = timeRemaining)]
+    fn time_remaining(this: &IdleDeadline) -> f64;
+
+    #[wasm_bindgen(method, getter, js_name = didTimeout)]
+    fn did_timeout(this: &IdleDeadline) -> bool;
+
+    /// One change an `IntersectionObserver` reports.
+    type ObserverEntry;
+
+    #[wasm_bindgen(method, getter, js_name = isIntersecting)]
+    fn is_intersecting(this: &ObserverEntry) -> bool;
 }

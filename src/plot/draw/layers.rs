@@ -118,6 +118,45 @@ pub fn draw_axes<DB: DrawingBackend>(
     Ok(FigureAxes { set, charts })
 }
 
+/// Layer 1 again, for new `ranges`, over the axes `axes` drew on `root` for the ranges
+/// `old`: only the charts whose ranges changed (bit for bit) are drawn anew, each over its
+/// own area filled white first; the others' pixels are kept. How many were drawn.
+///
+/// # Errors
+/// [`PlotError::Drawing`] if the backend fails.
+pub fn redraw_axes<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    axes: &mut FigureAxes,
+    old: &[ChartRanges],
+    ranges: &[ChartRanges],
+    cat: &'static Catalogue,
+) -> Result<usize, PlotError> {
+    let set = axes.set;
+    let mut drawn = 0;
+    for (k, ((spec, area), r)) in set
+        .charts_in(cat)
+        .into_iter()
+        .zip(root.split_evenly(set.grid()))
+        .zip(ranges)
+        .enumerate()
+    {
+        let kept = old.get(k).is_some_and(|o| ChartRanges::same(&[*o], &[*r]));
+        if kept && k < axes.charts.len() {
+            continue;
+        }
+        area.fill(&WHITE).map_err(super::failed)?;
+        let chart = draw_chart_axes(&area, spec, *r, cat.language())?;
+        if let Some(c) = axes.charts.get_mut(k) {
+            *c = chart;
+        } else {
+            axes.charts.push(chart);
+        }
+        drawn += 1;
+    }
+    axes.charts.truncate(ranges.len());
+    Ok(drawn)
+}
+
 /// Layer 2 of [`draw_figure_thinned`](super::draw_figure_thinned): the curve of each
 /// chart of `axes` onto `root` (whose pixels are those `axes` were drawn on); the number
 /// of vertices of each. Curves thinned for another figure of the trajectory are taken

@@ -31,7 +31,7 @@ mod tests;
 use curve::draw_chart_curve;
 pub use flat::{tick_label, tick_label_in};
 use layers::draw_chart_axes;
-pub use layers::{draw_axes, draw_curves, draw_markers, FigureAxes};
+pub use layers::{draw_axes, draw_curves, draw_markers, redraw_axes, FigureAxes};
 pub(super) use layers::{plot_rect, ChartAxes, Coord};
 use marker::draw_chart_marker;
 pub use ranges::{equal_scales, figure_ranges, figure_ranges_with, ChartRanges};

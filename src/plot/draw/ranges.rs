@@ -4,7 +4,7 @@ use glam::DVec3;
 
 use crate::kinematics::Trajectory;
 use crate::plot::figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Vector};
-use crate::plot::range::{time_range, Extremes};
+use crate::plot::range::{at_round_steps, time_range, Extremes};
 use crate::plot::shared::Shared;
 
 /// The axis ranges of one chart: horizontal, vertical and, for a 3D chart, z1M (the
@@ -35,7 +35,8 @@ impl ChartRanges {
 }
 
 /// The axis ranges of each chart of `set` for `trajectory` (time exactly, the rest
-/// [`padded_range`](crate::plot::padded_range)), in the order of [`FigureSet::charts`].
+/// [`padded_range`](crate::plot::padded_range) widened to round steps,
+/// [`at_round_steps`]), in the order of [`FigureSet::charts`].
 /// One pass over the samples per vector plotted (r_1M, v_1M, a_1M), all its parts at once.
 #[must_use]
 pub fn figure_ranges(set: FigureSet, trajectory: &Trajectory) -> Vec<ChartRanges> {
@@ -76,7 +77,7 @@ pub fn figure_ranges_with(
             Part::Z => 2,
             Part::Magnitude => 3,
         };
-        extremes[vector_index(q.vector)][part].padded()
+        at_round_steps(extremes[vector_index(q.vector)][part].padded())
     };
     specs
         .iter()
