@@ -222,7 +222,7 @@ impl Batch {
     }
 
     /// How many operations the graph has (each computed once per sample).
-    #[cfg(test)]
+    #[cfg(all(test, not(target_arch = "wasm32")))]
     pub(super) fn len(&self) -> usize {
         self.nodes.len()
     }
@@ -367,7 +367,7 @@ fn motion(law: Option<MotionLaw>, order: usize, t: &[f64], out: &mut [f64]) {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(target_arch = "wasm32")))] // proptest is a native dev-dependency
 #[allow(clippy::unwrap_used)]
 mod tests {
     use proptest::prelude::*;
