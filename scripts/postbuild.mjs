@@ -15,7 +15,7 @@
 //    them (nginx's brotli_static/gzip_static, docs/hosting.md); scripts/serve.sh and
 //    the tests' server send them by Accept-Encoding (scripts/build/compress.mjs).
 import { createHash } from 'node:crypto';
-import { readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, relative, sep } from 'node:path';
 
 import { files, writeCompressed } from './build/compress.mjs';
@@ -67,15 +67,37 @@ console.log(`postbuild.mjs: ${file}: Content-Security-Policy with ${hashes.lengt
 const module = html.match(/import init, \* as bindings from '\.\/(chainlab-web-[0-9a-f]+\.js)'/);
 const wasm = html.match(/module_or_path: '\.\/(chainlab-web-[0-9a-f]+_bg\.wasm)'/);
 if (!module || !wasm) fail(`${file}: Trunk's loader does not name chainlab-web-<hash>.js and its wasm`);
+// The other languages' catalogue files Trunk copied beside the page (www/index.html):
+// the module has English only, load() gives it the others.
+const i18n = join(dist, 'i18n');
+const catalogues = Object.fromEntries(
+  (existsSync(i18n) ? readdirSync(i18n) : [])
+    .sort()
+    .map((code) => [code, readdirSync(join(i18n, code)).filter((f) => f.endsWith('.toml')).map((f) => f.slice(0, -5)).sort()]),
+);
 writeFileSync(
   join(dist, 'chainlab.js'),
   `// Chainlab's functions for course sites (docs/javascript.md), written by
 // scripts/postbuild.mjs: a stable name for this build's module.
 //   import load, { evaluate } from './chainlab.js'; await load(); evaluate('rr-paper', 2);
-import init from './${module[1]}';
+import init, { provideMessages } from './${module[1]}';
 export * from './${module[1]}';
-export default function load() {
-  return init({ module_or_path: new URL('./${wasm[1]}', import.meta.url) });
+const CATALOGUES = ${JSON.stringify(catalogues)};
+async function messagesOf(code, sections) {
+  const files = {};
+  await Promise.all(
+    sections.map(async (section) => {
+      const response = await fetch(new URL(\`./i18n/\${code}/\${section}.toml\`, import.meta.url));
+      if (response.ok) files[section] = await response.text();
+    }),
+  );
+  provideMessages(code, files);
+}
+export default async function load() {
+  const output = await init({ module_or_path: new URL('./${wasm[1]}', import.meta.url) });
+  const loaded = await Promise.allSettled(Object.entries(CATALOGUES).map(([code, sections]) => messagesOf(code, sections)));
+  for (const r of loaded) if (r.status === 'rejected') console.warn(\`chainlab.js: \${r.reason}\`);
+  return output;
 }
 `,
 );

@@ -89,3 +89,31 @@ pub fn messages(language: &str) -> Result<JsValue, JsError> {
 pub fn share_link(exercise_text: &str) -> Result<String, JsError> {
     api::share_link(exercise_text).map_err(|e| JsError::new(&e))
 }
+
+/// `provideMessages(language, files)`: the messages of `language` (`sk`, `uk`) from its
+/// catalogue files' texts by section, `{workbench: "…", …}`. The module has English
+/// only; chainlab.js's `load()` fetches the others from `i18n/` beside it and gives them
+/// here, so that `messages()` and `check()` speak every language.
+///
+/// # Errors
+/// A language Chainlab does not speak; a file missing or not readable (its messages then
+/// read English).
+#[wasm_bindgen(js_name = provideMessages)]
+pub fn provide_messages(language: &str, files: &js_sys::Object) -> Result<(), JsError> {
+    let language = api::language(language).map_err(|e| JsError::new(&e))?;
+    let texts: Vec<(String, String)> = js_sys::Object::entries(files)
+        .iter()
+        .filter_map(|entry| {
+            let entry = js_sys::Array::from(&entry);
+            Some((entry.get(0).as_string()?, entry.get(1).as_string()?))
+        })
+        .collect();
+    let files: Vec<(&str, &str)> = texts
+        .iter()
+        .map(|(s, t)| (s.as_str(), t.as_str()))
+        .collect();
+    crate::i18n::provide(language, &files).map_err(|errors| {
+        let errors: Vec<String> = errors.iter().map(ToString::to_string).collect();
+        JsError::new(&errors.join("; "))
+    })
+}

@@ -25,11 +25,28 @@ fn main() {
         .any(|p| p == "bench")
     {
         leptos::mount::mount_to_body(chainlab::bench_page::BenchPage);
-    } else {
-        leptos::mount::mount_to_body(chainlab::ui::App);
+        mounted();
+        return;
     }
-    // The static shell of index.html has been painted while the wasm loaded; the page
-    // is mounted now (Leptos renders synchronously), so the shell goes.
+    // The page opens in its language: English is compiled in, another one is fetched
+    // first (the shell says "loading" in that language meanwhile).
+    let language = chainlab::ui::asked_language();
+    if chainlab::i18n::is_available(language) {
+        leptos::mount::mount_to_body(chainlab::ui::App);
+        mounted();
+    } else {
+        wasm_bindgen_futures::spawn_local(async move {
+            chainlab::ui::load_language(language).await;
+            leptos::mount::mount_to_body(chainlab::ui::App);
+            mounted();
+        });
+    }
+}
+
+/// The static shell of index.html has been painted while the wasm loaded; the page is
+/// mounted now (Leptos renders synchronously), so the shell goes.
+#[cfg(target_arch = "wasm32")]
+fn mounted() {
     if let Some(shell) = web_sys::window()
         .and_then(|w| w.document())
         .and_then(|d| d.get_element_by_id("shell"))

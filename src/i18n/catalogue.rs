@@ -13,11 +13,17 @@ macro_rules! sections {
         /// `src/i18n/<code>/<section>.toml`, its keys starting `<section>.`.
         pub const SECTIONS: &[&str] = &[$($name),*];
 
-        fn sources(language: Language) -> &'static [(&'static str, &'static str)] {
+        /// The files compiled in: every language's natively; on the page only English,
+        /// the others being fetched when chosen ([`provide`]).
+        fn sources(language: Language) -> Option<&'static [(&'static str, &'static str)]> {
             match language {
-                Language::English => &[$(($name, include_str!(concat!("en/", $name, ".toml")))),*],
-                Language::Slovak => &[$(($name, include_str!(concat!("sk/", $name, ".toml")))),*],
-                Language::Ukrainian => &[$(($name, include_str!(concat!("uk/", $name, ".toml")))),*],
+                Language::English => Some(&[$(($name, include_str!(concat!("en/", $name, ".toml")))),*]),
+                #[cfg(not(target_arch = "wasm32"))]
+                Language::Slovak => Some(&[$(($name, include_str!(concat!("sk/", $name, ".toml")))),*]),
+                #[cfg(not(target_arch = "wasm32"))]
+                Language::Ukrainian => Some(&[$(($name, include_str!(concat!("uk/", $name, ".toml")))),*]),
+                #[cfg(target_arch = "wasm32")]
+                _ => None,
             }
         }
     };
@@ -53,8 +59,8 @@ pub enum Entry {
     Counted(BTreeMap<Plural, String>),
 }
 
-/// Why a catalogue file cannot be read (found by the tests, never at run time: the files
-/// are compiled in).
+/// Why a catalogue file cannot be read (found by the tests for the files themselves; on
+/// the page also a file that could not be fetched).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct CatalogueError {
     /// The file, as `sk/workbench.toml`.
@@ -80,10 +86,21 @@ pub struct Catalogue {
     same_as_english: Vec<String>,
 }
 
+static READ: [OnceLock<Catalogue>; 3] = [OnceLock::new(), OnceLock::new(), OnceLock::new()];
+
+fn slot(language: Language) -> &'static OnceLock<Catalogue> {
+    let index = Language::ALL
+        .iter()
+        .position(|l| *l == language)
+        .unwrap_or(0);
+    &READ[index]
+}
+
 /// The catalogue of `language`, read once.
 ///
 /// A file that cannot be read leaves its keys to the English text (the tests make sure
-/// every file can be read).
+/// every file can be read). On the page, a language whose files are not there yet
+/// ([`is_available`], [`provide`]) reads English.
 ///
 /// # Examples
 /// ```
@@ -92,12 +109,46 @@ pub struct Catalogue {
 /// ```
 #[must_use]
 pub fn catalogue(language: Language) -> &'static Catalogue {
-    static READ: [OnceLock<Catalogue>; 3] = [OnceLock::new(), OnceLock::new(), OnceLock::new()];
-    let index = Language::ALL
-        .iter()
-        .position(|l| *l == language)
-        .unwrap_or(0);
-    READ[index].get_or_init(|| Catalogue::read(language).unwrap_or_else(|(partial, _)| partial))
+    let slot = slot(language);
+    if let Some(read) = slot.get() {
+        return read;
+    }
+    if sources(language).is_none() {
+        return english();
+    }
+    slot.get_or_init(|| Catalogue::read(language).unwrap_or_else(|(partial, _)| partial))
+}
+
+/// Whether the messages of `language` are there: always natively, and on the page for
+/// English and for a language whose files were [`provide`]d.
+#[must_use]
+pub fn is_available(language: Language) -> bool {
+    slot(language).get().is_some() || sources(language).is_some()
+}
+
+/// Gives the catalogue of `language` its files' texts, by section (`("workbench",
+/// text)`), as the page fetches them from `i18n/<code>/<section>.toml` beside it. Once
+/// given (or read), a catalogue stays: later calls change nothing.
+///
+/// # Errors
+/// Each file that is missing from `files` or cannot be read, as [`Catalogue::read`]
+/// reports it; the catalogue then keeps what could be read, the rest reading English.
+pub fn provide(language: Language, files: &[(&str, &str)]) -> Result<(), Vec<CatalogueError>> {
+    let (catalogue, errors) = Catalogue::from_files(
+        language,
+        SECTIONS.iter().map(|section| {
+            (
+                *section,
+                files.iter().find(|(s, _)| s == section).map(|(_, t)| *t),
+            )
+        }),
+    );
+    let _ = slot(language).set(catalogue);
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors)
+    }
 }
 
 /// The English catalogue, in which every key is (what the core's `Display` texts use).
@@ -114,23 +165,37 @@ impl Catalogue {
     /// Each file that is not TOML, a key outside its file's section, a value that is
     /// neither a text nor a table of plural forms.
     pub fn read(language: Language) -> Result<Self, (Self, Vec<CatalogueError>)> {
+        let files = sources(language).unwrap_or_default();
+        let (catalogue, errors) =
+            Self::from_files(language, files.iter().map(|(s, t)| (*s, Some(*t))));
+        if errors.is_empty() {
+            Ok(catalogue)
+        } else {
+            Err((catalogue, errors))
+        }
+    }
+
+    fn from_files<'a>(
+        language: Language,
+        files: impl Iterator<Item = (&'a str, Option<&'a str>)>,
+    ) -> (Self, Vec<CatalogueError>) {
         let mut catalogue = Self {
             language,
             entries: BTreeMap::new(),
             same_as_english: Vec::new(),
         };
         let mut errors = Vec::new();
-        for (section, source) in sources(language) {
+        for (section, source) in files {
             let file = format!("{}/{section}.toml", language.code());
-            if let Err(message) = catalogue.add(section, source) {
+            let added = match source {
+                Some(source) => catalogue.add(section, source),
+                None => Err("the file is missing".to_string()),
+            };
+            if let Err(message) = added {
                 errors.push(CatalogueError { file, message });
             }
         }
-        if errors.is_empty() {
-            Ok(catalogue)
-        } else {
-            Err((catalogue, errors))
-        }
+        (catalogue, errors)
     }
 
     fn add(&mut self, section: &str, source: &str) -> Result<(), String> {
@@ -331,6 +396,25 @@ mod tests {
         assert_eq!(substitute("a {x} b {y}", &[("x", "1")]), "a 1 b {y}");
         assert_eq!(substitute("no close {x", &[("x", "1")]), "no close {x");
         assert_eq!(placeholders("{a} and {b}"), vec!["a", "b"]);
+    }
+
+    #[test]
+    fn fetched_files_make_a_catalogue_and_a_missing_one_is_reported() {
+        let common = include_str!("sk/common.toml");
+        let (catalogue, errors) = Catalogue::from_files(
+            Language::Slovak,
+            [("common", Some(common)), ("workbench", None)].into_iter(),
+        );
+        assert_eq!(
+            catalogue.entries().get("common.and"),
+            Some(&Entry::Text("a".into()))
+        );
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].file, "sk/workbench.toml");
+        assert!(errors[0].message.contains("missing"), "{}", errors[0]);
+        let (_, errors) =
+            Catalogue::from_files(Language::Slovak, [("common", Some("x = ["))].into_iter());
+        assert_eq!(errors.len(), 1, "not TOML");
     }
 
     #[test]

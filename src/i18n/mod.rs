@@ -2,7 +2,8 @@
 //!
 //! Every text the page shows comes from a catalogue under a dotted key; the catalogues
 //! are TOML files, one per section and language (`src/i18n/sk/workbench.toml`), compiled
-//! in. A counted message gives one text per plural category of its language
+//! in (on the page English only: the page fetches another language's files, copied beside
+//! it as `i18n/<code>/<section>.toml`, when it is chosen). A counted message gives one text per plural category of its language
 //! (`one`/`other` in English, `one`/`few`/`other` in Slovak, `one`/`few`/`many` in
 //! Ukrainian). `tests/i18n.rs` checks that every language has every key with the same
 //! placeholders, and that every key the code asks for exists. A [`Message`] keeps a key and its
@@ -19,7 +20,10 @@ mod language;
 mod message;
 mod number;
 
-pub use catalogue::{catalogue, english, placeholders, Catalogue, CatalogueError, Entry, SECTIONS};
+pub use catalogue::{
+    catalogue, english, is_available, placeholders, provide, Catalogue, CatalogueError, Entry,
+    SECTIONS,
+};
 pub use language::{Language, Plural};
 pub use message::{msg, Arg, Message};
 pub use number::{fixed, integer, shortest, with_decimal_separator};

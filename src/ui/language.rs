@@ -3,7 +3,10 @@
 
 use leptos::prelude::*;
 
-use crate::i18n::{catalogue, Catalogue, Language};
+use wasm_bindgen::JsCast;
+use wasm_bindgen_futures::JsFuture;
+
+use crate::i18n::{catalogue, is_available, provide, Catalogue, Language, SECTIONS};
 
 /// Where the chosen language is kept.
 pub const LANGUAGE_KEY: &str = "chainlab.language";
@@ -27,11 +30,94 @@ pub fn remembered_language() -> Language {
         .unwrap_or(Language::English)
 }
 
+/// The language the page opens in: the address's (`?lang=sk`), else
+/// [`remembered_language`].
+#[must_use]
+pub fn asked_language() -> Language {
+    let location = window().location();
+    crate::exercise::address::read(
+        &location.search().unwrap_or_default(),
+        &location.hash().unwrap_or_default(),
+    )
+    .0
+    .language
+    .unwrap_or_else(remembered_language)
+}
+
 /// Keeps `language` for the next visit (silently not, where storage is refused).
 pub fn remember_language(language: Language) {
     if let Some(s) = storage() {
         let _ = s.set_item(LANGUAGE_KEY, language.code());
     }
+}
+
+/// Fetches the messages of `language` from beside the page, `i18n/<code>/<section>.toml`
+/// (www/index.html copies them there), unless they are there already (English is
+/// compiled in). All files are asked for at once. False when a file could not be had
+/// (offline before the service worker kept them): the language is then not shown.
+pub async fn load_language(language: Language) -> bool {
+    if is_available(language) {
+        return true;
+    }
+    let requests: Vec<_> = SECTIONS
+        .iter()
+        .map(|section| {
+            let url = format!("i18n/{}/{section}.toml", language.code());
+            (*section, JsFuture::from(window().fetch_with_str(&url)))
+        })
+        .collect();
+    let mut texts = Vec::with_capacity(requests.len());
+    for (section, request) in requests {
+        let Some(response) = request
+            .await
+            .ok()
+            .and_then(|r| r.dyn_into::<web_sys::Response>().ok())
+            .filter(web_sys::Response::ok)
+        else {
+            return false;
+        };
+        let Some(text) = response.text().ok().map(JsFuture::from) else {
+            return false;
+        };
+        let Some(text) = text.await.ok().and_then(|t| t.as_string()) else {
+            return false;
+        };
+        texts.push((section, text));
+    }
+    let files: Vec<(&str, &str)> = texts.iter().map(|(s, t)| (*s, t.as_str())).collect();
+    if let Err(errors) = provide(language, &files) {
+        for e in errors {
+            leptos::logging::warn!("{e}");
+        }
+    }
+    true
+}
+
+/// The language the page shows for the one `chosen`: the chosen one once its messages
+/// are there ([`load_language`], started when it is chosen), until then the one shown
+/// before (when they cannot be fetched, it stays so).
+pub fn shown_language(chosen: RwSignal<Language>) -> Signal<Language> {
+    let first = chosen.get_untracked();
+    let shown = RwSignal::new(if is_available(first) {
+        first
+    } else {
+        Language::English
+    });
+    Effect::new(move |_| {
+        let language = chosen.get();
+        if is_available(language) {
+            shown.set(language);
+            return;
+        }
+        leptos::task::spawn_local(async move {
+            // Not loaded (offline before the service worker kept the files, or the page
+            // left while fetching): the choice stays, to be fetched at the next visit.
+            if load_language(language).await && chosen.get_untracked() == language {
+                shown.set(language);
+            }
+        });
+    });
+    shown.into()
 }
 
 /// The page's language for the components: [`App`](super::App) provides it; a component

@@ -87,6 +87,7 @@ pub use export_scripts::ExportScripts;
 pub use grid_control::GridControl;
 pub use joint_sliders::JointSliders;
 pub use joint_values::JointValues;
+pub use language::{asked_language, load_language};
 pub use matrix::Matrix;
 pub use model_info::ModelInfo;
 pub use model_picker::ModelPicker;

@@ -5,7 +5,9 @@
 // server then goes away (stopped, not emulated: every request fails), and a reload still
 // opens the page, with the work, and the next step is checked offline. Back online
 // after a new build, one reload shows the new build and its worker replaces the old
-// one's cache (one cache left, the new build's, holding the new page). The student's
+// one's cache (one cache left, the new build's, holding the new page). Offline, the
+// page is also switched to Slovak and reloaded (its messages are fetched files, kept by
+// the worker). The student's
 // work survives all of it. The manifest makes the page installable (Chromium's
 // own installability check). Screenshot: tests/e2e/artifacts/offline.png.
 import { cp, mkdir, mkdtemp, readFile, rm, symlink, unlink, writeFile } from 'node:fs/promises';
@@ -95,6 +97,24 @@ async function main() {
       await page.screenshot({ path: path.join(artifacts, 'offline.png') });
       check(problems.length === 0, `problems while offline:\n  ${problems.join('\n  ')}`);
       console.log('offline: the page reopened with the work, and T_23[1] was checked');
+
+      // Slovak offline: its messages are files beside the page (not in the wasm), kept
+      // by the worker with the build.
+      const language = page.locator('[data-testid="language"]');
+      const shownIn = (code, what) =>
+        page.waitForFunction((c) => document.documentElement.lang === c, code, { timeout: 20000 }).catch(() => {
+          throw new Error(`${what}: the page is not shown in ${code} (lang="${code}")`);
+        });
+      await language.selectOption('sk');
+      await shownIn('sk', 'Slovak chosen offline');
+      await waitForText(page, 'wb-progress', '2 z 8 krokov správne', 'the progress in Slovak, offline');
+      await page.reload({ waitUntil: 'load' });
+      await shownIn('sk', 'reloaded offline in Slovak');
+      await waitForText(page, 'wb-progress', '2 z 8 krokov správne', 'the work after an offline reload in Slovak', 20000);
+      await language.selectOption('en');
+      await shownIn('en', 'English chosen again');
+      check(problems.length === 0, `problems offline in Slovak:\n  ${problems.join('\n  ')}`);
+      console.log('offline: chosen and reloaded in Slovak (its messages kept by the worker), then English again');
 
       // A new build: another index.html, so another worker and cache.
       await cp(first, second, { recursive: true });

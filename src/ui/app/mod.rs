@@ -16,7 +16,8 @@ use leptos::prelude::*;
 
 use super::embed;
 use super::language::{
-    remember_language, remembered_language, set_document_language, tr, LanguageSwitch,
+    remember_language, remembered_language, set_document_language, shown_language, tr, I18n,
+    LanguageSwitch,
 };
 use super::page::{EmbedParts, Opening, Panel};
 pub use super::page::{DEFAULT_MODEL, OWN_CHAIN};
@@ -69,8 +70,10 @@ pub fn App() -> impl IntoView {
     let scorm = super::lms::connect(&search);
     let language = RwSignal::new(address.language.unwrap_or_else(remembered_language));
     Effect::new(move |_| remember_language(language.get()));
-    provide_context::<Signal<crate::i18n::Language>>(language.into());
-    Effect::new(move |_| set_document_language(language.get()));
+    // What the page shows: the chosen language once its messages are fetched.
+    provide_context::<Signal<crate::i18n::Language>>(shown_language(language));
+    let shown = I18n::get();
+    Effect::new(move |_| set_document_language(shown.language()));
 
     let parts = if embedded {
         EmbedParts::from_query(&search)
