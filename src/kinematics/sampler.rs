@@ -100,6 +100,16 @@ fn motion(law: &MotionLaw, t: &[f64], out: &mut Lanes) {
     }
 }
 
+/// `sum += x` on the first n samples of the lanes.
+fn add(sum: &mut Lanes, x: &Lanes, n: usize) {
+    let n = n.min(BLOCK);
+    for k in 0..n {
+        sum.value[k] += x.value[k];
+        sum.d1[k] += x.d1[k];
+        sum.d2[k] += x.d2[k];
+    }
+}
+
 /// Translation along an axis by the argument lanes `x` (n samples).
 fn translate(coord: &mut Lanes, x: &Lanes, n: usize) {
     let n = n.min(BLOCK);
@@ -186,8 +196,14 @@ impl Chain {
         for (law, lanes) in self.spec().joints.iter().zip(&mut s.joints) {
             motion(&law.motion, t, lanes);
         }
+        let mut ops = self.applied();
         // The point in the last member's frame.
-        if let Some(p) = self.point_fixed() {
+        if let Some(mut p) = self.point_fixed() {
+            // The constant matrices next to a constant point move it once for all samples.
+            while let Some((Applied::Fixed { kind, arg, sin_cos }, rest)) = ops.split_first() {
+                p = kind.apply_with(*arg, *sin_cos, p);
+                ops = rest;
+            }
             for (axis, lanes) in s.point.p.iter_mut().enumerate() {
                 lanes.value[..n].fill(p.r[axis]);
                 lanes.d1[..n].fill(p.v[axis]);
@@ -207,7 +223,8 @@ impl Chain {
                 }
             }
         }
-        for op in self.applied() {
+        while let Some((op, rest)) = ops.split_first() {
+            ops = rest;
             match op {
                 Applied::Fixed { kind, arg, sin_cos } => {
                     if kind.is_rotation() {
@@ -222,8 +239,31 @@ impl Chain {
                 }
                 Applied::Moving { kind, program } => {
                     if let Some(j) = program.as_joint() {
-                        let x = &s.joints[j];
-                        apply(*kind, x, &mut s.sin, &mut s.cos, &mut s.point, n);
+                        // Matrices of the same kind by joint values, one after the other,
+                        // are one by their sum (T_Z6(a)·T_Z6(b) = T_Z6(a + b)): one sine
+                        // and cosine instead of two, as for the paper's R-R.
+                        let more = ops
+                            .iter()
+                            .take_while(|next| {
+                                matches!(next, Applied::Moving { kind: k, program: p }
+                                    if k == kind && p.as_joint().is_some())
+                            })
+                            .count();
+                        if more == 0 {
+                            let x = &s.joints[j];
+                            apply(*kind, x, &mut s.sin, &mut s.cos, &mut s.point, n);
+                        } else {
+                            s.arg.clone_from(&s.joints[j]);
+                            for next in &ops[..more] {
+                                if let Applied::Moving { program, .. } = next {
+                                    if let Some(j) = program.as_joint() {
+                                        add(&mut s.arg, &s.joints[j], n);
+                                    }
+                                }
+                            }
+                            ops = &ops[more..];
+                            apply(*kind, &s.arg, &mut s.sin, &mut s.cos, &mut s.point, n);
+                        }
                     } else {
                         for k in 0..n {
                             s.jets.clear();
@@ -271,11 +311,14 @@ impl Chain {
             self.sample_block(&times[..n], &mut s);
             let [x, y, z] = &s.point.p;
             // `(r + v + a).is_finite()` of each sample, read from the block while it is in
-            // the cache rather than from the output.
+            // the cache rather than from the output: a NaN or infinity in one of the three
+            // sums makes their sum one too, so that is checked (when it overflowed without
+            // one, the samples are looked at one by one below).
             let finite = (0..n).fold(true, |all, k| {
-                all & (x.value[k] + x.d1[k] + x.d2[k]).is_finite()
-                    & (y.value[k] + y.d1[k] + y.d2[k]).is_finite()
-                    & (z.value[k] + z.d1[k] + z.d2[k]).is_finite()
+                all & ((x.value[k] + x.d1[k] + x.d2[k])
+                    + (y.value[k] + y.d1[k] + y.d2[k])
+                    + (z.value[k] + z.d1[k] + z.d2[k]))
+                    .is_finite()
             });
             let n_good = if finite {
                 n
@@ -346,6 +389,37 @@ mod tests {
         )
         .unwrap();
         assert_matches_point_by_point(&chain, &TimeGrid::new(0.0, 0.01, 3.0).unwrap());
+    }
+
+    #[test]
+    fn matrices_of_one_kind_in_a_row_and_constants_at_the_point() {
+        // Three rotations about z by joints in a row (one by their sum), a constant
+        // rotation and translations next to the constant point (moved once), two
+        // translations along y by joints, and a rotation by a joint between constants.
+        let chain = load(
+            "chainlab = 1\nname = \"x\"\npoint = [0.3, 0.1, -0.2]\n[parameters]\nl = 0.4\n\
+             [[joints]]\nname = \"a\"\nmotion = { law = \"quadratic\", q0 = 0.1, omega = 0.2, epsilon = 0.3 }\n\
+             [[joints]]\nname = \"b\"\nmotion = { law = \"linear\", q0 = -2, omega = 1.5 }\n\
+             [[transforms]]\nops = [\"Rz(a)\", \"Rz(b)\", \"Rz(a)\", \"Tx(l)\", \"Ty(a)\", \"Ty(b)\"]\n\
+             [[transforms]]\nops = [\"Tz(l)\", \"Ry(b)\", \"Rx(0.7)\", \"Tx(l)\"]\n",
+        )
+        .unwrap();
+        assert_matches_point_by_point(&chain, &TimeGrid::new(0.0, 0.01, 3.0).unwrap());
+    }
+
+    #[test]
+    fn huge_finite_coordinates_are_not_taken_for_an_overflow() {
+        // x + y overflows, each coordinate does not: every sample is kept.
+        let chain = load(
+            "chainlab = 1\nname = \"x\"\npoint = [1.5e308, 1.5e308, 0]\n[[joints]]\nname = \"q\"\nmotion = { law = \"linear\", q0 = 0, omega = 1 }\n\
+             [[transforms]]\nops = [\"Tz(q)\"]\n",
+        )
+        .unwrap();
+        let grid = TimeGrid::new(0.0, 0.25, 2.0).unwrap();
+        let traj = chain.sample(&grid).unwrap();
+        assert_eq!(traj.len(), grid.len());
+        assert_eq!(traj.r[8].x, 1.5e308);
+        assert_eq!(traj.r[8].z, 2.0);
     }
 
     #[test]
