@@ -439,6 +439,9 @@ def generate(chainlab, only=None):
             continue
         ex = tomllib.loads(path.read_text(encoding="utf-8"))
         name, model = path.stem, ex["model"]
+        # A title is a text or a table of languages (docs/exercise-format.md): the English one.
+        if isinstance(ex["title"], dict):
+            ex["title"] = ex["title"]["en"]
         arm = ARMS[model]()
         st = all_steps(arm)
         assert_closed_forms(model, arm, st)
