@@ -43,6 +43,8 @@ cargo run --locked --quiet --bin chainlab -- test exercises/*.toml
 step "browser tests (wasm-bindgen-test in headless Chromium)"
 # The runner's default limit (20 s) is hit on a busy 2-core machine; a hang still ends.
 export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-300}"
+# And the runner's 5 s for the webdriver to answer, hit once under a load of 12.
+export WASM_BINDGEN_TEST_DRIVER_TIMEOUT="${WASM_BINDGEN_TEST_DRIVER_TIMEOUT:-60}"
 cargo test --target wasm32-unknown-unknown --test web --test web_figures --locked
 
 step "end-to-end: release page in headless Chromium"
