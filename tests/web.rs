@@ -610,11 +610,15 @@ async fn the_markers_follow_the_time_and_sit_at_the_core_values() {
     let chain = load_builtin("rr-paper").unwrap();
     let before = page.layout("fig4");
     page.type_time("10").await;
-    tick().await;
+    // A figure out of view is drawn in an idle moment after those in view
+    // (src/ui/plots.rs): waited for, not read at the next tick.
+    until("Fig. 4's markers to move", || {
+        page.layout("fig4")["charts"][1]["marker"] != before["charts"][1]["marker"]
+    })
+    .await;
     let k = chain.evaluate(10.0).unwrap();
     let r = k.r_1m();
     let layout = page.layout("fig4");
-    assert_ne!(before["charts"][1]["marker"], layout["charts"][1]["marker"]);
     let charts = layout["charts"].as_array().unwrap();
     for (chart, (x, y)) in charts.iter().zip([(r.x, r.y), (10.0, r.x), (10.0, r.y)]) {
         let (ex, ey) = expected_pixel(chart, x, y);
@@ -724,7 +728,10 @@ async fn play_moves_the_time_and_everything_follows_pause_stops_it() {
     tick().await;
     assert_eq!(page.text("results-t"), fixed(t));
     page.assert_matches_core(&load_builtin("rtt-paper").unwrap(), t);
-    assert_ne!(page.layout("fig7")["charts"][1]["marker"], marker_before);
+    until("Fig. 7's marker to move", || {
+        page.layout("fig7")["charts"][1]["marker"] != marker_before
+    })
+    .await;
     animation_frames(10).await;
     assert_eq!(
         page.field().value(),
@@ -950,12 +957,14 @@ async fn joint_sliders_pose_the_chain_by_hand_until_play() {
     // The 3D view shows the pose; the figures hide their markers.
     let scene = page.scene();
     assert!(scene["m"].is_array());
-    let layout = page.layout("fig7");
-    assert!(layout["charts"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .all(|c| c["marker"].is_null()));
+    until("Fig. 7 to hide its markers", || {
+        page.layout("fig7")["charts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|c| c["marker"].is_null())
+    })
+    .await;
 
     // Play returns to the motion laws.
     page.click("play").await;
@@ -1062,11 +1071,10 @@ async fn the_grid_fields_start_from_the_model_and_resample_the_figures() {
         "{}",
         page.text("trajectory-summary")
     );
-    let after = page.layout("fig4");
-    assert_ne!(
-        before["charts"][1]["x_range"],
-        after["charts"][1]["x_range"]
-    );
+    until("Fig. 4 drawn over the new grid", || {
+        page.layout("fig4")["charts"][1]["x_range"] != before["charts"][1]["x_range"]
+    })
+    .await;
     // The time control follows the grid.
     assert_eq!(page.slider().max(), "10");
     page.type_time("20").await;

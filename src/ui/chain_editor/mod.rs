@@ -73,12 +73,16 @@ pub(super) fn focus_testid(testid: &str) {
     let selector = format!("[data-testid=\"{testid}\"]");
     set_timeout(
         move || {
-            if let Some(el) = document()
-                .query_selector(&selector)
-                .ok()
-                .flatten()
-                .and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok())
-            {
+            // The first one shown: another editor's (in a hidden tab, say) cannot take
+            // the focus, and would keep it from this one.
+            let Ok(found) = document().query_selector_all(&selector) else {
+                return;
+            };
+            let shown = (0..found.length())
+                .filter_map(|i| found.item(i))
+                .filter_map(|n| n.dyn_into::<web_sys::HtmlElement>().ok())
+                .find(|e| e.closest("[hidden]").ok().flatten().is_none());
+            if let Some(el) = shown {
                 let _ = el.focus();
             }
         },
