@@ -60,6 +60,20 @@ pub enum BinaryOp {
     Pow,
 }
 
+impl BinaryOp {
+    /// The operation on two numbers.
+    #[must_use]
+    pub fn apply(self, a: f64, b: f64) -> f64 {
+        match self {
+            Self::Add => a + b,
+            Self::Sub => a - b,
+            Self::Mul => a * b,
+            Self::Div => a / b,
+            Self::Pow => a.powf(b),
+        }
+    }
+}
+
 /// The functions an expression may call.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Function {

@@ -80,16 +80,7 @@ impl Node {
             Self::Constant(v) => *v,
             Self::Joint(i) => q.get(*i).copied().unwrap_or(0.0),
             Self::Neg(a) => -a.eval(q),
-            Self::Binary(op, a, b) => {
-                let (a, b) = (a.eval(q), b.eval(q));
-                match op {
-                    BinaryOp::Add => a + b,
-                    BinaryOp::Sub => a - b,
-                    BinaryOp::Mul => a * b,
-                    BinaryOp::Div => a / b,
-                    BinaryOp::Pow => a.powf(b),
-                }
-            }
+            Self::Binary(op, a, b) => op.apply(a.eval(q), b.eval(q)),
             Self::Call(f, a) => {
                 let a = a.eval(q);
                 match f {

@@ -104,16 +104,6 @@ fn fold_unary(op: Function, x: f64) -> f64 {
     }
 }
 
-fn fold_binary(op: BinaryOp, a: f64, b: f64) -> f64 {
-    match op {
-        BinaryOp::Add => a + b,
-        BinaryOp::Sub => a - b,
-        BinaryOp::Mul => a * b,
-        BinaryOp::Div => a / b,
-        BinaryOp::Pow => a.powf(b),
-    }
-}
-
 impl Batch {
     /// An empty graph for a chain of `joints` joints.
     pub(super) fn new(joints: usize) -> Self {
@@ -206,7 +196,7 @@ impl Batch {
                 let a = self.emit(a, names, index)?;
                 let b = self.emit(b, names, index)?;
                 if let (Operand::Const(a), Operand::Const(b)) = (a, b) {
-                    return Some(Operand::Const(fold_binary(*op, a, b)));
+                    return Some(Operand::Const(op.apply(a, b)));
                 }
                 let (a, b) = (self.node(a, index), self.node(b, index));
                 let node = match op {
