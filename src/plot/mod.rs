@@ -29,8 +29,8 @@ pub use decimate::{
 };
 pub use draw::{
     draw_axes, draw_curves, draw_figure, draw_figure_thinned, draw_markers, equal_scales,
-    figure_ranges, figure_ranges_with, redraw_axes, svg_figure, tick_label, ChartLayout,
-    ChartRanges, FigureAxes, FigureLayout, Instant, PlotError, Thinning,
+    figure_ranges, figure_ranges_with, redraw_axes, svg_figure, svg_figure_with_answer, tick_label,
+    ChartLayout, ChartRanges, FigureAxes, FigureLayout, Instant, PlotError, Thinning,
 };
 pub use figure::{ChartKind, ChartSpec, FigureSet, Part, Quantity, Rgb, Vector, TIME_LABEL};
 #[cfg(target_arch = "wasm32")]

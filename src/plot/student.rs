@@ -54,7 +54,7 @@ pub fn draw_student<DB: DrawingBackend>(
         .collect()
 }
 
-fn draw_chart_student<DB: DrawingBackend>(
+pub(super) fn draw_chart_student<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     axes: &ChartAxes,
     times: &[f64],
@@ -169,6 +169,19 @@ pub fn dashes(pixels: impl IntoIterator<Item = Option<(f64, f64)>>) -> Vec<Vec<(
 mod tests {
     use super::*;
 
+    /// rr-paper's trajectory, and a wrong r_1M: half the true one (inside every chart).
+    #[allow(clippy::unwrap_used)]
+    fn rr_paper_and_half_its_r_1m() -> (crate::kinematics::Trajectory, StudentCurve) {
+        let chain = crate::model::load_builtin("rr-paper").unwrap();
+        let trajectory = chain.sample(&chain.grid()).unwrap();
+        let half: Vec<DVec3> = trajectory.r.iter().map(|r| 0.5 * *r).collect();
+        let curve = StudentCurve {
+            vector: Vector::Position,
+            points: Arc::from(half),
+        };
+        (trajectory, curve)
+    }
+
     #[test]
     fn a_straight_line_is_cut_into_dashes_and_gaps() {
         let line = (0..=24).map(|x| Some((f64::from(x), 0.0)));
@@ -198,14 +211,7 @@ mod tests {
     #[allow(clippy::unwrap_used)]
     fn a_wrong_r_1m_is_drawn_dashed_inside_every_position_chart_only() {
         use crate::plot::{draw_axes, figure_ranges, FigureSet};
-        let chain = crate::model::load_builtin("rr-paper").unwrap();
-        let trajectory = chain.sample(&chain.grid()).unwrap();
-        // Half the true r_1M: inside every chart.
-        let half: Vec<DVec3> = trajectory.r.iter().map(|r| 0.5 * *r).collect();
-        let curve = StudentCurve {
-            vector: Vector::Position,
-            points: Arc::from(half),
-        };
+        let (trajectory, curve) = rr_paper_and_half_its_r_1m();
         for (set, charts_with) in [(FigureSet::Fig4, 3), (FigureSet::Velocity, 0)] {
             let mut svg = String::new();
             let dashes = {
@@ -223,6 +229,36 @@ mod tests {
             let purple = svg.matches("stroke=\"#7B1FA2\"").count();
             assert_eq!(purple, dashes.iter().sum::<usize>(), "{set:?}");
         }
+    }
+
+    #[test]
+    #[allow(clippy::unwrap_used)]
+    fn the_figure_opened_large_draws_the_answer_as_the_canvas_does() {
+        use crate::plot::{svg_figure, svg_figure_with_answer, FigureSet};
+        let (trajectory, curve) = rr_paper_and_half_its_r_1m();
+        let en = crate::i18n::english();
+        let purple = |svg: &str| svg.matches("stroke=\"#7B1FA2\"").count();
+        let with = svg_figure_with_answer(FigureSet::Fig4, &trajectory, None, Some(&curve), en);
+        let with = with.unwrap();
+        let plain = svg_figure(FigureSet::Fig4, &trajectory, None, en).unwrap();
+        assert_eq!(purple(&plain), 0);
+        // Each of Fig. 4's three charts plots r_1M: each has its dashes.
+        assert!(purple(&with) > 3 * 5, "{}", purple(&with));
+        // The rest of the picture is the plain figure's: the true curves and the axes.
+        let without_purple = |svg: &str| {
+            svg.lines()
+                .filter(|l| !l.contains("#7B1FA2"))
+                .collect::<Vec<_>>()
+                .join("\n")
+        };
+        assert_eq!(without_purple(&with), without_purple(&plain));
+        // An answer for another vector draws nothing over Fig. 4.
+        let velocity = StudentCurve {
+            vector: Vector::Velocity,
+            ..curve
+        };
+        let other = svg_figure_with_answer(FigureSet::Fig4, &trajectory, None, Some(&velocity), en);
+        assert_eq!(other.unwrap(), plain);
     }
 
     #[test]

@@ -2,14 +2,15 @@
 //! are scaled down to fit their column (Fig. 4 in the view column at 1280 px is about 60 %
 //! of its drawn size, its labels about 6 px tall); the SVG is drawn by the same code as
 //! the canvas and the SVG export, and scales to the dialog crisply. It follows the time
-//! and the trajectory while open, so Play and the sliders work behind it.
+//! and the trajectory while open, so Play and the sliders work behind it, and draws the
+//! student's answer dashed where the canvas does.
 
 use leptos::html::Dialog;
 use leptos::prelude::*;
 
 use super::language::{tr, I18n};
 use crate::i18n::UserMessage;
-use crate::plot::{svg_figure, FigureSet, Instant, PlotError, Sampled};
+use crate::plot::{svg_figure_with_answer, FigureSet, Instant, PlotError, Sampled, StudentCurve};
 
 /// The "Enlarge" button of figure `set`, and the dialog it opens.
 #[component]
@@ -22,6 +23,8 @@ pub(super) fn FigureZoom(
     sampled: Signal<Sampled>,
     /// Where the markers go.
     at: Signal<Option<Instant>>,
+    /// The student's answer, dashed over the curves as on the canvas.
+    student: Signal<Option<StudentCurve>>,
 ) -> impl IntoView {
     let i18n = I18n::get();
     let dialog = NodeRef::<Dialog>::new();
@@ -34,7 +37,11 @@ pub(super) fn FigureZoom(
         }
         let at = at.get();
         let cat = i18n.cat();
-        picture.set(sampled.with(|s| svg_figure(set, &s.trajectory, at.as_ref(), cat)));
+        student.with(|curve| {
+            picture.set(sampled.with(|s| {
+                svg_figure_with_answer(set, &s.trajectory, at.as_ref(), curve.as_ref(), cat)
+            }));
+        });
     });
     let show = move |_| {
         open.set(true);

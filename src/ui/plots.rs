@@ -405,7 +405,7 @@ pub fn FigureView(
                 " "
                 <button type="button" data-testid=format!("png-{id}") on:click=save_png>{tr("figures.png")}</button>
                 " "
-                <FigureZoom set title sampled at/>
+                <FigureZoom set title sampled at student/>
             </figcaption>
             {move || {
                 problem

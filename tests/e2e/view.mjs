@@ -204,7 +204,19 @@ async function main() {
           { timeout: 5000 },
         );
         await page.getByTestId('show-answer').check();
-        console.log('the student\'s r_1M: dashed in Fig. 4 and the 3D view; an unreadable entry is named; the toggle hides it');
+        // Opened large, Fig. 4 draws the same dashed answer (the SVG's purple strokes).
+        await page.getByTestId('enlarge-fig4').click();
+        await page.waitForFunction(() => document.querySelector('[data-testid="zoom-fig4"]')?.open && document.querySelector('[data-testid="zoom-fig4"] svg'));
+        const purpleStrokes = () => page.evaluate(() => document.querySelectorAll('[data-testid="zoom-fig4"] svg [stroke="#7B1FA2"]').length);
+        check((await purpleStrokes()) > 10, `the enlarged Fig. 4 does not draw the student's r_1M (${await purpleStrokes()} dashes)`);
+        await page.getByTestId('zoom-fig4').screenshot({ path: path.join(artifacts, 'view-fig4-enlarged-answer.png') });
+        await page.getByTestId('show-answer').evaluate((c) => c.click());
+        await page.waitForFunction(() => document.querySelectorAll('[data-testid="zoom-fig4"] svg [stroke="#7B1FA2"]').length === 0, null, { timeout: 5000 });
+        await page.getByTestId('show-answer').evaluate((c) => c.click());
+        await page.waitForFunction(() => document.querySelectorAll('[data-testid="zoom-fig4"] svg [stroke="#7B1FA2"]').length > 10, null, { timeout: 5000 });
+        await page.keyboard.press('Escape');
+        await page.waitForFunction(() => !document.querySelector('[data-testid="zoom-fig4"]').open);
+        console.log('the student\'s r_1M: dashed in Fig. 4 and the 3D view; an unreadable entry is named; the toggle hides it; the enlarged Fig. 4 draws it too');
 
         // ---- The SCARA: caption, column and arm, labels, degrees, remembered ----
         await page.locator('#model').selectOption('scara');

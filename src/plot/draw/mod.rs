@@ -14,6 +14,7 @@ use serde::Serialize;
 
 use super::figure::{FigureSet, Quantity, Rgb, Vector};
 use super::shared::Shared;
+use super::student::{draw_chart_student, StudentCurve};
 use crate::i18n::{msg, Catalogue, Message, UserMessage};
 use crate::kinematics::{PointJet, Trajectory};
 
@@ -184,6 +185,19 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
     thinning: Thinning,
     cat: &'static Catalogue,
 ) -> Result<FigureLayout, PlotError> {
+    draw_figure_with(root, set, trajectory, at, thinning, None, cat)
+}
+
+/// [`draw_figure_thinned`], and the student's answer dashed over each chart's curve.
+fn draw_figure_with<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    set: FigureSet,
+    trajectory: &Trajectory,
+    at: Option<&Instant>,
+    thinning: Thinning,
+    student: Option<&StudentCurve>,
+    cat: &'static Catalogue,
+) -> Result<FigureLayout, PlotError> {
     root.fill(&WHITE).map_err(failed)?;
     if trajectory.is_empty() {
         root.present().map_err(failed)?;
@@ -200,6 +214,9 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
     {
         let axes = draw_chart_axes(&area, spec, ranges, cat.language())?;
         let points = draw_chart_curve(root, &axes, trajectory, &shared, thinning)?;
+        if let Some(curve) = student {
+            draw_chart_student(root, &axes, &trajectory.t, curve)?;
+        }
         let marker = draw_chart_marker(root, &axes, at)?;
         charts.push(axes.layout(points, marker));
     }
@@ -231,10 +248,25 @@ pub fn svg_figure(
     at: Option<&Instant>,
     cat: &'static Catalogue,
 ) -> Result<String, PlotError> {
+    svg_figure_with_answer(set, trajectory, at, None, cat)
+}
+
+/// [`svg_figure`] with the student's answer `student` drawn dashed over the curves, as
+/// the page's canvases draw it (the figure opened large).
+///
+/// # Errors
+/// As [`draw_figure`].
+pub fn svg_figure_with_answer(
+    set: FigureSet,
+    trajectory: &Trajectory,
+    at: Option<&Instant>,
+    student: Option<&StudentCurve>,
+    cat: &'static Catalogue,
+) -> Result<String, PlotError> {
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, set.size()).into_drawing_area();
-        draw_figure(&root, set, trajectory, at, cat)?;
+        draw_figure_with(&root, set, trajectory, at, Thinning::PerPixel, student, cat)?;
     }
     Ok(out)
 }
