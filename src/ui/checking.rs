@@ -1,9 +1,11 @@
 //! The answer checker and the JavaScript functions as parts (`super::lazy`): with the
-//! `split` feature the checker's code (the deeper diagnoses, the carried-forward search)
-//! is a wasm module fetched at the first Check (or when the page opens on work already
-//! typed), and the course sites' functions (`docs/javascript.md`) one fetched by
-//! chainlab.js's `load()`. Neither runs on a first visit's first screen. Without the
-//! feature (the browser tests) the same functions are at hand at once.
+//! `split` feature the checker's code (the symbolic product and its typesetting, the
+//! deeper diagnoses, the carried-forward search) is a wasm module fetched at the first
+//! Check or Reveal (when the page opens on work already typed, and after the first
+//! screen of an exercise or the student's own chain, which may not multiply out), and
+//! the course sites' functions (`docs/javascript.md`) one fetched by chainlab.js's
+//! `load()`. Neither runs on a first visit's first screen. Without the feature (the
+//! browser tests) the same functions are at hand at once.
 //!
 //! [`with_checker`] runs its continuation at once when the checker is there, else after
 //! it is fetched (one fetch for any number of waiting checks); the workbench reads the
@@ -16,6 +18,7 @@ use super::lazy::{lazy_part, LoadFailed};
 use crate::check::{CheckError, StepCheck};
 use crate::i18n::Language;
 use crate::steps::Step;
+use crate::symbolic::{Rendering, Shown, SymbolicError};
 use crate::workbench::{Exercise, ModelWork};
 
 /// [`Exercise::check_in`]'s type.
@@ -28,6 +31,10 @@ pub type CheckStep = fn(
     Option<&ModelWork>,
 ) -> Result<StepCheck, CheckError>;
 
+/// A step typeset as the paper multiplies it out, and simplified where that differs
+/// ([`Exercise::show`], [`Exercise::show_simplified`]).
+pub type ShowStep = fn(&Exercise, &Step, bool) -> Option<(Shown, Option<Shown>)>;
+
 /// The API's `check`: the chain, the step, the cells, labels, the language.
 pub type ApiCheck = fn(&str, &str, &[String], bool, Language) -> Result<String, String>;
 
@@ -38,12 +45,21 @@ pub struct Checking {
     pub step: CheckStep,
     /// [`Exercise::check_filled`].
     pub filled: fn(&Exercise, Option<&ModelWork>, bool) -> BTreeMap<String, StepCheck>,
+    /// [`Exercise::ready`].
+    pub ready: fn(&Exercise) -> Result<(), SymbolicError>,
+    /// [`Exercise::solution`].
+    pub solution: fn(&Exercise, &Step, Rendering, bool) -> Option<Vec<String>>,
+    /// [`Exercise::show`] and [`Exercise::show_simplified`].
+    pub show: ShowStep,
 }
 
 /// The checker's functions, as its part and the build without parts give them.
 const CHECKING: Checking = Checking {
     step: Exercise::check_in,
     filled: Exercise::check_filled,
+    ready: Exercise::ready,
+    solution: Exercise::solution,
+    show: |ex, step, labels| Some((ex.show(step, labels)?, ex.show_simplified(step, labels))),
 };
 
 lazy_part!(

@@ -90,7 +90,7 @@ pub fn StudentPrompt(
     disclosure: Option<RwSignal<Disclosure>>,
 ) -> impl IntoView {
     let i18n = I18n::get();
-    if let (Some(out), Ok(ex)) = (disclosure, Exercise::from_file(&exercise.file)) {
+    if let (Some(out), Ok(ex)) = (disclosure, Exercise::from_file_deferred(&exercise.file)) {
         let none = BTreeMap::new();
         out.set(Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &none));
     }

@@ -1,5 +1,7 @@
 //! The symbolic result of every step: the paper's expanded product (Fig. 3) or the
-//! simplified form, typeset, with LaTeX and MATLAB text to copy.
+//! simplified form, typeset, with LaTeX and MATLAB text to copy. A part of the page
+//! (`super::lazy`): with the symbolic product, its code is fetched when the panel is
+//! first shown (or with the checker, which multiplies out too).
 
 use leptos::prelude::*;
 
@@ -11,6 +13,21 @@ use crate::steps::steps;
 use crate::symbolic::Naming;
 use crate::symbolic::{Rendering, SymbolicSteps};
 use crate::workbench::Disclosure;
+
+super::lazy::lazy_part!(
+    /// Loads the Symbolic panel's code.
+    pub fn symbolic_part -> super::lazy::Make<(Signal<Option<Chain>>, Signal<Disclosure>)> = symbolic_panel;
+);
+
+/// The Symbolic panel: [`SymbolicView`] of the page's chain, made again when it changes.
+fn symbolic_panel((chain, shown): (Signal<Option<Chain>>, Signal<Disclosure>)) -> AnyView {
+    (move || {
+        chain
+            .get()
+            .map(|c| view! { <SymbolicView chain=c shown=shown/> })
+    })
+    .into_any()
+}
 
 /// Every step of `chain` multiplied out symbolically. The rendering and the names (the
 /// joints' own, or their labels q1, q2 as in Fig. 3) are the student's choice.

@@ -54,8 +54,11 @@ pub struct Exercise {
     /// Each hint in every language its file gives.
     translated_hints: BTreeMap<String, Vec<crate::exercise::Statement>>,
     labels: bool,
-    /// The steps asked as numbers at a time (`r_1M@t`).
+    /// The steps asked as numbers at a time (`r_1M@t`): without the "calculator in
+    /// degrees" diagnosis in a deferred exercise until it is [`ready`](Self::ready).
     numeric: NumericSteps,
+    /// `numeric` with that diagnosis, once the chain is multiplied out.
+    numeric_with_degrees: OnceCell<NumericSteps>,
     /// Every step's name, symbolic and numeric, in the order asked.
     asked: Vec<String>,
 }
@@ -80,6 +83,7 @@ impl Exercise {
         Self {
             asked: steps.iter().map(|s| s.name.clone()).collect(),
             numeric: NumericSteps::default(),
+            numeric_with_degrees: OnceCell::new(),
             steps,
             chain,
             symbolic: OnceCell::new(),
@@ -103,29 +107,21 @@ impl Exercise {
         Ok(exercise)
     }
 
-    /// [`from_file`](Self::from_file), multiplying the chain out only when first needed,
-    /// unless the file asks for numbers at a time (their references need it now).
+    /// [`from_file`](Self::from_file), multiplying the chain out only when first needed:
+    /// until then its numeric steps (`r_1M@t`) are checked without the "calculator in
+    /// degrees" diagnosis, which needs the chain multiplied out.
     ///
     /// # Errors
-    /// A [`SymbolicError`] when the file asks for numbers and the chain is outside the
-    /// exact class or too large.
+    /// None today: the `Result` is [`from_file`](Self::from_file)'s.
     pub fn from_file_deferred(file: &ExerciseFile) -> Result<Self, SymbolicError> {
         let chain = file.chain().clone();
-        let symbolic = OnceCell::new();
-        let numeric = if file.numeric_steps().is_empty() {
-            NumericSteps::none(file)
-        } else {
-            let s = SymbolicSteps::new(&chain)?;
-            let numeric = NumericSteps::new(file, s.symbolic());
-            let _ = symbolic.set(Ok(s));
-            numeric
-        };
         Ok(Self {
-            numeric,
+            numeric: NumericSteps::numbers_only(file),
+            numeric_with_degrees: OnceCell::new(),
             asked: file.asked().to_vec(),
             steps: file.steps().to_vec(),
             chain,
-            symbolic,
+            symbolic: OnceCell::new(),
             options: file.checker_options(),
             reveal: file.reveal(),
             hints: file
@@ -142,13 +138,19 @@ impl Exercise {
         })
     }
 
-    /// Multiplies the chain out if that is not done yet.
+    /// Multiplies the chain out if that is not done yet (and gives the numeric steps
+    /// their "calculator in degrees" diagnosis).
     ///
     /// # Errors
     /// A [`SymbolicError`] when the chain is outside the exact class or too large (then
-    /// nothing can be checked or revealed).
+    /// nothing symbolic can be checked or revealed; numeric steps still can).
     pub fn ready(&self) -> Result<(), SymbolicError> {
-        self.symbolic().map(|_| ())
+        let symbolic = self.symbolic()?;
+        if !self.numeric.is_empty() {
+            self.numeric_with_degrees
+                .get_or_init(|| self.numeric.with_degrees(&self.chain, symbolic.symbolic()));
+        }
+        Ok(())
     }
 
     fn symbolic(&self) -> Result<&SymbolicSteps, SymbolicError> {
@@ -161,7 +163,7 @@ impl Exercise {
     /// The steps asked as numbers at a time (`r_1M@t`), in the order asked.
     #[must_use]
     pub fn numeric(&self) -> &NumericSteps {
-        &self.numeric
+        self.numeric_with_degrees.get().unwrap_or(&self.numeric)
     }
 
     /// Every step's name, symbolic and numeric (`r_1M@t`), in the order asked.
@@ -552,6 +554,23 @@ mod tests {
         let typed = cells(&PLANAR_3R_R_1M_SHORTHAND);
         assert!(deferred.check(&r, &typed, true).unwrap().is_correct());
         assert!(deferred.ready().is_ok());
+        // Numbers at a time: the same numbers at once, the degrees slip named once ready.
+        let file =
+            crate::exercise::load(include_str!("../../exercises/rtt-variants.toml")).unwrap();
+        let (eager, deferred) = (
+            Exercise::from_file(&file).unwrap(),
+            Exercise::from_file_deferred(&file).unwrap(),
+        );
+        assert!(deferred.symbolic.get().is_none());
+        let in_degrees = cells(&["0.69995", "0.008552", "0.5", "1"]);
+        let numeric = |ex: &Exercise| ex.numeric().check("r_1M@t", &in_degrees);
+        assert_eq!(
+            deferred.numeric().solution("r_1M@t"),
+            eager.numeric().solution("r_1M@t")
+        );
+        assert_ne!(numeric(&deferred), numeric(&eager));
+        assert!(deferred.ready().is_ok());
+        assert_eq!(numeric(&deferred), numeric(&eager));
     }
 
     #[test]

@@ -16,6 +16,7 @@ use crate::check::{
 };
 use crate::exercise::ExerciseFile;
 use crate::i18n::{msg, Message, UserMessage};
+use crate::kinematics::Chain;
 use crate::steps::{NumericStep, Shape};
 use crate::symbolic::SymbolicChain;
 
@@ -56,33 +57,48 @@ impl NumericSteps {
     /// out (for the "calculator in degrees" diagnosis).
     #[must_use]
     pub fn new(file: &ExerciseFile, symbolic: &SymbolicChain) -> Self {
-        let times: Vec<(f64, Option<String>)> = file
-            .numeric_steps()
-            .iter()
-            .map(|s| (s.time, Some(s.name())))
-            .collect();
-        let asked = file
-            .numeric_steps()
+        Self::computed(
+            file.chain(),
+            file.numeric_steps(),
+            file.tolerance(),
+            Some(symbolic),
+        )
+    }
+
+    /// [`new`](Self::new) without the chain multiplied out: the right numbers and the
+    /// other times, not the "calculator in degrees" diagnosis, until
+    /// [`with_degrees`](Self::with_degrees) (the page multiplies out after its first
+    /// screen, with the checker).
+    #[must_use]
+    pub fn numbers_only(file: &ExerciseFile) -> Self {
+        Self::computed(file.chain(), file.numeric_steps(), file.tolerance(), None)
+    }
+
+    /// These steps again on `chain`, with the "calculator in degrees" diagnosis from
+    /// `symbolic`, its chain multiplied out: as [`new`](Self::new) gives them.
+    #[must_use]
+    pub fn with_degrees(&self, chain: &Chain, symbolic: &SymbolicChain) -> Self {
+        let steps: Vec<NumericStep> = self.asked.iter().map(|a| a.step.clone()).collect();
+        Self::computed(chain, &steps, self.tolerance, Some(symbolic))
+    }
+
+    fn computed(
+        chain: &Chain,
+        steps: &[NumericStep],
+        tolerance: Tolerance,
+        symbolic: Option<&SymbolicChain>,
+    ) -> Self {
+        let times: Vec<(f64, Option<String>)> =
+            steps.iter().map(|s| (s.time, Some(s.name()))).collect();
+        let asked = steps
             .iter()
             .map(|s| NumericAsked {
                 step: s.clone(),
                 name: s.name(),
-                reference: NumericReference::new(file.chain(), Some(symbolic), s, &times),
+                reference: NumericReference::new(chain, symbolic, s, &times),
             })
             .collect();
-        Self {
-            asked,
-            tolerance: file.tolerance(),
-        }
-    }
-
-    /// The numeric steps of `file` when it asks for none (its tolerance only).
-    #[must_use]
-    pub fn none(file: &ExerciseFile) -> Self {
-        Self {
-            asked: Vec::new(),
-            tolerance: file.tolerance(),
-        }
+        Self { asked, tolerance }
     }
 
     /// Whether there are none.
@@ -330,6 +346,24 @@ mod tests {
         );
         assert!(entry_message(&degrees.entries[2], &degrees.diagnoses).is_none());
         assert!(steps.check("T_12", &[]).is_none());
+    }
+
+    #[test]
+    fn numbers_only_are_the_same_numbers_and_gain_degrees_from_the_product() {
+        let (file, full) = rtt();
+        let plain = NumericSteps::numbers_only(&file);
+        let in_degrees = cells(&["0.69995", "0.008552", "0.5", "1"]);
+        for (a, b) in plain.all().iter().zip(full.all()) {
+            assert_eq!((&a.name, a.values()), (&b.name, b.values()));
+        }
+        // Without the product a degrees slip is only wrong; with it, named.
+        let check = |s: &NumericSteps| s.check("r_1M@t", &in_degrees).unwrap().unwrap();
+        assert!(!check(&plain).is_correct());
+        assert!(!check(&plain).diagnoses.contains(&NumericDiagnosis::Degrees));
+        let symbolic = SymbolicChain::new(file.chain()).unwrap();
+        let gained = plain.with_degrees(file.chain(), &symbolic);
+        assert_eq!(check(&gained), check(&full));
+        assert_eq!(check(&gained).diagnoses, [NumericDiagnosis::Degrees]);
     }
 
     #[test]

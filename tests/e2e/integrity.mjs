@@ -234,6 +234,8 @@ async function main() {
 
       // The solutions, from free practice on the same model.
       await page.goto(url, { waitUntil: 'load' });
+      // The Symbolic panel's code comes when it is first shown.
+      await showPanel(page, 'symbolic');
       await page.getByTestId('sym-r_1M').waitFor({ state: 'attached', timeout: 20000 });
       const truth = await solutions(page);
       const r1m = truth.find((s) => s.what === 'r_1M matlab simplified');
@@ -248,7 +250,9 @@ async function main() {
       await page.goto(`${url}?exercise=homework/rr-paper.toml`, { waitUntil: 'load' });
       await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
       // v_1M is not asked: the Symbolic section is drawn when it is there.
+      await showPanel(page, 'symbolic');
       await page.getByTestId('sym-v_1M').waitFor({ state: 'attached', timeout: 10000 });
+      await showPanel(page, 'work');
       check((await page.getByTestId('wb-reveal-step').count()) === 0, 'the homework offers to reveal a step');
       for (const rendering of RENDERINGS) {
         for (const labels of [false, true]) {

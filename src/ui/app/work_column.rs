@@ -13,10 +13,11 @@ use super::super::lazy::LazyPart;
 use super::super::page::{own_title, own_work_key, Panel};
 use super::super::panels::{PanelBox, PanelTabs};
 use super::super::source::Source;
+use super::super::symbolic_view::symbolic_part;
 use super::super::workspace::workspace_part;
 use super::super::{
     ChainOperations, CompanionNote, ExercisePanel, GridControl, ModelInfo, ModelPicker, Results,
-    SymbolicView, Workbench,
+    Workbench,
 };
 use super::model::Page;
 use super::{Actions, Opened};
@@ -45,15 +46,14 @@ pub fn WorkColumn(
     let chain = page.shown;
     let disclosure = page.reported.disclosure;
     let hides = Signal::derive(move || disclosure.with(Disclosure::hides_anything));
-    let symbolic = move || {
-        chain
-            .loaded()
-            .map(|c| view! { <SymbolicView chain=c shown=disclosure/> })
-    };
-    // The workspace, the editor and the scripts are loaded when their panel is first
-    // shown (super::super::lazy).
+    // Symbolic, the workspace, the editor and the scripts are loaded when their panel is
+    // first shown (super::super::lazy).
     let loaded = Signal::derive(move || chain.loaded());
     let shown = move |p: Panel| Signal::derive(move || selected.get() == p);
+    let symbolic = move || {
+        let inputs = (loaded, Signal::from(disclosure));
+        view! { <LazyPart load=|| Box::pin(symbolic_part()) inputs=inputs wanted=shown(Panel::Symbolic)/> }
+    };
     let workspace = move || {
         view! { <LazyPart load=|| Box::pin(workspace_part()) inputs=loaded wanted=shown(Panel::Workspace)/> }
     };

@@ -129,22 +129,41 @@ impl Bench {
     /// read once it is there.
     fn check_step(self, tell: bool) {
         let name = self.current.get_untracked();
-        if numeric_step::check(self, &name) {
-            if tell {
-                show_report();
+        self.with_checker(true, move |checker| {
+            // A numeric step's "calculator in degrees" needs the chain multiplied out.
+            let numeric = self.exercise.with_value(|ex| {
+                let numeric = ex.numeric().get(&name).is_some();
+                if numeric {
+                    let _ = (checker.ready)(ex);
+                }
+                numeric
+            });
+            if numeric {
+                numeric_step::check(self, &name);
+                if tell {
+                    show_report();
+                }
+            } else {
+                self.check_step_with(checker, &name, tell);
             }
-            return;
+        });
+    }
+
+    /// Runs `then` with the checker once it is there (`super::checking`), saying on the
+    /// page while it is fetched (when `say`) or when it cannot be; not once the page is
+    /// gone.
+    fn with_checker(self, say: bool, then: impl FnOnce(super::checking::Checking) + 'static) {
+        if say && super::checking::checker().is_none() {
+            self.checker.set(CheckerState::Fetching);
         }
-        self.checker.set(CheckerState::Fetching);
         super::checking::with_checker(move |checker| {
             let Ok(checker) = checker else {
                 self.checker.try_set(CheckerState::Failed);
                 return;
             };
             self.checker.try_set(CheckerState::Ready);
-            // The page may be gone by then.
             if self.exercise.try_with_value(|_| ()).is_some() {
-                self.check_step_with(checker, &name, tell);
+                then(checker);
             }
         });
     }
@@ -285,7 +304,6 @@ impl Bench {
     /// Checks again every step whose cells are all filled (with nothing typed, nothing
     /// to check: the checker's part is not fetched for it).
     fn check_all(self) {
-        numeric_step::check_all(self);
         let model = self.model.get_value();
         let typed = self.work.with_untracked(|w| {
             w.model(&model)
@@ -293,22 +311,19 @@ impl Bench {
         });
         if !typed && super::checking::checker().is_none() {
             self.checks.set(BTreeMap::new());
+            self.numeric.set(BTreeMap::new());
             return;
         }
-        super::checking::with_checker(move |checker| {
-            let Ok(checker) = checker else {
-                self.checker.try_set(CheckerState::Failed);
-                return;
-            };
-            self.checker.try_set(CheckerState::Ready);
+        // Not said while it comes: nothing was asked yet.
+        self.with_checker(false, move |checker| {
             // Read now: what was typed while the checker came is checked too.
-            let Some(checks) = self.exercise.try_with_value(|ex| {
+            let checks = self.exercise.with_value(|ex| {
+                let _ = (checker.ready)(ex);
                 let labels = untrack(|| self.labels());
                 self.work
                     .with_untracked(|w| (checker.filled)(ex, w.model(&model), labels))
-            }) else {
-                return;
-            };
+            });
+            numeric_step::check_all(self);
             self.checks.set(checks);
         });
     }
@@ -352,10 +367,25 @@ impl Bench {
                 return;
             }
         }
+        self.with_checker(true, move |checker| {
+            self.reveal_with(checker, &name, (whole, focused), form);
+        });
+    }
+
+    /// [`reveal`](Self::reveal) of the cell or step asked, once the checker (which
+    /// multiplies the chain out) is here.
+    fn reveal_with(
+        self,
+        checker: super::checking::Checking,
+        name: &str,
+        (whole, focused): (bool, usize),
+        form: Rendering,
+    ) {
+        let name = name.to_string();
         let labels = untrack(|| self.labels());
         let solution = self.exercise.with_value(|ex| {
             ex.step(&name)
-                .and_then(|s| ex.solution(&s, form, labels))
+                .and_then(|s| (checker.solution)(ex, &s, form, labels))
                 .or_else(|| ex.numeric().solution(&name))
         });
         let Some(solution) = solution else {
@@ -465,6 +495,8 @@ pub fn Workbench(
             ex.file.title().to_string(),
         )
     });
+    // An exercise or the student's own chain may not multiply out (below).
+    let may_fail = exercise.is_some() || work_key.is_some();
     let (model, title) = match &exercise {
         Some(ex) => (ex.key.clone(), ex.file.title().to_string()),
         None => (
@@ -472,14 +504,12 @@ pub fn Workbench(
             chain.spec().title.clone(),
         ),
     };
-    // On the page the chain is multiplied out in a step after the first screen (its
-    // first cell takes input sooner), or at the first check before it.
-    let start = super::app::Start::get();
-    let built = match (&exercise, start.is_some()) {
-        (Some(ex), true) => Exercise::from_file_deferred(&ex.file),
-        (Some(ex), false) => Exercise::from_file(&ex.file),
-        (None, true) => Ok(Exercise::deferred(chain)),
-        (None, false) => Exercise::new(chain),
+    // The chain is multiplied out by the checker's part (`super::checking`): at the first
+    // check or solution, or, for an exercise or the student's own chain (when it does not
+    // multiply out, that is said in place of the workbench), after the first screen. Every shipped model multiplies out (`model::builtin_chains`' tests).
+    let built = match &exercise {
+        Some(ex) => Exercise::from_file_deferred(&ex.file),
+        None => Ok(Exercise::deferred(chain)),
     };
     let exercise =
         match built {
@@ -522,12 +552,18 @@ pub fn Workbench(
     // A chain that cannot be multiplied out has nothing to check against: said in place
     // of the workbench once the step finds it.
     let failed = RwSignal::new(None::<crate::symbolic::SymbolicError>);
-    if let Some(start) = start {
-        start.later(super::app::Step::Exercise, move || {
-            if let Some(Err(e)) = bench.exercise.try_with_value(Exercise::ready) {
-                failed.try_set(Some(e));
-            }
-        });
+    if may_fail {
+        let multiply_out = move || {
+            bench.with_checker(false, move |checker| {
+                if let Some(Err(e)) = bench.exercise.try_with_value(checker.ready) {
+                    failed.try_set(Some(e));
+                }
+            });
+        };
+        match super::app::Start::get() {
+            Some(start) => start.later(super::app::Step::Exercise, multiply_out),
+            None => multiply_out(),
+        }
     }
     if let Some(out) = disclosure {
         // Set before the rest of the page is drawn, then after every check.

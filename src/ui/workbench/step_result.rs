@@ -26,9 +26,12 @@ pub(super) fn StepResult(
             return None;
         }
         let labels = bench.labels();
+        // Correct: checked, so the checker (which multiplies out) is here.
+        let show = crate::ui::checking::checker()?.show;
         let (paper, simplified, s) = bench.exercise.with_value(|ex| {
             let s = ex.step(&step)?;
-            Some((ex.show(&s, labels)?, ex.show_simplified(&s, labels), s))
+            let (paper, simplified) = show(ex, &s, labels)?;
+            Some((paper, simplified, s))
         })?;
         // The simplified form only where it reads differently.
         let simplified = simplified.filter(|x| x.matlab != paper.matlab).map(|x| {
