@@ -144,6 +144,31 @@ async function main() {
     // answer the editor's fetch from its cache, uncompressed (offline.mjs tests it).
     { launch: { serviceWorkers: 'block' } });
 
+    // A solution asked for before any check: the checker's part (which multiplies the
+    // chain out) comes, and the focused cell gets the solution; the Symbolic panel's part
+    // is fetched only when that panel is shown.
+    await withBrowser(async (context) => {
+      const page = await context.newPage();
+      const problems = watchProblems(page);
+      await page.goto(url, { waitUntil: 'load' });
+      const first = page.locator('[data-testid="wb-cell-0"] input');
+      await first.waitFor({ timeout: 20000 });
+      await first.focus();
+      page.once('dialog', (d) => d.accept());
+      await page.getByTestId('wb-reveal-cell').click();
+      await page.waitForFunction(() => document.querySelector('[data-testid="wb-cell-0"] input').value !== '', null, { timeout: 20000 });
+      // (cos(phi2) by the joint's name, cos(q1) by its label)
+      check(/^cos\((phi2|q1)\)$/.test(await first.inputValue()), `the revealed T_12[1,1] is "${await first.inputValue()}"`);
+      const names = () => page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name.split('/').pop()));
+      check((await names()).includes(part('checker_part')), 'a Reveal before any check did not fetch the checker');
+      check(!(await names()).includes(part('symbolic_part')), 'the Symbolic panel\'s part was fetched before the panel was shown');
+      await showPanel(page, 'symbolic');
+      await page.getByTestId('sym-r_1M').waitFor({ state: 'attached', timeout: 20000 });
+      check((await names()).includes(part('symbolic_part')), 'the Symbolic panel showed without its part');
+      check(problems.length === 0, `problems revealing first:\n${problems.join('\n')}`);
+      console.log('serving.mjs: a Reveal before any check fetches the checker and fills the cell; Symbolic\'s part comes with its panel');
+    });
+
     // The bench page is a part too: it mounts and makes its cases (scripts/bench-browser.mjs
     // runs them; here they are only made, not timed).
     await withBrowser(async (context) => {
