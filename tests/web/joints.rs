@@ -91,6 +91,8 @@ async fn the_paper_rr_arm_is_shown_beside_the_conventional_one() {
 #[wasm_bindgen_test]
 async fn every_step_is_shown_symbolically_as_the_paper_multiplies_out() {
     let page = Page::open().await;
+    // The panel's part is made when the panel is first shown.
+    page.show_panel("symbolic").await;
     let t13 = |page: &Page| {
         page.find::<HtmlElement>("[data-testid=\"sym-T_13\"]")
             .inner_html()
