@@ -40,9 +40,25 @@ fn radians(n: i64) -> String {
 /// tangent replaced by its radian value, and the conversions made; `None` when there is
 /// none.
 pub(crate) fn in_radians(expr: &Expr) -> Option<(Expr, Vec<DegreeConversion>)> {
-    let mut conversions = Vec::new();
-    let fixed = walk(expr, false, &mut conversions);
-    (!conversions.is_empty()).then_some((fixed, conversions))
+    rewritten(expr, walk)
+}
+
+/// `expr` rewritten by `rewrite` from the top (outside any trig call), with what it
+/// found, each once; `None` when it found nothing.
+fn rewritten<T>(
+    expr: &Expr,
+    rewrite: fn(&Expr, bool, &mut Vec<T>) -> Expr,
+) -> Option<(Expr, Vec<T>)> {
+    let mut found = Vec::new();
+    let fixed = rewrite(expr, false, &mut found);
+    (!found.is_empty()).then_some((fixed, found))
+}
+
+/// Adds `x` to `found` unless it is there.
+fn note<T: PartialEq>(found: &mut Vec<T>, x: T) {
+    if !found.contains(&x) {
+        found.push(x);
+    }
 }
 
 /// `additive`: whether `e` is a summand of a trig argument (so a number there is an
@@ -57,13 +73,13 @@ fn walk(e: &Expr, additive: bool, out: &mut Vec<DegreeConversion>) -> Expr {
             // |value| ≤ 360, an integer: the conversion is exact.
             #[allow(clippy::cast_possible_truncation)]
             let n = *value as i64;
-            let conversion = DegreeConversion {
-                degrees: text.clone(),
-                radians: radians(n),
-            };
-            if !out.contains(&conversion) {
-                out.push(conversion);
-            }
+            note(
+                out,
+                DegreeConversion {
+                    degrees: text.clone(),
+                    radians: radians(n),
+                },
+            );
             let number = |value: f64, text: String| Expr::Number {
                 value,
                 text,
@@ -131,9 +147,7 @@ fn constant(e: &Expr) -> Option<f64> {
 /// taken out (`cos(q1*pi/180 + q2*pi/180)` → `cos(q1 + q2)`), and the factors as written;
 /// `None` when there is none.
 pub(crate) fn without_conversions(expr: &Expr) -> Option<(Expr, Vec<String>)> {
-    let mut found = Vec::new();
-    let fixed = strip(expr, false, &mut found);
-    (!found.is_empty()).then_some((fixed, found))
+    rewritten(expr, strip)
 }
 
 fn strip(e: &Expr, inside: bool, found: &mut Vec<String>) -> Expr {
@@ -157,9 +171,7 @@ fn strip(e: &Expr, inside: bool, found: &mut Vec<String>) -> Expr {
             if let (Some(name), false, Some(first)) =
                 (value.and_then(conversion), divides, rest.first())
             {
-                if !found.iter().any(|f| f == name) {
-                    found.push(name.to_string());
-                }
+                note(found, name.to_string());
                 let first = strip(first, inside, found);
                 return rest[1..].iter().fold(first, |acc, f| {
                     Expr::Binary(
@@ -258,22 +270,14 @@ mod tests {
         let strip = |t: &str| {
             without_conversions(&parse(t).unwrap()).map(|(e, f)| (e.to_string(), f.join(" ")))
         };
-        assert_eq!(
-            strip("cos(q1*pi/180 + q2*pi/180)"),
-            Some(("cos(q1 + q2)".into(), "*pi/180".into()))
-        );
-        assert_eq!(
-            strip("l2*sin(57.29578*q1)"),
-            Some(("l2*sin(q1)".into(), "*180/pi".into()))
-        );
-        assert_eq!(
-            strip("cos(pi/180*(q1 + q2))"),
-            Some(("cos(q1 + q2)".into(), "*pi/180".into()))
-        );
-        assert_eq!(
-            strip("cos(q1*180/pi)"),
-            Some(("cos(q1)".into(), "*180/pi".into()))
-        );
+        for (text, fixed, factor) in [
+            ("cos(q1*pi/180 + q2*pi/180)", "cos(q1 + q2)", "*pi/180"),
+            ("l2*sin(57.29578*q1)", "l2*sin(q1)", "*180/pi"),
+            ("cos(pi/180*(q1 + q2))", "cos(q1 + q2)", "*pi/180"),
+            ("cos(q1*180/pi)", "cos(q1)", "*180/pi"),
+        ] {
+            assert_eq!(strip(text), Some((fixed.into(), factor.into())), "{text}");
+        }
         assert_eq!(strip("cos(2*q1) + pi/180*l2"), None);
         assert_eq!(strip("cos(q1/180) + cos(q1*pi/90)"), None);
     }

@@ -46,14 +46,16 @@ mod tests {
     #[test]
     fn crc32_gives_the_published_check_values() {
         // The check value of the CRC catalogue, and values zlib's crc32 gives.
-        assert_eq!(crc32(b""), 0);
-        assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
-        assert_eq!(crc32(b"a"), 0xE8B7_BE43);
-        assert_eq!(
-            crc32(b"The quick brown fox jumps over the lazy dog"),
-            0x414F_A339
-        );
-        assert_eq!(crc32(&[0u8; 32]), 0x190A_55AD);
-        assert_eq!(crc32(&[0xFFu8; 32]), 0xFF6C_AB0B);
+        let fox = b"The quick brown fox jumps over the lazy dog";
+        for (bytes, check) in [
+            (&b""[..], 0),
+            (b"123456789", 0xCBF4_3926),
+            (b"a", 0xE8B7_BE43),
+            (fox, 0x414F_A339),
+            (&[0u8; 32], 0x190A_55AD),
+            (&[0xFFu8; 32], 0xFF6C_AB0B),
+        ] {
+            assert_eq!(crc32(bytes), check, "{bytes:?}");
+        }
     }
 }

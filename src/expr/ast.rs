@@ -1,4 +1,5 @@
 use std::fmt;
+use std::ops::{Add, Div, Mul, Sub};
 
 /// A parsed expression. Every node keeps the column (1-based, in characters) where it
 /// starts, so that errors found later (an unknown symbol, say) can point at it.
@@ -64,12 +65,21 @@ impl BinaryOp {
     /// The operation on two numbers.
     #[must_use]
     pub fn apply(self, a: f64, b: f64) -> f64 {
+        self.apply_with(a, b, f64::powf)
+    }
+
+    /// The operation on two values of a number type whose power is `pow`.
+    #[must_use]
+    pub fn apply_with<V>(self, a: V, b: V, pow: impl FnOnce(V, V) -> V) -> V
+    where
+        V: Add<Output = V> + Sub<Output = V> + Mul<Output = V> + Div<Output = V>,
+    {
         match self {
             Self::Add => a + b,
             Self::Sub => a - b,
             Self::Mul => a * b,
             Self::Div => a / b,
-            Self::Pow => a.powf(b),
+            Self::Pow => pow(a, b),
         }
     }
 }

@@ -23,11 +23,7 @@ enum Instr {
     Joint(usize),
     Time,
     Neg,
-    Add,
-    Sub,
-    Mul,
-    Div,
-    Pow,
+    Binary(BinaryOp),
     Call(Function),
 }
 
@@ -127,6 +123,15 @@ trait Value:
     fn pow(self, exponent: Self) -> Self;
 }
 
+/// The functions of [`Value`], each the type's own method of that name.
+macro_rules! own_functions {
+    ($($f:ident),*) => {
+        $(fn $f(self) -> Self {
+            Self::$f(self)
+        })*
+    };
+}
+
 impl Value for Jet {
     fn constant(c: Jet) -> Self {
         c
@@ -134,18 +139,7 @@ impl Value for Jet {
     fn time(t: f64) -> Self {
         Jet::new(t, 1.0, 0.0)
     }
-    fn sin(self) -> Self {
-        Jet::sin(self)
-    }
-    fn cos(self) -> Self {
-        Jet::cos(self)
-    }
-    fn tan(self) -> Self {
-        Jet::tan(self)
-    }
-    fn sqrt(self) -> Self {
-        Jet::sqrt(self)
-    }
+    own_functions!(sin, cos, tan, sqrt);
     fn pow(self, exponent: Self) -> Self {
         Jet::pow(self, exponent)
     }
@@ -158,18 +152,7 @@ impl Value for f64 {
     fn time(t: f64) -> Self {
         t
     }
-    fn sin(self) -> Self {
-        f64::sin(self)
-    }
-    fn cos(self) -> Self {
-        f64::cos(self)
-    }
-    fn tan(self) -> Self {
-        f64::tan(self)
-    }
-    fn sqrt(self) -> Self {
-        f64::sqrt(self)
-    }
+    own_functions!(sin, cos, tan, sqrt);
     fn pow(self, exponent: Self) -> Self {
         self.powf(exponent)
     }
@@ -197,11 +180,7 @@ fn unary<V: Value>(instr: Instr, x: V) -> V {
 
 fn binary<V: Value>(instr: Instr, a: V, b: V) -> V {
     match instr {
-        Instr::Add => a + b,
-        Instr::Sub => a - b,
-        Instr::Mul => a * b,
-        Instr::Div => a / b,
-        Instr::Pow => a.pow(b),
+        Instr::Binary(op) => op.apply_with(a, b, V::pow),
         _ => a,
     }
 }
@@ -236,14 +215,7 @@ fn emit<'a>(
         Expr::Binary(op, a, b) => {
             emit(a, names, code)?;
             emit(b, names, code)?;
-            let instr = match op {
-                BinaryOp::Add => Instr::Add,
-                BinaryOp::Sub => Instr::Sub,
-                BinaryOp::Mul => Instr::Mul,
-                BinaryOp::Div => Instr::Div,
-                BinaryOp::Pow => Instr::Pow,
-            };
-            push_folded(code, instr, 2);
+            push_folded(code, Instr::Binary(*op), 2);
         }
     }
     Ok(())

@@ -763,16 +763,10 @@ mod tests {
     fn a_non_finite_sample_in_a_later_block_stops_there() {
         // sqrt of a negative number from t = 1.31 on: sample 131, the second lane of a
         // pair in the second block.
-        let chain = load(
-            "chainlab = 1\nname = \"x\"\npoint = [1, 0, 0]\n[[joints]]\nname = \"q\"\nmotion = { law = \"linear\", q0 = 1.305, omega = -1 }\n\
-             [[transforms]]\nops = [\"Rz(q)\", \"Tx(sqrt(q))\"]\n",
-        )
-        .unwrap();
+        let chain = one_joint("[1, 0, 0]", (1.305, -1.0), r#""Rz(q)", "Tx(sqrt(q))""#);
         let grid = TimeGrid::new(0.0, 0.01, 3.0).unwrap();
-        assert_pairs_equal_singles(&chain, &grid);
-        let mut out = Trajectory::default();
-        let err = chain.sample_into(&grid, &mut out).unwrap_err();
-        assert_eq!(err.t, grid.time(131));
+        let (t, out) = stops(&chain, &grid);
+        assert_eq!(t, grid.time(131));
         assert_eq!(out.len(), 131);
         let (mut joints, mut stack) = (Vec::new(), Vec::new());
         let p = chain.point_at(grid.time(130), &mut joints, &mut stack);
@@ -782,11 +776,7 @@ mod tests {
     #[test]
     fn huge_finite_coordinates_are_not_taken_for_an_overflow() {
         // x + y overflows, each coordinate does not: every sample is kept.
-        let chain = load(
-            "chainlab = 1\nname = \"x\"\npoint = [1.5e308, 1.5e308, 0]\n[[joints]]\nname = \"q\"\nmotion = { law = \"linear\", q0 = 0, omega = 1 }\n\
-             [[transforms]]\nops = [\"Tz(q)\"]\n",
-        )
-        .unwrap();
+        let chain = one_joint("[1.5e308, 1.5e308, 0]", (0.0, 1.0), r#""Tz(q)""#);
         let grid = TimeGrid::new(0.0, 0.25, 2.0).unwrap();
         let traj = chain.sample(&grid).unwrap();
         assert_eq!(traj.len(), grid.len());
@@ -796,16 +786,28 @@ mod tests {
 
     #[test]
     fn a_non_finite_sample_stops_with_its_time() {
-        let chain = load(
-            "chainlab = 1\nname = \"x\"\npoint = [1, 0, 0]\n[[joints]]\nname = \"q\"\nmotion = { law = \"linear\", q0 = -1, omega = 1 }\n\
-             [[transforms]]\nops = [\"Tx(1/q)\"]\n",
-        )
-        .unwrap();
-        let grid = TimeGrid::new(0.0, 0.25, 2.0).unwrap();
-        assert_pairs_equal_singles(&chain, &grid);
-        let mut out = Trajectory::default();
-        let err = chain.sample_into(&grid, &mut out).unwrap_err();
-        assert_eq!(err.t, 1.0);
+        let chain = one_joint("[1, 0, 0]", (-1.0, 1.0), r#""Tx(1/q)""#);
+        let (t, out) = stops(&chain, &TimeGrid::new(0.0, 0.25, 2.0).unwrap());
+        assert_eq!(t, 1.0);
         assert_eq!(out.len(), 4);
+    }
+
+    /// A chain with the point M at `point` and one joint `q = q0 + omega·t`, its one
+    /// transform's operations `ops`.
+    fn one_joint(point: &str, (q0, omega): (f64, f64), ops: &str) -> Chain {
+        load(&format!(
+            "chainlab = 1\nname = \"x\"\npoint = {point}\n[[joints]]\nname = \"q\"\n\
+             motion = {{ law = \"linear\", q0 = {q0}, omega = {omega} }}\n[[transforms]]\nops = [{ops}]\n"
+        ))
+        .unwrap()
+    }
+
+    /// The time sampling `grid` stops at (pairs of lanes and single samples agreeing),
+    /// and the samples kept before it.
+    fn stops(chain: &Chain, grid: &TimeGrid) -> (f64, Trajectory) {
+        assert_pairs_equal_singles(chain, grid);
+        let mut out = Trajectory::default();
+        let err = chain.sample_into(grid, &mut out).unwrap_err();
+        (err.t, out)
     }
 }

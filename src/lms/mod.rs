@@ -89,25 +89,18 @@ impl ScormVersion {
     /// The name of `method` on that object.
     #[must_use]
     pub fn method(self, method: Method) -> &'static str {
-        use Method as M;
-        match (self, method) {
-            (Self::Scorm12, M::Initialize) => "LMSInitialize",
-            (Self::Scorm12, M::Terminate) => "LMSFinish",
-            (Self::Scorm12, M::GetValue) => "LMSGetValue",
-            (Self::Scorm12, M::SetValue) => "LMSSetValue",
-            (Self::Scorm12, M::Commit) => "LMSCommit",
-            (Self::Scorm12, M::GetLastError) => "LMSGetLastError",
-            (Self::Scorm12, M::GetErrorString) => "LMSGetErrorString",
-            (Self::Scorm12, M::GetDiagnostic) => "LMSGetDiagnostic",
-            (Self::Scorm2004, M::Initialize) => "Initialize",
-            (Self::Scorm2004, M::Terminate) => "Terminate",
-            (Self::Scorm2004, M::GetValue) => "GetValue",
-            (Self::Scorm2004, M::SetValue) => "SetValue",
-            (Self::Scorm2004, M::Commit) => "Commit",
-            (Self::Scorm2004, M::GetLastError) => "GetLastError",
-            (Self::Scorm2004, M::GetErrorString) => "GetErrorString",
-            (Self::Scorm2004, M::GetDiagnostic) => "GetDiagnostic",
-        }
+        // Row: the method, in the enum's order; column: the edition, 1.2 then 2004.
+        const NAMES: [[&str; 2]; 8] = [
+            ["LMSInitialize", "Initialize"],
+            ["LMSFinish", "Terminate"],
+            ["LMSGetValue", "GetValue"],
+            ["LMSSetValue", "SetValue"],
+            ["LMSCommit", "Commit"],
+            ["LMSGetLastError", "GetLastError"],
+            ["LMSGetErrorString", "GetErrorString"],
+            ["LMSGetDiagnostic", "GetDiagnostic"],
+        ];
+        NAMES[method as usize][self as usize]
     }
 
     /// The name of `element` in this edition's data model.

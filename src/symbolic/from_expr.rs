@@ -620,42 +620,42 @@ mod tests {
 
     #[test]
     fn outside_the_class() {
-        assert_eq!(
-            reason("l*tan(q)"),
-            (OutsideReason::Function(Function::Tan), 3)
-        );
-        assert_eq!(reason("q/l"), (OutsideReason::DivisionByNonConstant, 3));
-        assert_eq!(reason("q/(l - l)"), (OutsideReason::DivisionByZero, 4));
-        assert_eq!(reason("q^0.5"), (OutsideReason::NonIntegerPower, 3));
-        assert_eq!(reason("q^l"), (OutsideReason::NonIntegerPower, 3));
-        assert_eq!(reason("q^-1"), (OutsideReason::NegativePower, 3));
-        assert_eq!(reason("cos(q*l)"), (OutsideReason::NonAffineArgument, 5));
-        assert_eq!(reason("cos(q^2)"), (OutsideReason::NonAffineArgument, 5));
-        assert_eq!(reason("cos(cos(q))"), (OutsideReason::NonAffineArgument, 5));
-        assert_eq!(
-            reason("cos(q + pi/5)"),
-            (OutsideReason::IrrationalOffset, 5)
-        );
-        assert_eq!(reason("sin(pi/7)"), (OutsideReason::IrrationalOffset, 5));
-        assert_eq!(reason("cos(sqrt(2))"), (OutsideReason::IrrationalOffset, 5));
-        assert_eq!(
-            reason("sqrt(5)"),
-            (OutsideReason::Function(Function::Sqrt), 1)
-        );
-        assert_eq!(
-            reason("sqrt(-3)"),
-            (OutsideReason::Function(Function::Sqrt), 1)
-        );
-        assert_eq!(
-            reason("q/sqrt(q)"),
-            (OutsideReason::Function(Function::Sqrt), 3)
-        );
-        assert_eq!(reason("5^(1/2)"), (OutsideReason::NonIntegerPower, 4));
-        assert_eq!(reason("2^(1/3)"), (OutsideReason::NonIntegerPower, 4));
-        assert_eq!(reason("cos(pi*q)"), (OutsideReason::NonAffineArgument, 5));
-        assert_eq!(reason("2*pi*l"), (OutsideReason::PiOutsideTrig, 3));
-        assert_eq!(reason("q*pi/180"), (OutsideReason::PiOutsideTrig, 3));
-        assert_eq!(reason("l/pi"), (OutsideReason::DivisionByNonConstant, 3));
+        use Function as F;
+        use OutsideReason as R;
+        // Each reason, with the texts that have it and the column it is found at.
+        let cases: [(R, &[(&str, usize)]); 9] = [
+            (R::Function(F::Tan), &[("l*tan(q)", 3)]),
+            (
+                R::Function(F::Sqrt),
+                &[("sqrt(5)", 1), ("sqrt(-3)", 1), ("q/sqrt(q)", 3)],
+            ),
+            (R::DivisionByNonConstant, &[("q/l", 3), ("l/pi", 3)]),
+            (R::DivisionByZero, &[("q/(l - l)", 4)]),
+            (
+                R::NonIntegerPower,
+                &[("q^0.5", 3), ("q^l", 3), ("5^(1/2)", 4), ("2^(1/3)", 4)],
+            ),
+            (R::NegativePower, &[("q^-1", 3)]),
+            (
+                R::NonAffineArgument,
+                &[
+                    ("cos(q*l)", 5),
+                    ("cos(q^2)", 5),
+                    ("cos(cos(q))", 5),
+                    ("cos(pi*q)", 5),
+                ],
+            ),
+            (
+                R::IrrationalOffset,
+                &[("cos(q + pi/5)", 5), ("sin(pi/7)", 5), ("cos(sqrt(2))", 5)],
+            ),
+            (R::PiOutsideTrig, &[("2*pi*l", 3), ("q*pi/180", 3)]),
+        ];
+        for (expected, texts) in cases {
+            for &(text, column) in texts {
+                assert_eq!(reason(text), (expected.clone(), column), "{text}");
+            }
+        }
         // π that cancels is no π at all (π is transcendental: exact).
         same("(pi - pi)*q", "0");
     }

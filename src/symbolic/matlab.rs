@@ -31,29 +31,45 @@ pub fn matlab_display_matrix(
     naming: &Naming,
     spacing: Spacing,
 ) -> String {
-    let mut out = format!("{name} =\n");
-    for row in m.rows() {
-        let texts: Vec<String> = row
-            .iter()
-            .map(|e| render_paper(e, naming, spacing))
-            .collect();
-        let last = texts.len().saturating_sub(1);
-        let mut line = String::from("[");
-        for (i, t) in texts.iter().enumerate() {
-            let piece = if i == last {
-                format!("{t}]")
-            } else {
-                format!("{t},")
-            };
-            if i > 0 && line.chars().count() + 1 + piece.chars().count() > MATLAB_WIDTH {
-                out.push_str(&line);
-                out.push('\n');
-                line = piece;
-            } else {
-                line.push(' ');
-                line.push_str(&piece);
-            }
+    echo(
+        name,
+        m.rows().iter().flat_map(|row| {
+            let texts: Vec<String> = row
+                .iter()
+                .map(|e| render_paper(e, naming, spacing))
+                .collect();
+            wrapped_row(&texts)
+        }),
+    )
+}
+
+/// `[ a, b, c, d]`, continued on the next line after a comma where it would pass
+/// [`MATLAB_WIDTH`].
+fn wrapped_row(texts: &[String]) -> Vec<String> {
+    let last = texts.len().saturating_sub(1);
+    let mut lines = Vec::new();
+    let mut line = String::from("[");
+    for (i, t) in texts.iter().enumerate() {
+        let piece = if i == last {
+            format!("{t}]")
+        } else {
+            format!("{t},")
+        };
+        if i > 0 && line.chars().count() + 1 + piece.chars().count() > MATLAB_WIDTH {
+            lines.push(std::mem::replace(&mut line, piece));
+        } else {
+            line.push(' ');
+            line.push_str(&piece);
         }
+    }
+    lines.push(line);
+    lines
+}
+
+/// `name =`, then each line, every line ending with a newline.
+fn echo(name: &str, lines: impl IntoIterator<Item = String>) -> String {
+    let mut out = format!("{name} =\n");
+    for line in lines {
         out.push_str(&line);
         out.push('\n');
     }
@@ -68,12 +84,10 @@ pub fn matlab_display_vector(
     naming: &Naming,
     spacing: Spacing,
 ) -> String {
-    let mut out = format!("{name} =\n");
-    for e in v.entries() {
-        out.push_str(&render_paper(e, naming, spacing));
-        out.push('\n');
-    }
-    out
+    echo(
+        name,
+        v.entries().iter().map(|e| render_paper(e, naming, spacing)),
+    )
 }
 
 /// A scalar as MATLAB echoes it (`x1M =` and the expression on the next line).
@@ -84,5 +98,5 @@ pub fn matlab_display_scalar(
     naming: &Naming,
     spacing: Spacing,
 ) -> String {
-    format!("{name} =\n{}\n", render_paper(e, naming, spacing))
+    echo(name, [render_paper(e, naming, spacing)])
 }

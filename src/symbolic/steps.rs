@@ -163,13 +163,12 @@ mod tests {
     use crate::steps::{find, steps};
 
     #[test]
-    fn the_paper_rr_t13_reads_as_fig_3() {
+    fn the_paper_rr_t13_and_r1m_read_as_fig_3() {
         let chain = load_builtin("rr-paper").unwrap();
         let s = SymbolicSteps::new(&chain).unwrap();
+        let labels = Naming::labels(&chain);
         let step = find(&chain, "T_13").unwrap();
-        let shown = s
-            .show(&step, Rendering::Expanded, &Naming::labels(&chain))
-            .unwrap();
+        let shown = s.show(&step, Rendering::Expanded, &labels).unwrap();
         assert_eq!(shown.rendering, Rendering::Expanded);
         assert!(
             shown.matlab.starts_with("[cos(q1)*cos(q2)-sin(q1)*sin(q2), -cos(q1)*sin(q2)-sin(q1)*cos(q2), 0, cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2;"),
@@ -193,16 +192,10 @@ mod tests {
             )
             .unwrap();
         assert_eq!(v.rendering, Rendering::Simplified);
-    }
 
-    #[test]
-    fn the_paper_rr_r1m_is_echoed_as_fig_3() {
-        let chain = load_builtin("rr-paper").unwrap();
-        let s = SymbolicSteps::new(&chain).unwrap();
+        // r_1M is echoed as MATLAB echoes it in Fig. 3.
         let r = find(&chain, "r_1M").unwrap();
-        let text = s
-            .display(&r, Rendering::Expanded, &Naming::labels(&chain))
-            .unwrap();
+        let text = s.display(&r, Rendering::Expanded, &labels).unwrap();
         assert_eq!(
             text,
             "r_1M =\n(cos(q1)*cos(q2)-sin(q1)*sin(q2))*l3+cos(q1)*cos(q2)*l2-sin(q1)*sin(q2)*l2\n\

@@ -26,52 +26,37 @@ fn numeric_step(
     (step, at): (&str, &str),
     times: &IndexMap<String, f64>,
 ) -> Result<NumericStep, ExerciseError> {
+    let error = |problem| src.error(span.clone(), field, problem);
     let Some(found) = all.iter().find(|s| s.name == step) else {
         let known: Vec<String> = all.iter().map(|s| s.name.clone()).collect();
-        return Err(src.error(
-            span,
-            field,
-            Problem::NotAStep {
-                step: step.to_string(),
-                known,
-            },
-        ));
+        return Err(error(Problem::NotAStep {
+            step: step.to_string(),
+            known,
+        }));
     };
     let Some(time) = StepTime::parse(at) else {
-        return Err(src.error(
-            span,
-            field,
-            Problem::NotATime {
-                text: at.to_string(),
-            },
-        ));
+        return Err(error(Problem::NotATime {
+            text: at.to_string(),
+        }));
     };
     let seconds = match &time {
         StepTime::Seconds(t, _) => *t,
         StepTime::Named(name) => match times.get(name) {
             Some(t) => *t,
             None => {
-                return Err(src.error(
-                    span,
-                    field,
-                    Problem::UnknownTime {
-                        name: name.clone(),
-                        known: times.keys().cloned().collect(),
-                    },
-                ))
+                return Err(error(Problem::UnknownTime {
+                    name: name.clone(),
+                    known: times.keys().cloned().collect(),
+                }))
             }
         },
     };
     let grid = chain.grid();
     if !in_grid(&grid, seconds) {
-        return Err(src.error(
-            span,
-            field,
-            Problem::TimeOutsideGrid {
-                time: seconds.to_string(),
-                grid: grid_text(&grid),
-            },
-        ));
+        return Err(error(Problem::TimeOutsideGrid {
+            time: seconds.to_string(),
+            grid: grid_text(&grid),
+        }));
     }
     Ok(NumericStep {
         step: found.clone(),

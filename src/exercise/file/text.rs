@@ -128,24 +128,17 @@ pub(super) fn statement(src: &Source<'_>, entry: &Value<'_>) -> Result<Statement
             for (code, value) in texts {
                 let code: &str = code.get_ref();
                 let field = format!("statement.{code}");
+                let error = |problem| src.error(span.clone(), &field, problem);
                 let Some(language) = Language::from_code(code) else {
-                    return Err(src.error(
-                        span,
-                        field,
-                        Problem::UnknownLanguage {
-                            code: code.to_string(),
-                        },
-                    ));
+                    return Err(error(Problem::UnknownLanguage {
+                        code: code.to_string(),
+                    }));
                 };
                 let DeValue::String(text) = value.get_ref() else {
-                    return Err(src.error(
-                        span,
-                        field,
-                        Problem::StatementNotString {
-                            code: code.to_string(),
-                            found: value.get_ref().type_str().to_string(),
-                        },
-                    ));
+                    return Err(error(Problem::StatementNotString {
+                        code: code.to_string(),
+                        found: value.get_ref().type_str().to_string(),
+                    }));
                 };
                 plain_text(
                     src,
