@@ -3,8 +3,8 @@
 //! `phi12_dot` is `\dot{\varphi}_{12}`, matrices are `bmatrix`es (amsmath).
 
 use super::paper::{
-    anatomy, layout, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, PaperTerm,
-    Separator, Subscript, TermLayout,
+    self, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, Separator, Subscript,
+    Typeset,
 };
 use super::Naming;
 use crate::expr::Function;
@@ -25,11 +25,10 @@ fn escape_into(out: &mut String, text: &str) {
     }
 }
 
-struct Writer<'a> {
-    naming: &'a Naming,
-    style: &'a MathStyle,
-    out: String,
-}
+/// The notation of this module's [`Writer`]s.
+struct Latex;
+
+type Writer<'a> = paper::Writer<'a, Latex>;
 
 impl Writer<'_> {
     fn letter(&mut self, letter: Letter<'_>) {
@@ -41,6 +40,24 @@ impl Writer<'_> {
                 escape_into(&mut self.out, s);
                 self.out.push('}');
             }
+        }
+    }
+}
+
+impl Typeset for Writer<'_> {
+    fn expr(&mut self, e: &PaperExpr) {
+        if e.is_zero() {
+            self.out.push('0');
+            return;
+        }
+        for (i, t) in e.terms().iter().enumerate() {
+            self.out.push_str(match (i, t.is_negative()) {
+                (0, false) => "",
+                (0, true) => "-",
+                (_, false) => " + ",
+                (_, true) => " - ",
+            });
+            self.term(t);
         }
     }
 
@@ -73,9 +90,47 @@ impl Writer<'_> {
         }
     }
 
-    fn symbol(&mut self, name: &str) {
-        let shown = self.naming.display(name);
-        self.anatomy(&anatomy(&shown));
+    fn product(&mut self, factors: &[PaperFactor]) {
+        if factors.is_empty() {
+            self.out.push('1');
+        }
+        self.factors(factors);
+    }
+
+    fn coefficient(
+        &mut self,
+        numerator: Option<&PaperFactor>,
+        denominator: &[PaperFactor],
+        rest: &[PaperFactor],
+    ) {
+        self.out.push_str("\\frac{");
+        match numerator {
+            Some(n) => self.factor(n, true),
+            None => self.out.push('1'),
+        }
+        self.out.push_str("}{");
+        self.product(denominator);
+        self.out.push('}');
+        if let Some(first) = rest.first() {
+            self.separator(None, first);
+            self.product(rest);
+        }
+    }
+
+    fn fraction(&mut self, numerator: &[PaperFactor], denominator: &[PaperFactor]) {
+        self.out.push_str("\\frac{");
+        self.product(numerator);
+        self.out.push_str("}{");
+        self.product(denominator);
+        self.out.push('}');
+    }
+
+    fn separator(&mut self, prev: Option<&PaperFactor>, next: &PaperFactor) {
+        self.out.push_str(match self.style.separator(prev, next) {
+            Separator::None | Separator::Juxtapose => " ",
+            Separator::Thin => "\\,",
+            Separator::Dot => " \\cdot ",
+        });
     }
 
     fn number(&mut self, text: &str) {
@@ -90,132 +145,46 @@ impl Writer<'_> {
         }
     }
 
-    fn expr(&mut self, e: &PaperExpr) {
-        if e.is_zero() {
-            self.out.push('0');
-            return;
-        }
-        for (i, t) in e.terms().iter().enumerate() {
-            self.out.push_str(match (i, t.is_negative()) {
-                (0, false) => "",
-                (0, true) => "-",
-                (_, false) => " + ",
-                (_, true) => " - ",
-            });
-            self.term(t);
-        }
+    fn pi(&mut self) {
+        self.out.push_str("\\pi");
     }
 
-    fn term(&mut self, t: &PaperTerm) {
-        match layout(t) {
-            TermLayout::Product(factors) => self.product(factors),
-            TermLayout::Coefficient {
-                numerator,
-                denominator,
-                rest,
-            } => {
-                self.out.push_str("\\frac{");
-                match numerator {
-                    Some(n) => self.factor(n, true),
-                    None => self.out.push('1'),
-                }
-                self.out.push_str("}{");
-                self.product(denominator);
-                self.out.push('}');
-                if let Some(first) = rest.first() {
-                    self.separator(None, first);
-                    self.product(rest);
-                }
-            }
-            TermLayout::Fraction {
-                numerator,
-                denominator,
-            } => {
-                self.out.push_str("\\frac{");
-                self.product(numerator);
-                self.out.push_str("}{");
-                self.product(denominator);
-                self.out.push('}');
-            }
-        }
+    fn sqrt(&mut self, arg: &PaperExpr) {
+        self.around("\\sqrt{", arg, "}");
     }
 
-    fn separator(&mut self, prev: Option<&PaperFactor>, next: &PaperFactor) {
-        self.out.push_str(match self.style.separator(prev, next) {
-            Separator::None | Separator::Juxtapose => " ",
-            Separator::Thin => "\\,",
-            Separator::Dot => " \\cdot ",
-        });
-    }
-
-    /// The factors of a product (1 when there are none).
-    fn product(&mut self, factors: &[PaperFactor]) {
-        if factors.is_empty() {
-            self.out.push('1');
-        }
-        let bare = self.style.bare_trig(factors);
-        for (i, f) in factors.iter().enumerate() {
-            if i > 0 {
-                self.separator(factors.get(i - 1), f);
-            }
-            self.factor(f, bare);
+    fn call(&mut self, function: Function, arg: &PaperExpr, bare: bool) {
+        self.out.push('\\');
+        self.out.push_str(function.name());
+        if !bare {
+            self.parenthesised(arg);
+        } else {
+            self.out.push(' ');
+            self.expr(arg);
         }
     }
 
     fn parenthesised(&mut self, e: &PaperExpr) {
-        self.out.push('(');
-        self.expr(e);
-        self.out.push(')');
+        self.around("(", e, ")");
     }
 
-    /// One factor; `bare` when a trig call may go without parentheses
-    /// ([`MathStyle::bare_trig`] of its product).
-    fn factor(&mut self, f: &PaperFactor, bare: bool) {
-        match f {
-            PaperFactor::Symbol(name) => self.symbol(name),
-            PaperFactor::Number(text) => self.number(text),
-            PaperFactor::Pi => self.out.push_str("\\pi"),
-            PaperFactor::Call(Function::Sqrt, arg) => {
-                self.out.push_str("\\sqrt{");
-                self.expr(arg);
-                self.out.push('}');
+    fn power(&mut self, base: &PaperFactor, exponent: &PaperExpr) {
+        match base {
+            PaperFactor::Number(text) if scientific(text).is_some() => {
+                self.out.push('(');
+                self.number(text);
+                self.out.push(')');
             }
-            PaperFactor::Call(function, arg) => {
-                self.out.push('\\');
-                self.out.push_str(function.name());
-                if !bare {
-                    self.parenthesised(arg);
-                } else {
-                    self.out.push(' ');
-                    self.expr(arg);
-                }
-            }
-            PaperFactor::Group(e) => self.parenthesised(e),
-            PaperFactor::Power(base, exponent) => {
-                match base.as_ref() {
-                    PaperFactor::Number(text) if scientific(text).is_some() => {
-                        self.out.push('(');
-                        self.number(text);
-                        self.out.push(')');
-                    }
-                    other => self.factor(other, false),
-                }
-                self.out.push_str("^{");
-                self.expr(exponent);
-                self.out.push('}');
-            }
+            other => self.factor(other, false),
         }
+        self.around("^{", exponent, "}");
     }
 }
 
 /// An expression as written (paper form, or a simplified form's layout) in LaTeX,
 /// typeset in `style`.
 pub(super) fn expr(style: &MathStyle, expr: &PaperExpr, naming: &Naming) -> String {
-    let mut w = Writer {
-        naming,
-        style,
-        out: String::new(),
-    };
+    let mut w = Writer::new(style, naming, String::new());
     w.expr(expr);
     w.out
 }

@@ -4,8 +4,8 @@
 //! the result can be inserted into a page as markup.
 
 use super::paper::{
-    anatomy, layout, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, PaperTerm,
-    Separator, Subscript, TermLayout,
+    self, anatomy, scientific, Anatomy, Letter, MathStyle, PaperExpr, PaperFactor, Separator,
+    Subscript, Typeset,
 };
 use super::Naming;
 use crate::expr::Function;
@@ -27,11 +27,10 @@ fn escape_into(out: &mut String, text: &str) {
     }
 }
 
-struct Writer<'a> {
-    naming: &'a Naming,
-    style: &'a MathStyle,
-    out: String,
-}
+/// The notation of this module's [`Writer`]s.
+struct MathMl;
+
+type Writer<'a> = paper::Writer<'a, MathMl>;
 
 impl Writer<'_> {
     fn element(&mut self, tag: &str, text: &str) {
@@ -85,6 +84,28 @@ impl Writer<'_> {
             Subscript::Name(inner) => self.anatomy(inner),
         }
     }
+}
+
+impl Typeset for Writer<'_> {
+    /// The expression as one element.
+    fn expr(&mut self, e: &PaperExpr) {
+        match e.terms() {
+            [] => self.element("mn", "0"),
+            [t] if !t.is_negative() => self.term(t),
+            terms => {
+                self.out.push_str("<mrow>");
+                for (i, t) in terms.iter().enumerate() {
+                    match (i, t.is_negative()) {
+                        (0, false) => {}
+                        (_, true) => self.operator("\u{2212}"),
+                        (_, false) => self.operator("+"),
+                    }
+                    self.term(t);
+                }
+                self.out.push_str("</mrow>");
+            }
+        }
+    }
 
     fn anatomy(&mut self, a: &Anatomy<'_>) {
         match &a.subscript {
@@ -94,6 +115,60 @@ impl Writer<'_> {
                 self.core(a);
                 self.subscript(s);
                 self.out.push_str("</msub>");
+            }
+        }
+    }
+
+    /// The factors of a product as one element (`<mn>1</mn>` when there are none).
+    fn product(&mut self, factors: &[PaperFactor]) {
+        match factors {
+            [] => self.element("mn", "1"),
+            [f] => self.factor(f, self.style.bare_trig(factors)),
+            _ => {
+                self.out.push_str("<mrow>");
+                self.factors(factors);
+                self.out.push_str("</mrow>");
+            }
+        }
+    }
+
+    fn coefficient(
+        &mut self,
+        numerator: Option<&PaperFactor>,
+        denominator: &[PaperFactor],
+        rest: &[PaperFactor],
+    ) {
+        if !rest.is_empty() {
+            self.out.push_str("<mrow>");
+        }
+        self.out.push_str("<mfrac>");
+        match numerator {
+            Some(n) => self.factor(n, true),
+            None => self.element("mn", "1"),
+        }
+        self.product(denominator);
+        self.out.push_str("</mfrac>");
+        if let Some(first) = rest.first() {
+            self.separator(None, first);
+            self.factors(rest);
+            self.out.push_str("</mrow>");
+        }
+    }
+
+    fn fraction(&mut self, numerator: &[PaperFactor], denominator: &[PaperFactor]) {
+        self.out.push_str("<mfrac>");
+        self.product(numerator);
+        self.product(denominator);
+        self.out.push_str("</mfrac>");
+    }
+
+    fn separator(&mut self, prev: Option<&PaperFactor>, next: &PaperFactor) {
+        match self.style.separator(prev, next) {
+            Separator::Dot => self.operator("\u{22C5}"),
+            Separator::None | Separator::Juxtapose => self.operator("\u{2062}"),
+            Separator::Thin => {
+                self.operator("\u{2062}");
+                self.out.push_str("<mspace width=\"0.1667em\"/>");
             }
         }
     }
@@ -120,96 +195,24 @@ impl Writer<'_> {
         }
     }
 
-    /// The expression as one element.
-    fn expr(&mut self, e: &PaperExpr) {
-        match e.terms() {
-            [] => self.element("mn", "0"),
-            [t] if !t.is_negative() => self.term(t),
-            terms => {
-                self.out.push_str("<mrow>");
-                for (i, t) in terms.iter().enumerate() {
-                    match (i, t.is_negative()) {
-                        (0, false) => {}
-                        (_, true) => self.operator("\u{2212}"),
-                        (_, false) => self.operator("+"),
-                    }
-                    self.term(t);
-                }
-                self.out.push_str("</mrow>");
-            }
-        }
+    fn pi(&mut self) {
+        self.element("mi", "\u{3C0}");
     }
 
-    /// The unsigned term as one element.
-    fn term(&mut self, t: &PaperTerm) {
-        match layout(t) {
-            TermLayout::Product(factors) => self.product(factors),
-            TermLayout::Coefficient {
-                numerator,
-                denominator,
-                rest,
-            } => {
-                if !rest.is_empty() {
-                    self.out.push_str("<mrow>");
-                }
-                self.out.push_str("<mfrac>");
-                match numerator {
-                    Some(n) => self.factor(n, true),
-                    None => self.element("mn", "1"),
-                }
-                self.product(denominator);
-                self.out.push_str("</mfrac>");
-                if let Some(first) = rest.first() {
-                    self.separator(None, first);
-                    self.factors(rest);
-                    self.out.push_str("</mrow>");
-                }
-            }
-            TermLayout::Fraction {
-                numerator,
-                denominator,
-            } => {
-                self.out.push_str("<mfrac>");
-                self.product(numerator);
-                self.product(denominator);
-                self.out.push_str("</mfrac>");
-            }
-        }
+    fn sqrt(&mut self, arg: &PaperExpr) {
+        self.around("<msqrt>", arg, "</msqrt>");
     }
 
-    fn separator(&mut self, prev: Option<&PaperFactor>, next: &PaperFactor) {
-        match self.style.separator(prev, next) {
-            Separator::Dot => self.operator("\u{22C5}"),
-            Separator::None | Separator::Juxtapose => self.operator("\u{2062}"),
-            Separator::Thin => {
-                self.operator("\u{2062}");
-                self.out.push_str("<mspace width=\"0.1667em\"/>");
-            }
+    fn call(&mut self, function: Function, arg: &PaperExpr, bare: bool) {
+        self.out.push_str("<mrow>");
+        self.element("mi", function.name());
+        self.operator("\u{2061}");
+        if !bare {
+            self.parenthesised(arg);
+        } else {
+            self.expr(arg);
         }
-    }
-
-    /// The factors of a product as one element (`<mn>1</mn>` when there are none).
-    fn product(&mut self, factors: &[PaperFactor]) {
-        match factors {
-            [] => self.element("mn", "1"),
-            [f] => self.factor(f, self.style.bare_trig(factors)),
-            _ => {
-                self.out.push_str("<mrow>");
-                self.factors(factors);
-                self.out.push_str("</mrow>");
-            }
-        }
-    }
-
-    /// The factors with their separators, as siblings.
-    fn factors(&mut self, factors: &[PaperFactor]) {
-        let bare = self.style.bare_trig(factors);
-        for (i, f) in factors.iter().enumerate() {
-            if i > 0 {
-                self.separator(factors.get(i - 1), f);
-            }
-            self.factor(f, bare);
-        }
+        self.out.push_str("</mrow>");
     }
 
     fn parenthesised(&mut self, e: &PaperExpr) {
@@ -220,63 +223,30 @@ impl Writer<'_> {
         self.out.push_str("</mrow>");
     }
 
-    /// One factor; `bare` when a trig call may go without parentheses
-    /// ([`MathStyle::bare_trig`] of its product).
-    fn factor(&mut self, f: &PaperFactor, bare: bool) {
-        match f {
-            PaperFactor::Symbol(name) => {
-                let shown = self.naming.display(name);
-                self.anatomy(&anatomy(&shown));
-            }
-            PaperFactor::Number(text) => self.number(text),
-            PaperFactor::Pi => self.element("mi", "\u{3C0}"),
-            PaperFactor::Call(Function::Sqrt, arg) => {
-                self.out.push_str("<msqrt>");
-                self.expr(arg);
-                self.out.push_str("</msqrt>");
-            }
-            PaperFactor::Call(function, arg) => {
-                self.out.push_str("<mrow>");
-                self.element("mi", function.name());
-                self.operator("\u{2061}");
-                if !bare {
-                    self.parenthesised(arg);
-                } else {
-                    self.expr(arg);
-                }
-                self.out.push_str("</mrow>");
-            }
-            PaperFactor::Group(e) => self.parenthesised(e),
-            PaperFactor::Power(base, exponent) => {
-                // A subscripted name takes its exponent beside the subscript.
-                if let PaperFactor::Symbol(name) = base.as_ref() {
-                    let shown = self.naming.display(name);
-                    let a = anatomy(&shown);
-                    if let Some(s) = &a.subscript {
-                        self.out.push_str("<msubsup>");
-                        self.core(&a);
-                        self.subscript(s);
-                        self.expr(exponent);
-                        self.out.push_str("</msubsup>");
-                        return;
-                    }
-                }
-                self.out.push_str("<msup>");
-                self.factor(base, false);
+    fn power(&mut self, base: &PaperFactor, exponent: &PaperExpr) {
+        // A subscripted name takes its exponent beside the subscript.
+        if let PaperFactor::Symbol(name) = base {
+            let shown = self.naming.display(name);
+            let a = anatomy(&shown);
+            if let Some(s) = &a.subscript {
+                self.out.push_str("<msubsup>");
+                self.core(&a);
+                self.subscript(s);
                 self.expr(exponent);
-                self.out.push_str("</msup>");
+                self.out.push_str("</msubsup>");
+                return;
             }
         }
+        self.out.push_str("<msup>");
+        self.factor(base, false);
+        self.expr(exponent);
+        self.out.push_str("</msup>");
     }
 }
 
 /// `write`'s element inside `<math>`.
 fn math(style: &MathStyle, naming: &Naming, write: impl FnOnce(&mut Writer<'_>)) -> String {
-    let mut w = Writer {
-        naming,
-        style,
-        out: String::from(MATH_OPEN),
-    };
+    let mut w = Writer::new(style, naming, String::from(MATH_OPEN));
     write(&mut w);
     w.out.push_str("</math>");
     w.out

@@ -38,5 +38,5 @@ pub use matrix::{paper_elementary, PaperMatrix, PaperVector, MAX_PAPER_WEIGHT};
 pub(crate) use naming::{anatomy, Anatomy, Letter, Subscript};
 pub use text::{render_paper, render_simplified, Spacing};
 pub use tree::{FactorOrder, PaperExpr, PaperFactor, PaperTerm};
-pub(crate) use typeset::{layout, scientific, Separator, TermLayout};
+pub(crate) use typeset::{scientific, Separator, Typeset, Writer};
 pub use typeset::{MathStyle, Multiplication, TrigParentheses};

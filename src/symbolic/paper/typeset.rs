@@ -1,9 +1,13 @@
 //! The typesetting choices LaTeX and MathML share: when `cos` takes parentheses, what
 //! separates the factors of a product, and how a division becomes a fraction.
 
+use std::marker::PhantomData;
+
+use super::naming::{anatomy, Anatomy};
 use super::text::is_atom;
 use super::tree::{PaperExpr, PaperFactor, PaperTerm};
 use crate::expr::Function;
+use crate::symbolic::Naming;
 
 /// When the argument of `\cos`, `\sin` is put in parentheses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -179,4 +183,120 @@ pub(crate) fn scientific(text: &str) -> Option<(&str, &str)> {
     let p = text.find(['e', 'E'])?;
     let exponent = text[p + 1..].trim_start_matches('+');
     Some((&text[..p], exponent))
+}
+
+/// A text being typeset in notation `N` (a marker type of the notation's module).
+pub(crate) struct Writer<'a, N> {
+    pub naming: &'a Naming,
+    pub style: &'a MathStyle,
+    pub out: String,
+    notation: PhantomData<N>,
+}
+
+impl<'a, N> Writer<'a, N> {
+    /// A writer that goes on from `out`.
+    pub fn new(style: &'a MathStyle, naming: &'a Naming, out: String) -> Self {
+        Self {
+            naming,
+            style,
+            out,
+            notation: PhantomData,
+        }
+    }
+}
+
+/// What a notation writes for each piece of an expression's layout; the walk that
+/// picks the pieces is [`Writer`]'s, shared.
+pub(crate) trait Typeset {
+    /// A whole expression.
+    fn expr(&mut self, e: &PaperExpr);
+    /// A product of factors (1 when there are none), as one piece.
+    fn product(&mut self, factors: &[PaperFactor]);
+    /// A rational coefficient (numerator `None` for 1) and the factors after it.
+    fn coefficient(
+        &mut self,
+        numerator: Option<&PaperFactor>,
+        denominator: &[PaperFactor],
+        rest: &[PaperFactor],
+    );
+    /// A fraction of two products.
+    fn fraction(&mut self, numerator: &[PaperFactor], denominator: &[PaperFactor]);
+    /// What separates `next` from the factor before it (`None` after a coefficient).
+    fn separator(&mut self, prev: Option<&PaperFactor>, next: &PaperFactor);
+    /// A name taken apart: its letter, dots and subscript.
+    fn anatomy(&mut self, a: &Anatomy<'_>);
+    /// A number literal as written.
+    fn number(&mut self, text: &str);
+    /// π.
+    fn pi(&mut self);
+    /// √ of the argument.
+    fn sqrt(&mut self, arg: &PaperExpr);
+    /// A trig call; `bare` when it may go without parentheses.
+    fn call(&mut self, function: Function, arg: &PaperExpr, bare: bool);
+    /// An expression in parentheses.
+    fn parenthesised(&mut self, e: &PaperExpr);
+    /// A power.
+    fn power(&mut self, base: &PaperFactor, exponent: &PaperExpr);
+}
+
+/// The walk over an expression's layout that LaTeX and MathML share: which term becomes
+/// a product, a coefficient or a fraction, which factor a symbol, a call or a power, and
+/// the separators between factors.
+impl<N> Writer<'_, N>
+where
+    Self: Typeset,
+{
+    /// The unsigned term.
+    pub fn term(&mut self, t: &PaperTerm) {
+        match layout(t) {
+            TermLayout::Product(factors) => self.product(factors),
+            TermLayout::Coefficient {
+                numerator,
+                denominator,
+                rest,
+            } => self.coefficient(numerator, denominator, rest),
+            TermLayout::Fraction {
+                numerator,
+                denominator,
+            } => self.fraction(numerator, denominator),
+        }
+    }
+
+    /// `e` between `open` and `close`.
+    pub fn around(&mut self, open: &str, e: &PaperExpr, close: &str) {
+        self.out.push_str(open);
+        self.expr(e);
+        self.out.push_str(close);
+    }
+
+    /// The factors with their separators, one after another.
+    pub fn factors(&mut self, factors: &[PaperFactor]) {
+        let bare = self.style.bare_trig(factors);
+        for (i, f) in factors.iter().enumerate() {
+            if i > 0 {
+                self.separator(factors.get(i - 1), f);
+            }
+            self.factor(f, bare);
+        }
+    }
+
+    /// A name as the chain writes it, shown as the naming says.
+    pub fn symbol(&mut self, name: &str) {
+        let shown = self.naming.display(name);
+        self.anatomy(&anatomy(&shown));
+    }
+
+    /// One factor; `bare` when a trig call may go without parentheses
+    /// ([`MathStyle::bare_trig`] of its product).
+    pub fn factor(&mut self, f: &PaperFactor, bare: bool) {
+        match f {
+            PaperFactor::Symbol(name) => self.symbol(name),
+            PaperFactor::Number(text) => self.number(text),
+            PaperFactor::Pi => self.pi(),
+            PaperFactor::Call(Function::Sqrt, arg) => self.sqrt(arg),
+            PaperFactor::Call(function, arg) => self.call(*function, arg, bare),
+            PaperFactor::Group(e) => self.parenthesised(e),
+            PaperFactor::Power(base, exponent) => self.power(base, exponent),
+        }
+    }
 }
