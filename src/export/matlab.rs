@@ -166,18 +166,7 @@ fn plots(out: &mut String, plan: &Plan) {
 /// The whole m-file.
 pub(super) fn script(plan: &Plan, file: &str) -> String {
     let mut out = String::new();
-    line!(
-        out,
-        "% {file}: exported by Chainlab {}",
-        env!("CARGO_PKG_VERSION")
-    );
-    for l in &plan.header {
-        if l.is_empty() {
-            line!(out, "%");
-        } else {
-            line!(out, "% {l}");
-        }
-    }
+    walk::header(&mut out, plan, file, "%");
     out.push_str(
         "%
 % Brát's matrix method as in D. Hroncová, Multibody systems and simulation in MATLAB

@@ -3,6 +3,8 @@
 //! parameters, motion laws and x1M, y1M, z1M, in the plan's order. A [`Target`] says how
 //! one item is written in its language; the walk decides what comes, in which order.
 
+use std::fmt::Write as _;
+
 use super::code::{elementary_rows, float, operand, Dialect};
 use super::plan::{JointCode, Plan, Position};
 use crate::expr::Expr;
@@ -121,6 +123,23 @@ fn law(l: &MotionLaw, target: &dyn Target) -> String {
         } => {
             let (c, a, f, p) = (q(c), w(a), w(f), w(p));
             format!("{c}{plus}{a}{times}{sin}({f}{times}t{plus}{p})")
+        }
+    }
+}
+
+/// The script's first comment lines, each begun by `mark` (`%`, `#`): what exported it,
+/// then the plan's header.
+pub(super) fn header(out: &mut String, plan: &Plan, file: &str, mark: &str) {
+    line!(
+        out,
+        "{mark} {file}: exported by Chainlab {}",
+        env!("CARGO_PKG_VERSION")
+    );
+    for l in &plan.header {
+        if l.is_empty() {
+            line!(out, "{mark}");
+        } else {
+            line!(out, "{mark} {l}");
         }
     }
 }
