@@ -1199,6 +1199,12 @@ proptest! {
     #[test]
     fn typesetting_never_breaks(text in in_class()) {
         let f = form(&text);
+        // A power of a power of a sum can expand past what the parser reads back (its
+        // documented limit, `MAX_OPERATORS`); any other refusal is a failure below.
+        prop_assume!(!matches!(
+            parse(&render(&f)),
+            Err(e) if e.message.key() == "check.expr.too_long"
+        ));
         // The same layout as `render` (whose parentheses around a leading sum the parser
         // does not keep: compare as parsed).
         let ours = render_simplified(&f, &Naming::names(), Spacing::Spaced);
