@@ -145,6 +145,22 @@ impl FigureCanvas {
                 Some(&root),
             )?,
         };
+        let student_curve = &self.student;
+        let curves_onto = |layer: &DrawingArea<HairlineCanvas, Shift>| {
+            let points = draw_curves(layer, &axes_layer.axes, trajectory, shared, thinning)?;
+            if let Some(curve) = student_curve {
+                draw_student(layer, &axes_layer.axes, &trajectory.t, curve)?;
+            }
+            Ok::<_, PlotError>(points)
+        };
+        let drawn = |points| Curves {
+            revision,
+            student,
+            language,
+            thinning,
+            size,
+            points,
+        };
         let points = if same_curves {
             // Only the time moved: the curves kept, then the markers.
             let kept = match self.curves.take() {
@@ -156,20 +172,7 @@ impl FigureCanvas {
                     };
                     copy(&canvas, &axes_layer.canvas)?;
                     let layer = backend(&canvas)?.into_drawing_area();
-                    let points =
-                        draw_curves(&layer, &axes_layer.axes, trajectory, shared, thinning)?;
-                    if let Some(curve) = &self.student {
-                        draw_student(&layer, &axes_layer.axes, &trajectory.t, curve)?;
-                    }
-                    let c = Curves {
-                        revision,
-                        student,
-                        language,
-                        thinning,
-                        size,
-                        points,
-                    };
-                    (canvas, c)
+                    (canvas, drawn(curves_onto(&layer)?))
                 }
             };
             copy(target, &kept.0)?;
@@ -180,23 +183,12 @@ impl FigureCanvas {
             if !on_target {
                 copy(target, &axes_layer.canvas)?;
             }
-            let points = draw_curves(&root, &axes_layer.axes, trajectory, shared, thinning)?;
-            if let Some(curve) = &self.student {
-                draw_student(&root, &axes_layer.axes, &trajectory.t, curve)?;
-            }
-            points
+            curves_onto(&root)?
         };
         let markers = draw_markers(&root, &axes_layer.axes, at)?;
         root.present().map_err(failed)?;
         let layout = axes_layer.axes.layout(&points, &markers);
-        self.last = Some(Curves {
-            revision,
-            student,
-            language,
-            thinning,
-            size,
-            points,
-        });
+        self.last = Some(drawn(points));
         Ok(layout)
     }
 }

@@ -334,26 +334,7 @@ pub fn dedupe_pixels<P: Copy>(
     point: impl Fn(usize) -> P,
     to_pixel: impl Fn(&P) -> Option<(i32, i32)>,
 ) -> Vec<P> {
-    let mut kept = Vec::new();
-    let mut last_pixel = None;
-    let mut pending = None;
-    for k in 0..n {
-        let p = point(k);
-        let Some(pixel) = to_pixel(&p) else {
-            continue;
-        };
-        if last_pixel == Some(pixel) {
-            pending = Some(p);
-        } else {
-            kept.push(p);
-            last_pixel = Some(pixel);
-            pending = None;
-        }
-    }
-    if let Some(p) = pending {
-        kept.push(p);
-    }
-    kept
+    thin_by(n, point, to_pixel, |last, pixel| last == pixel)
 }
 
 /// Like [`dedupe_pixels`] with a coarser test: a point is kept only when it is at least
@@ -367,6 +348,22 @@ pub fn thin_by_distance<P: Copy>(
     to_pixel: impl Fn(&P) -> Option<(i32, i32)>,
     min_distance: f64,
 ) -> Vec<P> {
+    // Squared: whole pixels square exactly (no `hypot` per sample).
+    thin_by(n, point, to_pixel, |(x, y), pixel| {
+        let (dx, dy) = (f64::from(pixel.0 - x), f64::from(pixel.1 - y));
+        min_distance > 0.0 && dx * dx + dy * dy < min_distance * min_distance
+    })
+}
+
+/// The points `point(k)`, `k < n`, without those whose pixel is `near` the last kept
+/// point's pixel (`near(last, pixel)`); the last point is always kept, and a point whose
+/// `to_pixel` is `None` is skipped.
+fn thin_by<P: Copy>(
+    n: usize,
+    point: impl Fn(usize) -> P,
+    to_pixel: impl Fn(&P) -> Option<(i32, i32)>,
+    near: impl Fn((i32, i32), (i32, i32)) -> bool,
+) -> Vec<P> {
     let mut kept = Vec::new();
     let mut last: Option<(i32, i32)> = None;
     let mut pending = None;
@@ -375,12 +372,7 @@ pub fn thin_by_distance<P: Copy>(
         let Some(pixel) = to_pixel(&p) else {
             continue;
         };
-        // Squared: whole pixels square exactly (no `hypot` per sample).
-        let near = last.is_some_and(|(x, y)| {
-            let (dx, dy) = (f64::from(pixel.0 - x), f64::from(pixel.1 - y));
-            min_distance > 0.0 && dx * dx + dy * dy < min_distance * min_distance
-        });
-        if near {
+        if last.is_some_and(|last| near(last, pixel)) {
             pending = Some(p);
         } else {
             kept.push(p);

@@ -9,10 +9,10 @@ use plotters::prelude::*;
 
 use super::decimate::unique_pixels;
 use super::draw::{
-    colour, failed, plot_rect, space_chart, text_style, tick_label_in, up_z, ChartLayout,
-    FigureLayout, PlotError, TEXT,
+    colour, draw_flat_axes, draw_space_axes, failed, on_white, up_z, ChartAxes, ChartLayout,
+    ChartRanges, Coord, FigureLayout, FlatGrid, PlotError,
 };
-use super::figure::{Part, Quantity, Rgb};
+use super::figure::{ChartKind, ChartSpec, Part, Quantity, Rgb};
 use super::range::padded_range;
 use crate::i18n::{Catalogue, Language};
 
@@ -35,35 +35,26 @@ pub fn draw_workspace<DB: DrawingBackend>(
     points: &[DVec3],
     cat: &'static Catalogue,
 ) -> Result<FigureLayout, PlotError> {
-    root.fill(&WHITE).map_err(failed)?;
-    if points.is_empty() {
-        root.present().map_err(failed)?;
-        return Err(PlotError::NoSamples);
-    }
-    let areas = root.split_evenly((2, 2));
-    let mut charts = Vec::with_capacity(4);
-    if let Some(area) = areas.first() {
-        charts.push(draw_cloud_space(area, points, cat)?);
-    }
-    for ((qx, qy, c), area) in [(X, Y, Rgb::CYAN), (X, Z, Rgb::MAGENTA), (Y, Z, Rgb::GREEN)]
-        .into_iter()
-        .zip(areas.iter().skip(1))
-    {
-        let (x, y) = (qx.symbol(), qy.symbol());
-        let title = cat.fill("figures.chart.projection", &[("x", &x), ("y", &y)]);
-        charts.push(draw_cloud_plane(
-            area,
-            &title,
-            (qx, qy),
-            c,
-            points,
-            cat.language(),
-        )?);
-    }
-    root.present().map_err(failed)?;
-    Ok(FigureLayout {
-        figure: "workspace",
-        charts,
+    on_white(root, "workspace", points.is_empty(), || {
+        let space = ChartSpec {
+            title: cat.text("figures.chart.workspace").to_string(),
+            kind: ChartKind::Space,
+            colour: Rgb::BLUE,
+        };
+        let planes =
+            [(X, Y, Rgb::CYAN), (X, Z, Rgb::MAGENTA), (Y, Z, Rgb::GREEN)].map(|(x, y, colour)| {
+                let (sx, sy) = (x.symbol(), y.symbol());
+                ChartSpec {
+                    title: cat.fill("figures.chart.projection", &[("x", &sx), ("y", &sy)]),
+                    kind: ChartKind::Plane { x, y },
+                    colour,
+                }
+            });
+        std::iter::once(space)
+            .chain(planes)
+            .zip(root.split_evenly((2, 2)))
+            .map(|(spec, area)| draw_cloud(&area, spec, points, cat.language()))
+            .collect()
     })
 }
 
@@ -92,91 +83,75 @@ pub fn svg_workspace(points: &[DVec3], cat: &'static Catalogue) -> Result<String
     Ok(out)
 }
 
-fn draw_cloud_plane<DB: DrawingBackend>(
+/// One chart of the workspace: its axes over the ranges of `points`, then the points,
+/// one per pixel.
+fn draw_cloud<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    title: &str,
-    (qx, qy): (Quantity, Quantity),
-    c: Rgb,
+    spec: ChartSpec,
     points: &[DVec3],
     language: Language,
 ) -> Result<ChartLayout, PlotError> {
-    let xr = padded_range(points.iter().map(|p| qx.of(*p)));
-    let yr = padded_range(points.iter().map(|p| qy.of(*p)));
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, text_style(15))
-        .margin(8)
-        .margin_right(16)
-        .x_label_area_size(38)
-        .y_label_area_size(62)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-        .map_err(failed)?;
-    chart
-        .configure_mesh()
-        .x_desc(qx.label())
-        .y_desc(qy.label())
-        .x_labels(6)
-        .y_labels(6)
-        .x_label_formatter(&|v| tick_label_in(*v, language))
-        .y_label_formatter(&|v| tick_label_in(*v, language))
-        .label_style(text_style(11))
-        .axis_desc_style(text_style(12))
-        .axis_style(TEXT)
-        .draw()
-        .map_err(failed)?;
-    let rect = plot_rect(chart.plotting_area());
-    let kept = unique_pixels(
-        points.iter().map(|p| (qx.of(*p), qy.of(*p))),
-        |p| Some(chart.backend_coord(p)),
-        rect,
-    );
-    let drawn = kept.len();
-    let style = colour(c);
-    chart
-        .draw_series(kept.into_iter().map(|p| Pixel::new(p, style)))
-        .map_err(failed)?;
-    Ok(ChartLayout {
-        title: title.to_string(),
-        kind: "plane",
-        plot: rect,
-        x_range: [xr.0, xr.1],
-        y_range: [yr.0, yr.1],
-        colour: c.to_hex(),
-        points: drawn,
-        marker: None,
-    })
+    let range = |q: Quantity| padded_range(points.iter().map(|p| q.of(*p)));
+    let (plot, coord, ranges) = match spec.kind {
+        ChartKind::Plane { x, y } => {
+            let ranges = ChartRanges {
+                x: range(x),
+                y: range(y),
+                z: None,
+            };
+            draw_flat_axes(area, &spec, &ranges, CLOUD_GRID, language)?
+        }
+        _ => {
+            let [x, y, z] = [X, Y, Z].map(range);
+            let (plot, coord) = draw_space_axes(area, &spec, (x, y, z), language)?;
+            (plot, coord, ChartRanges { x, y, z: Some(z) })
+        }
+    };
+    let axes = ChartAxes {
+        spec,
+        ranges,
+        plot,
+        coord,
+    };
+    let style = colour(axes.spec.colour);
+    let drawn = match (&axes.coord, axes.spec.kind) {
+        (Coord::Flat(c), ChartKind::Plane { x, y }) => {
+            let cloud = points.iter().map(|p| (x.of(*p), y.of(*p)));
+            draw_pixels(&axes.area(area, c.clone()), cloud, style, plot)?
+        }
+        (Coord::Space(c), _) => {
+            let cloud = points.iter().map(|p| up_z(*p));
+            draw_pixels(&axes.area(area, c.clone()), cloud, style, plot)?
+        }
+        (Coord::Flat(_), _) => 0,
+    };
+    Ok(axes.layout(drawn, None))
 }
 
-fn draw_cloud_space<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    points: &[DVec3],
-    cat: &'static Catalogue,
-) -> Result<ChartLayout, PlotError> {
-    let title = cat.text("figures.chart.workspace");
-    let c = Rgb::BLUE;
-    let [xr, yr, zr] = [X, Y, Z].map(|q| padded_range(points.iter().map(|p| q.of(*p))));
-    let mut chart = space_chart(area, title, (xr, yr, zr), cat.language())?;
-    let rect = plot_rect(chart.plotting_area());
-    let coord = chart.as_coord_spec();
-    let kept = unique_pixels(
-        points.iter().map(|p| up_z(*p)),
-        |p| Some(coord.translate(p)),
-        rect,
-    );
-    let drawn = kept.len();
-    let style = colour(c);
-    chart
-        .draw_series(kept.into_iter().map(|p| Pixel::new(p, style)))
-        .map_err(failed)?;
-    Ok(ChartLayout {
-        title: title.to_string(),
-        kind: "space",
-        plot: rect,
-        x_range: [xr.0, xr.1],
-        y_range: [yr.0, yr.1],
-        colour: c.to_hex(),
-        points: drawn,
-        marker: None,
-    })
+/// The projections' axes: six tick labels along each, the minor grid lines as plotters
+/// draws them, each axis over its own range.
+const CLOUD_GRID: FlatGrid = FlatGrid {
+    x_labels: 6,
+    light_lines: 10,
+    equal: false,
+};
+
+/// The `points` as pixels of `style` in `area`, one per pixel of its rectangle `rect`
+/// ([`unique_pixels`]); how many were drawn.
+fn draw_pixels<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    points: impl IntoIterator<Item = CT::From>,
+    style: RGBColor,
+    rect: [i32; 4],
+) -> Result<usize, PlotError>
+where
+    CT::From: Copy,
+{
+    let kept = unique_pixels(points, |p| Some(area.map_coordinate(p)), rect);
+    for p in &kept {
+        area.draw(&Pixel::new(*p, style)).map_err(failed)?;
+    }
+    Ok(kept.len())
 }
 
 #[cfg(test)]

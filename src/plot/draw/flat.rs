@@ -28,15 +28,40 @@ pub fn tick_label(v: f64) -> String {
     }
 }
 
-/// The axes of a 2D chart (a quantity against time, or against another), with at most
-/// `x_labels` tick labels along x; at equal scales along x and y when `equal` (the ranges
-/// are widened to it). The ranges drawn are returned.
-pub(super) fn draw_flat_axes<DB: DrawingBackend>(
+/// How the axes of a 2D chart are drawn.
+#[derive(Debug, Clone, Copy)]
+pub(in crate::plot) struct FlatGrid {
+    /// At most this many tick labels along x (six along y).
+    pub x_labels: usize,
+    /// At most this many minor grid lines between two labels.
+    pub light_lines: usize,
+    /// At equal scales along x and y (the ranges are widened to it).
+    pub equal: bool,
+}
+
+impl FlatGrid {
+    /// A quantity against time: major grid lines only, as MATLAB's `grid on` (and a
+    /// tenth of the strokes).
+    pub(super) const TIME: Self = Self {
+        x_labels: 7,
+        light_lines: 1,
+        equal: false,
+    };
+    /// A trajectory's projection: a metre is as long across as up (a circle is round).
+    pub(super) const PROJECTION: Self = Self {
+        x_labels: 6,
+        light_lines: 1,
+        equal: true,
+    };
+}
+
+/// The axes of a 2D chart (a quantity against time, or against another) drawn as `grid`
+/// says. The ranges drawn are returned.
+pub(in crate::plot) fn draw_flat_axes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &ChartSpec,
     ranges: &ChartRanges,
-    x_labels: usize,
-    equal: bool,
+    grid: FlatGrid,
     language: Language,
 ) -> Result<([i32; 4], Coord, ChartRanges), PlotError> {
     // As plotters' `ChartBuilder::caption` lays it out (margins, then the title), so that
@@ -54,7 +79,7 @@ pub(super) fn draw_flat_axes<DB: DrawingBackend>(
     };
     let mut chart = build((ranges.x, ranges.y))?;
     let mut drawn = *ranges;
-    if equal {
+    if grid.equal {
         let (x, y) = equal_scales(ranges.x, ranges.y, chart.plotting_area().dim_in_pixel());
         drawn = ChartRanges { x, y, z: None };
         chart = build((x, y))?;
@@ -63,9 +88,8 @@ pub(super) fn draw_flat_axes<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc(spec.x_label())
         .y_desc(spec.y_label())
-        // Major grid lines only, as MATLAB's `grid on` (and a tenth of the strokes).
-        .max_light_lines(1)
-        .x_labels(x_labels)
+        .max_light_lines(grid.light_lines)
+        .x_labels(grid.x_labels)
         .y_labels(6)
         .x_label_formatter(&|v| tick_label_in(*v, language))
         .y_label_formatter(&|v| tick_label_in(*v, language))

@@ -6,7 +6,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::flat::draw_flat_axes;
+use super::flat::{draw_flat_axes, FlatGrid};
 use super::space::draw_space_axes;
 use super::{
     draw_chart_curve, draw_chart_marker, ChartLayout, ChartRanges, FigureLayout, Instant,
@@ -31,7 +31,7 @@ pub(in crate::plot) enum Coord {
 #[derive(Clone)]
 pub(in crate::plot) struct ChartAxes {
     pub(in crate::plot) spec: ChartSpec,
-    pub(super) ranges: ChartRanges,
+    pub(in crate::plot) ranges: ChartRanges,
     /// The plotting area in backend pixels: left, top, right, bottom.
     pub(in crate::plot) plot: [i32; 4],
     pub(in crate::plot) coord: Coord,
@@ -47,7 +47,7 @@ pub struct FigureAxes {
 }
 
 impl ChartAxes {
-    pub(super) fn layout(&self, points: usize, marker: Option<[i32; 2]>) -> ChartLayout {
+    pub(in crate::plot) fn layout(&self, points: usize, marker: Option<[i32; 2]>) -> ChartLayout {
         let kind = match self.spec.kind {
             ChartKind::Time(_) => "time",
             ChartKind::Plane { .. } => "plane",
@@ -67,7 +67,7 @@ impl ChartAxes {
 
     /// The plotting area on `root` (a backend with the same pixels as the one the axes
     /// were drawn on), with the chart's coordinates.
-    pub(super) fn area<DB: DrawingBackend, CT: CoordTranslate>(
+    pub(in crate::plot) fn area<DB: DrawingBackend, CT: CoordTranslate>(
         &self,
         root: &DrawingArea<DB, Shift>,
         coord: CT,
@@ -220,9 +220,8 @@ pub(super) fn draw_chart_axes<DB: DrawingBackend>(
             let (plot, coord) = draw_space_axes(area, &spec, (ranges.x, ranges.y, z), language)?;
             (plot, coord, ranges)
         }
-        (ChartKind::Time(_), _) => draw_flat_axes(area, &spec, &ranges, 7, false, language)?,
-        // A trajectory's projection: a metre is as long across as up (a circle is round).
-        _ => draw_flat_axes(area, &spec, &ranges, 6, true, language)?,
+        (ChartKind::Time(_), _) => draw_flat_axes(area, &spec, &ranges, FlatGrid::TIME, language)?,
+        _ => draw_flat_axes(area, &spec, &ranges, FlatGrid::PROJECTION, language)?,
     };
     Ok(ChartAxes {
         spec,

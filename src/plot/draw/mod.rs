@@ -27,13 +27,14 @@ mod space;
 mod tests;
 
 use curve::draw_chart_curve;
-pub use flat::{tick_label, tick_label_in};
+pub use flat::tick_label;
+pub(super) use flat::{draw_flat_axes, FlatGrid};
 use layers::draw_chart_axes;
 pub use layers::{draw_axes, draw_curves, draw_markers, redraw_axes, FigureAxes};
-pub(super) use layers::{plot_rect, ChartAxes, Coord};
+pub(super) use layers::{ChartAxes, Coord};
 use marker::draw_chart_marker;
 pub use ranges::{equal_scales, figure_ranges, figure_ranges_with, ChartRanges};
-pub(super) use space::{space_chart, up_z};
+pub(super) use space::{draw_space_axes, up_z};
 
 /// The font of titles and labels (the browser's or the SVG viewer's sans-serif).
 const FONT: &str = "sans-serif";
@@ -184,30 +185,41 @@ pub fn draw_figure_thinned<DB: DrawingBackend>(
     thinning: Thinning,
     cat: &'static Catalogue,
 ) -> Result<FigureLayout, PlotError> {
+    on_white(root, set.id(), trajectory.is_empty(), || {
+        let shared = Shared::new();
+        let ranges = figure_ranges_with(set, trajectory, &shared);
+        let mut charts = Vec::new();
+        for ((spec, area), ranges) in set
+            .charts_in(cat)
+            .into_iter()
+            .zip(root.split_evenly(set.grid()))
+            .zip(ranges)
+        {
+            let axes = draw_chart_axes(&area, spec, ranges, cat.language())?;
+            let points = draw_chart_curve(root, &axes, trajectory, &shared, thinning)?;
+            let marker = draw_chart_marker(root, &axes, at)?;
+            charts.push(axes.layout(points, marker));
+        }
+        Ok(charts)
+    })
+}
+
+/// The figure `figure` whose `charts` are drawn onto `root`, filled white first: a
+/// figure with nothing to draw (`empty`) is left white, [`PlotError::NoSamples`].
+pub(super) fn on_white<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    figure: &'static str,
+    empty: bool,
+    charts: impl FnOnce() -> Result<Vec<ChartLayout>, PlotError>,
+) -> Result<FigureLayout, PlotError> {
     root.fill(&WHITE).map_err(failed)?;
-    if trajectory.is_empty() {
+    if empty {
         root.present().map_err(failed)?;
         return Err(PlotError::NoSamples);
     }
-    let shared = Shared::new();
-    let ranges = figure_ranges_with(set, trajectory, &shared);
-    let mut charts = Vec::new();
-    for ((spec, area), ranges) in set
-        .charts_in(cat)
-        .into_iter()
-        .zip(root.split_evenly(set.grid()))
-        .zip(ranges)
-    {
-        let axes = draw_chart_axes(&area, spec, ranges, cat.language())?;
-        let points = draw_chart_curve(root, &axes, trajectory, &shared, thinning)?;
-        let marker = draw_chart_marker(root, &axes, at)?;
-        charts.push(axes.layout(points, marker));
-    }
+    let charts = charts()?;
     root.present().map_err(failed)?;
-    Ok(FigureLayout {
-        figure: set.id(),
-        charts,
-    })
+    Ok(FigureLayout { figure, charts })
 }
 
 /// The figure `set` as an SVG document of [`FigureSet::size`], its titles in the language

@@ -20,7 +20,7 @@ const SPACE_PITCH: f64 = 0.35;
 /// A 3D chart titled `title` over the ranges of x, y, z (the paper's z drawn up), its
 /// axes and their titles drawn, seen as every 3D figure is: the trajectory's and the
 /// workspace's.
-pub(in crate::plot) fn space_chart<'a, DB: DrawingBackend>(
+fn space_chart<'a, DB: DrawingBackend>(
     area: &'a DrawingArea<DB, Shift>,
     title: &str,
     (xr, yr, zr): ((f64, f64), (f64, f64), (f64, f64)),
@@ -59,7 +59,7 @@ pub(in crate::plot) fn space_chart<'a, DB: DrawingBackend>(
 }
 
 /// The axes of the 3D chart of M's trajectory, z up, with their titles.
-pub(super) fn draw_space_axes<DB: DrawingBackend>(
+pub(in crate::plot) fn draw_space_axes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &ChartSpec,
     ranges: ((f64, f64), (f64, f64), (f64, f64)),

@@ -2,6 +2,7 @@
 
 #![allow(clippy::unwrap_used)]
 
+use super::flat::tick_label_in;
 use super::*;
 use crate::i18n::{catalogue, english, Language};
 use crate::model::load_builtin;
@@ -265,22 +266,11 @@ fn titles_follow_the_language() {
     use crate::i18n::{catalogue, Language};
     let chain = load_builtin("rr-paper").unwrap();
     let trajectory = chain.sample(&chain.grid()).unwrap();
-    let sk = svg_figure(
-        FigureSet::Fig4,
-        &trajectory,
-        None,
-        catalogue(Language::Slovak),
-    )
-    .unwrap();
+    let svg = |set, language| svg_figure(set, &trajectory, None, catalogue(language)).unwrap();
+    let sk = svg(FigureSet::Fig4, Language::Slovak);
     assert!(sk.contains("Trajektória y1M = y1M(x1M)"));
     assert!(sk.contains("x1M [m]") && sk.contains("t [s]"));
-    let uk = svg_figure(
-        FigureSet::Fig11,
-        &trajectory,
-        None,
-        catalogue(Language::Ukrainian),
-    )
-    .unwrap();
+    let uk = svg(FigureSet::Fig11, Language::Ukrainian);
     assert!(uk.contains("Модуль |r1M|(t)"));
     let en = svg_figure(FigureSet::Fig4, &trajectory, None, english()).unwrap();
     assert!(en.contains("Trajectory y1M = y1M(x1M)"));
