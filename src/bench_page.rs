@@ -19,7 +19,9 @@ use crate::plot::{
     draw_axes, draw_figure_thinned, figure_ranges, forget_text_sizes, keep_collinear, FigureCanvas,
     FigureSet, HairlineCanvas, Instant, Shared, Thinning,
 };
-use crate::scene::{parameter_values, with_parameters, Bounds, Camera, Pose, StandardView};
+use crate::scene::{
+    parameter_index, parameter_values, with_parameters, Bounds, Camera, Pose, StandardView,
+};
 use crate::ui::{draw_scene, trace_every_pixel, SCENE_SIZE};
 
 /// The frame budget of one animation frame at 60 Hz, ms.
@@ -321,7 +323,7 @@ fn frame_cases() -> Vec<Case> {
         // it, as the page does), so every range of r_1M, v_1M, a_1M changes.
         let mut buffer = Trajectory::default();
         let _ = chain.sample_into(&grid, &mut buffer);
-        let l2 = chain.spec().parameters.iter().position(|p| p.name == "l2");
+        let l2 = parameter_index(&chain, "l2");
         if let (Some(view), Some(mut figures), Some(flush), Some(l2)) = (
             View::new(&chain, &buffer),
             Figures::new(sets),

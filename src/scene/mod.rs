@@ -24,7 +24,9 @@ pub use grid_input::{parse_grid, GridField, GridInputError, GridProblem};
 pub(crate) use grid_input::{read_typed, Typed};
 pub use joints::{joint_ranges, JointRange};
 pub use labels::{declutter, AxisLabel};
-pub use parameters::{parameter_ranges, parameter_values, read_value, tidy, with_parameters};
+pub use parameters::{
+    parameter_index, parameter_ranges, parameter_values, read_value, tidy, with_parameters,
+};
 pub use pose::{Frame, Pose};
 pub use sketch::Sketch;
 pub use workspace::{

@@ -72,6 +72,22 @@ pub fn parameter_values(chain: &Chain) -> Vec<f64> {
     chain.spec().parameters.iter().map(|p| p.value).collect()
 }
 
+/// Where the parameter called `name` is in `chain`'s list (the order of
+/// [`parameter_values`] and [`parameter_ranges`]), if it has one.
+///
+/// # Examples
+/// ```
+/// let chain = chainlab::model::load_builtin("rr-paper")?;
+/// let l2 = chainlab::scene::parameter_index(&chain, "l2").unwrap();
+/// assert_eq!(chain.spec().parameters[l2].name, "l2");
+/// assert_eq!(chainlab::scene::parameter_index(&chain, "l9"), None);
+/// # Ok::<(), chainlab::model::ModelError>(())
+/// ```
+#[must_use]
+pub fn parameter_index(chain: &Chain, name: &str) -> Option<usize> {
+    chain.spec().parameters.iter().position(|p| p.name == name)
+}
+
 /// `x` in at most six decimals, trailing zeros dropped, never `-0`: how a slider's value
 /// is written in its field (`0.35`, `120`, `-0.5`).
 #[must_use]
@@ -136,12 +152,7 @@ mod tests {
         // rr-paper: r_1M = (l2 + l3)·[cos(φ2+φ3), sin(φ2+φ3), 0] (eq. 8)
         let chain = load_builtin("rr-paper").unwrap();
         let mut values = parameter_values(&chain);
-        let l2 = chain
-            .spec()
-            .parameters
-            .iter()
-            .position(|p| p.name == "l2")
-            .unwrap();
+        let l2 = parameter_index(&chain, "l2").unwrap();
         values[l2] += 0.25;
         let longer = with_parameters(&chain, &values).unwrap();
         for t in [1.0, 7.5, 22.0] {

@@ -156,6 +156,16 @@ mod tests {
         Exercise::from_file(&crate::exercise::load(&text).unwrap()).unwrap()
     }
 
+    /// Asserts, for each `(step, by)`, that the numbers of `step` are kept back by the
+    /// numeric step `by` alone (`None`: not kept back).
+    fn assert_withheld(shown: &Disclosure, expected: &[(&str, Option<&str>)]) {
+        for (step, by) in expected {
+            let held = shown.numbers_withheld(step);
+            let held: Option<Vec<&str>> = held.map(|h| h.iter().map(String::as_str).collect());
+            assert_eq!(held, by.map(|b| vec![b]), "{step}");
+        }
+    }
+
     #[test]
     fn free_practice_and_revealable_exercises_hide_nothing() {
         let free = Exercise::new(crate::model::load_builtin("rr-paper").unwrap()).unwrap();
@@ -204,15 +214,14 @@ mod tests {
         let ex = Exercise::from_file(&file).unwrap();
         let mut numeric = BTreeMap::new();
         let shown = Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &numeric);
-        assert_eq!(
-            shown.numbers_withheld("r_1M"),
-            Some(&["r_1M@t".to_string()][..])
+        assert_withheld(
+            &shown,
+            &[
+                ("r_1M", Some("r_1M@t")),
+                ("v_1M", Some("v_1M@t")),
+                ("a_1M", None),
+            ],
         );
-        assert_eq!(
-            shown.numbers_withheld("v_1M"),
-            Some(&["v_1M@t".to_string()][..])
-        );
-        assert_eq!(shown.numbers_withheld("a_1M"), None);
         // The figures and the CSV hold those numbers at every time: they are kept back.
         assert!(shown.withholds_numbers());
         for set in [
@@ -257,21 +266,13 @@ mod tests {
                     steps = [\"T_12@1\", \"T_13@2\"]\nreveal = false\nstatement = \"x\"\n";
         let ex = Exercise::from_file(&crate::exercise::load(text).unwrap()).unwrap();
         let shown = Disclosure::of(&ex, &BTreeMap::new()).with_numbers(&ex, &BTreeMap::new());
-        assert_eq!(
-            shown.numbers_withheld("T_13"),
-            Some(&["T_13@2".to_string()][..])
-        );
         // r_1M = T_13·r_3M: T_13's last column when M is member 3's origin.
-        assert_eq!(
-            shown.numbers_withheld("r_1M"),
-            Some(&["T_13@2".to_string()][..])
+        assert_withheld(
+            &shown,
+            &[("T_13", Some("T_13@2")), ("r_1M", Some("T_13@2"))],
         );
         assert!(shown.figure_withheld(FigureSet::Fig4).is_some());
         // T_12 is not the full product: r_1M does not hold it.
-        assert_eq!(
-            shown.numbers_withheld("T_12"),
-            Some(&["T_12@1".to_string()][..])
-        );
-        assert_eq!(shown.numbers_withheld("T_23"), None);
+        assert_withheld(&shown, &[("T_12", Some("T_12@1")), ("T_23", None)]);
     }
 }

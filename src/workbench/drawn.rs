@@ -305,6 +305,7 @@ pub fn curve_points(sampled: &[[f64; 3]]) -> (Vec<DVec3>, bool) {
 mod tests {
     use super::*;
     use crate::model::load_builtin;
+    use crate::scene::{parameter_index, parameter_values};
 
     fn texts(entries: &[&str]) -> Vec<String> {
         entries.iter().map(|s| (*s).to_string()).collect()
@@ -313,6 +314,16 @@ mod tests {
     /// The entries compiled with the chain's labels (`q1`), shorthand as `shorthand` says.
     fn compiled(chain: &Chain, entries: &[&str], shorthand: bool) -> DrawnAnswer {
         DrawnAnswer::compile(chain, &texts(entries), &Naming::labels(chain), shorthand)
+    }
+
+    /// A matrix typed as a rotation about z by q1, its entries above and below the
+    /// diagonal given (`["-sin(q1)", "sin(q1)"]` is T_Z6(q1)).
+    fn rotation_about_z(chain: &Chain, [above, below]: [&str; 2]) -> DrawnAnswer {
+        let typed = [
+            "cos(q1)", above, "0", "0", below, "cos(q1)", "0", "0", "0", "0", "1", "0", "0", "0",
+            "0", "1",
+        ];
+        compiled(chain, &typed, false)
     }
 
     #[test]
@@ -343,24 +354,15 @@ mod tests {
         let answer = compiled(&chain, &["q1_dot", "q2_ddot", "t", "l2"], false);
         let q = chain.joint_positions(2.0);
         let v = answer.at(&chain, 2.0, &mut Scratch::default());
-        let l2 = chain
-            .spec()
-            .parameters
-            .iter()
-            .find(|p| p.name == "l2")
-            .unwrap();
-        assert_eq!(v, vec![q[0].d1, q[1].d2, 2.0, l2.value]);
+        let l2 = parameter_values(&chain)[parameter_index(&chain, "l2").unwrap()];
+        assert_eq!(v, vec![q[0].d1, q[1].d2, 2.0, l2]);
     }
 
     #[test]
     fn a_wrong_t_12_places_its_own_frame() {
         let chain = load_builtin("rr-paper").unwrap();
         // The rotation's sines swapped: a rotation by -q1.
-        let typed = [
-            "cos(q1)", "sin(q1)", "0", "0", "-sin(q1)", "cos(q1)", "0", "0", "0", "0", "1", "0",
-            "0", "0", "0", "1",
-        ];
-        let answer = compiled(&chain, &typed, false);
+        let answer = rotation_about_z(&chain, ["sin(q1)", "-sin(q1)"]);
         let m = answer
             .matrix_at(&chain, 3.0, &mut Scratch::default())
             .unwrap();
@@ -425,11 +427,7 @@ mod tests {
     #[test]
     fn a_matrix_is_read_at_the_joints_set_by_hand() {
         let chain = load_builtin("rr-paper").unwrap();
-        let typed = [
-            "cos(q1)", "-sin(q1)", "0", "0", "sin(q1)", "cos(q1)", "0", "0", "0", "0", "1", "0",
-            "0", "0", "0", "1",
-        ];
-        let answer = compiled(&chain, &typed, false);
+        let answer = rotation_about_z(&chain, ["-sin(q1)", "sin(q1)"]);
         let k = chain
             .evaluate_with_joints(2.0, vec![Jet::constant(0.3), Jet::constant(-0.2)])
             .unwrap();
