@@ -7,7 +7,7 @@ use super::super::language::I18n;
 use super::{focus_testid, Editor};
 use crate::i18n::{msg, Message};
 use crate::kinematics::ChainError;
-use crate::model::draft::{Coefficient, DraftError, Field, Problem};
+use crate::model::draft::{Coefficient, Draft, DraftError, Field, Problem};
 
 /// The message shown beside a field: `column 6: unknown symbol 'l4' (…)`.
 pub(super) fn beside_field(e: &DraftError) -> Message {
@@ -30,30 +30,38 @@ fn unknown_symbol(e: &DraftError) -> Option<String> {
 /// Adds a joint called `name` (a linear law from 0; its rate still to type, where the
 /// focus goes) and keeps everything typed.
 fn add_joint(ed: Editor, name: &str) {
-    let i = ed.draft.with_untracked(|d| d.joints.len());
-    ed.draft.update(|d| {
-        d.add_joint();
-        if let Some(j) = d.joints.last_mut() {
-            j.name = name.to_string();
-        }
-    });
-    let omega = Field::Motion {
-        joint: i,
+    let omega = |joint| Field::Motion {
+        joint,
         coefficient: Coefficient::Omega,
     };
-    focus_testid(&format!("ce-{omega}"));
+    let len = |d: &Draft| d.joints.len();
+    add_named(ed, name, len, Draft::add_joint, [Field::JointName, omega]);
 }
 
 /// Adds a parameter called `name` (its value still to type, where the focus goes).
 fn add_parameter(ed: Editor, name: &str) {
-    let i = ed.draft.with_untracked(|d| d.parameters.len());
+    let len = |d: &Draft| d.parameters.len();
+    let fields = [Field::ParameterName, Field::ParameterValue];
+    add_named(ed, name, len, Draft::add_parameter, fields);
+}
+
+/// Adds a row with `add` to the list of `len` rows, types `name` into its field `named`
+/// and moves the focus to its field `next`.
+fn add_named(
+    ed: Editor,
+    name: &str,
+    len: fn(&Draft) -> usize,
+    add: fn(&mut Draft),
+    [named, next]: [fn(usize) -> Field; 2],
+) {
+    let i = ed.draft.with_untracked(len);
     ed.draft.update(|d| {
-        d.add_parameter();
-        if let Some(p) = d.parameters.last_mut() {
-            p.name = name.to_string();
+        add(d);
+        if let Some(text) = d.text_mut(named(i)) {
+            *text = name.to_string();
         }
     });
-    focus_testid(&format!("ce-{}", Field::ParameterValue(i)));
+    focus_testid(&format!("ce-{}", next(i)));
 }
 
 /// For an unknown symbol: buttons that add it as a joint or as a parameter.
@@ -62,25 +70,24 @@ pub(super) fn symbol_fixes(ed: Editor, field: Field) -> impl IntoView {
     move || {
         let name = ed.error(field).as_ref().and_then(unknown_symbol)?;
         let cat = i18n.cat();
-        let (joint, parameter) = (name.clone(), name.clone());
+        let fix = |what: &str, words: String, add: fn(Editor, &str)| {
+            let symbol = name.clone();
+            view! {
+                " "
+                <button
+                    type="button"
+                    data-testid=format!("ce-add-{what}-{name}")
+                    on:click=move |_| add(ed, &symbol)
+                >
+                    {words}
+                </button>
+            }
+        };
+        let words = [("name", name.as_str())];
         Some(view! {
             <span class="ce-fixes" data-testid=format!("ce-fix-{field}")>
-                " "
-                <button
-                    type="button"
-                    data-testid=format!("ce-add-joint-{name}")
-                    on:click=move |_| add_joint(ed, &joint)
-                >
-                    {cat.fill("author.symbol.add_joint", &[("name", &name)])}
-                </button>
-                " "
-                <button
-                    type="button"
-                    data-testid=format!("ce-add-parameter-{name}")
-                    on:click=move |_| add_parameter(ed, &parameter)
-                >
-                    {cat.fill("author.symbol.add_parameter", &[("name", &name)])}
-                </button>
+                {fix("joint", cat.fill("author.symbol.add_joint", &words), add_joint)}
+                {fix("parameter", cat.fill("author.symbol.add_parameter", &words), add_parameter)}
             </span>
         })
     }

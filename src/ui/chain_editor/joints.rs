@@ -6,9 +6,9 @@ use leptos::prelude::*;
 use super::super::language::{tr, I18n};
 use super::field::text_field;
 use super::parameters::unit_select;
-use super::{focus_testid, Editor};
+use super::{row_list, Editor};
 use crate::kinematics::Unit;
-use crate::model::draft::{Field, Law};
+use crate::model::draft::{Draft, Field, Law};
 
 /// A motion law as the list offers it: its name in the reader's language and q(t).
 fn law_option(law: Law, cat: &'static crate::i18n::Catalogue) -> String {
@@ -118,13 +118,7 @@ fn JointRow(
                     move || n.with_value(|n| i18n.cat().fill("editor.joints.unit_label", &[("i", n)])),
                     format!("ce-joints[{i}].unit"),
                     move || unit.get(),
-                    move |u| {
-                        ed.draft.update(|d| {
-                            if let Some(j) = d.joints.get_mut(i) {
-                                j.unit = u;
-                            }
-                        });
-                    },
+                    (ed, i, |d, i| d.joints.get_mut(i).map(|j| &mut j.unit)),
                 )}
                 <button
                     type="button"
@@ -182,12 +176,7 @@ pub(super) fn Joints(
     /// The editor's state.
     ed: Editor,
 ) -> impl IntoView {
-    let count = move || ed.draft.with(|d| d.joints.len());
-    let add = move |_| {
-        let i = count();
-        ed.draft.update(|d| d.add_joint());
-        focus_testid(&format!("ce-joints[{i}].name"));
-    };
+    let (count, add) = row_list(ed, |d| d.joints.len(), Draft::add_joint, Field::JointName);
     view! {
         <fieldset class="ce-joints">
             <legend>{tr("editor.joints.legend")}</legend>

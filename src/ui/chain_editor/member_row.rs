@@ -10,7 +10,8 @@ use super::field::text_field;
 use super::{focus_testid, Editor};
 use crate::kinematics::{transform_label, DhConvention, Elementary};
 use crate::model::draft::{
-    elementary_caption_in, elementary_matrix_text, DhEntry, Field, MemberKind, OperationDraft,
+    elementary_caption_in, elementary_matrix_text, DhEntry, Field, MemberDraft, MemberKind,
+    OperationDraft,
 };
 
 /// The matrix of `kind` as one line, `[cos(φ) -sin(φ) 0 0; …]`, for a tooltip.
@@ -90,12 +91,7 @@ fn OperationRow(
     let move_to = move |to: usize| {
         let mut moved = false;
         ed.draft.update(|d| moved = d.move_operation(i, k, to));
-        if moved {
-            let side = if earlier_button_after_move(k, to, count()) {
-                "left"
-            } else {
-                "right"
-            };
+        if let Some(side) = focus_side(moved, (k, to, count()), ["left", "right"]) {
             focus_testid(&format!("ce-op-{i}-{to}-{side}"));
         }
     };
@@ -130,11 +126,16 @@ fn OperationRow(
     }
 }
 
-/// Which of its move buttons keeps the focus when an item of `count` moves from `from`
-/// to `to`: the same button at the item's new place (true: the move-earlier one), or the
-/// other one at an end, where the same is disabled.
-fn earlier_button_after_move(from: usize, to: usize, count: usize) -> bool {
-    to != 0 && (to < from || to + 1 >= count)
+/// Which of its move buttons (of `ways`, earlier and later) keeps the focus once an item
+/// of `count` has `moved` from `from` to `to`: the same button at the item's new place,
+/// or the other one at an end, where the same is disabled; none if it did not move.
+fn focus_side(
+    moved: bool,
+    (from, to, count): (usize, usize, usize),
+    ways: [&'static str; 2],
+) -> Option<&'static str> {
+    let earlier = to != 0 && (to < from || to + 1 >= count);
+    moved.then_some(if earlier { ways[0] } else { ways[1] })
 }
 
 /// Move-earlier, move-later and remove buttons of item `index` of `count` items, named
@@ -210,6 +211,56 @@ fn ItemButtons(
     }
 }
 
+/// How a member's setting is read and set.
+type MemberLens<T> = (fn(&MemberDraft) -> T, fn(&mut MemberDraft, T));
+
+/// A choice of member `i` between two `options` (what it sets, its `value`, its words):
+/// a `<select>` labelled `label`, test id `testid`, showing what `get` reads from the
+/// member; picking one `set`s it on the member (any other value sets the first).
+fn member_choice<T, L, W>(
+    (ed, i): (Editor, usize),
+    label: L,
+    testid: String,
+    options: [(T, &'static str, W); 2],
+    (get, set): MemberLens<T>,
+) -> impl IntoView
+where
+    T: Copy + Default + PartialEq + Send + Sync + 'static,
+    L: Fn() -> String + Send + Sync + 'static,
+    W: Fn() -> &'static str + Send + Sync + 'static,
+{
+    let chosen = Memo::new(move |_| {
+        ed.draft
+            .with(|d| d.members.get(i).map(get).unwrap_or_default())
+    });
+    let [(first, _, _), (second, second_value, _)] = &options;
+    let (first, second, second_value) = (*first, *second, *second_value);
+    let on_change = move |ev: leptos::ev::Event| {
+        let picked = if event_target_value(&ev) == second_value {
+            second
+        } else {
+            first
+        };
+        ed.draft.update(|d| {
+            if let Some(m) = d.members.get_mut(i) {
+                set(m, picked);
+            }
+        });
+    };
+    let options = options.map(|(option, value, words)| {
+        view! {
+            <option value=value prop:selected=move || chosen.get() == option>
+                {words}
+            </option>
+        }
+    });
+    view! {
+        <select aria-label=label data-testid=testid on:change=on_change>
+            {options}
+        </select>
+    }
+}
+
 /// The DH row of member `i`: its convention and θ, d, a, α.
 #[component]
 fn DhRowFields(
@@ -220,25 +271,6 @@ fn DhRowFields(
 ) -> impl IntoView {
     let i18n = I18n::get();
     let label = transform_label(i);
-    let convention = Memo::new(move |_| {
-        ed.draft.with(|d| {
-            d.members
-                .get(i)
-                .map(|m| m.dh.convention)
-                .unwrap_or_default()
-        })
-    });
-    let set_convention = move |ev: leptos::ev::Event| {
-        let c = match event_target_value(&ev).as_str() {
-            "modified" => DhConvention::Modified,
-            _ => DhConvention::Standard,
-        };
-        ed.draft.update(|d| {
-            if let Some(m) = d.members.get_mut(i) {
-                m.dh.convention = c;
-            }
-        });
-    };
     let entries = DhEntry::ALL
         .into_iter()
         .map(|entry| {
@@ -253,18 +285,16 @@ fn DhRowFields(
         .collect_view();
     view! {
         <div class="ce-dh">
-            <select
-                aria-label=move || i18n.cat().fill("editor.dh.convention_label", &[("member", &label)])
-                data-testid=format!("ce-dh-{i}-convention")
-                on:change=set_convention
-            >
-                <option value="standard" prop:selected=move || convention.get() == DhConvention::Standard>
-                    {tr("editor.dh.standard")}
-                </option>
-                <option value="modified" prop:selected=move || convention.get() == DhConvention::Modified>
-                    {tr("editor.dh.modified")}
-                </option>
-            </select>
+            {member_choice(
+                (ed, i),
+                move || i18n.cat().fill("editor.dh.convention_label", &[("member", &label)]),
+                format!("ce-dh-{i}-convention"),
+                [
+                    (DhConvention::Standard, "standard", tr("editor.dh.standard")),
+                    (DhConvention::Modified, "modified", tr("editor.dh.modified")),
+                ],
+                (|m| m.dh.convention, |m, c| m.dh.convention = c),
+            )}
             {entries}
         </div>
     }
@@ -308,26 +338,10 @@ pub(super) fn MemberRow(
             })
         })
     };
-    let set_kind = move |ev: leptos::ev::Event| {
-        let k = match event_target_value(&ev).as_str() {
-            "dh" => MemberKind::Dh,
-            _ => MemberKind::Operations,
-        };
-        ed.draft.update(|d| {
-            if let Some(m) = d.members.get_mut(i) {
-                m.kind = k;
-            }
-        });
-    };
     let move_to = move |to: usize| {
         let mut moved = false;
         ed.draft.update(|d| moved = d.move_member(i, to));
-        if moved {
-            let side = if earlier_button_after_move(i, to, members()) {
-                "up"
-            } else {
-                "down"
-            };
+        if let Some(side) = focus_side(moved, (i, to, members()), ["up", "down"]) {
             focus_testid(&format!("ce-member-{to}-{side}"));
         }
     };
@@ -366,21 +380,19 @@ pub(super) fn MemberRow(
                 " = "
                 <code data-testid=format!("ce-member-{i}-formula")>{formula}</code>
                 " "
-                <select
-                    aria-label={
+                {member_choice(
+                    (ed, i),
+                    {
                         let label = label.clone();
                         move || i18n.cat().fill("editor.member.kind_label", &[("member", &label)])
-                    }
-                    data-testid=format!("ce-member-{i}-kind")
-                    on:change=set_kind
-                >
-                    <option value="ops" prop:selected=move || kind.get() == MemberKind::Operations>
-                        {tr("editor.member.kind_operations")}
-                    </option>
-                    <option value="dh" prop:selected=move || kind.get() == MemberKind::Dh>
-                        {tr("editor.member.kind_dh")}
-                    </option>
-                </select>
+                    },
+                    format!("ce-member-{i}-kind"),
+                    [
+                        (MemberKind::Operations, "ops", tr("editor.member.kind_operations")),
+                        (MemberKind::Dh, "dh", tr("editor.member.kind_dh")),
+                    ],
+                    (|m| m.kind, |m, k| m.kind = k),
+                )}
                 <ItemButtons
                     name=Signal::stored(label.clone())
                     prefix=format!("ce-member-{i}")

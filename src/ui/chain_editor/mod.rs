@@ -90,6 +90,26 @@ pub(super) fn focus_testid(testid: &str) {
     );
 }
 
+/// A list of the draft's rows: how many there are (`len` of the draft, tracked), and a
+/// button's handler that adds one (`add`) and moves the focus to its `first` field.
+pub(super) fn row_list(
+    ed: Editor,
+    len: fn(&Draft) -> usize,
+    add: fn(&mut Draft),
+    first: fn(usize) -> Field,
+) -> (
+    impl Fn() -> usize + Copy + Send + Sync + 'static,
+    impl Fn(leptos::ev::MouseEvent) + Copy + 'static,
+) {
+    let count = move || ed.draft.with(len);
+    let add = move |_| {
+        let i = count();
+        ed.draft.update(add);
+        focus_testid(&format!("ce-{}", first(i)));
+    };
+    (count, add)
+}
+
 /// What the editor tells the student above the form.
 #[derive(Clone, Debug, PartialEq)]
 enum Notice {

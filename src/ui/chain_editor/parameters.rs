@@ -5,20 +5,31 @@ use leptos::prelude::*;
 
 use super::super::language::{tr, I18n};
 use super::field::text_field;
-use super::{focus_testid, Editor};
+use super::{row_list, Editor};
 use crate::kinematics::Unit;
-use crate::model::draft::Field;
+use crate::model::draft::{Draft, Field};
 
 /// The units a value may be written in.
 pub(super) const UNITS: [Unit; 4] = [Unit::Metre, Unit::Millimetre, Unit::Radian, Unit::Degree];
 
-/// A unit `<select>` labelled `label`, showing `get` and setting through `set`.
+/// Where row `i` of the draft keeps its unit.
+type UnitOf = fn(&mut Draft, usize) -> Option<&mut Unit>;
+
+/// A unit `<select>` labelled `label`, showing `get` and setting the unit that `unit_of`
+/// finds for row `i` of the draft.
 pub(super) fn unit_select(
     label: impl Fn() -> String + Send + Sync + 'static,
     testid: String,
     get: impl Fn() -> Unit + Send + Sync + Copy + 'static,
-    set: impl Fn(Unit) + Send + Sync + Copy + 'static,
+    (ed, i, unit_of): (Editor, usize, UnitOf),
 ) -> impl IntoView {
+    let set = move |u| {
+        ed.draft.update(|d| {
+            if let Some(unit) = unit_of(d, i) {
+                *unit = u;
+            }
+        });
+    };
     let options = UNITS
         .into_iter()
         .map(|u| {
@@ -78,13 +89,7 @@ fn ParameterRow(
                     unit_label,
                     format!("ce-parameters[{i}].unit"),
                     move || unit.get(),
-                    move |u| {
-                        ed.draft.update(|d| {
-                            if let Some(p) = d.parameters.get_mut(i) {
-                                p.unit = u;
-                            }
-                        });
-                    },
+                    (ed, i, |d, i| d.parameters.get_mut(i).map(|p| &mut p.unit)),
                 )}
             </td>
             <td>
@@ -107,12 +112,12 @@ pub(super) fn Parameters(
     /// The editor's state.
     ed: Editor,
 ) -> impl IntoView {
-    let count = move || ed.draft.with(|d| d.parameters.len());
-    let add = move |_| {
-        let i = count();
-        ed.draft.update(|d| d.add_parameter());
-        focus_testid(&format!("ce-parameters[{i}].name"));
-    };
+    let (count, add) = row_list(
+        ed,
+        |d| d.parameters.len(),
+        Draft::add_parameter,
+        Field::ParameterName,
+    );
     view! {
         <fieldset class="ce-parameters">
             <legend>{tr("editor.parameters.legend")}</legend>

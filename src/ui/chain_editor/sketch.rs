@@ -2,7 +2,7 @@
 //! the grid's first instant, with M's path faint behind ([`crate::scene::Sketch`]), drawn
 //! as the exercise's figure is, by the 3D view's drawing, on a small canvas.
 
-use crate::ui::canvas::canvas_2d;
+use crate::ui::canvas::{canvas_2d, ImageCanvas};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 
@@ -60,7 +60,6 @@ pub(super) fn Sketch(
             }
         }
     });
-    let (w, h) = SCENE_SIZE;
     let caption = move || {
         let cat = i18n.cat();
         match (chain.with(Option::is_some), stale.get()) {
@@ -71,14 +70,7 @@ pub(super) fn Sketch(
     };
     view! {
         <figure class="ce-sketch">
-            <canvas
-                node_ref=canvas
-                data-testid="ce-sketch"
-                width=w
-                height=h
-                role="img"
-                aria-label=tr("editor.sketch.label")
-            ></canvas>
+            <ImageCanvas canvas=canvas testid="ce-sketch" size=SCENE_SIZE label=tr("editor.sketch.label")/>
             <figcaption data-testid="ce-sketch-caption">{caption}</figcaption>
         </figure>
     }
