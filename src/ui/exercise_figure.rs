@@ -3,7 +3,7 @@
 //! the paper's figures (x1, y1, z1, x2, …), M and its path; seen from above when the chain
 //! moves in the x-y plane, as the paper draws the R-R.
 
-use crate::ui::canvas::canvas_2d;
+use crate::ui::canvas::{canvas_2d, ImageCanvas};
 use leptos::html::Canvas;
 use leptos::prelude::*;
 
@@ -86,7 +86,6 @@ pub fn ExerciseFigure(
         let _ = element.set_attribute("data-frames", &frames.to_string());
         let _ = element.set_attribute("data-view", if planar { "top" } else { "perspective" });
     });
-    let (w, h) = SCENE_SIZE;
     let title = chain.spec().name.clone();
     let caption = move || {
         let cat = i18n.cat();
@@ -108,14 +107,7 @@ pub fn ExerciseFigure(
         }>
         <summary>{move || i18n.cat().text("author.figure.label")}</summary>
         <figure class="ex-figure" data-testid="ex-figure" id="fig-1">
-            <canvas
-                node_ref=canvas
-                data-testid="ex-figure-canvas"
-                width=w
-                height=h
-                role="img"
-                aria-label=move || i18n.cat().text("author.figure.label")
-            ></canvas>
+            <ImageCanvas canvas=canvas testid="ex-figure-canvas" size=SCENE_SIZE label=move || i18n.cat().text("author.figure.label")/>
             <figcaption data-testid="ex-figure-caption">{caption}</figcaption>
         </figure>
         </details>

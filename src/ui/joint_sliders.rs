@@ -5,6 +5,7 @@ use leptos::prelude::*;
 
 use super::format::fixed_in;
 use super::language::tr;
+use super::parameter_sliders::slider_cells;
 use crate::kinematics::Chain;
 use crate::scene::{joint_ranges, tidy, JointRange};
 
@@ -89,20 +90,13 @@ pub fn JointSliders(
             let (min, max) = (unit.from_si(r.min), unit.from_si(r.max));
             view! {
                 <tr>
-                    <th scope="row"><label for=id.clone()><var>{j.name.clone()}</var>" ["{symbol}"]"</label></th>
-                    <td class="slider">
-                        <input
-                            type="range"
-                            id=id.clone()
-                            data-testid=id.clone()
-                            min=tidy(min)
-                            max=tidy(max)
-                            step=tidy((max - min) / 1000.0)
-                            prop:value=move || value().map(|v| tidy(unit.from_si(v))).unwrap_or_default()
-                            prop:disabled=move || playing.get() || value().is_none()
-                            on:input=on_input
-                        />
-                    </td>
+                    {slider_cells(
+                        (id, j.name.clone(), symbol),
+                        [min, max, (max - min) / 1000.0],
+                        move || value().map(|v| tidy(unit.from_si(v))).unwrap_or_default(),
+                        move || playing.get() || value().is_none(),
+                        on_input,
+                    )}
                     <td>
                         <output data-testid=format!("joint-value-{i}")>
                             {move || value().map_or_else(|| "—".to_string(), |v| fixed_in(unit.from_si(v), i18n.language()))}

@@ -34,6 +34,7 @@
 //! - [`Results`] (`results.rs`): everything at the current time;
 //! - [`JointValues`] (`joint_values.rs`): q, q̇, q̈ of each joint;
 //! - [`Matrix`] (`matrix.rs`) and [`ColumnVector`] (`column_vector.rs`): numeric tables.
+//! - `checkbox.rs`: a checkbox bound to a switch of the page, its label after it.
 //!
 //! Plain Rust, also built natively and tested by `cargo test` (tests/it/page.rs): [`format`]
 //! (numbers with a fixed number of decimals), [`time_input`] (reading the typed time) and
@@ -43,6 +44,7 @@ mod app;
 mod canvas;
 mod chain_editor;
 mod chain_operations;
+mod checkbox;
 pub mod checking;
 mod column_vector;
 mod companion;

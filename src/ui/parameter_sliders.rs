@@ -8,6 +8,34 @@ use super::language::{tr, I18n};
 use crate::kinematics::{Chain, Unit};
 use crate::scene::{parameter_ranges, parameter_values, read_value, tidy};
 
+/// The first two cells of a row of sliders: the name `name [symbol]` labelling a slider
+/// `id` (also its `data-testid`) from `min` to `max` by `step` (in the unit shown) that
+/// shows `value`, is disabled while `disabled` says so and calls `on_input`.
+pub(super) fn slider_cells(
+    (id, name, symbol): (String, String, &'static str),
+    [min, max, step]: [f64; 3],
+    value: impl Fn() -> String + Send + Sync + 'static,
+    disabled: impl Fn() -> bool + Send + Sync + 'static,
+    on_input: impl FnMut(leptos::ev::Event) + 'static,
+) -> impl IntoView {
+    view! {
+        <th scope="row"><label for=id.clone()><var>{name}</var>" ["{symbol}"]"</label></th>
+        <td class="slider">
+            <input
+                type="range"
+                id=id.clone()
+                data-testid=id
+                min=tidy(min)
+                max=tidy(max)
+                step=tidy(step)
+                prop:value=value
+                prop:disabled=disabled
+                on:input=on_input
+            />
+        </td>
+    }
+}
+
 /// For each parameter of `chain`, a slider over its range ([`parameter_ranges`]) and a
 /// field with its value, both in the parameter's unit; `values` holds what is set (SI
 /// units, in the chain's order). "Reset" gives back the chain's own values. Parameter i's
@@ -86,19 +114,13 @@ pub fn ParameterSliders(
             let name = p.name.clone();
             view! {
                 <tr>
-                    <th scope="row"><label for=id.clone()><var>{p.name.clone()}</var>" ["{symbol}"]"</label></th>
-                    <td class="slider">
-                        <input
-                            type="range"
-                            id=id.clone()
-                            data-testid=id.clone()
-                            min=tidy(shown(r.min))
-                            max=tidy(shown(r.max))
-                            step=tidy(step)
-                            prop:value=move || value().map(|v| tidy(shown(v))).unwrap_or_default()
-                            on:input=on_slide
-                        />
-                    </td>
+                    {slider_cells(
+                        (id, p.name.clone(), symbol),
+                        [shown(r.min), shown(r.max), step],
+                        move || value().map(|v| tidy(shown(v))).unwrap_or_default(),
+                        || false,
+                        on_slide,
+                    )}
                     <td>
                         <input
                             type="text"

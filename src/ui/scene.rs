@@ -10,7 +10,8 @@ use web_sys::CanvasRenderingContext2d;
 
 use std::sync::Arc;
 
-use super::canvas::canvas_2d;
+use super::canvas::{canvas_2d, ImageCanvas};
+use super::checkbox::Checkbox;
 use super::language::{tr, I18n};
 use crate::check::Position;
 use crate::i18n::UserMessage;
@@ -348,35 +349,22 @@ pub fn Scene(
                     {tr("figures.scene.reset")}
                 </button>
                 {answer.map(|a| view! {
-                    <label class="answer-toggle" title=tr("view.answer.show_title")>
-                        <input
-                            type="checkbox"
-                            data-testid="show-answer"
-                            prop:checked=move || a.show.get()
-                            on:change=move |ev| a.show.set(event_target_checked(&ev))
-                        />
-                        " "
+                    <Checkbox checked=a.show testid="show-answer" {..} class="answer-toggle" title=tr("view.answer.show_title")>
                         {tr("view.answer.show")}
-                    </label>
+                    </Checkbox>
                     <span class="answer-note" data-testid="answer-note" role="status">
                         {move || a.note(i18n.cat())}
                     </span>
                 })}
             </p>
-            <canvas
-                node_ref=canvas
+            <ImageCanvas canvas=canvas testid="scene" size=(WIDTH, HEIGHT) label=tr("figures.scene.label") {..}
                 id="scene"
-                data-testid="scene"
-                width=WIDTH
-                height=HEIGHT
-                role="img"
-                aria-label=tr("figures.scene.label")
                 on:pointerdown=on_down
                 on:pointermove=on_move
                 on:pointerup=on_up
                 on:pointercancel=on_up
                 on:wheel=on_wheel
-            ></canvas>
+            />
             <p class="grid-note">
                 {tr("figures.scene.help")}
                 <span class="axis-x">{tr("figures.scene.x_red")}</span>", "<span class="axis-y">{tr("figures.scene.y_green")}</span>", "

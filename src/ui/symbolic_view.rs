@@ -3,6 +3,7 @@
 
 use leptos::prelude::*;
 
+use super::checkbox::Checkbox;
 use super::language::{tr, I18n};
 
 use crate::i18n::UserMessage;
@@ -85,56 +86,45 @@ pub fn SymbolicView(
         <section class="symbolic">
             <h2>{tr("results.symbolic.heading")}</h2>
             <p class="controls">
-                <RenderingRadio choice=rendering value=Rendering::Expanded name="rendering" testid="rendering-expanded">
-                    {tr("results.symbolic.expanded")}
-                </RenderingRadio>
+                {rendering_choice(rendering, "rendering", [
+                    (Rendering::Expanded, "rendering-expanded", tr("results.symbolic.expanded")),
+                    (Rendering::Simplified, "rendering-simplified", tr("results.symbolic.simplified")),
+                ])}
                 " "
-                <RenderingRadio choice=rendering value=Rendering::Simplified name="rendering" testid="rendering-simplified">
-                    {tr("results.symbolic.simplified")}
-                </RenderingRadio>
-                " "
-                <label>
-                    <input
-                        type="checkbox"
-                        data-testid="use-labels"
-                        prop:checked=move || labels.get()
-                        on:change=move |ev| labels.set(event_target_checked(&ev))
-                    />
-                    " "
+                <Checkbox checked=labels testid="use-labels">
                     {tr("results.symbolic.labels")}
-                </label>
+                </Checkbox>
             </p>
             {body}
         </section>
     }
 }
 
-/// One radio button of a choice between the expanded and the simplified form, its label
-/// after it.
-#[component]
-pub fn RenderingRadio(
-    /// The choice it sets.
+/// A choice between the expanded and the simplified form: a radio button in the group
+/// `name` for each of `forms` (the form it chooses, its `data-testid`, its label after it),
+/// in that order.
+pub fn rendering_choice<L>(
     choice: RwSignal<Rendering>,
-    /// The form this button chooses.
-    value: Rendering,
-    /// The name of its group of buttons.
     name: &'static str,
-    /// Its `data-testid`.
-    testid: &'static str,
-    /// Its label.
-    children: Children,
-) -> impl IntoView {
-    view! {
-        <label>
-            <input
-                type="radio"
-                name=name
-                data-testid=testid
-                prop:checked=move || choice.get() == value
-                on:change=move |_| choice.set(value)
-            />
-            " "
-            {children()}
-        </label>
-    }
+    forms: [(Rendering, &'static str, L); 2],
+) -> impl IntoView
+where
+    L: Fn() -> &'static str + Send + Sync + 'static,
+{
+    let [first, second] = forms.map(|(value, testid, label)| {
+        view! {
+            <label>
+                <input
+                    type="radio"
+                    name=name
+                    data-testid=testid
+                    prop:checked=move || choice.get() == value
+                    on:change=move |_| choice.set(value)
+                />
+                " "
+                {label}
+            </label>
+        }
+    });
+    view! { {first} " " {second} }
 }

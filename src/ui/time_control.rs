@@ -3,6 +3,7 @@
 
 use leptos::prelude::*;
 
+use super::checkbox::Checkbox;
 use super::format::{fixed_in, shortest, shortest_in};
 use super::language::{tr, I18n};
 use super::time_input::TimeError;
@@ -229,16 +230,9 @@ pub fn TimeControl(
                     {speeds}
                 </select>
                 " "
-                <label class="loop">
-                    <input
-                        type="checkbox"
-                        data-testid="loop"
-                        prop:checked=move || player.looping.get()
-                        on:change=move |ev| player.looping.set(event_target_checked(&ev))
-                    />
-                    " "
+                <Checkbox checked=player.looping testid="loop" {..} class="loop">
                     {tr("time.loop")}
-                </label>
+                </Checkbox>
             </p>
             <p class="grid-note">
                 {move || {

@@ -6,6 +6,7 @@ use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 
+use super::canvas::ImageCanvas;
 use super::download::download_text;
 use super::format::{decimals_in, integer_in};
 use super::language::{tr, I18n};
@@ -238,7 +239,6 @@ pub fn WorkspaceView(
         let outcome = save_png(job.canvas.get_untracked(), &png_name);
         job.problem.set(outcome.err().map(FigureProblem::Png));
     };
-    let (width, height) = WORKSPACE_SIZE;
     view! {
         <section class="workspace">
             <h2>{tr("figures.workspace.heading")}</h2>
@@ -274,15 +274,7 @@ pub fn WorkspaceView(
                 <span role="status" data-testid="workspace-status">{status}</span>
             </p>
             <figure class="figure" data-testid="figure-workspace">
-                <canvas
-                    node_ref=job.canvas
-                    id="canvas-workspace"
-                    data-testid="canvas-workspace"
-                    width=width
-                    height=height
-                    role="img"
-                    aria-label=tr("figures.workspace.label")
-                ></canvas>
+                <ImageCanvas canvas=job.canvas testid="canvas-workspace" size=WORKSPACE_SIZE label=tr("figures.workspace.label") {..} id="canvas-workspace"/>
                 <figcaption>
                     <strong>{tr("figures.workspace.heading")}</strong>
                     " "

@@ -24,7 +24,7 @@ use leptos::prelude::*;
 
 use super::language::{tr, I18n};
 use super::source::OpenExercise;
-use super::symbolic_view::RenderingRadio;
+use super::symbolic_view::rendering_choice;
 use crate::check::{NumericCheck, Position, StepCheck};
 use crate::i18n::{msg, Message, UserMessage};
 use crate::kinematics::{Chain, Kinematics};
@@ -659,13 +659,10 @@ pub fn Workbench(
                         </button>
                         <span class="wb-form">
                             " " {tr("workbench.solutions_written")} " "
-                            <RenderingRadio choice=form value=Rendering::Simplified name="wb-form" testid="wb-form-simplified">
-                                {tr("workbench.form_simplified")}
-                            </RenderingRadio>
-                            " "
-                            <RenderingRadio choice=form value=Rendering::Expanded name="wb-form" testid="wb-form-paper">
-                                {tr("workbench.form_paper")}
-                            </RenderingRadio>
+                            {rendering_choice(form, "wb-form", [
+                                (Rendering::Simplified, "wb-form-simplified", tr("workbench.form_simplified")),
+                                (Rendering::Expanded, "wb-form-paper", tr("workbench.form_paper")),
+                            ])}
                         </span>
         }
     });
