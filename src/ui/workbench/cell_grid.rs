@@ -37,42 +37,6 @@ pub(super) fn store_cell(bench: Bench, name: StoredValue<String>, i: usize, text
     });
 }
 
-/// The text field of cell `i` of step `name` (`data-cell`), showing what is typed in it,
-/// also as its title (a long entry is cut off in the field). Its label, description and
-/// handlers are given after `{..}`.
-#[component]
-pub(super) fn CellInput(
-    /// The workbench's state.
-    bench: Bench,
-    /// The step.
-    name: StoredValue<String>,
-    /// The cell (row-major in a matrix).
-    i: usize,
-) -> impl IntoView {
-    let value = move || {
-        let model = bench.model.get_value();
-        name.with_value(|n| {
-            bench.work.with(|w| {
-                w.model(&model)
-                    .and_then(|m| m.step(n))
-                    .map(|s| s.cell(i).to_string())
-                    .unwrap_or_default()
-            })
-        })
-    };
-    view! {
-        <input
-            type="text"
-            data-cell=i
-            autocomplete="off"
-            autocapitalize="off"
-            spellcheck="false"
-            prop:value=value
-            title=value
-        />
-    }
-}
-
 /// Focuses cell `index` of `grid`, the caret at the end of its text or at the start.
 pub(super) fn focus_cell(grid: NodeRef<leptos::html::Div>, index: usize, caret_at_end: bool) {
     let Some(grid) = grid.get_untracked() else {
@@ -214,6 +178,17 @@ pub(super) fn CellGrid(
                 Position::Matrix(_, c) => c,
                 Position::Vector(_) => 0,
             };
+            let value = move || {
+                let model = bench.model.get_value();
+                name.with_value(|n| {
+                    bench.work.with(|w| {
+                        w.model(&model)
+                            .and_then(|m| m.step(n))
+                            .map(|s| s.cell(i).to_string())
+                            .unwrap_or_default()
+                    })
+                })
+            };
             let feedback = Memo::new(move |_| {
                 name.with_value(|n| {
                     bench.checks.with(|c| {
@@ -287,10 +262,17 @@ pub(super) fn CellGrid(
                 <div class=verdict_class data-testid=format!("wb-cell-{i}")>
                     <span class="wb-pos" aria-hidden="true">{short_position}</span>
                     <div class="wb-field">
-                        <CellInput bench=bench name=name i={i} {..}
+                        <input
+                            type="text"
+                            data-cell=i
                             aria-label=label
                             aria-describedby=describedby
                             aria-invalid=invalid
+                            autocomplete="off"
+                            autocapitalize="off"
+                            spellcheck="false"
+                            prop:value=value
+                            title=value
                             on:input=on_input
                             on:keydown=on_keydown
                             on:paste=on_paste

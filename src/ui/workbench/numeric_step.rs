@@ -14,7 +14,7 @@ use leptos::prelude::*;
 
 use super::super::format::shortest;
 use super::super::language::{tr, I18n};
-use super::cell_grid::{cell_key, focus_cell, paste, store_cell, CellInput};
+use super::cell_grid::{cell_key, focus_cell, paste, store_cell};
 use super::Bench;
 use crate::check::{NumericVerdict, Position};
 use crate::i18n::{msg, UserMessage};
@@ -195,6 +195,17 @@ pub(super) fn NumericStepView(
                     ),
                 }
             };
+            let value = move || {
+                let model = bench.model.get_value();
+                key.with_value(|n| {
+                    bench.work.with(|w| {
+                        w.model(&model)
+                            .and_then(|m| m.step(n))
+                            .map(|s| s.cell(i).to_string())
+                            .unwrap_or_default()
+                    })
+                })
+            };
             let entry = move || {
                 check().and_then(|c| c.entries.get(i).cloned().map(|e| (e, c.diagnoses.clone())))
             };
@@ -243,11 +254,18 @@ pub(super) fn NumericStepView(
             view! {
                 <div class=class data-testid=format!("wb-cell-{i}")>
                     <div class="wb-field">
-                        <CellInput bench=bench name=key i={i} {..}
+                        <input
+                            type="text"
                             inputmode="decimal"
+                            data-cell=i
                             aria-label=label
                             aria-describedby=message_id.clone()
                             aria-invalid=invalid
+                            autocomplete="off"
+                            autocapitalize="off"
+                            spellcheck="false"
+                            prop:value=value
+                            title=value
                             on:input=on_input
                             on:keydown=on_keydown
                             on:paste=on_paste
