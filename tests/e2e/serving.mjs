@@ -47,7 +47,7 @@ async function main() {
   const parts = names.filter((n) => /^(split|chunk)_\w+-[0-9a-f]{16}\.wasm$/.test(n));
   const part = (name) => parts.find((n) => n.startsWith(`split_${name}-`));
   check(
-    loader && ['editor_part', 'workspace_part', 'exports_part', 'checker_part', 'hand_in_part', 'api_part', 'lms_part', 'bench_part'].every(part),
+    loader && ['editor_part', 'workspace_part', 'exports_part', 'checker_part', 'hand_in_part', 'api_part', 'lms_part', 'bench_part', 'chain_part'].every(part),
     `${dist} is not split (build with \`trunk build --release --features split\`): ${names.join(', ')}`,
   );
   for (const name of ['index.html', wasm, js, css, loader, ...parts]) {

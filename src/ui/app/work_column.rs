@@ -83,7 +83,7 @@ pub fn WorkColumn(
             <PanelBox panel=Panel::Work selected=selected>
                 <WorkPanel page=page actions=actions opened=opened language=language/>
             </PanelBox>
-            {has(Panel::Chain).then(|| view! { <PanelBox panel=Panel::Chain selected=selected><ChainPanel page=page actions=actions/></PanelBox> })}
+            {has(Panel::Chain).then(|| view! { <PanelBox panel=Panel::Chain selected=selected><LazyPart load=|| Box::pin(chain_part()) inputs=(page, actions) wanted=shown(Panel::Chain)/></PanelBox> })}
             {has(Panel::Symbolic).then(|| view! { <PanelBox panel=Panel::Symbolic selected=selected>{symbolic}</PanelBox> })}
             {has(Panel::Workspace).then(|| view! { <PanelBox panel=Panel::Workspace selected=selected>{workspace}</PanelBox> })}
             {has(Panel::Editor).then(|| view! { <PanelBox panel=Panel::Editor selected=selected>{editor}</PanelBox> })}
@@ -179,6 +179,15 @@ fn WorkArea(
         .into_any(),
     }
     }
+}
+
+super::super::lazy::lazy_part!(
+    /// The chain and its numbers (a part of the wasm with the `split` feature).
+    fn chain_part -> super::super::lazy::Make<(Page, Actions)> = chain_view;
+);
+
+fn chain_view((page, actions): (Page, Actions)) -> AnyView {
+    view! { <ChainPanel page=page actions=actions/> }.into_any()
 }
 
 /// The chain and its numbers: its description (not where the exercise hides derived
