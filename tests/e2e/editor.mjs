@@ -115,6 +115,8 @@ async function useChain(page) {
  * must put the page's numbers on it: r_1M at the time shown becomes eq. (8) with 0.8 m.
  */
 async function useADifferentArm(page) {
+  // The numbers are in the chain's panel, loaded when first shown.
+  await showPanel(page, 'chain');
   const read = async () => [0, 1, 2].map(async (i) => Number(await text(page, `r_1M-${i}`)));
   const before = await Promise.all(await read());
   const t = Number(await text(page, 'results-t'));

@@ -159,7 +159,8 @@ async function main() {
         }
         await open(page, url, 'exercise=exercises/rr-paper.toml&show=numbers,figures');
         await page.getByTestId('tab-chain').click();
-        await page.getByTestId('results-t').waitFor({ timeout: 5000 });
+        // The panel's part is fetched when the tab is first clicked (src/ui/lazy.rs).
+        await page.getByTestId('results-t').waitFor({ timeout: 20000 });
         check(await page.getByTestId('show-fig4').isVisible(), 'show=figures: no figure picker');
         check((await page.getByTestId('tab-symbolic').count()) === 0, 'show=numbers,figures also shows Symbolic');
         console.log('embed with show=numbers,figures: the numbers tab and the figure picker');

@@ -236,6 +236,8 @@ async function main() {
       const select = page.getByLabel('Model');
       await select.waitFor({ timeout: 20000 });
       const field = page.getByLabel('t [s]', { exact: true });
+      // The numbers (results-t, r_1M) are in the chain's panel, loaded when first shown.
+      await showPanel(page, 'chain');
 
       /** Sets t by typing and waits until the results show it. */
       const setTime = async (t) => {
@@ -387,7 +389,9 @@ async function main() {
       }
 
       // ---- rtt-paper: Fig. 7 by default ----
+      await showPanel(page, 'work');
       await select.selectOption('rtt-paper');
+      await showPanel(page, 'chain');
       await page.waitForFunction(
         () => document.querySelector('[data-testid="model-title"]')?.textContent.includes('R-T-T'),
         null,
@@ -527,7 +531,6 @@ async function main() {
 
       // ---- The time grid: an invalid grid keeps the text and says why, beside the field ----
       const summaryBefore = await page.getByTestId('trajectory-summary').textContent();
-      await showPanel(page, 'chain');
       const dtField = page.locator('#grid-dt');
       for (const [text, message] of [
         ['0', 'the time step dt must be positive'],

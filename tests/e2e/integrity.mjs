@@ -166,6 +166,8 @@ async function numericHomework(page, url, key) {
   check(r?.length === 4 && v?.length === 4, `the key has no r_1M@2.5 and v_1M@2.5: ${JSON.stringify(key)}`);
   await page.goto(`${url}?exercise=homework/numeric.toml`, { waitUntil: 'load' });
   await page.getByTestId('wb-progress').waitFor({ timeout: 20000 });
+  // The numbers panel, loaded when first shown: what it keeps back is checked below.
+  await showPanel(page, 'chain');
   const field = page.getByLabel('t [s]', { exact: true });
   await field.fill('2.5');
   await page.waitForFunction(() => Number(document.querySelector('[data-testid="results-t"]')?.textContent) === 2.5, null, {

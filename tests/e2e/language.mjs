@@ -113,6 +113,7 @@ async function main() {
         await waitForText(page, 'wb-check', check_label, `the workbench's check button in ${language}`);
         // Open the parts that are closed at first, and make the workbench say something.
         await showPanel(page, 'editor');
+        await showPanel(page, 'chain');
         await showPanel(page, 'work');
         await page.getByTestId('wb-check').click();
         await page.getByTestId('wb-summary').waitFor({ timeout: 5000 });

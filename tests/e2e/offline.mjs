@@ -100,13 +100,13 @@ async function main() {
       console.log('offline: the page reopened with the work, and T_23[1] was checked');
       // The parts loaded when first shown (src/ui/lazy.rs), never opened online: the
       // worker kept their modules with the build.
-      for (const [panel, testid] of [['editor', 'chain-editor'], ['workspace', 'workspace-compute'], ['exports', 'export-python']]) {
+      for (const [panel, testid] of [['chain', 'model-title'], ['editor', 'chain-editor'], ['workspace', 'workspace-compute'], ['exports', 'export-python']]) {
         await showPanel(page, panel);
         await page.getByTestId(testid).first().waitFor({ timeout: 20000 });
       }
       await showPanel(page, 'work');
       check(problems.length === 0, `problems opening the lazy parts offline:\n  ${problems.join('\n  ')}`);
-      console.log('offline: the chain editor, the workspace and the scripts open from the kept build');
+      console.log('offline: the chain and its numbers, the chain editor, the workspace and the scripts open from the kept build');
 
       // Slovak offline: its messages are files beside the page (not in the wasm), kept
       // by the worker with the build.

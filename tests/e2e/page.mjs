@@ -68,6 +68,9 @@ async function main() {
       noProblems('after loading the page');
 
       await select.selectOption('rtt-paper');
+      // The model's title and its numbers are in the chain's panel (its code is loaded
+      // when the panel is first shown: src/ui/lazy.rs).
+      await showPanel(page, 'chain');
       const title = page.getByTestId('model-title');
       await page.waitForFunction(
         () => document.querySelector('[data-testid="model-title"]')?.textContent.includes('R-T-T'),
@@ -75,8 +78,6 @@ async function main() {
         { timeout: 5000 },
       );
       console.log(`model: ${await title.textContent()}`);
-      // The numbers are in the chain's panel.
-      await showPanel(page, 'chain');
       for (const label of ['T_12', 'T_23', 'T_34', 'T_13', 'T_14']) {
         check((await page.locator(`table.matrix caption`, { hasText: label }).count()) === 1, `no matrix captioned ${label}`);
       }

@@ -121,6 +121,18 @@ async function main() {
       const afterCheck = await fetched();
       check(afterCheck.some((s) => s.name === part('checker_part')), `the first check did not fetch the checker: ${JSON.stringify(afterCheck.map((s) => s.name))}`);
       check(!afterCheck.some((s) => s.name === part('editor_part')), 'the first check fetched the editor');
+      check(!afterCheck.some((s) => s.name === part('chain_part')), "the first check fetched the chain's panel");
+
+      // The chain and its numbers: fetched when its panel is first shown, at the time shown.
+      await showPanel(page, 'chain');
+      await page.getByTestId('model-title').waitFor({ timeout: 20000 });
+      const afterChain = await fetched();
+      const chainPart = afterChain.find((s) => s.name === part('chain_part'));
+      check(chainPart && chainPart.encoded > 0 && chainPart.encoded < chainPart.decoded, `the chain panel's part was not fetched compressed: ${JSON.stringify(afterChain)}`);
+      check(
+        Number(await page.getByTestId('results-t').textContent()) === Number(await page.getByLabel('t [s]', { exact: true }).inputValue()),
+        "the chain's panel does not show the numbers at the time shown",
+      );
 
       // Opening a panel fetches its part (compressed), and only that.
       await showPanel(page, 'editor');

@@ -19,6 +19,7 @@ impl Page {
 #[wasm_bindgen_test]
 async fn the_grid_fields_start_from_the_model_and_resample_the_figures() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     for (name, value) in [("t0", "1"), ("dt", "0.001"), ("t1", "30")] {
         assert_eq!(page.grid_field(name).value(), value, "{name}");
     }
@@ -57,6 +58,7 @@ async fn the_grid_fields_start_from_the_model_and_resample_the_figures() {
 #[wasm_bindgen_test]
 async fn an_invalid_grid_shows_its_message_at_the_field_and_keeps_the_last_trajectory() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     let layout = page.layout("fig4");
     let summary = page.text("trajectory-summary");
     for (name, text, message) in [

@@ -5,6 +5,7 @@ use super::*;
 #[wasm_bindgen_test]
 async fn joint_sliders_pose_the_chain_by_hand_until_play() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     page.pick("rtt-paper").await;
     page.type_time("4").await;
     let chain = load_builtin("rtt-paper").unwrap();
@@ -72,6 +73,7 @@ async fn joint_sliders_pose_the_chain_by_hand_until_play() {
 #[wasm_bindgen_test]
 async fn the_paper_rr_arm_is_shown_beside_the_conventional_one() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     page.type_time("2").await;
     // φ2 = φ3 = 0.7 at t = 2: the paper's arm is straight, the conventional one bent.
     let (s, c) = 1.4_f64.sin_cos();

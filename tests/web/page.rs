@@ -5,6 +5,7 @@ use super::*;
 #[wasm_bindgen_test]
 async fn opens_with_the_paper_rr_arm_at_the_start_of_its_grid() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     let select = page.select();
     assert_eq!(select.value(), "rr-paper");
     assert_eq!(select.length() as usize, BUILTIN.len());
@@ -44,6 +45,7 @@ async fn opens_with_the_paper_rr_arm_at_the_start_of_its_grid() {
 #[wasm_bindgen_test]
 async fn picking_rtt_paper_shows_its_parameters_laws_and_operations() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     page.pick("rtt-paper").await;
     let chain = load_builtin("rtt-paper").unwrap();
     assert_eq!(page.text("model-title"), chain.spec().title);
@@ -69,6 +71,7 @@ async fn picking_rtt_paper_shows_its_parameters_laws_and_operations() {
 #[wasm_bindgen_test]
 async fn typing_a_time_shows_the_paper_r_v_a_and_moves_the_slider() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     page.pick("rtt-paper").await;
     let chain = load_builtin("rtt-paper").unwrap();
     for (text, t) in [("2.5", 2.5), ("17", 17.0), (" 4.125 ", 4.125)] {
@@ -94,6 +97,7 @@ async fn typing_a_time_shows_the_paper_r_v_a_and_moves_the_slider() {
 #[wasm_bindgen_test]
 async fn the_slider_writes_the_field() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     page.pick("rtt-paper").await;
     page.slide_to("7.25").await;
     assert_eq!(page.field().value(), "7.25");
@@ -104,6 +108,7 @@ async fn the_slider_writes_the_field() {
 #[wasm_bindgen_test]
 async fn invalid_text_stays_with_a_message_and_the_last_results() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     page.pick("rtt-paper").await;
     let chain = load_builtin("rtt-paper").unwrap();
     page.type_time("3").await;
@@ -155,6 +160,7 @@ async fn invalid_text_stays_with_a_message_and_the_last_results() {
 #[wasm_bindgen_test]
 async fn another_model_keeps_invalid_text_and_clamps_a_time_outside_its_grid() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     page.type_time("abc").await;
     page.pick("rtt-paper").await;
     assert_eq!(page.field().value(), "abc");
@@ -174,6 +180,7 @@ async fn another_model_keeps_invalid_text_and_clamps_a_time_outside_its_grid() {
 #[wasm_bindgen_test]
 async fn every_builtin_model_renders_without_errors_or_negative_zeros() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     for b in BUILTIN {
         page.pick(b.name).await;
         let chain = load_builtin(b.name).unwrap();
@@ -297,7 +304,9 @@ async fn the_first_cell_takes_input_before_the_view_is_built_and_keeps_it() {
     })
     .await;
     assert!(find("#t").is_some() && find(".scene canvas").is_some());
-    assert!(find("[data-testid=\"panel-chain\"] [data-testid=\"model-title\"]").is_some());
+    // The chain's panel is there, its part not asked for until the panel is shown.
+    assert!(find("[data-testid=\"panel-chain\"] .lazy-idle").is_some());
+    assert!(find("[data-testid=\"model-title\"]").is_none());
     // Nothing typed was lost (the same cells, not made again), and Check reads it.
     for (i, (cell, text)) in cells.iter().zip(&t12).enumerate() {
         assert!(cell.is_connected(), "cell {i} was made again");

@@ -5,6 +5,7 @@ use super::*;
 #[wasm_bindgen_test]
 async fn play_moves_the_time_and_everything_follows_pause_stops_it() {
     let page = Page::open().await;
+    page.show_panel("chain").await;
     page.pick("rtt-paper").await;
     page.type_time("2").await;
     let marker_before = page.layout("fig7")["charts"][1]["marker"].clone();
