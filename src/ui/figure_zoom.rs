@@ -2,14 +2,16 @@
 //! are scaled down to fit their column (Fig. 4 in the view column at 1280 px is about 60 %
 //! of its drawn size, its labels about 6 px tall); the SVG is drawn by the same code as
 //! the canvas and the SVG export, and scales to the dialog crisply. It follows the time
-//! and the trajectory while open, so Play and the sliders work behind it.
+//! and the trajectory while open, so Play and the sliders work behind it. Its code comes
+//! with the figures' files (`super::plots::FigureFiles`), fetched at the first Enlarge.
 
 use leptos::html::Dialog;
 use leptos::prelude::*;
 
 use super::language::{tr, I18n};
+use super::plots::{with_figure_files, SaveProblem, SvgFigure};
 use crate::i18n::UserMessage;
-use crate::plot::{svg_figure, FigureSet, Instant, PlotError, Sampled};
+use crate::plot::{FigureSet, Instant, Sampled};
 
 /// The "Enlarge" button of figure `set`, and the dialog it opens.
 #[component]
@@ -26,18 +28,36 @@ pub(super) fn FigureZoom(
     let i18n = I18n::get();
     let dialog = NodeRef::<Dialog>::new();
     let open = RwSignal::new(false);
-    let picture = RwSignal::new(Ok::<String, PlotError>(String::new()));
+    // What draws the SVG, once its part is there.
+    let svg = RwSignal::new(None::<SvgFigure>);
+    // `None` while the part is fetched.
+    let picture = RwSignal::new(None::<Result<String, SaveProblem>>);
     // Drawn only while open: an SVG of every chart is dearer than the canvas's layers.
     Effect::new(move |_| {
-        if !open.get() {
+        let (true, Some(svg)) = (open.get(), svg.get()) else {
             return;
-        }
+        };
         let at = at.get();
         let cat = i18n.cat();
-        picture.set(sampled.with(|s| svg_figure(set, &s.trajectory, at.as_ref(), cat)));
+        let drawn = sampled.with(|s| svg(set, &s.trajectory, at.as_ref(), cat));
+        picture.set(Some(drawn.map_err(SaveProblem::Plot)));
     });
+    let fetch = move || {
+        picture.set(None);
+        with_figure_files(move |files| match files {
+            Ok(files) => {
+                svg.try_set(Some(files.svg));
+            }
+            Err(_) => {
+                picture.try_set(Some(Err(SaveProblem::NotLoaded)));
+            }
+        });
+    };
     let show = move |_| {
         open.set(true);
+        if svg.get_untracked().is_none() {
+            fetch();
+        }
         if let Some(d) = dialog.get_untracked() {
             let _ = d.show_modal();
         }
@@ -76,12 +96,23 @@ pub(super) fn FigureZoom(
                 </button>
             </div>
             {move || match picture.get() {
-                Ok(svg) => view! {
+                Some(Ok(svg)) => view! {
                     <div class="figure-zoom-picture" role="img" aria-label=label inner_html=svg></div>
                 }
                 .into_any(),
-                Err(e) => view! { <p class="error" role="alert">{e.message().render(i18n.cat())}</p> }
+                Some(Err(SaveProblem::NotLoaded)) => view! {
+                    <div class="lazy-failed" role="alert">
+                        <p class="error">{tr("split.failed")}</p>
+                        <button type="button" on:click=move |_| fetch()>{tr("split.retry")}</button>
+                    </div>
+                }
+                .into_any(),
+                Some(Err(e)) => view! { <p class="error" role="alert">{e.message().render(i18n.cat())}</p> }
                     .into_any(),
+                None => view! {
+                    <p class="lazy-loading" role="status" aria-live="polite">{tr("split.loading")}</p>
+                }
+                .into_any(),
             }}
         </dialog>
     }

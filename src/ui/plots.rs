@@ -9,13 +9,46 @@ use leptos::prelude::*;
 use super::download::{download_text, download_url};
 use super::figure_zoom::FigureZoom;
 use super::language::{tr, I18n};
-use crate::i18n::{msg, Message, UserMessage};
-use crate::kinematics::Chain;
+use super::lazy::{lazy_part, LoadFailed};
+use crate::i18n::{msg, Catalogue, Message, UserMessage};
+use crate::kinematics::{Chain, Trajectory};
 use crate::plot::{
     svg_figure, FigureCanvas, FigureSet, Instant, PlotError, Sampled, StudentCurve, Thinning,
 };
 use crate::report::trajectory_csv;
 use crate::workbench::Disclosure;
+
+/// [`svg_figure`]'s type.
+pub(super) type SvgFigure =
+    fn(FigureSet, &Trajectory, Option<&Instant>, &'static Catalogue) -> Result<String, PlotError>;
+
+/// What the figures' files are made with: a figure as SVG (saved, or opened large) and
+/// the trajectory as CSV. With the `split` feature their code (plotters' SVG backend and
+/// the figures drawn through it, the CSV writer) is a part (`super::lazy`) fetched at the
+/// first Enlarge or save: the canvases do not need it.
+#[derive(Clone, Copy)]
+pub(super) struct FigureFiles {
+    /// [`svg_figure`].
+    pub svg: SvgFigure,
+    /// [`trajectory_csv`], its error in words.
+    pub csv: fn(&Chain, &Trajectory) -> Result<String, String>,
+}
+
+const FIGURE_FILES: FigureFiles = FigureFiles {
+    svg: svg_figure,
+    csv: |chain, trajectory| trajectory_csv(chain, trajectory).map_err(|e| e.to_string()),
+};
+
+lazy_part!(
+    /// The figures' files (their module with the `split` feature).
+    fn figure_files_part -> FigureFiles = FIGURE_FILES;
+);
+
+/// Runs `then` with the figures' files once their part is there (soon after the first
+/// time), or with `Err` when it cannot be fetched (a later call fetches again).
+pub(super) fn with_figure_files(then: impl FnOnce(Result<FigureFiles, LoadFailed>) + 'static) {
+    leptos::task::spawn_local(async move { then(figure_files_part().await) });
+}
 
 /// Why a figure cannot be shown or saved (kept typed, so that its message follows the
 /// language switch).
@@ -40,6 +73,8 @@ pub(super) enum SaveProblem {
     Unreadable,
     /// The canvas is not on the page.
     NotOnPage,
+    /// The code that makes the file could not be fetched (`super::lazy`).
+    NotLoaded,
 }
 
 /// What is wrong: the drawing's reason, or the browser's in its words.
@@ -50,6 +85,7 @@ impl UserMessage for SaveProblem {
             Self::Browser(e) => Message::plain(e.clone()),
             Self::Unreadable => msg("figures.error.unreadable"),
             Self::NotOnPage => msg("figures.error.not_on_page"),
+            Self::NotLoaded => msg("split.failed"),
         }
     }
 }
@@ -114,7 +150,7 @@ pub fn Plots(
     let withheld = withheld.unwrap_or_else(|| Signal::stored(Disclosure::everything()));
     let csv_withheld = Signal::derive(move || withheld.with(Disclosure::withholds_numbers));
     let model = chain.spec().name.clone();
-    let status = RwSignal::new(None::<String>);
+    let status = RwSignal::new(None::<SaveProblem>);
     let boxes = FigureSet::ALL
         .into_iter()
         .map(|set| {
@@ -144,17 +180,26 @@ pub fn Plots(
             }
         })
         .collect_view();
-    let csv_name = format!("{model}-trajectory.csv");
+    let csv_name = StoredValue::new(format!("{model}-trajectory.csv"));
+    let chain = StoredValue::new(chain);
     let save_csv = move |_| {
         if csv_withheld.get_untracked() {
             return;
         }
-        let result = sampled.with_untracked(|s| trajectory_csv(&chain, &s.trajectory));
-        let outcome = match result {
-            Ok(text) => download_text(&csv_name, "text/csv", &text),
-            Err(e) => Err(e.to_string()),
-        };
-        status.set(outcome.err());
+        with_figure_files(move |files| {
+            let outcome = files.map_err(|_| SaveProblem::NotLoaded).and_then(|files| {
+                // `try_`: the figures may be gone when the part comes (nothing to save).
+                let made = chain.try_with_value(|c| {
+                    sampled.try_with_untracked(|s| (files.csv)(c, &s.trajectory))
+                });
+                let (Some(Some(text)), Some(name)) = (made, csv_name.try_get_value()) else {
+                    return Ok(());
+                };
+                download_text(&name, "text/csv", &text.map_err(SaveProblem::Browser)?)
+                    .map_err(SaveProblem::Browser)
+            });
+            status.try_set(outcome.err());
+        });
     };
     let summary = move || {
         sampled.with(|s| {
@@ -241,9 +286,10 @@ pub fn Plots(
                 })}
                 <span class="message" role="status">
                     {move || {
-                        status
-                            .get()
-                            .map(|e| i18n.cat().fill("figures.csv_failed", &[("error", &e)]))
+                        status.get().map(|e| {
+                            let error = e.message().render(i18n.cat());
+                            i18n.cat().fill("figures.csv_failed", &[("error", &error)])
+                        })
                     }}
                 </span>
             </p>
@@ -357,17 +403,26 @@ pub fn FigureView(
             }));
         }
     });
-    let svg_name = set.file_name(&model, "svg");
+    let svg_name = StoredValue::new(set.file_name(&model, "svg"));
     let save_svg = move |_| {
-        let at = at.get_untracked();
-        let cat = untrack(|| i18n.cat());
-        let outcome = sampled
-            .with_untracked(|s| svg_figure(set, &s.trajectory, at.as_ref(), cat))
-            .map_err(SaveProblem::Plot)
-            .and_then(|svg| {
-                download_text(&svg_name, "image/svg+xml", &svg).map_err(SaveProblem::Browser)
+        with_figure_files(move |files| {
+            let outcome = files.map_err(|_| SaveProblem::NotLoaded).and_then(|files| {
+                // `try_`: the figure may be gone when the part comes (nothing to save).
+                let (Some(at), Some(name)) = (at.try_get_untracked(), svg_name.try_get_value())
+                else {
+                    return Ok(());
+                };
+                let cat = untrack(|| i18n.cat());
+                let made = sampled
+                    .try_with_untracked(|s| (files.svg)(set, &s.trajectory, at.as_ref(), cat));
+                let Some(svg) = made else {
+                    return Ok(());
+                };
+                download_text(&name, "image/svg+xml", &svg.map_err(SaveProblem::Plot)?)
+                    .map_err(SaveProblem::Browser)
             });
-        problem.set(outcome.err().map(FigureProblem::Svg));
+            problem.try_set(outcome.err().map(FigureProblem::Svg));
+        });
     };
     let png_name = set.file_name(&model, "png");
     let save_png = move |_| {

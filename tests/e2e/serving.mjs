@@ -47,7 +47,7 @@ async function main() {
   const parts = names.filter((n) => /^(split|chunk)_\w+-[0-9a-f]{16}\.wasm$/.test(n));
   const part = (name) => parts.find((n) => n.startsWith(`split_${name}-`));
   check(
-    loader && ['editor_part', 'workspace_part', 'exports_part', 'checker_part', 'hand_in_part', 'api_part', 'lms_part', 'bench_part', 'chain_part'].every(part),
+    loader && ['editor_part', 'workspace_part', 'exports_part', 'checker_part', 'hand_in_part', 'api_part', 'lms_part', 'bench_part', 'chain_part', 'figure_files_part'].every(part),
     `${dist} is not split (build with \`trunk build --release --features split\`): ${names.join(', ')}`,
   );
   for (const name of ['index.html', wasm, js, css, loader, ...parts]) {
@@ -134,6 +134,18 @@ async function main() {
         "the chain's panel does not show the numbers at the time shown",
       );
 
+      // The figures' files (SVG, the enlarged figure, CSV): fetched at the first Enlarge or
+      // save, not with the canvases.
+      check(!afterChain.some((s) => s.name === part('figure_files_part')), "the figures' files were fetched before any Enlarge or save");
+      await page.getByTestId('enlarge-fig4').click();
+      await page.waitForFunction(() => document.querySelector('[data-testid="zoom-fig4"]')?.open && document.querySelector('[data-testid="zoom-fig4"] svg'), null, {
+        timeout: 20000,
+      });
+      const afterZoom = await fetched();
+      check(afterZoom.some((s) => s.name === part('figure_files_part')), `the first Enlarge did not fetch the figures' files: ${JSON.stringify(afterZoom.map((s) => s.name))}`);
+      await page.keyboard.press('Escape');
+      await page.waitForFunction(() => !document.querySelector('[data-testid="zoom-fig4"]').open);
+
       // Opening a panel fetches its part (compressed), and only that.
       await showPanel(page, 'editor');
       await page.getByTestId('chain-editor').waitFor({ timeout: 20000 });
@@ -206,7 +218,17 @@ async function main() {
         check(/could not be loaded/.test(await checkerFailed.textContent()), `the checker's message: ${await checkerFailed.textContent()}`);
         check((await cell.inputValue()) === 'cos(q1)', `the typed entry became "${await cell.inputValue()}"`);
         await page.screenshot({ path: path.join(artifacts, 'serving-checker-failed.png') });
+        // Enlarge without the figures' files: said in the dialog, with "Try again".
+        await page.getByTestId('enlarge-fig4').click();
+        const zoomFailed = page.locator('[data-testid="zoom-fig4"] .lazy-failed[role="alert"]');
+        await zoomFailed.waitFor({ timeout: 20000 });
+        check(/could not be loaded/.test(await zoomFailed.textContent()), `the enlarged figure's message: ${await zoomFailed.textContent()}`);
+        await page.screenshot({ path: path.join(artifacts, 'serving-zoom-failed.png') });
         await context.unroute(PARTS);
+        await zoomFailed.getByRole('button').click();
+        await page.locator('[data-testid="zoom-fig4"] svg').first().waitFor({ timeout: 20000 });
+        await page.keyboard.press('Escape');
+        await page.waitForFunction(() => !document.querySelector('[data-testid="zoom-fig4"]').open);
         await checkerFailed.getByRole('button').click();
         await page.getByTestId('wb-summary').waitFor({ timeout: 20000 });
         check((await cell.inputValue()) === 'cos(q1)', `the typed entry became "${await cell.inputValue()}" after the check`);
