@@ -29,9 +29,10 @@ fn main() {
     }
     // The page opens in its language: English is compiled in, another one is fetched
     // first (the shell says "loading" in that language meanwhile); and on the exercise
-    // file its address names, fetched first too (www/index.html asked for it already).
+    // its address names, with the exercise reader's part of the wasm and the exercise's
+    // file fetched first too (www/index.html asked for the file already).
     let language = chainlab::ui::asked_language();
-    let exercise = exercise_file();
+    let exercise = exercise_address();
     if chainlab::i18n::is_available(language)
         && exercise.is_none()
         && !chainlab::ui::lms::wanted(&search)
@@ -40,8 +41,8 @@ fn main() {
         mounted();
     } else {
         wasm_bindgen_futures::spawn_local(async move {
-            if let Some(url) = exercise {
-                chainlab::ui::prefetch_exercise(&url).await;
+            if let Some(reference) = exercise {
+                chainlab::ui::prefetch_exercise(&reference).await;
             }
             chainlab::ui::load_language(language).await;
             // Inside an LMS: its glue, a part of the wasm (src/ui/lms.rs).
@@ -52,19 +53,16 @@ fn main() {
     }
 }
 
-/// The exercise file the address asks for (`?exercise=`), unless a share link's
-/// exercise in its fragment comes first.
+/// The exercise the address asks for: a share link's in its fragment, else a file's
+/// (`?exercise=`).
 #[cfg(target_arch = "wasm32")]
-fn exercise_file() -> Option<String> {
+fn exercise_address() -> Option<chainlab::exercise::address::ExerciseRef> {
     let location = web_sys::window()?.location();
     let (address, _) = chainlab::exercise::address::read(
         &location.search().unwrap_or_default(),
         &location.hash().unwrap_or_default(),
     );
-    match address.exercise? {
-        chainlab::exercise::address::ExerciseRef::File(url) => Some(url),
-        chainlab::exercise::address::ExerciseRef::Link(_) => None,
-    }
+    address.exercise
 }
 
 /// The static shell of index.html has been painted while the wasm loaded; the page is

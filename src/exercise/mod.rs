@@ -41,7 +41,9 @@ pub mod share;
 pub mod statement;
 pub mod variant;
 
+#[cfg(any(test, not(target_arch = "wasm32")))]
 pub use builtin::{builtin_exercise, load_builtin_exercise, BuiltinExercise, EXERCISES};
+pub use builtin::{ShippedExercise, SHIPPED};
 pub use error::ExerciseError;
 pub use file::{
     load, ChainSource, ExerciseFile, ExerciseTest, Variant, EXERCISE_FORMAT_VERSION,

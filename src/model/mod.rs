@@ -13,6 +13,7 @@ mod wording;
 
 #[cfg(test)]
 pub(crate) use builtin::builtin_chains;
+#[cfg(any(test, not(target_arch = "wasm32")))]
 pub(crate) use builtin::with_head;
 pub use builtin::{
     builtin, builtin_names, companion, load_builtin, load_builtin_model, Builtin, Companion,

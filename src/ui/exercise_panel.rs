@@ -7,8 +7,9 @@ use std::sync::Arc;
 use leptos::prelude::*;
 
 use super::language::{tr, I18n};
-use super::source::{OpenError, OpenExercise};
-use crate::exercise::{Language, EXERCISES};
+use super::source::{open_shipped, OpenError, OpenExercise};
+use crate::exercise::address::fingerprint;
+use crate::exercise::{Language, ShippedExercise, SHIPPED};
 use crate::i18n::UserMessage;
 
 /// The value of the "Exercise" select when none is open.
@@ -39,53 +40,96 @@ pub fn ExercisePanel(
     fixed: bool,
 ) -> impl IntoView {
     let i18n = I18n::get();
-    // Which shipped exercise is open, by its text.
-    let shipped = move || {
+    // Which shipped exercise is open, by its text's fingerprint.
+    let shipped = Memo::new(move |_| {
         open.with(|o| {
             o.as_ref().map(|ex| {
-                EXERCISES
+                let key = fingerprint(&ex.text);
+                SHIPPED
                     .iter()
-                    .find(|b| b.source == ex.text)
+                    .find(|b| b.fingerprint == key)
                     .map_or(OPENED, |b| b.name)
             })
         })
-    };
-    let options = EXERCISES
+    });
+    let options = SHIPPED
         .iter()
         .map(|b| {
             let name = b.name;
-            // From the file's first lines (not the whole exercise: the page's start).
-            let title = b.title().or_else(|| {
-                OpenExercise::read(b.source.to_string())
-                    .ok()
-                    .map(|ex| ex.file.titles().clone())
-            });
-            let title = move || {
-                title
-                    .as_ref()
-                    .map(|t| t.text(language.get()).to_string())
-                    .unwrap_or_else(|| {
-                        i18n.cat()
-                            .fill("exercise.panel.cannot_be_read", &[("name", name)])
-                    })
-            };
+            let title = b.title();
+            let title = move || title.text(language.get()).to_string();
             view! {
-                <option value=name prop:selected=move || shipped() == Some(name)>{title}</option>
+                <option value=name prop:selected=move || shipped.get() == Some(name)>{title}</option>
             }
         })
         .collect_view();
+    // The shipped exercise being fetched (its file and the reader), or why it could not
+    // be: the page stays as it is meanwhile, the student's work with it.
+    let picking = RwSignal::new(None::<Picking>);
+    let fetch = move |b: &'static ShippedExercise| {
+        picking.set(Some(Picking {
+            name: b.name,
+            failed: None,
+        }));
+        leptos::task::spawn_local(async move {
+            let opened = open_shipped(b).await;
+            // Only the last pick counts (the student may have picked another meanwhile).
+            if picking.with_untracked(|p| p.as_ref().map(|p| p.name)) != Some(b.name) {
+                return;
+            }
+            match opened {
+                Ok(ex) => {
+                    picking.set(None);
+                    on_open.run(Some(Arc::new(ex)));
+                }
+                Err(error @ OpenError::Shipped { .. }) => {
+                    picking.set(None);
+                    on_error.run(error);
+                }
+                Err(error) => picking.set(Some(Picking {
+                    name: b.name,
+                    failed: Some(error),
+                })),
+            }
+        });
+    };
     let pick = move |ev| {
         let value = event_target_value(&ev);
+        picking.set(None);
         if value == NONE {
             on_open.run(None);
             return;
         }
-        if let Some(b) = EXERCISES.iter().find(|b| b.name == value) {
-            match OpenExercise::read(b.source.to_string()) {
-                Ok(ex) => on_open.run(Some(Arc::new(ex))),
-                Err(error) => on_error.run(OpenError::Shipped { name: value, error }),
-            }
+        if let Some(b) = SHIPPED.iter().find(|b| b.name == value) {
+            fetch(b);
         }
+    };
+    let picking_view = move || {
+        picking.with(|p| {
+            p.as_ref().map(|p| match &p.failed {
+                None => view! {
+                    <p class="lazy-loading" role="status" aria-live="polite" data-testid="ex-loading">
+                        {tr("split.exercise_loading")}
+                    </p>
+                }
+                .into_any(),
+                Some(error) => {
+                    let (error, name) = (error.clone(), p.name);
+                    let retry = move |_| {
+                        if let Some(b) = SHIPPED.iter().find(|b| b.name == name) {
+                            fetch(b);
+                        }
+                    };
+                    view! {
+                        <div class="lazy-failed" role="alert" data-testid="ex-load-failed">
+                            <p class="error">{move || error.message().render(i18n.cat())}</p>
+                            <button type="button" on:click=retry>{tr("split.retry")}</button>
+                        </div>
+                    }
+                    .into_any()
+                }
+            })
+        })
     };
 
     // The teacher's controls (the share link, the SCORM package) are a part of the
@@ -141,15 +185,16 @@ pub fn ExercisePanel(
                 <label for="exercise">{tr("exercise.panel.work_on")}</label>
                 " "
                 <select id="exercise" data-testid="ex-pick" on:change=pick>
-                        <option value=NONE prop:selected=move || shipped().is_none()>
+                        <option value=NONE prop:selected=move || shipped.get().is_none()>
                             {tr("exercise.panel.none")}
                         </option>
                         {options}
-                        <option value=OPENED disabled prop:selected=move || shipped() == Some(OPENED)>
+                        <option value=OPENED disabled prop:selected=move || shipped.get() == Some(OPENED)>
                             {tr("exercise.panel.opened")}
                         </option>
                 </select>
             </p>
+            {picking_view}
         }
     });
 
@@ -163,6 +208,15 @@ pub fn ExercisePanel(
             {details}
         </section>
     }
+}
+
+/// A shipped exercise picked in "Work on", being fetched.
+#[derive(Clone)]
+struct Picking {
+    /// Its name.
+    name: &'static str,
+    /// Why it could not be fetched (then "Try again").
+    failed: Option<OpenError>,
 }
 
 super::lazy::lazy_part!(

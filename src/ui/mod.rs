@@ -69,6 +69,7 @@ pub mod page;
 pub mod panels;
 mod parameter_sliders;
 mod plots;
+mod reading;
 mod results;
 mod scene;
 mod scorm_download;

@@ -9,10 +9,10 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
+use super::reading::{load_reader, reader, start_loading_reader, Reader};
 use crate::exercise::address::{work_fingerprint, AddressError, ExerciseRef};
-use crate::exercise::{
-    decode, encode, load, ExerciseError, ExerciseFile, ShareError, VariantError,
-};
+use crate::exercise::ShippedExercise;
+use crate::exercise::{encode, load, ExerciseError, ExerciseFile, ShareError, VariantError};
 use crate::i18n::{msg, Message, UserMessage};
 use crate::model::Model;
 
@@ -54,7 +54,7 @@ pub enum StudentFrom {
 }
 
 impl OpenExercise {
-    /// Reads `text` as an exercise file.
+    /// Reads `text` as an exercise file (the reader's part, `super::reading`, calls it).
     ///
     /// # Errors
     /// The file's error, with its field, line and column.
@@ -179,6 +179,8 @@ pub enum OpenError {
         /// why
         why: FetchProblem,
     },
+    /// The exercise reader's part of the page cannot be fetched (`super::reading`).
+    ReaderNotLoaded,
     /// A shipped exercise cannot be read (which the tests rule out).
     Shipped {
         /// the exercise's name
@@ -219,6 +221,7 @@ impl UserMessage for OpenError {
                     .with("url", url)
                     .with_message("why", why)
             }
+            Self::ReaderNotLoaded => msg("split.reader_failed"),
             Self::Shipped { name, error } => msg("exercise.open.shipped")
                 .with("name", name)
                 .with_message("error", error.message()),
@@ -226,47 +229,91 @@ impl UserMessage for OpenError {
     }
 }
 
-/// Opens the exercise `reference` names: a share link at once, a file once fetched.
-/// `open` gets the exercise, `failed` what went wrong (naming the link or the file, the
-/// field, line and column).
+/// Opens the exercise `reference` names: at once when the reader (`super::reading`) and
+/// the text are at hand (a share link, or the file [`prefetch_exercise`] fetched), else
+/// once both are fetched, in parallel. `open` gets the exercise, `failed` what went wrong
+/// (naming the link or the file, the field, line and column).
 pub fn open_reference(
     reference: ExerciseRef,
     open: impl Fn(OpenExercise) + 'static,
     failed: impl Fn(OpenError) + 'static,
 ) {
-    match reference {
-        ExerciseRef::Link(data) => {
-            match decode(&data)
-                .map_err(OpenError::LinkUnreadable)
-                .and_then(|text| OpenExercise::read(text).map_err(OpenError::LinkInvalid))
-            {
-                Ok(ex) => open(ex),
-                Err(e) => failed(e),
-            }
-        }
-        ExerciseRef::File(url) => {
-            let done = move |url: String, fetched: Result<String, FetchProblem>| {
-                let result = match fetched {
-                    Ok(text) => OpenExercise::read(text).map_err(|error| OpenError::FileInvalid {
-                        url: url.clone(),
-                        error,
-                    }),
-                    Err(why) => Err(OpenError::FileNotLoaded { url, why }),
+    let done = move |result: Result<OpenExercise, OpenError>| match result {
+        Ok(ex) => open(ex),
+        Err(e) => failed(e),
+    };
+    // The text at hand, or the file's URL to fetch it from.
+    let text = match reference {
+        ExerciseRef::Link(data) => Ok(Text::Link(data)),
+        ExerciseRef::File(url) => match take_prefetched(&url) {
+            Some(fetched) => Ok(Text::File(url, fetched)),
+            None => Err(url),
+        },
+    };
+    match (reader(), text) {
+        (Some(reader), Ok(text)) => done(read_text(reader, text)),
+        (_, text) => {
+            start_loading_reader();
+            leptos::task::spawn_local(async move {
+                let text = match text {
+                    Ok(text) => text,
+                    Err(url) => {
+                        let fetched = fetch_text(&url).await;
+                        Text::File(url, fetched)
+                    }
                 };
-                match result {
-                    Ok(ex) => open(ex),
-                    Err(e) => failed(e),
-                }
-            };
-            match take_prefetched(&url) {
-                Some(fetched) => done(url, fetched),
-                None => leptos::task::spawn_local(async move {
-                    let fetched = fetch_text(&url).await;
-                    done(url, fetched);
-                }),
-            }
+                done(match load_reader().await {
+                    Ok(reader) => read_text(reader, text),
+                    Err(_) => Err(OpenError::ReaderNotLoaded),
+                });
+            });
         }
     }
+}
+
+/// An exercise's text as the address gives it.
+enum Text {
+    /// A share link's data.
+    Link(String),
+    /// A file's URL and its text, or why it could not be fetched.
+    File(String, Result<String, FetchProblem>),
+}
+
+/// The exercise in `text`, read by `reader`.
+fn read_text(reader: Reader, text: Text) -> Result<OpenExercise, OpenError> {
+    match text {
+        Text::Link(data) => (reader.decode)(&data)
+            .map_err(OpenError::LinkUnreadable)
+            .and_then(|text| (reader.read)(text).map_err(OpenError::LinkInvalid)),
+        Text::File(url, Ok(text)) => {
+            (reader.read)(text).map_err(|error| OpenError::FileInvalid { url, error })
+        }
+        Text::File(url, Err(why)) => Err(OpenError::FileNotLoaded { url, why }),
+    }
+}
+
+/// Reads the shipped exercise `name`'s file, fetched from beside the page, with the
+/// reader fetched in parallel.
+///
+/// # Errors
+/// The file or the reader cannot be fetched, or (which the tests rule out) the file is
+/// not valid.
+pub async fn open_shipped(shipped: &ShippedExercise) -> Result<OpenExercise, OpenError> {
+    start_loading_reader();
+    let url = shipped.path();
+    let text = fetch_text(&url)
+        .await
+        .map_err(|why| OpenError::FileNotLoaded {
+            url: url.clone(),
+            why,
+        })?;
+    let reader = load_reader()
+        .await
+        .map_err(|_| OpenError::ReaderNotLoaded)?;
+    (reader.read)(text).map_err(|error| OpenError::Shipped {
+        name: shipped.name.to_string(),
+        error,
+    })
 }
 
 thread_local! {
@@ -275,12 +322,18 @@ thread_local! {
         const { RefCell::new(None) };
 }
 
-/// Fetches the exercise file at `url` before the page mounts (src/main.rs; www/index.html
-/// has asked the browser for it while the wasm loaded), so that the page opens on the
-/// exercise at once instead of on a model it then leaves. [`open_reference`] takes it.
-pub async fn prefetch_exercise(url: &str) {
-    let fetched = fetch_text(url).await;
-    PREFETCHED.with(|p| *p.borrow_mut() = Some((url.to_string(), fetched)));
+/// Fetches what the exercise `reference` names needs before the page mounts (src/main.rs),
+/// so that the page opens on the exercise at once instead of on a model it then leaves:
+/// the reader's part and, for a file, the file (www/index.html has asked the browser for
+/// it while the wasm loaded), in parallel. [`open_reference`] takes them.
+pub async fn prefetch_exercise(reference: &ExerciseRef) {
+    start_loading_reader();
+    if let ExerciseRef::File(url) = reference {
+        let fetched = fetch_text(url).await;
+        PREFETCHED.with(|p| *p.borrow_mut() = Some((url.to_string(), fetched)));
+    }
+    // A failure is said when the exercise is opened (which fetches it again).
+    let _ = load_reader().await;
 }
 
 fn take_prefetched(url: &str) -> Option<Result<String, FetchProblem>> {
