@@ -47,7 +47,7 @@ async function main() {
   const parts = names.filter((n) => /^(split|chunk)_\w+-[0-9a-f]{16}\.wasm$/.test(n));
   const part = (name) => parts.find((n) => n.startsWith(`split_${name}-`));
   check(
-    loader && ['editor_part', 'workspace_part', 'exports_part', 'checker_part', 'hand_in_part', 'api_part', 'lms_part', 'bench_part'].every(part),
+    loader && ['editor_part', 'workspace_part', 'exports_part', 'checker_part', 'hand_in_part', 'api_part', 'lms_part', 'bench_part', 'reader_part'].every(part),
     `${dist} is not split (build with \`trunk build --release --features split\`): ${names.join(', ')}`,
   );
   for (const name of ['index.html', wasm, js, css, loader, ...parts]) {
@@ -108,6 +108,9 @@ async function main() {
       check(sizes.some((s) => s.name === loader), `the page did not fetch ${loader}`);
       const early = sizes.filter((s) => parts.includes(s.name));
       check(early.length === 0, `the first visit fetched parts loaded when shown: ${JSON.stringify(early)}`);
+      // Free practice reads no exercise: no shipped file is fetched, and the reader's part not.
+      const exercises = sizes.filter((s) => s.name.endsWith('.toml'));
+      check(exercises.length === 0, `the first visit fetched exercise files: ${JSON.stringify(exercises)}`);
 
       const fetched = () =>
         page.evaluate(() => performance.getEntriesByType('resource').map((e) => ({ name: e.name.split('/').pop(), encoded: e.encodedBodySize, decoded: e.decodedBodySize })));
@@ -205,6 +208,41 @@ async function main() {
         const unexpected = problems.filter((p) => !/split_|chunk_|Failed to load|TypeError: Failed to fetch|ERR_INTERNET_DISCONNECTED/.test(p));
         check(unexpected.length === 0, `problems besides the refused parts:\n${unexpected.join('\n')}`);
         console.log(`serving.mjs: a part that cannot be fetched says so (${refused} refused), and loads when shown again; so does the checker at a Check, the typed entry kept`);
+      },
+      { launch: { serviceWorkers: 'block' } },
+    );
+
+    // "Work on" a shipped exercise while the reader's part cannot be fetched: "Loading…",
+    // then the message and "Try again" in place, the page and what was typed as they were;
+    // back online, "Try again" opens it (its file fetched from exercises/, the reader's
+    // part with it).
+    await withBrowser(
+      async (context) => {
+        const page = await context.newPage();
+        const problems = watchProblems(page);
+        const PARTS = /\/(split|chunk)_\w+-[0-9a-f]{16}\.wasm$/;
+        await context.route(PARTS, (route) => route.abort('internetdisconnected'));
+        await page.goto(url, { waitUntil: 'load' });
+        const cell = page.locator('[data-testid="wb-cell-0"] input');
+        await cell.first().waitFor({ timeout: 20000 });
+        await cell.fill('cos(q1)');
+        await page.getByTestId('ex-pick').selectOption('rtt-paper');
+        const failed = page.getByTestId('ex-load-failed');
+        await failed.waitFor({ timeout: 20000 });
+        check(/could not be loaded/.test(await failed.textContent()), `the message: ${await failed.textContent()}`);
+        check((await page.getByTestId('ex-title').count()) === 0, 'an exercise opened without its reader');
+        check((await cell.inputValue()) === 'cos(q1)', `the typed entry became "${await cell.inputValue()}"`);
+        await page.screenshot({ path: path.join(artifacts, 'serving-reader-failed.png') });
+        await context.unroute(PARTS);
+        await failed.getByRole('button').click();
+        await page.getByTestId('ex-title').waitFor({ timeout: 20000 });
+        check(/R-T-T/.test(await page.getByTestId('ex-title').textContent()), `the exercise opened: ${await page.getByTestId('ex-title').textContent()}`);
+        check((await failed.count()) === 0, 'the message stayed after the exercise opened');
+        const names = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name.split('/').pop()));
+        check(names.includes('rtt-paper.toml') && names.includes(part('reader_part')), `opening it fetched: ${JSON.stringify(names)}`);
+        const unexpected = problems.filter((p) => !/split_|chunk_|Failed to load|TypeError: Failed to fetch|ERR_INTERNET_DISCONNECTED/.test(p));
+        check(unexpected.length === 0, `problems besides the refused parts:\n${unexpected.join('\n')}`);
+        console.log('serving.mjs: a shipped exercise picked while its reader cannot be fetched says so, keeps what was typed, and opens on "Try again"');
       },
       { launch: { serviceWorkers: 'block' } },
     );
