@@ -133,7 +133,7 @@ pub fn provide_messages(language: &str, files: &js_sys::Object) -> Result<(), Js
         .iter()
         .map(|(s, t)| (s.as_str(), t.as_str()))
         .collect();
-    crate::i18n::provide(language, &files).map_err(|errors| {
+    (functions()?.provide_messages)(language, &files).map_err(|errors| {
         let errors: Vec<String> = errors.iter().map(ToString::to_string).collect();
         JsError::new(&errors.join("; "))
     })

@@ -1,13 +1,14 @@
 //! A language's catalogue: every message of the page under a dotted key
-//! (`workbench.check`), read from the TOML files of `src/i18n/<code>/`.
+//! (`workbench.check`), read from the TOML files of `src/i18n/<code>/`: compiled in as
+//! build.rs writes them ([`super::records`]: no TOML parser at run time), or fetched by
+//! the page as TOML ([`provide`], whose reader the page has in a part of its own).
 
 use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::OnceLock;
 
-use toml::de::{DeTable, DeValue};
-
 use super::language::{Language, Plural};
+use super::records;
 
 macro_rules! sections {
     ($($name:literal),* $(,)?) => {
@@ -15,15 +16,16 @@ macro_rules! sections {
         /// `src/i18n/<code>/<section>.toml`, its keys starting `<section>.`.
         pub const SECTIONS: &[&str] = &[$($name),*];
 
-        /// The files compiled in: every language's natively; on the page only English,
-        /// the others being fetched when chosen ([`provide`]).
+        /// The files compiled in, as build.rs writes their records: every language's
+        /// natively; on the page only English, the others being fetched when chosen
+        /// ([`provide`]).
         fn sources(language: Language) -> Option<&'static [(&'static str, &'static str)]> {
             match language {
-                Language::English => Some(&[$(($name, include_str!(concat!("en/", $name, ".toml")))),*]),
+                Language::English => Some(&[$(($name, include_str!(concat!(env!("OUT_DIR"), "/i18n/en/", $name, ".txt")))),*]),
                 #[cfg(not(target_arch = "wasm32"))]
-                Language::Slovak => Some(&[$(($name, include_str!(concat!("sk/", $name, ".toml")))),*]),
+                Language::Slovak => Some(&[$(($name, include_str!(concat!(env!("OUT_DIR"), "/i18n/sk/", $name, ".txt")))),*]),
                 #[cfg(not(target_arch = "wasm32"))]
-                Language::Ukrainian => Some(&[$(($name, include_str!(concat!("uk/", $name, ".toml")))),*]),
+                Language::Ukrainian => Some(&[$(($name, include_str!(concat!(env!("OUT_DIR"), "/i18n/uk/", $name, ".txt")))),*]),
                 #[cfg(target_arch = "wasm32")]
                 _ => None,
             }
@@ -107,11 +109,12 @@ struct Section {
     read: OnceLock<Read>,
 }
 
+/// A file's records ([`super::records`]).
 #[derive(Debug, Clone, PartialEq, Eq)]
 enum Source {
     /// Compiled in.
     Compiled(&'static str),
-    /// Fetched by the page.
+    /// Fetched by the page (its TOML read by [`provide`]).
     Fetched(String),
 }
 
@@ -128,12 +131,11 @@ impl Section {
     fn read(&self) -> &Read {
         self.read.get_or_init(|| {
             let mut read = Read::default();
-            let added = match &self.source {
-                Some(Source::Compiled(text)) => read.add(self.name, text),
-                Some(Source::Fetched(text)) => read.add(self.name, text),
-                None => Err("the file is missing".to_string()),
+            read.error = match &self.source {
+                Some(Source::Compiled(text)) => read.add(text),
+                Some(Source::Fetched(text)) => read.add(text),
+                None => Some("the file is missing".to_string()),
             };
-            read.error = added.err();
             read
         })
     }
@@ -185,9 +187,13 @@ pub fn is_available(language: Language) -> bool {
     slot(language).get().is_some() || sources(language).is_some()
 }
 
+/// [`provide`]'s type, as the page's parts hand it out.
+pub type Provide = fn(Language, &[(&str, &str)]) -> Result<(), Vec<CatalogueError>>;
+
 /// Gives the catalogue of `language` its files' texts, by section (`("workbench",
 /// text)`), as the page fetches them from `i18n/<code>/<section>.toml` beside it. Once
-/// given (or read), a catalogue stays: later calls change nothing.
+/// given (or read), a catalogue stays: later calls change nothing. (The TOML reader: on
+/// the page only in parts, `ui::language` and `ui::checking`.)
 ///
 /// # Errors
 /// Each file that is missing from `files` or cannot be read, as [`Catalogue::read`]
@@ -199,7 +205,7 @@ pub fn provide(language: Language, files: &[(&str, &str)]) -> Result<(), Vec<Cat
             let text = files.iter().find(|(s, _)| s == section);
             (
                 *section,
-                text.map(|(_, t)| Source::Fetched((*t).to_string())),
+                text.map(|(_, t)| Source::Fetched(records::records(section, t))),
             )
         }),
     );
@@ -283,66 +289,63 @@ impl Catalogue {
 }
 
 impl Read {
-    fn add(&mut self, section: &str, source: &str) -> Result<(), String> {
-        let table = DeTable::parse(source).map_err(|e| e.to_string())?;
-        for (key, value) in table.get_ref() {
-            let (key, value): (&str, _) = (key.get_ref(), value.get_ref());
-            if key == "same_as_english" {
-                let keys = value
-                    .as_array()
-                    .ok_or("same_as_english: a list of keys is expected")?;
-                for k in keys {
-                    let k = k
-                        .get_ref()
-                        .as_str()
-                        .ok_or("same_as_english: a list of keys is expected")?;
-                    self.same_as_english.push(format!("{section}.{k}"));
-                }
-                continue;
+    /// Reads a file's records; what could not be read of it.
+    fn add(&mut self, records: &str) -> Option<String> {
+        // The counted message whose forms are being read.
+        let mut counted: Option<(String, BTreeMap<Plural, String>)> = None;
+        for line in records.lines() {
+            let fields: Vec<String> = line.split('\t').map(unescape).collect();
+            let field = |i: usize| fields.get(i).cloned().unwrap_or_default();
+            if let Some((key, forms)) =
+                counted.take_if(|(key, _)| fields[0] != "c" || *key != field(1))
+            {
+                self.entries.insert(key, Entry::Counted(forms));
             }
-            self.add_value(&format!("{section}.{key}"), value)?;
+            match fields[0].as_str() {
+                "t" => {
+                    self.entries.insert(field(1), Entry::Text(field(2)));
+                }
+                "c" => {
+                    let form = field(2);
+                    let Some(plural) = Plural::ALL.into_iter().find(|p| p.name() == form) else {
+                        return Some(format!("{}: '{form}' is not a plural form", field(1)));
+                    };
+                    counted
+                        .get_or_insert_with(|| (field(1), BTreeMap::new()))
+                        .1
+                        .insert(plural, field(3));
+                }
+                "s" => self.same_as_english.push(field(1)),
+                "e" => return Some(field(1)),
+                _ => return Some(format!("not a catalogue record: {line}")),
+            }
         }
-        Ok(())
+        if let Some((key, forms)) = counted {
+            self.entries.insert(key, Entry::Counted(forms));
+        }
+        None
     }
+}
 
-    fn add_value(&mut self, key: &str, value: &DeValue<'_>) -> Result<(), String> {
-        match value {
-            DeValue::String(text) => {
-                self.entries
-                    .insert(key.to_string(), Entry::Text(text.to_string()));
-                Ok(())
-            }
-            DeValue::Table(table) => {
-                let is_counted = table.contains_key("other") || table.contains_key("many");
-                if !is_counted {
-                    for (k, v) in table {
-                        self.add_value(&format!("{key}.{}", k.get_ref()), v.get_ref())?;
-                    }
-                    return Ok(());
-                }
-                let mut forms = BTreeMap::new();
-                for (k, v) in table {
-                    let (k, v): (&str, _) = (k.get_ref(), v.get_ref());
-                    let plural =
-                        Plural::ALL
-                            .into_iter()
-                            .find(|p| p.name() == k)
-                            .ok_or_else(|| {
-                                format!("{key}: '{k}' is not a plural form (one, few, many, other)")
-                            })?;
-                    let text = v
-                        .as_str()
-                        .ok_or_else(|| format!("{key}.{k}: a text is expected"))?;
-                    forms.insert(plural, text.to_string());
-                }
-                self.entries.insert(key.to_string(), Entry::Counted(forms));
-                Ok(())
-            }
-            _ => Err(format!(
-                "{key}: a text or a table of plural forms is expected"
-            )),
+/// A record's field as written: `\\`, `\t`, `\n` back to what they stand for.
+fn unescape(field: &str) -> String {
+    if !field.contains('\\') {
+        return field.to_string();
+    }
+    let mut out = String::with_capacity(field.len());
+    let mut chars = field.chars();
+    while let Some(c) = chars.next() {
+        match (c, c == '\\') {
+            (_, true) => match chars.next() {
+                Some('t') => out.push('\t'),
+                Some('n') => out.push('\n'),
+                Some(other) => out.push(other),
+                None => out.push('\\'),
+            },
+            (c, false) => out.push(c),
         }
     }
+    out
 }
 
 impl Catalogue {
@@ -503,7 +506,7 @@ mod tests {
 
     #[test]
     fn fetched_files_make_a_catalogue_and_a_missing_one_is_reported() {
-        let common = Source::Fetched(include_str!("sk/common.toml").to_string());
+        let common = Source::Fetched(records::records("common", include_str!("sk/common.toml")));
         let catalogue = Catalogue::new(
             Language::Slovak,
             [("common", Some(common)), ("workbench", None)].into_iter(),
@@ -516,9 +519,57 @@ mod tests {
         assert_eq!(errors.len(), 1);
         assert_eq!(errors[0].file, "sk/workbench.toml");
         assert!(errors[0].message.contains("missing"), "{}", errors[0]);
-        let broken = Source::Fetched("x = [".to_string());
+        let broken = Source::Fetched(records::records("common", "x = ["));
         let catalogue = Catalogue::new(Language::Slovak, [("common", Some(broken))].into_iter());
         assert_eq!(catalogue.errors().len(), 1, "not TOML");
+    }
+
+    #[test]
+    fn records_keep_tabs_line_breaks_and_backslashes() {
+        let source = "a = \"x\\ty\\nz \\\\ w\"\nn = { one = \"1\\t\", other = \"{n}\" }\nsame_as_english = [\"a\"]\n";
+        let mut read = Read::default();
+        assert_eq!(read.add(&records::records("s", source)), None);
+        assert_eq!(read.entries["s.a"], Entry::Text("x\ty\nz \\ w".into()));
+        let forms = BTreeMap::from([
+            (Plural::One, "1\t".to_string()),
+            (Plural::Other, "{n}".into()),
+        ]);
+        assert_eq!(read.entries["s.n"], Entry::Counted(forms));
+        assert_eq!(read.same_as_english, ["s.a"]);
+        let bad = records::records("s", "n = { one = \"1\", other = \"2\", lots = \"3\" }");
+        let mut read = Read::default();
+        let error = read.add(&bad).unwrap();
+        assert!(error.contains("'lots' is not a plural form"), "{error}");
+        assert!(
+            read.entries.is_empty(),
+            "a counted message is all there or not at all"
+        );
+    }
+
+    #[test]
+    fn records_name_the_plural_forms_as_the_catalogue() {
+        assert_eq!(
+            records::PLURAL_NAMES.to_vec(),
+            Plural::ALL.map(Plural::name).to_vec()
+        );
+    }
+
+    #[test]
+    fn fetched_files_read_as_the_compiled_in_ones() {
+        // The page's part reads TOML into records; build.rs wrote the compiled-in ones.
+        let fetched = [
+            ("common", include_str!("sk/common.toml")),
+            ("steps", include_str!("sk/steps.toml")),
+        ];
+        for (section, toml) in fetched {
+            let compiled = sources(Language::Slovak)
+                .unwrap()
+                .iter()
+                .find(|(s, _)| *s == section)
+                .unwrap()
+                .1;
+            assert_eq!(records::records(section, toml), compiled, "{section}");
+        }
     }
 
     #[test]

@@ -19,10 +19,11 @@ mod catalogue;
 mod language;
 mod message;
 mod number;
+mod records;
 
 pub use catalogue::{
     catalogue, english, is_available, placeholders, provide, Catalogue, CatalogueError, Entry,
-    SECTIONS,
+    Provide, SECTIONS,
 };
 pub use language::{Language, Plural};
 pub use message::{msg, Arg, Message, UserMessage};

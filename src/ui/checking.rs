@@ -116,6 +116,8 @@ pub struct Api {
     pub models: fn() -> Result<String, String>,
     /// `shareLink(exerciseText)`: the link's data itself, not JSON.
     pub share_link: fn(&str) -> Result<String, String>,
+    /// `provideMessages(language, files)`: [`crate::i18n::provide`], its TOML reader.
+    pub provide_messages: crate::i18n::Provide,
 }
 
 fn json<T: serde::Serialize>(value: Result<T, String>) -> Result<String, String> {
@@ -134,6 +136,7 @@ fn api_functions() -> Api {
         messages: |language| json(Ok(api::messages(language))),
         models: || json(Ok(api::models())),
         share_link: api::share_link,
+        provide_messages: crate::i18n::provide,
     }
 }
 

@@ -6,7 +6,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
-use crate::i18n::{catalogue, is_available, provide, Catalogue, Language, SECTIONS};
+use crate::i18n::{catalogue, is_available, Catalogue, Language, SECTIONS};
 
 /// Where the chosen language is kept.
 pub const LANGUAGE_KEY: &str = "chainlab.language";
@@ -51,6 +51,12 @@ pub fn remember_language(language: Language) {
     }
 }
 
+super::lazy::lazy_part!(
+    /// The reader of fetched catalogue files, TOML (its module with the `split` feature,
+    /// fetched with the first language that is not English).
+    fn catalogue_reader -> crate::i18n::Provide = crate::i18n::provide;
+);
+
 /// Fetches the messages of `language` from beside the page, `i18n/<code>/<section>.toml`
 /// (www/index.html copies them there), unless they are there already (English is
 /// compiled in). All files are asked for at once. False when a file could not be had
@@ -66,6 +72,10 @@ pub async fn load_language(language: Language) -> bool {
             (*section, JsFuture::from(window().fetch_with_str(&url)))
         })
         .collect();
+    // Its reader comes while the files do.
+    let Ok(provide) = catalogue_reader().await else {
+        return false;
+    };
     let mut texts = Vec::with_capacity(requests.len());
     for (section, request) in requests {
         let Some(response) = request

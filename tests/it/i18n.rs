@@ -240,3 +240,58 @@ fn the_static_shell_says_what_the_page_will_say_in_every_language() {
         );
     }
 }
+
+/// `table`'s messages under `prefix`, as the catalogue files mean them: a text, a table
+/// of plural forms (it has `other` or `many`), or a table of more messages.
+fn flatten(prefix: &str, table: &toml::Table, into: &mut Vec<(String, Entry)>) {
+    for (key, value) in table {
+        let key = format!("{prefix}.{key}");
+        match value {
+            toml::Value::String(text) => into.push((key, Entry::Text(text.clone()))),
+            toml::Value::Table(t) if t.contains_key("other") || t.contains_key("many") => {
+                let forms = t
+                    .iter()
+                    .map(|(form, text)| {
+                        let plural = chainlab::i18n::Plural::ALL
+                            .into_iter()
+                            .find(|p| p.name() == form)
+                            .unwrap_or_else(|| panic!("{key}: {form}"));
+                        (plural, text.as_str().unwrap().to_string())
+                    })
+                    .collect();
+                into.push((key, Entry::Counted(forms)));
+            }
+            toml::Value::Table(t) => flatten(&key, t, into),
+            other => panic!("{key}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn the_compiled_in_messages_are_the_files_messages() {
+    // The catalogue reads build.rs's records of the files: the same messages as the TOML
+    // files read by toml's own reader (every language, every key, every form).
+    for language in Language::ALL {
+        let c = read(language);
+        let mut from_files = Vec::new();
+        let mut same = Vec::new();
+        for section in SECTIONS {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("src/i18n")
+                .join(language.code())
+                .join(format!("{section}.toml"));
+            let mut table: toml::Table =
+                toml::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+            if let Some(keys) = table.remove("same_as_english") {
+                for k in keys.as_array().unwrap() {
+                    same.push(format!("{section}.{}", k.as_str().unwrap()));
+                }
+            }
+            flatten(section, &table, &mut from_files);
+        }
+        let from_files: std::collections::BTreeMap<String, Entry> =
+            from_files.into_iter().collect();
+        assert_eq!(c.entries(), &from_files, "{language}");
+        assert_eq!(c.same_as_english(), same.as_slice(), "{language}");
+    }
+}
