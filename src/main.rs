@@ -35,6 +35,7 @@ fn main() {
     if chainlab::i18n::is_available(language)
         && exercise.is_none()
         && !chainlab::ui::lms::wanted(&search)
+        && !chainlab::ui::local_store::holds_stored_text()
     {
         leptos::mount::mount_to_body(chainlab::ui::App);
         mounted();
@@ -46,6 +47,10 @@ fn main() {
             chainlab::ui::load_language(language).await;
             // Inside an LMS: its glue, a part of the wasm (src/ui/lms.rs).
             chainlab::ui::lms::load(&search).await;
+            // Work or a draft stored (or an LMS's work to be): their readers, a part of
+            // the wasm (src/ui/local_store.rs).
+            let lms = chainlab::ui::lms::wanted(&search);
+            let _ = chainlab::ui::local_store::load_readers(lms).await;
             leptos::mount::mount_to_body(chainlab::ui::App);
             mounted();
         });

@@ -47,7 +47,7 @@ async function main() {
   const parts = names.filter((n) => /^(split|chunk)_\w+-[0-9a-f]{16}\.wasm$/.test(n));
   const part = (name) => parts.find((n) => n.startsWith(`split_${name}-`));
   check(
-    loader && ['editor_part', 'workspace_part', 'exports_part', 'checker_part', 'hand_in_part', 'api_part', 'lms_part', 'bench_part'].every(part),
+    loader && ['editor_part', 'workspace_part', 'exports_part', 'checker_part', 'hand_in_part', 'api_part', 'lms_part', 'bench_part', 'readers_part', 'catalogue_reader'].every(part),
     `${dist} is not split (build with \`trunk build --release --features split\`): ${names.join(', ')}`,
   );
   for (const name of ['index.html', wasm, js, css, loader, ...parts]) {
@@ -139,6 +139,18 @@ async function main() {
       await page.getByTestId('export-python').waitFor({ timeout: 20000 });
       check(problems.length === 0, `problems opening the parts:\n${problems.join('\n')}`);
       console.log(`serving.mjs: the checker fetched at the first Check; the editor, the workspace and the scripts when first shown (${parts.length} modules)`);
+
+      // Work stored: the next visit fetches the readers of stored work (not the first
+      // visit's: it had none) before the page is mounted, and goes on with the work.
+      await page.reload({ waitUntil: 'load' });
+      await page.getByTestId('tab-work').waitFor({ timeout: 20000 });
+      await showPanel(page, 'work');
+      await page.getByTestId('wb-check').first().waitFor({ timeout: 20000 });
+      check((await cell.inputValue()) === 'cos(q1)', `the stored entry became "${await cell.inputValue()}" on the next visit`);
+      const nextVisit = await fetched();
+      check(nextVisit.some((s) => s.name === part('readers_part')), `the next visit did not fetch the readers: ${JSON.stringify(nextVisit.map((s) => s.name))}`);
+      check(problems.length === 0, `problems on the next visit:\n${problems.join('\n')}`);
+      console.log('serving.mjs: the next visit fetched the readers of stored work and went on with it');
     },
     // Without the service worker: its background precache of the parts would otherwise
     // answer the editor's fetch from its cache, uncompressed (offline.mjs tests it).

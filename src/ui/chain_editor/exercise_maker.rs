@@ -116,12 +116,11 @@ impl Form {
 }
 
 fn load_form() -> Form {
-    let loaded = local_store::load(KEY, Kept::Chain, |text| match text {
-        Some(text) => match serde_json::from_str::<Form>(text) {
+    let loaded = local_store::load(KEY, Kept::Chain, |_, text| {
+        match serde_json::from_str::<Form>(text) {
             Ok(f) => (f, None),
             Err(e) => (Form::default(), Some(e.to_string())),
-        },
-        None => (Form::default(), None),
+        }
     });
     loaded.value
 }
@@ -140,7 +139,7 @@ pub(super) fn ExerciseMaker(
         form.with(|f| {
             if first_done.is_some() {
                 if let Ok(text) = serde_json::to_string(f) {
-                    let _ = local_store::save(KEY, Kept::Chain, &text);
+                    let _ = local_store::save(KEY, Kept::Chain, f, text);
                 }
             }
         });

@@ -73,12 +73,15 @@ pub fn open_link(hash: &str) -> Option<Model> {
         }
     };
     let draft = Draft::from_model(&model);
-    let previous = storage::load(storage::STORAGE_KEY).value;
-    let kept = match previous {
+    let previous = storage::load(storage::STORAGE_KEY);
+    let kept = match previous.value {
         Some(p) if p != draft => storage::save(BEFORE_LINK_KEY, &p).is_ok(),
         _ => false,
     };
-    let _ = storage::save(storage::STORAGE_KEY, &draft);
+    // Not over a draft that could not be read (nor kept aside).
+    if previous.can_save {
+        let _ = storage::save(storage::STORAGE_KEY, &draft);
+    }
     let name = model.chain().spec().name.clone();
     OPENED.with(|o| *o.borrow_mut() = Some(Opened::Chain { name, kept }));
     Some(model)

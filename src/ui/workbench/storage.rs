@@ -9,8 +9,8 @@ pub const STORAGE_KEY: &str = "chainlab.workbench";
 
 /// Reads the work stored under `key`.
 pub fn load(key: &str) -> Loaded<Work> {
-    local_store::load(key, Kept::Work, |text| {
-        let restored = Work::restore(text);
+    local_store::load(key, Kept::Work, |readers, text| {
+        let restored = (readers.work)(Some(text));
         (restored.work, restored.error)
     })
 }
@@ -20,5 +20,5 @@ pub fn load(key: &str) -> Loaded<Work> {
 /// # Errors
 /// A sentence for the student when the browser refuses (storage full, say).
 pub fn save(key: &str, work: &Work) -> Result<(), Message> {
-    local_store::save(key, Kept::Work, &work.to_json())
+    local_store::save(key, Kept::Work, work, work.to_json())
 }
