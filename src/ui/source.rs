@@ -54,6 +54,16 @@ pub enum StudentFrom {
 }
 
 impl OpenExercise {
+    /// Whether it is one of the shipped exercises as shipped (its text's fingerprint):
+    /// every one of them multiplies out (`tests/it/exercise.rs`).
+    #[must_use]
+    pub fn is_shipped(&self) -> bool {
+        let key = crate::exercise::address::fingerprint(&self.text);
+        crate::exercise::SHIPPED
+            .iter()
+            .any(|s| s.fingerprint == key)
+    }
+
     /// Reads `text` as an exercise file (the reader's part, `super::reading`, calls it).
     ///
     /// # Errors

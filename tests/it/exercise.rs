@@ -20,11 +20,14 @@ fn err(text: &str) -> ExerciseError {
 }
 
 #[test]
-fn every_shipped_exercise_loads_and_its_hints_name_asked_steps() {
+fn every_shipped_exercise_loads_multiplies_out_and_its_hints_name_asked_steps() {
     assert!(EXERCISES.len() >= 6);
     for e in EXERCISES {
         let ex = load(e.source).unwrap_or_else(|err| panic!("{}: {err}", e.name));
         assert_eq!(ex.source(), &ChainSource::Builtin(e.name.to_string()));
+        // The page multiplies a shipped exercise out only when first needed.
+        let workbench = chainlab::workbench::Exercise::from_file(&ex);
+        assert!(workbench.is_ok(), "{}: {:?}", e.name, workbench.err());
         assert!(!ex.steps().is_empty(), "{}", e.name);
         let all: Vec<String> = steps(ex.chain()).into_iter().map(|s| s.name).collect();
         for s in ex.steps() {

@@ -495,8 +495,11 @@ pub fn Workbench(
             ex.file.title().to_string(),
         )
     });
-    // An exercise or the student's own chain may not multiply out (below).
-    let may_fail = exercise.is_some() || work_key.is_some();
+    // The student's own chain or an exercise not shipped may not multiply out (below).
+    let may_fail = match &exercise {
+        Some(ex) => !ex.is_shipped(),
+        None => work_key.is_some(),
+    };
     let (model, title) = match &exercise {
         Some(ex) => (ex.key.clone(), ex.file.title().to_string()),
         None => (
@@ -505,8 +508,9 @@ pub fn Workbench(
         ),
     };
     // The chain is multiplied out by the checker's part (`super::checking`): at the first
-    // check or solution, or, for an exercise or the student's own chain (when it does not
-    // multiply out, that is said in place of the workbench), after the first screen. Every shipped model multiplies out (`model::builtin_chains`' tests).
+    // check or solution, or, for the student's own chain or an exercise not shipped (when
+    // it does not multiply out, that is said in place of the workbench), after the first
+    // screen. Every shipped model multiplies out (`model::builtin_chains`' tests).
     let built = match &exercise {
         Some(ex) => Exercise::from_file_deferred(&ex.file),
         None => Ok(Exercise::deferred(chain)),
