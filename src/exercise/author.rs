@@ -36,13 +36,7 @@ pub fn chain_link(chain_file: &str) -> String {
 /// A [`ShareError`], as for an exercise's link: not a chain link, bad base64 (with its
 /// position), corrupt, too large, not text. Never panics.
 pub fn read_chain_link(fragment: &str) -> Result<String, ShareError> {
-    let fragment = fragment.trim();
-    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
-    let Some(data) = fragment.strip_prefix(CHAIN_LINK_PREFIX) else {
-        return Err(ShareError::UnknownVersion {
-            found: fragment.chars().take(8).collect(),
-        });
-    };
+    let data = super::share::link_data(fragment, CHAIN_LINK_PREFIX)?;
     // The same length of prefix: positions in errors stay right.
     decode(&format!("{SHARE_PREFIX}{data}"))
 }

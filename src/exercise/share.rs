@@ -92,6 +92,18 @@ pub fn encode(exercise_text: &str) -> String {
     format!("{SHARE_PREFIX}{}", base64url::encode(&compressed))
 }
 
+/// The data after `prefix` in a link's fragment (a leading `#` and surrounding
+/// whitespace ignored), or [`ShareError::UnknownVersion`] with its first characters.
+pub(crate) fn link_data<'a>(fragment: &'a str, prefix: &str) -> Result<&'a str, ShareError> {
+    let fragment = fragment.trim();
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    fragment
+        .strip_prefix(prefix)
+        .ok_or_else(|| ShareError::UnknownVersion {
+            found: fragment.chars().take(8).collect(),
+        })
+}
+
 /// The exercise text in share-link data made by [`encode`].
 ///
 /// A leading `#` and surrounding whitespace are ignored, so the whole fragment of the
@@ -102,13 +114,7 @@ pub fn encode(exercise_text: &str) -> String {
 /// A [`ShareError`]: an unknown version, bad base64 (with its position), corrupt data,
 /// a text too large or not UTF-8. Never panics, whatever the input.
 pub fn decode(fragment: &str) -> Result<String, ShareError> {
-    let fragment = fragment.trim();
-    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
-    let Some(data) = fragment.strip_prefix(SHARE_PREFIX) else {
-        return Err(ShareError::UnknownVersion {
-            found: fragment.chars().take(8).collect(),
-        });
-    };
+    let data = link_data(fragment, SHARE_PREFIX)?;
     let length = data.chars().count();
     if length > MAX_FRAGMENT_CHARS {
         return Err(ShareError::TooLong { length });
