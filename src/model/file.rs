@@ -819,6 +819,23 @@ mod tests {
         assert!((k.v_1m().x + 0.3 * std::f64::consts::PI).abs() < 1e-12);
     }
 
+    /// Each `(entry, message)` of `cases`, written into a file by `file`, is refused at
+    /// `field` (and `line`, when given) with a message that contains `message`.
+    fn assert_refused(
+        cases: &[(&str, &str)],
+        file: impl Fn(&str) -> String,
+        (field, line): (&str, Option<usize>),
+    ) {
+        for (entry, message) in cases {
+            let e = load(&file(entry)).unwrap_err();
+            assert_eq!(e.field, field, "{entry}");
+            if let Some(line) = line {
+                assert_eq!(e.line, line, "{entry}");
+            }
+            assert!(e.message.contains(message), "{entry}: {}", e.message);
+        }
+    }
+
     #[test]
     fn joint_ranges_are_read_in_the_joints_unit_and_checked() {
         const ONE: &str = "chainlab = 1\nname = \"x\"\npoint = [1, 0, 0]\n";
@@ -838,19 +855,18 @@ mod tests {
         ))
         .unwrap();
         assert_eq!(mm.joints()[0].range, Some((0.0, 0.25)));
-        for (range, message) in [
-            ("range = [1, 1]", "min 1 must be less than its max 1"),
-            ("range = [2, -1]", "must be less than its max"),
-            ("range = [0, inf]", "finite"),
-            ("range = [nan, 1]", "finite"),
-            ("range = [1]", "two numbers"),
-            ("range = [0, 1, 2]", "this has 3"),
-        ] {
-            let e = load(&joint(range)).unwrap_err();
-            assert_eq!(e.field, "joints[0].range", "{range}");
-            assert_eq!(e.line, 8, "{range}");
-            assert!(e.message.contains(message), "{range}: {}", e.message);
-        }
+        assert_refused(
+            &[
+                ("range = [1, 1]", "min 1 must be less than its max 1"),
+                ("range = [2, -1]", "must be less than its max"),
+                ("range = [0, inf]", "finite"),
+                ("range = [nan, 1]", "finite"),
+                ("range = [1]", "two numbers"),
+                ("range = [0, 1, 2]", "this has 3"),
+            ],
+            joint,
+            ("joints[0].range", Some(8)),
+        );
         let e = load(&joint("range = [0, \"pi\"]")).unwrap_err();
         assert_eq!(e.line, 8, "{e}");
     }
@@ -867,16 +883,16 @@ mod tests {
         let (a, b) = p.range.unwrap();
         assert!((a - 0.1).abs() < 1e-15 && (b - 0.5).abs() < 1e-15);
         assert_eq!(load(&with("0.4")).unwrap().spec().parameters[0].range, None);
-        for (entry, message) in [
-            ("{ value = 1, range = [2, 1] }", "must be less than its max"),
-            ("{ value = 1, range = [0, inf] }", "finite"),
-            ("{ value = 1, range = [0] }", "this has 1"),
-            ("{ value = 3, range = [0, 2] }", "outside the range [0, 2]"),
-        ] {
-            let e = load(&with(entry)).unwrap_err();
-            assert_eq!(e.field, "parameters.l", "{entry}");
-            assert!(e.message.contains(message), "{entry}: {}", e.message);
-        }
+        assert_refused(
+            &[
+                ("{ value = 1, range = [2, 1] }", "must be less than its max"),
+                ("{ value = 1, range = [0, inf] }", "finite"),
+                ("{ value = 1, range = [0] }", "this has 1"),
+                ("{ value = 3, range = [0, 2] }", "outside the range [0, 2]"),
+            ],
+            with,
+            ("parameters.l", None),
+        );
     }
 
     #[test]
