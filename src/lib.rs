@@ -2,6 +2,18 @@
 #![warn(missing_docs)]
 #![warn(clippy::unwrap_used, clippy::expect_used)]
 
+/// The files of a folder of the repository compiled in, as a table:
+/// `shipped_files!(Builtin, "models", "rr-paper", "scara")` is
+/// `&[Builtin { name: "rr-paper", source: <models/rr-paper.toml> }, …]`.
+macro_rules! shipped_files {
+    ($ty:ident, $dir:literal, $($name:literal),* $(,)?) => {
+        &[$($ty {
+            name: $name,
+            source: include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/", $dir, "/", $name, ".toml")),
+        },)*]
+    };
+}
+
 pub mod api;
 pub mod bench;
 #[cfg(target_arch = "wasm32")]

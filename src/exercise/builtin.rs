@@ -161,20 +161,11 @@ pub struct BuiltinExercise {
     pub source: &'static str,
 }
 
-macro_rules! exercises {
-    ($($name:literal),* $(,)?) => {
-        /// Every shipped exercise, in the order the page lists them.
-        #[cfg(any(test, not(target_arch = "wasm32")))]
-        pub const EXERCISES: &[BuiltinExercise] = &[
-            $(BuiltinExercise {
-                name: $name,
-                source: include_str!(concat!("../../exercises/", $name, ".toml")),
-            },)*
-        ];
-    };
-}
-
-exercises!(
+/// Every shipped exercise, in the order the page lists them.
+#[cfg(any(test, not(target_arch = "wasm32")))]
+pub const EXERCISES: &[BuiltinExercise] = shipped_files!(
+    BuiltinExercise,
+    "exercises",
     "rr-paper",
     "rtt-paper",
     "planar-3r",

@@ -17,16 +17,10 @@ pub struct Builtin {
     pub source: &'static str,
 }
 
-macro_rules! models {
-    ($($name:literal),* $(,)?) => {
-        /// Every built-in model, in the order the page lists them.
-        pub const BUILTIN: &[Builtin] = &[
-            $(Builtin { name: $name, source: include_str!(concat!("../../models/", $name, ".toml")) },)*
-        ];
-    };
-}
-
-models!(
+/// Every built-in model, in the order the page lists them.
+pub const BUILTIN: &[Builtin] = shipped_files!(
+    Builtin,
+    "models",
     "rr-paper",
     "rr-conventional",
     "rtt-paper",
