@@ -130,14 +130,9 @@ impl Bench {
     fn check_step(self, tell: bool) {
         let name = self.current.get_untracked();
         self.with_checker(true, move |checker| {
-            // A numeric step's "calculator in degrees" needs the chain multiplied out.
-            let numeric = self.exercise.with_value(|ex| {
-                let numeric = ex.numeric().get(&name).is_some();
-                if numeric {
-                    let _ = (checker.ready)(ex);
-                }
-                numeric
-            });
+            let numeric = self
+                .exercise
+                .with_value(|ex| ex.numeric().get(&name).is_some());
             if numeric {
                 numeric_step::check(self, &name);
                 if tell {
@@ -149,9 +144,10 @@ impl Bench {
         });
     }
 
-    /// Runs `then` with the checker once it is there (`super::checking`), saying on the
-    /// page while it is fetched (when `say`) or when it cannot be; not once the page is
-    /// gone.
+    /// Runs `then` with the checker once it is there (`super::checking`) and the chain
+    /// multiplied out by it (a numeric step's "calculator in degrees" needs that too),
+    /// saying on the page while it is fetched (when `say`) or when it cannot be; not once
+    /// the page is gone.
     fn with_checker(self, say: bool, then: impl FnOnce(super::checking::Checking) + 'static) {
         if say && super::checking::checker().is_none() {
             self.checker.set(CheckerState::Fetching);
@@ -162,7 +158,12 @@ impl Bench {
                 return;
             };
             self.checker.try_set(CheckerState::Ready);
-            if self.exercise.try_with_value(|_| ()).is_some() {
+            // A chain that does not multiply out is said where it is asked (`failed`, or
+            // the check's own error).
+            let here = self.exercise.try_with_value(|ex| {
+                let _ = (checker.ready)(ex);
+            });
+            if here.is_some() {
                 then(checker);
             }
         });
@@ -318,7 +319,6 @@ impl Bench {
         self.with_checker(false, move |checker| {
             // Read now: what was typed while the checker came is checked too.
             let checks = self.exercise.with_value(|ex| {
-                let _ = (checker.ready)(ex);
                 let labels = untrack(|| self.labels());
                 self.work
                     .with_untracked(|w| (checker.filled)(ex, w.model(&model), labels))
