@@ -49,6 +49,29 @@ function optimize(file) {
   console.log(`postbuild.mjs: wasm-opt ${WASM_OPT.join(' ')} ${file.split('/').pop()}: ${statSync(file).size} B (${((Date.now() - started) / 1000).toFixed(0)} s)`);
 }
 
+/**
+ * The files the loader (`__wasm_split.js`) fetches to load `part`: its own and, at any
+ * depth, those of the chunks it needs.
+ */
+export function partFiles(loader, part) {
+  const loads = new Map();
+  const load = /(?:const (__chunk_\d+)|export const __wasm_split_load_(\w+)) = (?:wrapAsyncCb\()?makeLoad\(\(\) => \{\s*const src = fetch\(new URL\("\.\/([^"]+)"[\s\S]*?\n, \[([^\]]*)\]\)/g;
+  for (const m of loader.matchAll(load)) {
+    const deps = m[4].split(',').map((d) => d.trim()).filter(Boolean);
+    loads.set(m[1] ?? m[2], { file: m[3], deps });
+  }
+  const files = [];
+  const visit = (name) => {
+    const found = loads.get(name);
+    if (!found) fail(`${LOADER} has no load of ${name}`);
+    if (files.includes(found.file)) return;
+    files.push(found.file);
+    found.deps.forEach(visit);
+  };
+  visit(part);
+  return files;
+}
+
 /** The page's wasm finished in `dist`; returns the modules' new names. */
 export function finishWasm(dist) {
   const index = join(dist, 'index.html');
@@ -156,6 +179,11 @@ export function finishWasm(dist) {
         (m) => `${m}<link rel="modulepreload" href="./${loaderName}" crossorigin="anonymous" integrity="${sri(Buffer.from(loader))}">`,
       );
     }
+    // The exercise reader's files, asked for by index.html's first script with the
+    // exercise it names (the page waits for both before it mounts).
+    const marker = "[/* the reader part's files */]";
+    if (!html.includes(marker)) fail(`${index} has no ${marker} to fill`);
+    html = html.replace(marker, JSON.stringify(split ? partFiles(loader, 'reader_part') : []));
     writeFileSync(index, html);
     const sizes = [`${js.name}_bg.wasm ${wasmBytes.length} B`, ...parts.map((p) => `${p.hashed} ${statSync(p.file).size} B`)];
     console.log(`postbuild.mjs: the page's wasm${split ? `, split by ${loaderName}` : ''}: ${sizes.join(', ')}`);

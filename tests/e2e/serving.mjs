@@ -15,6 +15,7 @@ import { mkdir, readdir, readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { brotliDecompressSync, gunzipSync } from 'node:zlib';
 
+import { partFiles } from '../../scripts/build/split.mjs';
 import { showPanel } from './panels.mjs';
 import { check, distFromArgs, repo, run, serve, watchProblems, withBrowser } from './support.mjs';
 
@@ -207,6 +208,38 @@ async function main() {
       check(problems.length === 0, `problems revealing first:\n${problems.join('\n')}`);
       console.log('serving.mjs: a Reveal before any check fetches the checker and fills the cell; Symbolic\'s part comes with its panel');
     });
+
+    // An exercise's first visit: index.html's first script asks for the exercise's file
+    // and the reader's part (with the chunks it needs) at once, beside the main module,
+    // and the page takes those responses (each file fetched once), so the reader is
+    // there when the module has started.
+    const readerFiles = partFiles(await readFile(path.join(dist, loader), 'utf8'), 'reader_part');
+    const shell = await readFile(path.join(dist, 'index.html'), 'utf8');
+    check(readerFiles.includes(part('reader_part')) && readerFiles.length > 1, `the reader's files: ${JSON.stringify(readerFiles)}`);
+    check(shell.includes(`var readerFiles = ${JSON.stringify(readerFiles)};`), "index.html does not name the reader's files");
+    await withBrowser(
+      async (context) => {
+        const page = await context.newPage();
+        const problems = watchProblems(page);
+        const events = [];
+        const name = (r) => new URL(r.url()).pathname.split('/').pop();
+        page.on('request', (r) => events.push(['sent', name(r)]));
+        page.on('requestfinished', (r) => events.push(['finished', name(r)]));
+        await page.goto(`${url}?exercise=exercises/rr-paper.toml`, { waitUntil: 'load' });
+        await page.getByTestId('ex-title').waitFor({ timeout: 20000 });
+        await page.locator('[data-testid="wb-cell-0"] input').waitFor({ timeout: 20000 });
+        const wasmDone = events.findIndex(([what, n]) => what === 'finished' && n === wasm);
+        check(wasmDone > 0, `the main wasm was not fetched: ${JSON.stringify(events)}`);
+        for (const file of [...readerFiles, 'rr-paper.toml']) {
+          const sent = events.flatMap(([what, n], i) => (what === 'sent' && n === file ? [i] : []));
+          check(sent.length === 1, `${file} was asked for ${sent.length} times`);
+          check(sent[0] < wasmDone, `${file} was asked for only after the main wasm had come`);
+        }
+        check(problems.length === 0, `problems opening the exercise:\n${problems.join('\n')}`);
+        console.log(`serving.mjs: an exercise's first visit asks for its file and the reader's ${readerFiles.length} files beside the main module, once each`);
+      },
+      { launch: { serviceWorkers: 'block' } },
+    );
 
     // The bench page is a part too: it mounts and makes its cases (scripts/bench-browser.mjs
     // runs them; here they are only made, not timed).
