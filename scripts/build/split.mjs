@@ -50,12 +50,57 @@ function optimize(file) {
 }
 
 /**
+ * The loader, made to take the modules index.html's body script compiled early
+ * (`window.__chainlabEarly`, by file name) for `files`, instead of fetching them; a
+ * module that did not come is fetched as before.
+ */
+function loaderTakingEarly(loader, files) {
+  const helpers = `
+// Modules www/index.html fetched and compiled while the page's module came (an
+// exercise's reader): each taken once; one that failed is fetched again.
+function takeEarly(file) {
+    const early = globalThis.__chainlabEarly;
+    const compiled = early && early[file];
+    if (compiled) delete early[file];
+    return compiled;
+}
+async function instantiateEarly(compiled, url, imports) {
+    let module;
+    try {
+        module = await compiled;
+    } catch {
+        return WebAssembly.instantiateStreaming(fetch(url), imports);
+    }
+    return { module, instance: await WebAssembly.instantiate(module, imports) };
+}
+`;
+  const anchor = 'function makeLoad(';
+  if (!loader.includes(anchor)) fail(`${LOADER} has no ${anchor}`);
+  let patched = loader.replace(anchor, `${helpers.trimStart()}${anchor}`);
+  for (const file of files) {
+    const url = `new URL("./${file}", import.meta.url)`;
+    const fetcher = `    const src = fetch(${url});
+    src.catch(() => {});
+    return async (imports) => (WebAssembly.instantiateStreaming(src, imports));`;
+    if (!patched.includes(fetcher)) fail(`${LOADER} does not fetch ${file} as expected`);
+    patched = patched.replace(
+      fetcher,
+      `    const early = takeEarly("${file}");
+    const src = early ? undefined : fetch(${url});
+    src?.catch(() => {});
+    return async (imports) => (early ? instantiateEarly(early, ${url}, imports) : WebAssembly.instantiateStreaming(src, imports));`,
+    );
+  }
+  return patched;
+}
+
+/**
  * The files the loader (`__wasm_split.js`) fetches to load `part`: its own and, at any
  * depth, those of the chunks it needs.
  */
 export function partFiles(loader, part) {
   const loads = new Map();
-  const load = /(?:const (__chunk_\d+)|export const __wasm_split_load_(\w+)) = (?:wrapAsyncCb\()?makeLoad\(\(\) => \{\s*const src = fetch\(new URL\("\.\/([^"]+)"[\s\S]*?\n, \[([^\]]*)\]\)/g;
+  const load = /(?:const (__chunk_\d+)|export const __wasm_split_load_(\w+)) = (?:wrapAsyncCb\()?makeLoad\(\(\) => \{[\s\S]*?new URL\("\.\/([^"]+)"[\s\S]*?\n, \[([^\]]*)\]\)/g;
   for (const m of loader.matchAll(load)) {
     const deps = m[4].split(',').map((d) => d.trim()).filter(Boolean);
     loads.set(m[1] ?? m[2], { file: m[3], deps });
@@ -139,6 +184,7 @@ export function finishWasm(dist) {
         if (!loader.includes(quoted)) fail(`${LOADER} does not fetch ${quoted}`);
         loader = loader.replaceAll(quoted, `"./${part.hashed}"`);
       }
+      loader = loaderTakingEarly(loader, partFiles(loader, 'reader_part'));
       const mainImport = 'from "./chainlab-web.js"';
       if (!loader.includes(mainImport)) fail(`${LOADER} does not import ./chainlab-web.js`);
       loaderName = `__wasm_split-${hash16(loader + js)}.js`;
@@ -179,8 +225,8 @@ export function finishWasm(dist) {
         (m) => `${m}<link rel="modulepreload" href="./${loaderName}" crossorigin="anonymous" integrity="${sri(Buffer.from(loader))}">`,
       );
     }
-    // The exercise reader's files, asked for by index.html's first script with the
-    // exercise it names (the page waits for both before it mounts).
+    // The exercise reader's files, fetched and compiled by index.html's body script on
+    // an exercise's address (the page waits for the reader before it mounts).
     const marker = "[/* the reader part's files */]";
     if (!html.includes(marker)) fail(`${index} has no ${marker} to fill`);
     html = html.replace(marker, JSON.stringify(split ? partFiles(loader, 'reader_part') : []));

@@ -209,14 +209,14 @@ async function main() {
       console.log('serving.mjs: a Reveal before any check fetches the checker and fills the cell; Symbolic\'s part comes with its panel');
     });
 
-    // An exercise's first visit: index.html's first script asks for the exercise's file
-    // and the reader's part (with the chunks it needs) at once, beside the main module,
-    // and the page takes those responses (each file fetched once), so the reader is
-    // there when the module has started.
+    // An exercise's first visit: index.html asks for the exercise's file at once, and
+    // fetches and compiles the reader's part (with the chunks it needs) while the main
+    // module comes; the page takes those (each file fetched once), so the reader is there
+    // when the module has started.
     const readerFiles = partFiles(await readFile(path.join(dist, loader), 'utf8'), 'reader_part');
     const shell = await readFile(path.join(dist, 'index.html'), 'utf8');
     check(readerFiles.includes(part('reader_part')) && readerFiles.length > 1, `the reader's files: ${JSON.stringify(readerFiles)}`);
-    check(shell.includes(`var readerFiles = ${JSON.stringify(readerFiles)};`), "index.html does not name the reader's files");
+    check(shell.includes(`var files = ${JSON.stringify(readerFiles)};`), "index.html does not name the reader's files");
     await withBrowser(
       async (context) => {
         const page = await context.newPage();
