@@ -33,6 +33,10 @@ pub fn ExercisePanel(
     on_open: Callback<Option<Arc<OpenExercise>>>,
     /// Called with an error of a shipped exercise (which the tests rule out).
     on_error: Callback<OpenError>,
+    /// "Try again" when the exercise the address asks for, or the page's reader, could
+    /// not be fetched.
+    #[prop(default = None)]
+    retry: Option<Callback<()>>,
     /// Whether the exercise is fixed by the page's host (the embed): then only its title
     /// and statement are shown, without the "Work on" select, the share link, the SCORM
     /// package and leaving it.
@@ -201,8 +205,19 @@ pub fn ExercisePanel(
     view! {
         <section class="exercise" aria-labelledby="ex-heading">
             <h2 id="ex-heading">{tr("exercise.panel.heading")}</h2>
-            {move || error.get().map(|e| view! {
-                <p class="error" role="alert" data-testid="ex-error">{move || e.message().render(i18n.cat())}</p>
+            {move || error.get().map(|e| {
+                let again = retry.filter(|_| e.may_pass()).map(|retry| view! {
+                    " "
+                    <button type="button" data-testid="ex-retry" on:click=move |_| retry.run(())>
+                        {tr("split.retry")}
+                    </button>
+                });
+                view! {
+                    <p class="error" role="alert" data-testid="ex-error">
+                        {move || e.message().render(i18n.cat())}
+                        {again}
+                    </p>
+                }
             })}
             {pick_exercise}
             {details}

@@ -200,6 +200,15 @@ pub enum OpenError {
     },
 }
 
+impl OpenError {
+    /// Whether opening again may work: something was not fetched (the network, the
+    /// server), rather than found wrong.
+    #[must_use]
+    pub fn may_pass(&self) -> bool {
+        matches!(self, Self::FileNotLoaded { .. } | Self::ReaderNotLoaded)
+    }
+}
+
 /// What went wrong, naming the link or the file, the field, line and column.
 impl UserMessage for OpenError {
     fn message(&self) -> Message {

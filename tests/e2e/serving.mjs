@@ -241,6 +241,38 @@ async function main() {
       { launch: { serviceWorkers: 'block' } },
     );
 
+    // The exercise's address while the reader's part cannot be fetched (offline before
+    // the page was ever loaded): said in place of the exercise, with "Try again", which
+    // opens it once the network is back.
+    await withBrowser(
+      async (context) => {
+        const page = await context.newPage();
+        const problems = watchProblems(page);
+        const READER = new RegExp(`/(${readerFiles.map((f) => f.replace(/[.]/g, '\\.')).join('|')})$`);
+        let refused = 0;
+        await context.route(READER, (route) => {
+          refused += 1;
+          return route.abort('internetdisconnected');
+        });
+        await page.goto(`${url}?exercise=exercises/rr-paper.toml`, { waitUntil: 'load' });
+        const error = page.getByTestId('ex-error');
+        await error.waitFor({ timeout: 20000 });
+        check(refused > 0, "the reader's files were not asked for");
+        check(/could not be loaded/.test(await error.textContent()), `the message: ${await error.textContent()}`);
+        check((await page.getByTestId('ex-title').count()) === 0, 'an exercise opened without its reader');
+        await page.screenshot({ path: path.join(artifacts, 'serving-address-reader-failed.png') });
+        await context.unroute(READER);
+        await page.getByTestId('ex-retry').click();
+        await page.getByTestId('ex-title').waitFor({ timeout: 20000 });
+        await page.locator('[data-testid="wb-cell-0"] input').waitFor({ timeout: 20000 });
+        check((await page.getByTestId('ex-error').count()) === 0, 'the message stayed after the exercise opened');
+        const unexpected = problems.filter((p) => !/split_|chunk_|Failed to load|TypeError: Failed to fetch|ERR_INTERNET_DISCONNECTED/.test(p));
+        check(unexpected.length === 0, `problems besides the refused reader:\n${unexpected.join('\n')}`);
+        console.log(`serving.mjs: an exercise's address without its reader says so (${refused} refused), and opens on "Try again"`);
+      },
+      { launch: { serviceWorkers: 'block' } },
+    );
+
     // The bench page is a part too: it mounts and makes its cases (scripts/bench-browser.mjs
     // runs them; here they are only made, not timed).
     await withBrowser(async (context) => {

@@ -42,6 +42,8 @@ struct Actions {
     exercise_error: Callback<OpenError>,
     /// The editor's "Use this chain".
     use_chain: Callback<Model>,
+    /// "Try again" for the address's exercise (`None`: the address names none).
+    retry_exercise: Option<Callback<()>>,
     /// Where the workbench's messages go: the embedding host, the LMS (`None`: nowhere).
     on_event: Option<Callback<HostMessage>>,
 }
@@ -120,12 +122,16 @@ pub fn App() -> impl IntoView {
     // reads no model it would leave; else when it is fetched.
     let arrived = RwSignal::new_local(None::<Result<OpenExercise, OpenError>>);
     let pending = address.exercise.is_some();
-    if let Some(reference) = address.exercise {
+    let open_address = move |reference| {
         open_reference(
             reference,
             move |ex| arrived.set(Some(Ok(ex))),
             move |e| arrived.set(Some(Err(e))),
         );
+    };
+    let asked = address.exercise.clone();
+    if let Some(reference) = address.exercise {
+        open_address(reference);
     }
     let (exercise, pending, error) = match arrived.try_update_untracked(Option::take).flatten() {
         // Opening it clears what the address got wrong, as `page.open` does.
@@ -134,6 +140,17 @@ pub fn App() -> impl IntoView {
         None => (None, pending, error),
     };
     let page = Page::new(opening, exercise, pending, error, panel);
+    // When the address's exercise or the page's reader could not be fetched, "Try again"
+    // opens it anew.
+    let retry_exercise = asked.clone().map(|reference| {
+        let reference = StoredValue::new(reference);
+        let shown = page.shown;
+        Callback::new(move |()| {
+            shown.exercise_error.set(None);
+            shown.pending.set(true);
+            open_address(reference.get_value());
+        })
+    });
 
     let on_event = (embedded || scorm).then(|| {
         Callback::new(move |m: HostMessage| {
@@ -148,6 +165,7 @@ pub fn App() -> impl IntoView {
         open: Callback::new(move |ex| link.with_value(|l| page.open(ex, l.as_deref()))),
         exercise_error: Callback::new(move |e| page.shown.exercise_error.set(Some(e))),
         use_chain: Callback::new(move |chain| page.use_chain(chain)),
+        retry_exercise,
         on_event,
     };
 
@@ -161,7 +179,7 @@ pub fn App() -> impl IntoView {
     if embedded {
         embed::report_height();
     }
-    if pending {
+    if asked.is_some() {
         let shown = page.shown;
         Effect::new(move |_| {
             match arrived

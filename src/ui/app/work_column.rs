@@ -121,6 +121,7 @@ fn WorkPanel(
             language=language
             on_open=actions.open
             on_error=actions.exercise_error
+            retry=actions.retry_exercise
             fixed=opened.embedded
         />
         <WorkArea page=page actions=actions student=opened.student/>
