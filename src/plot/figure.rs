@@ -258,13 +258,7 @@ impl FigureSet {
         }
     }
 
-    /// The name on its checkbox: `Fig. 4`, `Velocity` (in English).
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        self.name_in(english())
-    }
-
-    /// The name on its checkbox in the language of `cat`.
+    /// The name on its checkbox in the language of `cat`: `Fig. 4`, `Velocity` in English.
     #[must_use]
     pub fn name_in(self, cat: &'static Catalogue) -> &'static str {
         match self {

@@ -11,7 +11,7 @@ use std::f64::consts::FRAC_PI_2;
 use glam::{DVec2, DVec3};
 
 use super::bounds::Bounds;
-use crate::i18n::{english, Catalogue};
+use crate::i18n::Catalogue;
 
 /// The views a button sets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,13 +30,7 @@ impl StandardView {
     /// Every view, in the order of the buttons.
     pub const ALL: [Self; 4] = [Self::Perspective, Self::Top, Self::Front, Self::Side];
 
-    /// The button's words (in English).
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        self.name_in(english())
-    }
-
-    /// The button's words in the language of `cat`.
+    /// The button's words in the language of `cat` (`Top (x-y)` in English).
     #[must_use]
     pub fn name_in(self, cat: &'static Catalogue) -> &'static str {
         match self {
