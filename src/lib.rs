@@ -27,6 +27,7 @@ pub mod i18n;
 pub mod js_api;
 pub mod kinematics;
 pub mod lms;
+mod markup;
 pub mod model;
 pub mod plot;
 pub mod report;

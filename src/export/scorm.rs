@@ -142,21 +142,10 @@ impl From<ZipError> for ScormError {
     }
 }
 
-/// `text` with XML's five special characters escaped, for text and attribute values.
+/// `text` escaped for the manifest's text and attribute values.
 fn xml_escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            // Control characters other than tab and newline are not XML.
-            c if c.is_control() && c != '\t' && c != '\n' => out.push(' '),
-            c => out.push(c),
-        }
-    }
+    crate::markup::escape_into(&mut out, text, "&apos;");
     out
 }
 

@@ -13,20 +13,6 @@ use crate::expr::Function;
 /// The opening tag of every result.
 const MATH_OPEN: &str = "<math xmlns=\"http://www.w3.org/1998/Math/MathML\">";
 
-/// `text` with `& < > " '` escaped.
-fn escape_into(out: &mut String, text: &str) {
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            _ => out.push(c),
-        }
-    }
-}
-
 /// The notation of this module's [`Writer`]s.
 struct MathMl;
 
@@ -37,7 +23,8 @@ impl Writer<'_> {
         self.out.push('<');
         self.out.push_str(tag);
         self.out.push('>');
-        escape_into(&mut self.out, text);
+        // `&#39;`: the page puts the result into HTML.
+        crate::markup::escape_into(&mut self.out, text, "&#39;");
         self.out.push_str("</");
         self.out.push_str(tag);
         self.out.push('>');
