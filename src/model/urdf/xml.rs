@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use super::error::{at, too_big, UrdfError};
 use super::MAX_URDF_BYTES;
-use crate::i18n::msg;
+use crate::i18n::{msg, Message};
 
 /// How a joint moves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -78,13 +78,34 @@ fn tag_of(node: roxmltree::Node<'_, '_>) -> String {
     }
 }
 
+/// Where a value is read: the line, and the element as written (`<joint name="j1">`),
+/// which every error about it names.
+#[derive(Clone, Copy)]
+struct Here<'a> {
+    line: usize,
+    tag: &'a str,
+}
+
+impl<'a> Here<'a> {
+    /// Where `node` starts, in the element `tag`.
+    fn of(doc: &roxmltree::Document<'_>, node: roxmltree::Node<'_, '_>, tag: &'a str) -> Self {
+        Self {
+            line: line_of(doc, node),
+            tag,
+        }
+    }
+
+    /// The error `message` here.
+    fn error(self, message: Message) -> UrdfError {
+        at(self.line, self.tag, message)
+    }
+}
+
 /// Three numbers, as written and as values: `xyz="0 0 0.6718"`.
-fn triple(text: &str, what: &str, line: usize, tag: &str) -> Result<[(String, f64); 3], UrdfError> {
+fn triple(text: &str, what: &str, here: Here<'_>) -> Result<[(String, f64); 3], UrdfError> {
     let parts: Vec<&str> = text.split_whitespace().collect();
     if parts.len() != 3 {
-        return Err(at(
-            line,
-            tag,
+        return Err(here.error(
             msg("urdf.error.three_numbers")
                 .with("what", what)
                 .with("text", text),
@@ -92,20 +113,18 @@ fn triple(text: &str, what: &str, line: usize, tag: &str) -> Result<[(String, f6
     }
     let mut out: [(String, f64); 3] = Default::default();
     for (slot, part) in out.iter_mut().zip(parts) {
-        *slot = number(part, what, line, tag)?;
+        *slot = number(part, what, here)?;
     }
     Ok(out)
 }
 
-fn number(text: &str, what: &str, line: usize, tag: &str) -> Result<(String, f64), UrdfError> {
+fn number(text: &str, what: &str, here: Here<'_>) -> Result<(String, f64), UrdfError> {
     let value: f64 = text
         .parse()
         .ok()
         .filter(|v: &f64| v.is_finite())
         .ok_or_else(|| {
-            at(
-                line,
-                tag,
+            here.error(
                 msg("urdf.error.not_finite")
                     .with("what", what)
                     .with("text", text),
@@ -127,16 +146,10 @@ fn number(text: &str, what: &str, line: usize, tag: &str) -> Result<(String, f64
 fn attribute<'a>(
     node: roxmltree::Node<'a, '_>,
     name: &str,
-    line: usize,
-    tag: &str,
+    here: Here<'_>,
 ) -> Result<&'a str, UrdfError> {
-    node.attribute(name).ok_or_else(|| {
-        at(
-            line,
-            tag,
-            msg("urdf.error.attribute_missing").with("name", name),
-        )
-    })
+    node.attribute(name)
+        .ok_or_else(|| here.error(msg("urdf.error.attribute_missing").with("name", name)))
 }
 
 /// The child element `<name>` and its `link` attribute (`<parent link="base"/>`).
@@ -146,12 +159,13 @@ fn link_of(
     name: &str,
     tag: &str,
 ) -> Result<String, UrdfError> {
-    let line = line_of(doc, joint);
     let node = joint
         .children()
         .find(|c| c.has_tag_name(name))
-        .ok_or_else(|| at(line, tag, msg("urdf.error.link_missing").with("name", name)))?;
-    Ok(attribute(node, "link", line_of(doc, node), tag)?.to_string())
+        .ok_or_else(|| {
+            Here::of(doc, joint, tag).error(msg("urdf.error.link_missing").with("name", name))
+        })?;
+    Ok(attribute(node, "link", Here::of(doc, node, tag))?.to_string())
 }
 
 /// The message for an axis along no coordinate axis.
@@ -172,26 +186,17 @@ fn read_joint(
 ) -> Result<JointElement, UrdfError> {
     let line = line_of(doc, node);
     let tag = tag_of(node);
-    let name = attribute(node, "name", line, &tag)?.to_string();
-    let kind = match attribute(node, "type", line, &tag)? {
+    let here = Here { line, tag: &tag };
+    let name = attribute(node, "name", here)?.to_string();
+    let kind = match attribute(node, "type", here)? {
         "revolute" => Kind::Revolute,
         "continuous" => Kind::Continuous,
         "prismatic" => Kind::Prismatic,
         "fixed" => Kind::Fixed,
         other @ ("floating" | "planar") => {
-            return Err(at(
-                line,
-                &tag,
-                msg("urdf.error.several_coordinates").with("kind", other),
-            ))
+            return Err(here.error(msg("urdf.error.several_coordinates").with("kind", other)))
         }
-        other => {
-            return Err(at(
-                line,
-                &tag,
-                msg("urdf.error.unknown_type").with("kind", other),
-            ))
-        }
+        other => return Err(here.error(msg("urdf.error.unknown_type").with("kind", other))),
     };
     let parent = link_of(doc, node, "parent", &tag)?;
     let child = link_of(doc, node, "child", &tag)?;
@@ -207,34 +212,32 @@ fn read_joint(
     let mut limit = None;
     let mut mimic = None;
     for c in node.children().filter(roxmltree::Node::is_element) {
-        let cl = line_of(doc, c);
+        let here = Here::of(doc, c, &tag);
         match c.tag_name().name() {
             "origin" => {
                 if let Some(t) = c.attribute("xyz") {
-                    xyz = triple(t, "xyz", cl, &tag)?;
+                    xyz = triple(t, "xyz", here)?;
                 }
                 if let Some(t) = c.attribute("rpy") {
-                    rpy = triple(t, "rpy", cl, &tag)?;
+                    rpy = triple(t, "rpy", here)?;
                 }
             }
             "axis" => {
                 if let Some(t) = c.attribute("xyz") {
-                    let a = triple(t, "axis xyz", cl, &tag)?;
+                    let a = triple(t, "axis xyz", here)?;
                     axis = [a[0].1, a[1].1, a[2].1];
                 }
             }
             "limit" => {
                 let bound = |name: &str| -> Result<Option<f64>, UrdfError> {
                     c.attribute(name)
-                        .map(|t| number(t, name, cl, &tag).map(|(_, v)| v))
+                        .map(|t| number(t, name, here).map(|(_, v)| v))
                         .transpose()
                 };
                 let (lower, upper) = (bound("lower")?, bound("upper")?);
                 let (lower, upper) = (lower.unwrap_or(0.0), upper.unwrap_or(0.0));
                 if lower > upper {
-                    return Err(at(
-                        cl,
-                        &tag,
+                    return Err(here.error(
                         msg("urdf.error.limit_order")
                             .with("lower", lower)
                             .with("upper", upper),
@@ -244,9 +247,9 @@ fn read_joint(
                 limit = (lower < upper).then_some((lower, upper));
             }
             "mimic" => {
-                let joint = attribute(c, "joint", cl, &tag)?.to_string();
+                let joint = attribute(c, "joint", here)?.to_string();
                 let value = |name: &str, default: &str| {
-                    number(c.attribute(name).unwrap_or(default), name, cl, &tag)
+                    number(c.attribute(name).unwrap_or(default), name, here)
                 };
                 mimic = Some(Mimic {
                     joint,
@@ -309,11 +312,10 @@ pub(super) fn read_robot(text: &str) -> Result<Robot, UrdfError> {
         match node.tag_name().name() {
             "link" => {
                 let tag = tag_of(node);
-                let name = attribute(node, "name", line, &tag)?.to_string();
+                let here = Here { line, tag: &tag };
+                let name = attribute(node, "name", here)?.to_string();
                 if let Some(first) = links.insert(name.clone(), line) {
-                    return Err(at(
-                        line,
-                        &tag,
+                    return Err(here.error(
                         msg("urdf.error.link_twice")
                             .with("name", name)
                             .with("first", first),
