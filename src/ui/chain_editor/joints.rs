@@ -6,7 +6,7 @@ use leptos::prelude::*;
 use super::super::language::{tr, I18n};
 use super::field::text_field;
 use super::parameters::unit_select;
-use super::{row_list, Editor};
+use super::{row_list, Editor, RowList};
 use crate::kinematics::Unit;
 use crate::model::draft::{Draft, Field, Law};
 
@@ -178,16 +178,10 @@ pub(super) fn Joints(
 ) -> impl IntoView {
     let (count, add) = row_list(ed, |d| d.joints.len(), Draft::add_joint, Field::JointName);
     view! {
-        <fieldset class="ce-joints">
-            <legend>{tr("editor.joints.legend")}</legend>
-            <ol>
-                <For each=move || 0..count() key=|i| *i let:i>
-                    <JointRow ed=ed i=i/>
-                </For>
-            </ol>
+        <RowList class="ce-joints" legend=tr("editor.joints.legend") count=count row=move |i| view! { <JointRow ed=ed i=i/> }>
             <button type="button" data-testid="ce-add-joint" on:click=add>
                 {tr("editor.joints.add")}
             </button>
-        </fieldset>
+        </RowList>
     }
 }

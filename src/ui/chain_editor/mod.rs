@@ -110,6 +110,38 @@ pub(super) fn row_list(
     (count, add)
 }
 
+/// The draft's rows as a numbered list in a fieldset titled `legend`: `count` rows, row
+/// `i` made by `row`, then `children` (the buttons that add one).
+#[component]
+pub(super) fn RowList<L, C, R, V>(
+    /// The fieldset's class (`ce-joints`).
+    class: &'static str,
+    /// Its legend, in the reader's language.
+    legend: L,
+    /// How many rows there are (tracked).
+    count: C,
+    /// Row `i`.
+    row: R,
+    /// What follows the rows.
+    children: Children,
+) -> impl IntoView
+where
+    L: Fn() -> &'static str + Send + Sync + 'static,
+    C: Fn() -> usize + Send + Sync + 'static,
+    R: Fn(usize) -> V + Clone + Send + Sync + 'static,
+    V: IntoView + 'static,
+{
+    view! {
+        <fieldset class=class>
+            <legend>{legend}</legend>
+            <ol>
+                <For each=move || 0..count() key=|i| *i children=row/>
+            </ol>
+            {children()}
+        </fieldset>
+    }
+}
+
 /// What the editor tells the student above the form.
 #[derive(Clone, Debug, PartialEq)]
 enum Notice {
@@ -477,18 +509,12 @@ pub fn ChainEditor(
                             }
                         />
                     </p>
-                    <fieldset class="ce-members">
-                        <legend>{tr("editor.members.legend")}</legend>
-                        <ol>
-                            <For each=move || 0..members() key=|i| *i let:i>
-                                <MemberRow ed=ed i=i/>
-                            </For>
-                        </ol>
+                    <RowList class="ce-members" legend=tr("editor.members.legend") count=members row=move |i| view! { <MemberRow ed=ed i=i/> }>
                         <p class="ce-error" data-testid="ce-error-members">{members_error}</p>
                         {add_button(MemberKind::Operations)}
                         " "
                         {add_button(MemberKind::Dh)}
-                    </fieldset>
+                    </RowList>
                     <PointFields ed=ed/>
                     <Parameters ed=ed/>
                     <Joints ed=ed/>
