@@ -37,6 +37,44 @@ pub(super) fn store_cell(bench: Bench, name: StoredValue<String>, i: usize, text
     });
 }
 
+/// The text field of cell `i` of step `name` (`data-cell`): what is typed in it, also its
+/// title (a long entry is cut off in the field), stored as it is typed or pasted; the
+/// cell [`Bench::focused`] while it has the focus. Its label, description, validity and
+/// keys are the caller's (`.attr`, `.on`).
+pub(super) fn cell_input(
+    bench: Bench,
+    name: StoredValue<String>,
+    shape: Shape,
+    i: usize,
+) -> leptos::html::HtmlElement<leptos::html::Input, impl leptos::attr::Attribute, ()> {
+    let value = move || {
+        let model = bench.model.get_value();
+        name.with_value(|n| {
+            bench.work.with(|w| {
+                w.model(&model)
+                    .and_then(|m| m.step(n))
+                    .map(|s| s.cell(i).to_string())
+                    .unwrap_or_default()
+            })
+        })
+    };
+    view! {
+        <input
+            type="text"
+            data-cell=i
+            autocomplete="off"
+            autocapitalize="off"
+            spellcheck="false"
+            prop:value=value
+            title=value
+            on:input=move |ev| store_cell(bench, name, i, event_target_value(&ev))
+            on:paste=move |ev| paste(&ev, bench, name, shape)
+            on:focus=move |_| bench.focused.set(i)
+        />
+    }
+    .into_inner()
+}
+
 /// Focuses cell `index` of `grid`, the caret at the end of its text or at the start.
 pub(super) fn focus_cell(grid: NodeRef<leptos::html::Div>, index: usize, caret_at_end: bool) {
     let Some(grid) = grid.get_untracked() else {
@@ -178,17 +216,6 @@ pub(super) fn CellGrid(
                 Position::Matrix(_, c) => c,
                 Position::Vector(_) => 0,
             };
-            let value = move || {
-                let model = bench.model.get_value();
-                name.with_value(|n| {
-                    bench.work.with(|w| {
-                        w.model(&model)
-                            .and_then(|m| m.step(n))
-                            .map(|s| s.cell(i).to_string())
-                            .unwrap_or_default()
-                    })
-                })
-            };
             let feedback = Memo::new(move |_| {
                 name.with_value(|n| {
                     bench.checks.with(|c| {
@@ -221,10 +248,7 @@ pub(super) fn CellGrid(
                 }
                 class
             };
-            let on_input = move |ev: leptos::ev::Event| {
-                tell_length(&event_target::<HtmlInputElement>(&ev));
-                store_cell(bench, name, i, event_target_value(&ev));
-            };
+            let tell = |ev: &web_sys::Event| tell_length(&event_target(ev));
             let on_keydown = move |ev: leptos::ev::KeyboardEvent| {
                 cell_key(&ev, shape, i, focus, || {
                     // On a step already checked correct, Enter moves on.
@@ -235,7 +259,6 @@ pub(super) fn CellGrid(
                     }
                 });
             };
-            let on_paste = move |ev: leptos::ev::ClipboardEvent| paste(&ev, bench, name, shape);
             let icon = move || feedback().map(|f| f.verdict.icon());
             let spoken = move || {
                 let cat = i18n.cat();
@@ -262,25 +285,13 @@ pub(super) fn CellGrid(
                 <div class=verdict_class data-testid=format!("wb-cell-{i}")>
                     <span class="wb-pos" aria-hidden="true">{short_position}</span>
                     <div class="wb-field">
-                        <input
-                            type="text"
-                            data-cell=i
-                            aria-label=label
-                            aria-describedby=describedby
-                            aria-invalid=invalid
-                            autocomplete="off"
-                            autocapitalize="off"
-                            spellcheck="false"
-                            prop:value=value
-                            title=value
-                            on:input=on_input
-                            on:keydown=on_keydown
-                            on:paste=on_paste
-                            on:focus=move |ev| {
-                                tell_length(&event_target::<HtmlInputElement>(&ev));
-                                bench.focused.set(i);
-                            }
-                        />
+                        {cell_input(bench, name, shape, i)
+                            .attr("aria-label", label)
+                            .attr("aria-describedby", describedby)
+                            .attr("aria-invalid", invalid)
+                            .on(leptos::ev::input, move |ev| tell(&ev))
+                            .on(leptos::ev::focus, move |ev| tell(&ev))
+                            .on(leptos::ev::keydown, on_keydown)}
                         <span class="wb-mark" data-testid=format!("wb-mark-{i}") aria-hidden="true">{icon}</span>
                         {move || revealed().then(|| view! { <span class="wb-cell-eye" data-testid=format!("wb-eye-{i}")>{eye_icon()}</span> })}
                     </div>

@@ -14,7 +14,7 @@ use leptos::prelude::*;
 
 use super::super::format::shortest;
 use super::super::language::{tr, I18n};
-use super::cell_grid::{cell_key, focus_cell, paste, store_cell};
+use super::cell_grid::{cell_input, cell_key, focus_cell};
 use super::Bench;
 use crate::check::{NumericVerdict, Position};
 use crate::i18n::{msg, UserMessage};
@@ -195,17 +195,6 @@ pub(super) fn NumericStepView(
                     ),
                 }
             };
-            let value = move || {
-                let model = bench.model.get_value();
-                key.with_value(|n| {
-                    bench.work.with(|w| {
-                        w.model(&model)
-                            .and_then(|m| m.step(n))
-                            .map(|s| s.cell(i).to_string())
-                            .unwrap_or_default()
-                    })
-                })
-            };
             let entry = move || {
                 check().and_then(|c| c.entries.get(i).cloned().map(|e| (e, c.diagnoses.clone())))
             };
@@ -243,34 +232,19 @@ pub(super) fn NumericStepView(
                     .map(|m| sentence(&m.render(i18n.cat())))
             };
             let invalid = move || word().map(|w| if w == "correct" { "false" } else { "true" });
-            let on_input = move |ev: leptos::ev::Event| {
-                store_cell(bench, key, i, event_target_value(&ev));
-            };
             let on_keydown = move |ev: leptos::ev::KeyboardEvent| {
                 cell_key(&ev, shape, i, focus, || bench.check());
             };
-            let on_paste = move |ev: leptos::ev::ClipboardEvent| paste(&ev, bench, key, shape);
             let message_id = format!("wb-msg-{i}");
             view! {
                 <div class=class data-testid=format!("wb-cell-{i}")>
                     <div class="wb-field">
-                        <input
-                            type="text"
-                            inputmode="decimal"
-                            data-cell=i
-                            aria-label=label
-                            aria-describedby=message_id.clone()
-                            aria-invalid=invalid
-                            autocomplete="off"
-                            autocapitalize="off"
-                            spellcheck="false"
-                            prop:value=value
-                            title=value
-                            on:input=on_input
-                            on:keydown=on_keydown
-                            on:paste=on_paste
-                            on:focus=move |_| bench.focused.set(i)
-                        />
+                        {cell_input(bench, key, shape, i)
+                            .attr("inputmode", "decimal")
+                            .attr("aria-label", label)
+                            .attr("aria-describedby", message_id.clone())
+                            .attr("aria-invalid", invalid)
+                            .on(leptos::ev::keydown, on_keydown)}
                         <span class="wb-mark" data-testid=format!("wb-mark-{i}")>
                             <span aria-hidden="true">{icon}</span>
                         </span>
