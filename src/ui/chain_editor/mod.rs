@@ -111,7 +111,7 @@ pub(super) fn row_list(
 }
 
 /// The draft's rows as a numbered list in a fieldset titled `legend`: `count` rows, row
-/// `i` made by `row`, then `children` (the buttons that add one).
+/// `i` made by `row`, then `children` (what adds a row; the members' error above it).
 #[component]
 pub(super) fn RowList<L, C, R, V>(
     /// The fieldset's class (`ce-joints`).
