@@ -108,6 +108,25 @@ async function main() {
       check(problems.length === 0, `problems opening the lazy parts offline:\n  ${problems.join('\n  ')}`);
       console.log('offline: the chain and its numbers, the chain editor, the workspace and the scripts open from the kept build');
 
+      // An exercise offline: its address (the exercise file and the reader's part come
+      // from the kept build), then another one picked in "Work on" (fetched from
+      // exercises/ through the worker).
+      {
+        const other = await context.newPage();
+        other.on('pageerror', (err) => problems.push(`page error (exercise): ${err.message}`));
+        await other.goto(`${host.url}?exercise=exercises/rtt-paper.toml`, { waitUntil: 'load' });
+        await other.getByTestId('ex-title').waitFor({ timeout: 20000 });
+        const title = await other.getByTestId('ex-title').textContent();
+        await other.getByTestId('ex-pick').selectOption('rr-paper');
+        await other.waitForFunction((t) => document.querySelector('[data-testid="ex-title"]')?.textContent !== t, title, { timeout: 20000 });
+        await other.locator('[data-testid="wb-cell-0"] input').waitFor({ timeout: 20000 });
+        const errors = await other.getByTestId('ex-error').allTextContents();
+        check(errors.length === 0, `an exercise offline: ${errors.join('; ')}`);
+        await other.close();
+        check(problems.length === 0, `problems opening exercises offline:\n  ${problems.join('\n  ')}`);
+        console.log("offline: an exercise's address opens from the kept build, and another exercise picked in \"Work on\"");
+      }
+
       // Slovak offline: its messages are files beside the page (not in the wasm), kept
       // by the worker with the build.
       const language = page.locator('[data-testid="language"]');
