@@ -80,7 +80,6 @@ fn mounted() {
     {
         shell.remove();
     }
-    chainlab::ui::register_offline();
 }
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -8,8 +8,9 @@ use js_sys::{Function, Promise, Reflect};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 
-/// Registers the build's service worker, if it has one. Never fails the page: a refused
-/// registration only means no offline copy.
+/// Registers the build's service worker, if it has one (the page calls it once it is
+/// built, `app::Start::when_built`). Never fails the page: a refused registration only
+/// means no offline copy.
 pub fn register_offline() {
     let Some(window) = web_sys::window() else {
         return;

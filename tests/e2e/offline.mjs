@@ -80,9 +80,20 @@ async function main() {
         if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
       });
 
+      // The worker is registered once the page is built (its install fetches the whole
+      // build, which would compete with the first screen).
+      await page.addInitScript(() => {
+        const register = ServiceWorkerContainer.prototype.register;
+        ServiceWorkerContainer.prototype.register = function (...args) {
+          window.__busyAtRegister = document.querySelector('main.app')?.getAttribute('aria-busy');
+          return register.apply(this, args);
+        };
+      });
       await page.goto(host.url, { waitUntil: 'load' });
       await waitForText(page, 'wb-progress', '0 of 8 steps correct', 'a fresh page');
       await page.waitForFunction(() => navigator.serviceWorker?.controller != null, null, { timeout: 30000 });
+      const busy = await page.evaluate(() => window.__busyAtRegister);
+      check(busy === 'false', `the worker was registered while the page was being built (aria-busy ${busy})`);
       const firstCaches = await cacheNames(page);
       check(firstCaches.length === 1 && firstCaches[0].startsWith('chainlab-'), `caches after the first visit: ${firstCaches}`);
       await page.getByTestId('wb-labels').check();

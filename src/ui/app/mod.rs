@@ -81,6 +81,10 @@ pub fn App() -> impl IntoView {
     // The first screen now, the rest in steps after it.
     let start = Start::new();
     provide_context(start);
+    // The service worker that keeps the build for offline use, once the page is built:
+    // its install fetches every file of the build, which would compete with the first
+    // screen.
+    start.when_built(super::register_offline);
 
     let parts = if embedded {
         EmbedParts::from_query(&search)

@@ -40,13 +40,29 @@ pub struct Start {
 }
 
 impl Start {
-    /// A start with no step yet, busy until the steps asked for have run.
+    /// A start, busy until the steps asked for while the first screen is built have run
+    /// after it is painted (at once then, if none was asked for).
     pub fn new() -> Self {
-        Self {
+        let start = Self {
             queue: StoredValue::new_local(Vec::new()),
-            going: StoredValue::new(false),
+            going: StoredValue::new(true),
             busy: RwSignal::new(true),
-        }
+        };
+        after_paint(move || start.run_next());
+        start
+    }
+
+    /// Calls `f` once, when the page is built: the steps have run.
+    pub fn when_built(self, f: impl FnOnce() + 'static) {
+        let f = StoredValue::new_local(Some(f));
+        Effect::new(move |_| {
+            if self.busy.get() {
+                return;
+            }
+            if let Some(f) = f.try_update_value(Option::take).flatten() {
+                f();
+            }
+        });
     }
 
     /// The page's start, if the part is in [`App`](super::App) (a part mounted alone, in
