@@ -31,6 +31,7 @@
 // figures. CHAINLAB_TRACE_EXTRA=fonts,blink adds trace categories.
 
 import { writeFileSync } from 'node:fs';
+import { pathToFileURL } from 'node:url';
 
 import { distFromArgs, serve, withBrowser, run } from '../tests/e2e/support.mjs';
 
@@ -57,8 +58,11 @@ const TRACE_CATEGORIES = [
   ...(process.env.CHAINLAB_TRACE_EXTRA || '').split(',').filter(Boolean),
 ];
 
-/** One cold load of `address`: FCP, first input, bytes; with `trace`, the trace's events. */
-async function coldLoad(address, exercise, trace = false) {
+/**
+ * One cold load of `address`: FCP, first input, bytes; with `trace`, the trace's events
+ * (scripts/bench-ab.mjs compares builds with it).
+ */
+export async function coldLoad(address, exercise, trace = false) {
   return withBrowser(
     async (context) => {
       const page = await context.newPage();
@@ -252,4 +256,4 @@ async function main() {
   }
 }
 
-run(main, 'bench-load');
+if (import.meta.url === pathToFileURL(process.argv[1]).href) run(main, 'bench-load');

@@ -134,6 +134,8 @@ export function finishWasm(dist) {
     let wasm;
     const parts = [];
     let loader;
+    // The exercise reader's files (none without parts).
+    let readerFiles = [];
     if (split) {
       const target = process.env.CARGO_TARGET_DIR || join(root, 'target');
       const raw = join(target, 'wasm32-unknown-unknown', 'wasm-release', 'chainlab-web.wasm');
@@ -184,7 +186,8 @@ export function finishWasm(dist) {
         if (!loader.includes(quoted)) fail(`${LOADER} does not fetch ${quoted}`);
         loader = loader.replaceAll(quoted, `"./${part.hashed}"`);
       }
-      loader = loaderTakingEarly(loader, partFiles(loader, 'reader_part'));
+      readerFiles = partFiles(loader, 'reader_part');
+      loader = loaderTakingEarly(loader, readerFiles);
       const mainImport = 'from "./chainlab-web.js"';
       if (!loader.includes(mainImport)) fail(`${LOADER} does not import ./chainlab-web.js`);
       loaderName = `__wasm_split-${hash16(loader + js)}.js`;
@@ -229,7 +232,7 @@ export function finishWasm(dist) {
     // an exercise's address (the page waits for the reader before it mounts).
     const marker = "[/* the reader part's files */]";
     if (!html.includes(marker)) fail(`${index} has no ${marker} to fill`);
-    html = html.replace(marker, JSON.stringify(split ? partFiles(loader, 'reader_part') : []));
+    html = html.replace(marker, JSON.stringify(readerFiles));
     writeFileSync(index, html);
     const sizes = [`${js.name}_bg.wasm ${wasmBytes.length} B`, ...parts.map((p) => `${p.hashed} ${statSync(p.file).size} B`)];
     console.log(`postbuild.mjs: the page's wasm${split ? `, split by ${loaderName}` : ''}: ${sizes.join(', ')}`);

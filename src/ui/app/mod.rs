@@ -125,7 +125,6 @@ pub fn App() -> impl IntoView {
     // src/main.rs fetched before the page mounted), so that the page is built on it and
     // reads no model it would leave; else when it is fetched.
     let arrived = RwSignal::new_local(None::<Result<OpenExercise, OpenError>>);
-    let pending = address.exercise.is_some();
     let open_address = move |reference| {
         open_reference(
             reference,
@@ -141,7 +140,7 @@ pub fn App() -> impl IntoView {
         // Opening it clears what the address got wrong, as `page.open` does.
         Some(Ok(ex)) => (Some(prepare(ex)), false, None),
         Some(Err(e)) => (None, false, Some(e)),
-        None => (None, pending, error),
+        None => (None, asked.is_some(), error),
     };
     let page = Page::new(opening, exercise, pending, error, panel);
     // When the address's exercise or the page's reader could not be fetched, "Try again"
