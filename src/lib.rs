@@ -34,6 +34,7 @@ pub mod report;
 pub mod scene;
 pub mod steps;
 pub mod symbolic;
+mod text;
 #[cfg(target_arch = "wasm32")]
 pub mod ui;
 /// The page's plain-Rust parts, built and tested natively too (the page itself, [`ui`]

@@ -10,6 +10,7 @@ use super::file::{AnswerCheck, FileCheck, Outcome, ANSWERS_FORMAT_VERSION};
 use super::numeric::{NumericCheck, NumericEntry, NumericVerdict};
 use super::verdict::{Counts, EntryCheck, EntryVerdict, StepCheck};
 use crate::symbolic::DecidedBy;
+use crate::text::comma_separated;
 
 fn mark(v: &EntryVerdict) -> char {
     match v {
@@ -284,12 +285,8 @@ impl FileCheck {
             None => out.push_str(&format!("Answers for {model}")),
         }
         if !self.naming.is_empty() {
-            let pairs: Vec<String> = self
-                .naming
-                .iter()
-                .map(|(l, n)| format!("{l} = {n}"))
-                .collect();
-            out.push_str(&format!(", with joint labels {}", pairs.join(", ")));
+            let pairs = comma_separated(self.naming.iter().map(|(l, n)| format!("{l} = {n}")));
+            out.push_str(&format!(", with joint labels {pairs}"));
         }
         out.push('\n');
         for a in &self.answers {

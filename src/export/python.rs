@@ -9,6 +9,7 @@ use super::code::{float, Dialect};
 use super::plan::Plan;
 use super::walk::{self, LawSyntax, MatrixSyntax, Target, AXES};
 use crate::kinematics::{Elementary, Layout, Plane};
+use crate::text::comma_separated;
 
 /// The Python script as a [`Target`] of the walk over the plan: its items inside the
 /// functions `symbolic_product` and `trajectory`, indented by four spaces.
@@ -259,11 +260,7 @@ import numpy as np
     line!(
         out,
         "SYMBOLS = [{}]",
-        plan.syms
-            .iter()
-            .map(|s| format!("\"{s}\""))
-            .collect::<Vec<_>>()
-            .join(", ")
+        comma_separated(plan.syms.iter().map(|s| format!("\"{s}\"")))
     );
     out.push_str(
         "

@@ -10,6 +10,7 @@
 
 use std::ops::Range;
 
+use crate::text::comma_separated;
 use indexmap::IndexMap;
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
@@ -210,10 +211,7 @@ impl<'a, 'i> Table<'a, 'i> {
             [a, b] => format!("expected `{a}` or `{b}`"),
             more => format!(
                 "expected one of {}",
-                more.iter()
-                    .map(|f| format!("`{f}`"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                comma_separated(more.iter().map(|f| format!("`{f}`")))
             ),
         };
         Err(Bad::new(

@@ -578,6 +578,35 @@ fn no_import_cycle_between_top_level_modules() {
     }
 }
 
+/// docs/architecture.md: a file that grows past this is split by job, as `model/draft/`.
+const MOST_LINES: usize = 900;
+
+#[test]
+fn no_source_file_is_longer_than_the_architecture_allows() {
+    let mut paths = Vec::new();
+    let mut dirs = vec![src_dir()];
+    while let Some(dir) = dirs.pop() {
+        for entry in fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                paths.push(path);
+            }
+        }
+    }
+    // The whole of src/, binaries and tests in it included.
+    assert!(paths.len() > 200, "src/ read: {} files", paths.len());
+    let long: Vec<String> = paths
+        .iter()
+        .filter_map(|p| {
+            let lines = fs::read_to_string(p).unwrap().lines().count();
+            (lines > MOST_LINES).then(|| format!("{} ({lines} lines)", p.display()))
+        })
+        .collect();
+    assert!(long.is_empty(), "longer than {MOST_LINES} lines: {long:?}");
+}
+
 #[test]
 fn the_core_imports_no_ui_crate() {
     let krate = read_crate();

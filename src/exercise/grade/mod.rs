@@ -15,6 +15,7 @@ use crate::check::{
 use crate::kinematics::{Chain, MotionLaw};
 use crate::steps::NumericStep;
 use crate::symbolic::{CheckOptions, SymbolicChain};
+use crate::text::comma_separated;
 
 /// How a step asked came out for one student.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -720,17 +721,13 @@ impl ClassGrade {
             "step"
         ));
         for s in self.summary() {
-            let d: Vec<String> = s
-                .diagnoses
-                .iter()
-                .map(|(k, n)| format!("{k} {n}"))
-                .collect();
+            let d = comma_separated(s.diagnoses.iter().map(|(k, n)| format!("{k} {n}")));
             out.push_str(
                 format!(
                     "  {:<width$}  {:>5}  {}",
                     s.step,
                     format!("{}/{}", s.correct, s.students),
-                    d.join(", ")
+                    d
                 )
                 .trim_end(),
             );

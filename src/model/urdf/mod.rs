@@ -20,6 +20,7 @@ mod xml;
 pub use error::{too_big, UrdfError};
 
 use crate::i18n::{msg, Message};
+use crate::text::comma_separated;
 use error::at;
 
 /// The largest URDF file read: a description of an arm is a few kilobytes; anything
@@ -82,15 +83,11 @@ pub fn import_urdf(text: &str, options: &UrdfOptions) -> Result<UrdfChain, UrdfE
     let chain = elementary::elementary(&path)?;
     let mut notes = chain.notes.clone();
     if !robot.ignored.is_empty() {
-        let parts: Vec<String> = robot
-            .ignored
-            .iter()
-            .map(|(what, n)| format!("{n} {what}"))
-            .collect();
+        let parts = comma_separated(robot.ignored.iter().map(|(what, n)| format!("{n} {what}")));
         notes.push(
             msg("urdf.note.ignored")
                 .counted(robot.ignored.values().sum())
-                .with("parts", parts.join(", ")),
+                .with("parts", parts),
         );
     }
     let toml = write::chain_file(

@@ -5,6 +5,7 @@
 use super::elementary::{identifier, Elementary};
 use super::xml::Kind;
 use crate::i18n::Message;
+use crate::text::comma_separated;
 
 /// A number for the chain file (shortest text that reads back as the same f64).
 fn toml_number(x: f64) -> String {
@@ -52,17 +53,18 @@ pub(super) fn chain_file(
         "title = {}\n",
         quoted(&format!("{robot_name} (from URDF)"))
     ));
-    let member_list: Vec<String> = chain
-        .members
-        .iter()
-        .enumerate()
-        .map(|(i, m)| format!("{} {m}", i + 1))
-        .collect();
+    let member_list = comma_separated(
+        chain
+            .members
+            .iter()
+            .enumerate()
+            .map(|(i, m)| format!("{} {m}", i + 1)),
+    );
     out.push_str(&format!(
         "description = {}\n",
         quoted(&format!(
             "The URDF robot '{robot_name}' from {base} to {tip}. Members: {}. M is the origin of {tip}'s frame unless a point was given.",
-            member_list.join(", ")
+            member_list
         ))
     ));
     out.push_str(&format!(
