@@ -217,7 +217,7 @@ pub fn check_in(
             .map(|e| {
                 let f = CellFeedback::of(e);
                 CheckedEntry {
-                    verdict: f.verdict.word(),
+                    verdict: f.mark.word(),
                     message: f.sentence(cat),
                 }
             })

@@ -90,7 +90,7 @@ fn heading(a: &AnswerCheck) -> String {
 }
 
 fn entry_lines(out: &mut String, e: &EntryCheck, scalar: bool, note: Option<String>) {
-    let message = note.unwrap_or_else(|| e.verdict.message());
+    let message = note.unwrap_or_else(|| e.verdict.summary());
     if scalar {
         out.push_str(&format!("  {} {message}\n", mark(&e.verdict)));
     } else {
@@ -227,7 +227,7 @@ fn entry_json(c: &StepCheck, e: &EntryCheck) -> Value {
         "column": column,
         "text": e.text,
         "verdict": verdict_name(&e.verdict),
-        "message": note.clone().unwrap_or_else(|| e.verdict.message()),
+        "message": note.clone().unwrap_or_else(|| e.verdict.summary()),
     });
     if let Some(note) = note {
         v["substituted"] = json!(note);

@@ -58,7 +58,7 @@ impl EntryVerdict {
     /// What to tell the student, in one line: `correct`, the diagnoses joined by `; `,
     /// `this entry is not correct` when none is certain, or why it cannot be read.
     #[must_use]
-    pub fn message(&self) -> String {
+    pub fn summary(&self) -> String {
         match self {
             Self::Correct {
                 decided_by: DecidedBy::Numeric { points },

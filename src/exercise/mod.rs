@@ -47,8 +47,8 @@ pub use builtin::{ShippedExercise, SHIPPED};
 pub use error::ExerciseError;
 pub use file::{
     load, ChainSource, ExerciseFile, ExerciseTest, Variant, EXERCISE_FORMAT_VERSION,
-    MAX_FILE_BYTES, MAX_HINTS, MAX_HINT_CHARS, MAX_OPERATIONS, MAX_STATEMENT_CHARS, MAX_STEPS,
-    MAX_TITLE_CHARS, MAX_TRANSFORMS,
+    MAX_CHAIN_TRANSFORMS, MAX_FILE_BYTES, MAX_HINTS, MAX_HINT_CHARS, MAX_OPERATIONS,
+    MAX_STATEMENT_CHARS, MAX_STEPS, MAX_TITLE_CHARS,
 };
 pub use share::{decode, encode, ShareError, MAX_FRAGMENT_CHARS, SHARE_PREFIX};
 pub use statement::{Language, Statement};

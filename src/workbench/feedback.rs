@@ -9,9 +9,9 @@ pub use crate::check::{explains, specificity, step_findings};
 use crate::check::{Diagnosis, EntryCheck, EntryVerdict, StepCheck};
 use crate::i18n::{msg, Catalogue, Message, UserMessage};
 
-/// A checked cell's verdict, as the page marks it.
+/// How the page marks a checked cell: its verdict, drawn as an icon and a colour.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Verdict {
+pub enum Mark {
     /// The entry is correct.
     Correct,
     /// The entry is a different function.
@@ -22,7 +22,7 @@ pub enum Verdict {
     Undecided,
 }
 
-impl Verdict {
+impl Mark {
     /// The icon shown beside the cell (never colour alone).
     #[must_use]
     pub fn icon(self) -> &'static str {
@@ -60,8 +60,8 @@ impl Verdict {
 /// What one checked cell shows.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct CellFeedback {
-    /// The verdict.
-    pub verdict: Verdict,
+    /// How the cell is marked.
+    pub mark: Mark,
     /// One sentence for a cell that is not correct (`None` for a correct one), in any
     /// language: [`CellFeedback::sentence`].
     pub message: Option<Message>,
@@ -84,27 +84,27 @@ impl CellFeedback {
     /// use chainlab::expr::ParseError;
     /// use chainlab::i18n::{english, msg};
     /// use chainlab::check::{EntryCheck, EntryVerdict, Position};
-    /// use chainlab::workbench::{CellFeedback, Verdict};
+    /// use chainlab::workbench::{CellFeedback, Mark};
     /// let entry = EntryCheck {
     ///     position: Position::Matrix(0, 0),
     ///     text: "cos(q1".into(),
     ///     verdict: EntryVerdict::Unreadable { error: ParseError { column: 7, message: msg("check.expr.missing_close") } },
     /// };
     /// let f = CellFeedback::of(&entry);
-    /// assert_eq!(f.verdict, Verdict::Unreadable);
+    /// assert_eq!(f.mark, Mark::Unreadable);
     /// assert_eq!(f.sentence(english()).as_deref(), Some("Column 7: missing ')'."));
     /// ```
     #[must_use]
     pub fn of(entry: &EntryCheck) -> Self {
-        let plain = |verdict, message| Self {
-            verdict,
+        let plain = |mark, message| Self {
+            mark,
             message,
             more: Vec::new(),
             explained: false,
             empty: false,
         };
         match &entry.verdict {
-            EntryVerdict::Correct { .. } => plain(Verdict::Correct, None),
+            EntryVerdict::Correct { .. } => plain(Mark::Correct, None),
             EntryVerdict::Wrong { diagnoses, .. } => {
                 let mut ranked: Vec<&Diagnosis> = diagnoses.iter().collect();
                 ranked.sort_by_key(|d| specificity(d));
@@ -114,18 +114,17 @@ impl CellFeedback {
                     .unwrap_or_else(|| msg("workbench.feedback.not_correct"));
                 Self {
                     more: messages.collect(),
-                    ..plain(Verdict::Wrong, Some(best))
+                    ..plain(Mark::Wrong, Some(best))
                 }
             }
             EntryVerdict::Unreadable { .. } if entry.text.trim().is_empty() => Self {
                 empty: true,
-                ..plain(Verdict::Unreadable, Some(msg("check.entry_empty")))
+                ..plain(Mark::Unreadable, Some(msg("check.entry_empty")))
             },
-            EntryVerdict::Unreadable { error } => plain(Verdict::Unreadable, Some(error.message())),
-            EntryVerdict::Undecided { .. } => plain(
-                Verdict::Undecided,
-                Some(msg("workbench.feedback.undecided")),
-            ),
+            EntryVerdict::Unreadable { error } => plain(Mark::Unreadable, Some(error.message())),
+            EntryVerdict::Undecided { .. } => {
+                plain(Mark::Undecided, Some(msg("workbench.feedback.undecided")))
+            }
         }
     }
 
@@ -138,7 +137,7 @@ impl CellFeedback {
     /// entries refer to it.
     /// ```
     /// use chainlab::i18n::english;
-    /// use chainlab::workbench::{CellFeedback, Exercise, Verdict};
+    /// use chainlab::workbench::{CellFeedback, Exercise, Mark};
     /// let exercise = Exercise::new(chainlab::model::load_builtin("rr-paper")?)?;
     /// let t13 = exercise.step("T_13").ok_or("no T_13")?;
     /// let typed: Vec<String> = ["cos(q1+q2)", "-sin(q1+q2)", "0", "l2*cos(q2)",
@@ -146,7 +145,7 @@ impl CellFeedback {
     ///     .map(String::from).to_vec();
     /// let check = exercise.check(&t13, &typed, true)?;
     /// let cells = CellFeedback::of_step(&check);
-    /// assert_eq!(cells[3].verdict, Verdict::Wrong);
+    /// assert_eq!(cells[3].mark, Mark::Wrong);
     /// assert!(cells[3].explained);
     /// assert_eq!(cells[3].sentence(english()).as_deref(), Some("Explained by the finding about the whole step."));
     /// # Ok::<(), Box<dyn std::error::Error>>(())
@@ -158,7 +157,7 @@ impl CellFeedback {
             .iter()
             .map(|entry| {
                 let mut f = Self::of(entry);
-                let explained = f.verdict == Verdict::Wrong
+                let explained = f.mark == Mark::Wrong
                     && check.diagnoses.iter().any(|d| explains(d, entry.position));
                 if explained {
                     if !entry.verdict.diagnoses().is_empty() {
@@ -220,7 +219,7 @@ mod tests {
     #[test]
     fn a_wrong_cell_says_what_is_certain_in_one_sentence() {
         let f = CellFeedback::of(&wrong(vec![Diagnosis::SignReversed]));
-        assert_eq!(f.verdict, Verdict::Wrong);
+        assert_eq!(f.mark, Mark::Wrong);
         assert_eq!(
             f.sentence(english()).as_deref(),
             Some("The sign of this entry is reversed.")
@@ -254,7 +253,7 @@ mod tests {
             f.sentence(english()).as_deref(),
             Some("This entry is not correct.")
         );
-        assert_eq!(Verdict::Correct.icon(), "✓");
+        assert_eq!(Mark::Correct.icon(), "✓");
         assert_eq!(sentence(""), "");
         assert_eq!(sentence("done?"), "Done?");
     }
@@ -278,14 +277,14 @@ mod tests {
         let cells = CellFeedback::of_step(&check);
         for (i, f) in cells.iter().enumerate() {
             if i == 1 || i == 4 {
-                assert_eq!(f.verdict, Verdict::Wrong, "cell {i}");
+                assert_eq!(f.mark, Mark::Wrong, "cell {i}");
                 assert!(f.explained, "cell {i}");
                 // The cell's own diagnoses are still there, on request.
                 assert!(!f.more.is_empty(), "cell {i}");
             } else {
                 assert_eq!(
-                    (f.verdict, f.message.is_none()),
-                    (Verdict::Correct, true),
+                    (f.mark, f.message.is_none()),
+                    (Mark::Correct, true),
                     "cell {i}"
                 );
             }
@@ -296,6 +295,6 @@ mod tests {
         let check = ex.check(&t12, &also, true).unwrap();
         let cells = CellFeedback::of_step(&check);
         assert!(cells[1].explained && !cells[3].explained);
-        assert_eq!(cells[3].verdict, Verdict::Wrong);
+        assert_eq!(cells[3].mark, Mark::Wrong);
     }
 }

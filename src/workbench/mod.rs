@@ -52,7 +52,7 @@ pub use crate::model::stored::{StoredError, StoredProblem};
 pub use disclosure::Disclosure;
 pub use drawn::{curve_points, ghost_frame, DrawnAnswer, NotDrawn, Skipped, TypedStep};
 pub use exercise::{cell_count, Exercise};
-pub use feedback::{CellFeedback, Verdict};
+pub use feedback::{CellFeedback, Mark};
 pub use hand_in::{answer_file, answer_file_name};
 pub use host::{HostMessage, ProgressCounts, HOST_MESSAGE_VERSION};
 pub use navigation::{arrow_move, Direction, Move};

@@ -69,7 +69,7 @@ fn all_exact(c: &Checker<'_>, name: &str, answer: &Answer) {
             "{name} {}: {} → {}",
             e.position,
             e.text,
-            e.verdict.message()
+            e.verdict.summary()
         );
     }
     assert!(r.diagnoses.is_empty(), "{name}: {:?}", r.diagnoses);
@@ -89,7 +89,7 @@ fn accepted(c: &Checker<'_>, name: &str, position: Position, text: &str) {
     assert!(
         v.is_correct(),
         "{name} {position}: {text} → {}",
-        v.message()
+        v.summary()
     );
 }
 
@@ -754,7 +754,7 @@ fn nothing_certain_means_only_not_correct() {
     let c = checker("rr-paper", true);
     let v = entry(&c, "r_1M", v(1), "l2*cos(q1) + l3*sin(q2)");
     assert_eq!(v.diagnoses(), &[]);
-    assert_eq!(v.message(), "this entry is not correct");
+    assert_eq!(v.summary(), "this entry is not correct");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -781,7 +781,7 @@ fn unreadable_entries_keep_the_text_and_say_where() {
         other => panic!("{other:?}"),
     }
     assert_eq!(
-        r.entries[1].verdict.message(),
+        r.entries[1].verdict.summary(),
         "cannot read this entry: column 1: the entry is empty: write 0 for an entry that is zero"
     );
     assert_eq!(r.entries[1].text, "   ");

@@ -69,12 +69,12 @@ const SLIPS: &[&str] = &[
 fn slip(model: &str, name: &str, row: usize, text: &str, expected: &[&str], says: &str) {
     let c = checker(model);
     let v = entry(&c, name, row, text);
-    assert!(v.is_wrong(), "{text}: {}", v.message());
+    assert!(v.is_wrong(), "{text}: {}", v.summary());
     let found: Vec<&str> = kinds(&v)
         .into_iter()
         .filter(|k| SLIPS.contains(k))
         .collect();
-    assert_eq!(found, expected, "{model} {name} {text}: {}", v.message());
+    assert_eq!(found, expected, "{model} {name} {text}: {}", v.summary());
     let first = v
         .diagnoses()
         .iter()
@@ -141,7 +141,7 @@ fn a_product_rule_term_missing_is_named() {
     // The plain "missing" that says the same is not repeated.
     let c = checker("rtt-paper");
     let v = entry(&c, "v_1M", 1, "-(d4 + q3)*q1_dot*sin(q1)");
-    assert!(!kinds(&v).contains(&"missing"), "{}", v.message());
+    assert!(!kinds(&v).contains(&"missing"), "{}", v.summary());
 }
 
 #[test]
@@ -309,10 +309,10 @@ fn other_mistakes_get_no_slip() {
         if text == "(l2+l3)*(q1_dot+q2_dot)*sin(q1+q2)" {
             // −(−x) is a sign reversal, and also exactly the derivative of cos with the
             // wrong sign: both are true.
-            assert_eq!(slips, ["derivative-sign"], "{text}: {}", v.message());
+            assert_eq!(slips, ["derivative-sign"], "{text}: {}", v.summary());
             continue;
         }
-        assert!(slips.is_empty(), "{model} {text}: {}", v.message());
+        assert!(slips.is_empty(), "{model} {text}: {}", v.summary());
     }
 }
 
@@ -361,7 +361,7 @@ proptest! {
         let (step_name, r) = if row < 2 { ("v_1M", row + 1) } else { ("a_1M", row - 1) };
         let text = rewrite(texts[row], how);
         let v = entry(&c, step_name, r, &text);
-        prop_assert!(v.is_correct(), "{name} {step_name} {text}: {}", v.message());
+        prop_assert!(v.is_correct(), "{name} {step_name} {text}: {}", v.summary());
     }
 
     /// A slip in one entry, with the entry rewritten: the same slip is said.
@@ -370,7 +370,7 @@ proptest! {
         let c = checker("rr-paper");
         let v = entry(&c, "v_1M", 1, &rewrite("-(l2+l3)*sin(q1+q2)", how));
         prop_assert_eq!(kinds(&v).iter().filter(|k| SLIPS.contains(k)).count(), 1);
-        prop_assert!(kinds(&v).contains(&"chain-factor-missing"), "{}", v.message());
+        prop_assert!(kinds(&v).contains(&"chain-factor-missing"), "{}", v.summary());
     }
 }
 
@@ -378,7 +378,7 @@ proptest! {
 fn said(model: &str, name: &str, row: usize, text: &str) -> Vec<String> {
     let c = checker(model);
     let v = entry(&c, name, row, text);
-    assert!(v.is_wrong(), "{text}: {}", v.message());
+    assert!(v.is_wrong(), "{text}: {}", v.summary());
     v.diagnoses().iter().map(ToString::to_string).collect()
 }
 
@@ -476,7 +476,7 @@ fn values_substituted_are_said_and_which() {
     );
     let c = checker("rr-paper");
     let v = entry(&c, "v_1M", 1, "-0.7*0.7*sin(1.4)");
-    assert!(!kinds(&v).contains(&"substituted"), "{}", v.message());
+    assert!(!kinds(&v).contains(&"substituted"), "{}", v.summary());
     // Wrong values, or values in a wrong entry, are not "substituted".
     for text in [
         "0.4*cos(q1+q2)",
@@ -748,11 +748,11 @@ fn twenty_six_typical_mistakes_each_get_a_specific_diagnosis() {
             .entries
             .remove(0)
             .verdict;
-        assert!(v.is_wrong(), "{model_name} {name} {text}: {}", v.message());
+        assert!(v.is_wrong(), "{model_name} {name} {text}: {}", v.summary());
         assert!(
             kinds(&v).contains(&kind),
             "{model_name} {name} {text}: expected {kind}, got {}",
-            v.message()
+            v.summary()
         );
         specific += 1;
     }

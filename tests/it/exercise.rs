@@ -439,7 +439,7 @@ fn statements_of_the_wrong_shape_and_huge_chains_are_refused() {
     assert_eq!(ex.statement().text(Language::English), "Знайдіть r_1M.");
 
     let mut chain = String::from("chainlab = 1\nname = \"long\"\npoint = [0, 0, 0]\n");
-    for _ in 0..=exercise::MAX_TRANSFORMS {
+    for _ in 0..=exercise::MAX_CHAIN_TRANSFORMS {
         chain.push_str("[[transforms]]\nops = [\"T_Z1(1)\"]\n");
     }
     let e = err(&format!("{HEAD}chain = '''\n{chain}'''\n"));

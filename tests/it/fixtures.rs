@@ -278,7 +278,7 @@ fn the_pages_checker_accepts_every_correct_fixture() {
                     .entries
                     .iter()
                     .filter(|e| !e.verdict.is_correct())
-                    .map(|e| format!("{}: {} → {}", e.position, e.text, e.verdict.message()))
+                    .map(|e| format!("{}: {} → {}", e.position, e.text, e.verdict.summary()))
                     .collect();
                 assert!(wrong.is_empty(), "{name}/{form} {key}: {wrong:#?}");
             }

@@ -58,12 +58,12 @@ fn exact_roots_are_accepted_however_written() {
         "cos(30*pi/180)*cos(q1)",
     ] {
         let v = verdict(&c, "T_12", Position::Matrix(1, 1), text);
-        assert!(v.is_correct(), "{text}: {}", v.message());
+        assert!(v.is_correct(), "{text}: {}", v.summary());
     }
     let v = verdict(&c, "T_12", Position::Matrix(2, 2), "sqrt(3)/2");
-    assert!(v.is_correct(), "{}", v.message());
+    assert!(v.is_correct(), "{}", v.summary());
     let v = verdict(&c, "T_23", Position::Matrix(0, 2), "1/sqrt(2)");
-    assert!(v.is_correct(), "{}", v.message());
+    assert!(v.is_correct(), "{}", v.summary());
 }
 
 #[test]

@@ -13,8 +13,8 @@ use super::tests_table::tests;
 use super::text::{statement, translated};
 use super::variants::{base_values, variants};
 use super::{
-    ExerciseFile, EXERCISE_FORMAT_VERSION, MAX_FILE_BYTES, MAX_OPERATIONS, MAX_TITLE_CHARS,
-    MAX_TRANSFORMS,
+    ExerciseFile, EXERCISE_FORMAT_VERSION, MAX_CHAIN_TRANSFORMS, MAX_FILE_BYTES, MAX_OPERATIONS,
+    MAX_TITLE_CHARS,
 };
 use crate::check::{Substituted, Tolerance};
 use crate::exercise::error::{ExerciseError, Problem, TextField};
@@ -89,14 +89,14 @@ pub fn load(text: &str) -> Result<ExerciseFile, ExerciseError> {
     let chain = model.chain();
     let transforms = chain.transforms().len();
     let operations: usize = chain.transforms().iter().map(|t| t.operations.len()).sum();
-    if transforms > MAX_TRANSFORMS || operations > MAX_OPERATIONS {
+    if transforms > MAX_CHAIN_TRANSFORMS || operations > MAX_OPERATIONS {
         return Err(src.error(
             chain_span,
             chain_field,
             Problem::ChainTooLarge {
                 transforms,
                 operations,
-                max_transforms: MAX_TRANSFORMS,
+                max_transforms: MAX_CHAIN_TRANSFORMS,
                 max_operations: MAX_OPERATIONS,
             },
         ));

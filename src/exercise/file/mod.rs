@@ -43,8 +43,10 @@ pub const MAX_STEPS: usize = 200;
 pub const MAX_HINTS: usize = 200;
 /// The longest hint, in characters.
 pub const MAX_HINT_CHARS: usize = 2_000;
-/// The most transforms T_i,i+1 in an exercise's chain (its steps grow with their square).
-pub const MAX_TRANSFORMS: usize = 50;
+/// The most transforms T_i,i+1 in an exercise's chain: fewer than a chain file may have
+/// ([`crate::model::MAX_TRANSFORMS`]), since an exercise is checked and graded step by step
+/// and its steps grow with the square of this.
+pub const MAX_CHAIN_TRANSFORMS: usize = 50;
 /// The most elementary matrices in an exercise's chain, all transforms together.
 pub const MAX_OPERATIONS: usize = 400;
 

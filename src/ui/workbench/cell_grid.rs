@@ -18,7 +18,7 @@ use super::{eye_icon, Bench};
 use crate::check::{Position, StepCheck};
 use crate::i18n::UserMessage;
 use crate::steps::{Shape, Step};
-use crate::workbench::{arrow_move, cell_count, CellFeedback, Move, Paste, Verdict};
+use crate::workbench::{arrow_move, cell_count, CellFeedback, Mark, Move, Paste};
 
 /// Tells the field how long its text is, for the style sheet to widen it when focused.
 fn tell_length(input: &HtmlInputElement) {
@@ -241,7 +241,7 @@ pub(super) fn CellGrid(
                 let mut class = format!("wb-cell wb-col-{column}");
                 if let Some(f) = feedback() {
                     class.push_str(" wb-");
-                    class.push_str(f.verdict.word());
+                    class.push_str(f.mark.word());
                 }
                 if revealed() {
                     class.push_str(" wb-revealed");
@@ -259,12 +259,12 @@ pub(super) fn CellGrid(
                     }
                 });
             };
-            let icon = move || feedback().map(|f| f.verdict.icon());
+            let icon = move || feedback().map(|f| f.mark.icon());
             let spoken = move || {
                 let cat = i18n.cat();
                 let mut words = Vec::new();
                 if let Some(f) = feedback() {
-                    words.push(f.verdict.spoken().render(cat));
+                    words.push(f.mark.spoken().render(cat));
                 }
                 if revealed() {
                     words.push(cat.text("workbench.status.revealed").to_string());
@@ -274,7 +274,7 @@ pub(super) fn CellGrid(
             let short_position = move || position.message().render(i18n.cat());
             let invalid = move || {
                 feedback().map(|f| {
-                    if f.verdict == Verdict::Correct {
+                    if f.mark == Mark::Correct {
                         "false"
                     } else {
                         "true"

@@ -189,7 +189,7 @@ pub(super) fn StepReport(
             .map(|(i, (f, revealed))| {
                 let cat = i18n.cat();
                 let at = position(Some(shape), i).message().render(cat);
-                let verdict = f.as_ref().map(|f| f.verdict);
+                let verdict = f.as_ref().map(|f| f.mark);
                 let class = match verdict {
                     Some(v) => format!("wb-line wb-{}", v.word()),
                     None => "wb-line".to_string(),
