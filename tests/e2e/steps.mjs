@@ -5,7 +5,8 @@
 // 1. Legible entries: at a device pixel ratio of 1, `q1_dot` typed in a cell shows its
 //    underscore: the pixels it adds to `q1 dot` lie below the baseline of "dot".
 // 2. A laptop (1366 × 768): the 31-character entry cos(q2)*cos(q1)-sin(q2)*sin(q1) is
-//    wholly visible in its cell while focused, and on top.
+//    wholly visible in its cell while focused, and on top; checked with Enter while
+//    focused, its ✓ is in sight at the widened field's right edge (first and last column).
 // 3. The best explanation: a transposed rotation gets one sentence for the step; its
 //    wrong cells refer to it in one line that names them, their own diagnoses behind
 //    "more".
@@ -123,6 +124,32 @@ async function wholeAndOnTop(input) {
   });
 }
 
+/**
+ * Where the mark of the focused cell `i` is: inside the field's right padding (at the right
+ * edge of the field as widened) and painted over it (the topmost element at its centre,
+ * probed with the mark's box taking pointer events for the moment).
+ */
+async function focusedMark(page, i) {
+  return page.evaluate((i) => {
+    const input = document.querySelector(`input[data-cell="${i}"]`);
+    const mark = document.querySelector(`[data-testid="wb-mark-${i}"]`);
+    const edge = mark.parentElement;
+    const f = input.getBoundingClientRect();
+    const m = mark.getBoundingClientRect();
+    edge.style.pointerEvents = 'auto';
+    const top = document.elementFromPoint((m.left + m.right) / 2, (m.top + m.bottom) / 2);
+    edge.style.pointerEvents = '';
+    return {
+      focused: document.activeElement === input,
+      text: mark.textContent.trim(),
+      atEdge: m.right <= f.right && m.right >= f.right - 24 && m.width > 0,
+      onTop: top === mark || mark.contains(top),
+      field: [f.left, f.right],
+      mark: [m.left, m.right],
+    };
+  }, i);
+}
+
 async function laptop(page) {
   await page.setViewportSize({ width: 1366, height: 768 });
   await openStep(page, 'T_13');
@@ -137,11 +164,25 @@ async function laptop(page) {
   check(after.whole, `focused at 1366 × 768, the 31-character entry needs ${after.scroll} px in ${after.client}: it is cut`);
   check(after.inside, `focused, the entry runs off the screen (right edge ${after.right})`);
   check(after.onTop, 'focused, the entry is covered by another element');
+  // Enter checks the step with the long entry focused and widened: its own ✓ is in sight
+  // at the widened field's right edge, not under it.
+  await page.keyboard.press('Enter');
+  await waitForText(page, 'wb-summary', 'Correct: all 16 entries', 'T_13 checked with its first entry focused');
+  const mark = await focusedMark(page, 0);
+  check(
+    mark.focused && mark.text === '✓' && mark.atEdge && mark.onTop,
+    `the focused, widened cell's mark is not in sight at its right edge: ${JSON.stringify(mark)}`,
+  );
   // The last column grows to the left, also within the screen.
   const last = cell(page, 'T_13', 7);
   await last.focus();
   const lastBox = await wholeAndOnTop(last);
   check(lastBox.whole && lastBox.inside && lastBox.onTop, `the focused 4th-column entry is not wholly visible: ${JSON.stringify(lastBox)}`);
+  const lastMark = await focusedMark(page, 7);
+  check(
+    lastMark.focused && lastMark.text === '✓' && lastMark.atEdge && lastMark.onTop,
+    `the focused 4th-column cell's mark is not in sight at its right edge: ${JSON.stringify(lastMark)}`,
+  );
   await page.getByTestId('wb-step').screenshot({ path: path.join(artifacts, 'steps-1-laptop-focused.png') });
   console.log(`1366 × 768: "${LONG}" wholly visible when focused (${after.scroll} px; unfocused ${before.client} px wide)`);
 }

@@ -7,7 +7,8 @@
 //! The fields are created once per step: typing updates the stored text and never
 //! re-renders a field (the value is bound with `prop:value`), so the caret never jumps.
 //! The focused field shows its whole text: it is told its length (`--wb-chars`), and
-//! the style sheet widens it over its neighbours.
+//! the style sheet widens it over its neighbours, its mark and eye on its right edge
+//! still (on a box over it of the same font and width, `wb-edge`).
 
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
@@ -20,13 +21,16 @@ use crate::i18n::UserMessage;
 use crate::steps::{Shape, Step};
 use crate::workbench::{arrow_move, cell_count, CellFeedback, Mark, Move, Paste};
 
-/// Tells the field how long its text is, for the style sheet to widen it when focused.
+/// Tells the field how long its text is, for the style sheet to widen it, and the box of
+/// its mark with it, when focused.
 fn tell_length(input: &HtmlInputElement) {
     let chars = input.value().chars().count() + 1;
-    let _ = input
-        .unchecked_ref::<HtmlElement>()
-        .style()
-        .set_property("--wb-chars", &chars.to_string());
+    if let Some(field) = input.parent_element() {
+        let _ = field
+            .unchecked_ref::<HtmlElement>()
+            .style()
+            .set_property("--wb-chars", &chars.to_string());
+    }
 }
 
 /// Stores `text` as cell `i` of step `name`, whose check is stale now.
@@ -292,8 +296,10 @@ pub(super) fn CellGrid(
                             .on(leptos::ev::input, move |ev| tell(&ev))
                             .on(leptos::ev::focus, move |ev| tell(&ev))
                             .on(leptos::ev::keydown, on_keydown)}
-                        <span class="wb-mark" data-testid=format!("wb-mark-{i}") aria-hidden="true">{icon}</span>
-                        {move || revealed().then(|| view! { <span class="wb-cell-eye" data-testid=format!("wb-eye-{i}")>{eye_icon()}</span> })}
+                        <span class="wb-edge" aria-hidden="true">
+                            <span class="wb-mark" data-testid=format!("wb-mark-{i}")>{icon}</span>
+                            {move || revealed().then(|| view! { <span class="wb-cell-eye" data-testid=format!("wb-eye-{i}")>{eye_icon()}</span> })}
+                        </span>
                     </div>
                     <span class="visually-hidden" id=format!("wb-v-{i}") data-testid=format!("wb-verdict-{i}")>{spoken}</span>
                 </div>
