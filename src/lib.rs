@@ -41,6 +41,10 @@ pub mod ui;
 /// on wasm32, is Leptos): how numbers are printed, the typed time, the page's state.
 #[cfg(not(target_arch = "wasm32"))]
 pub mod ui {
+    /// The chain editor's words for the elementary matrices.
+    pub mod chain_editor {
+        pub mod caption;
+    }
     pub mod format;
     pub mod page;
     pub mod time_input;

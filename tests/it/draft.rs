@@ -7,10 +7,11 @@ use std::f64::consts::PI;
 use chainlab::i18n::english;
 use chainlab::kinematics::{DhConvention, Elementary, MotionLaw, TransformSpec, Unit};
 use chainlab::model::draft::{
-    elementary_caption, elementary_matrix_text, restore, Coefficient, DhEntry, Draft, Field, Law,
-    MemberKind, StoredProblem, DRAFT_FORMAT_VERSION,
+    restore, Coefficient, DhEntry, Draft, Field, Law, MemberKind, StoredProblem,
+    DRAFT_FORMAT_VERSION,
 };
 use chainlab::model::{load, load_builtin, load_builtin_model, load_model, BUILTIN};
+use chainlab::ui::chain_editor::caption::{elementary_caption_in, elementary_matrix_text};
 
 /// The paper's R-R (eqs. 4–6), built field by field from an empty chain, as a student
 /// does in the editor.
@@ -479,7 +480,7 @@ fn stored_drafts_have_a_version_and_unreadable_ones_are_refused() {
 fn the_list_of_matrices_shows_what_each_one_is() {
     let captions: Vec<String> = Elementary::ALL
         .into_iter()
-        .map(elementary_caption)
+        .map(|e| elementary_caption_in(e, english()))
         .collect();
     assert_eq!(
         captions,

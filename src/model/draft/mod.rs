@@ -51,7 +51,6 @@ use crate::model::entries::{ParameterValue, ParameterWithUnit};
 use crate::model::file::MAX_TRANSFORMS;
 use crate::model::{Model, Wording};
 
-mod caption;
 mod error;
 mod field;
 mod storage;
@@ -60,7 +59,6 @@ mod validate;
 
 pub use crate::kinematics::DhEntry;
 pub use crate::model::stored::{StoredError, StoredProblem};
-pub use caption::{elementary_caption, elementary_caption_in, elementary_matrix_text};
 pub use error::{DraftError, Problem};
 pub use field::Field;
 pub use storage::{restore, RestoredDraft, DRAFT_FORMAT_VERSION};
@@ -754,10 +752,6 @@ mod tests {
         let uk = catalogue(Language::Ukrainian);
         assert_eq!(Field::Point(1).label_in(uk), "Точка M, y");
         assert_eq!(Field::Point(1).label(), "Point M, y");
-        assert_eq!(
-            elementary_caption_in(Elementary::Z6, sk),
-            "T_Z6 rotácia okolo z"
-        );
         let stored = StoredError {
             stored: crate::model::stored::Stored::Chain,
             reads: DRAFT_FORMAT_VERSION,

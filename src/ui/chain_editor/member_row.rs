@@ -6,13 +6,11 @@
 use leptos::prelude::*;
 
 use super::super::language::{tr, I18n};
+use super::caption::{elementary_caption_in, elementary_matrix_text};
 use super::field::text_field;
 use super::{focus_testid, Editor};
 use crate::kinematics::{transform_label, DhConvention, Elementary};
-use crate::model::draft::{
-    elementary_caption_in, elementary_matrix_text, DhEntry, Field, MemberDraft, MemberKind,
-    OperationDraft,
-};
+use crate::model::draft::{DhEntry, Field, MemberDraft, MemberKind, OperationDraft};
 
 /// The matrix of `kind` as one line, `[cos(φ) -sin(φ) 0 0; …]`, for a tooltip.
 fn matrix_line(kind: Elementary, arg: &str) -> String {

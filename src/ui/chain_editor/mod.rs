@@ -8,8 +8,10 @@
 //! A thin layer over [`crate::model::draft`]. One file per part: [`ChainEditor`] (here:
 //! the state, the start, the status and the actions), `member_row.rs` (a member and its
 //! matrices), `parameters.rs`, `joints.rs`, `point.rs`, `time_grid.rs`, `field.rs` (one
-//! labelled text field with its message), `sketch.rs` and `storage.rs`.
+//! labelled text field with its message), `sketch.rs`, `storage.rs`, and `caption.rs`
+//! (the elementary matrices' captions and matrix text, plain Rust, built natively too).
 
+pub mod caption;
 mod exercise_maker;
 mod field;
 mod joints;

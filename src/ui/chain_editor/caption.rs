@@ -1,15 +1,11 @@
-//! The editor's words for the elementary matrices: their captions and their matrices as text.
+//! The editor's words for the elementary matrices: their captions and their matrices as
+//! text. Plain Rust, built and tested natively too (tests/it/draft.rs).
 
-use super::*;
+use crate::i18n::Catalogue;
+use crate::kinematics::Elementary;
 
-/// The caption of an elementary matrix in the editor's list: `T_Z1 translate x`,
-/// `T_Z6 rotate z`.
-#[must_use]
-pub fn elementary_caption(kind: Elementary) -> String {
-    elementary_caption_in(kind, english())
-}
-
-/// [`elementary_caption`] in the language of `cat`.
+/// The caption of an elementary matrix in the editor's list, in the language of `cat`:
+/// `T_Z1 translate x`, `T_Z6 rotate z`.
 #[must_use]
 pub fn elementary_caption_in(kind: Elementary, cat: &'static Catalogue) -> String {
     let name = [("name", kind.name())];
@@ -49,4 +45,22 @@ pub fn elementary_matrix_text(kind: Elementary, arg: &str) -> [[String; 4]; 4] {
             )
         },
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::i18n::{catalogue, Language};
+
+    #[test]
+    fn captions_are_in_the_readers_language() {
+        assert_eq!(
+            elementary_caption_in(Elementary::Z6, crate::i18n::english()),
+            "T_Z6 rotate z"
+        );
+        assert_eq!(
+            elementary_caption_in(Elementary::Z6, catalogue(Language::Slovak)),
+            "T_Z6 rotácia okolo z"
+        );
+    }
 }
