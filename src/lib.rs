@@ -38,7 +38,8 @@ mod text;
 #[cfg(target_arch = "wasm32")]
 pub mod ui;
 /// The page's plain-Rust parts, built and tested natively too (the page itself, [`ui`]
-/// on wasm32, is Leptos): how numbers are printed, the typed time, the page's state.
+/// on wasm32, is Leptos): how numbers are printed, the typed time, the page's state, the
+/// chain editor's words for the elementary matrices.
 #[cfg(not(target_arch = "wasm32"))]
 pub mod ui {
     /// The chain editor's words for the elementary matrices.
