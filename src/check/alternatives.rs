@@ -5,6 +5,10 @@
 //!   multiplied right to left; a partial product T_1k as T_k-1,k·…·T_12, or its last
 //!   step reversed (T_34·T_13 for T_14); r_1M as T_n,n+1·…·T_12·r_nM, and its
 //!   derivatives for v_1M and a_1M;
+//! - one T_i,i+1's elementary matrices in the reversed order inside a later product: T_13
+//!   as T_12·T_Z1(l2)·T_Z6(φ3) for T_23 = T_Z6(φ3)·T_Z1(l2), and r_1M as
+//!   T_12·T_Z1(l2)·T_Z6(φ3)·r_3M (the chain of a textbook that translates first), and
+//!   their derivatives;
 //! - a factor left out of the product (T_Z1(l2) for T_23 = T_Z6(φ3)·T_Z1(l2), T_12·T_34
 //!   for T_14, T_12·r_3M for r_1M);
 //! - an angle's direction reversed: the reference with φ → −φ (and φ̇ → −φ̇, …), for each
@@ -60,6 +64,11 @@ pub(crate) enum Mistake {
     AngleReversed(Vec<String>),
     /// A factor left out: (the product without it, the factor).
     FactorMissing(String, String),
+    /// One T_i,i+1's elementary matrices in the reversed order inside a longer product:
+    /// that product, written as in the paper. Said as the product in the reversed order,
+    /// unless a member's angle left unsummed explains the entry as well (SCARA's
+    /// `a1*cos(q1) + a2*cos(q1)` is both): that is the more direct reading.
+    ReversedWithin(String),
 }
 
 /// How to compute a wrong reference.
@@ -222,18 +231,49 @@ pub(crate) fn build<'s>(
             .collect::<Vec<_>>()
             .join("·")
     };
+    // T_i,i+1's elementary matrices and their texts (`T_Z6(phi3)`), when it has them.
+    let elementary = |i: usize| -> (Vec<&'s Matrix4>, Vec<String>) {
+        let ops: Vec<&Matrix4> = symbolic
+            .elementary()
+            .get(i)
+            .map_or_else(Vec::new, |o| o.iter().collect());
+        let texts: Vec<String> = chain.transforms().get(i).map_or_else(Vec::new, |t| {
+            t.operations
+                .iter()
+                .map(|op| format!("{}({})", op.kind.name(), naming.to_student(&op.arg)))
+                .collect()
+        });
+        (ops, texts)
+    };
+    // The product T_12·…·T_k,k+1 with the elementary matrices of one T_i,i+1 (of two or
+    // more) in the reversed order, for each such i: the factors and the product's text.
+    let reversed_inside = |upto: usize| -> Vec<(Vec<&'s Matrix4>, String)> {
+        (0..=upto)
+            .filter_map(|i| {
+                let (ops, texts) = elementary(i);
+                if ops.len() < 2 || ops.len() != texts.len() {
+                    return None;
+                }
+                let mut factors: Vec<&Matrix4> = transforms[..i].to_vec();
+                factors.extend(ops.iter().rev().copied());
+                factors.extend(&transforms[i + 1..=upto]);
+                let label = (0..=upto)
+                    .map(|j| {
+                        if j == i {
+                            texts.iter().rev().cloned().collect::<Vec<_>>().join("·")
+                        } else {
+                            transform_label(j)
+                        }
+                    })
+                    .collect::<Vec<_>>()
+                    .join("·");
+                Some((factors, label))
+            })
+            .collect()
+    };
     match step.kind {
         StepKind::Transform(i) => {
-            let ops: Vec<&Matrix4> = symbolic
-                .elementary()
-                .get(i)
-                .map_or_else(Vec::new, |o| o.iter().collect());
-            let texts: Vec<String> = chain.transforms().get(i).map_or_else(Vec::new, |t| {
-                t.operations
-                    .iter()
-                    .map(|op| format!("{}({})", op.kind.name(), naming.to_student(&op.arg)))
-                    .collect()
-            });
+            let (ops, texts) = elementary(i);
             if ops.len() > 1 && ops.len() == texts.len() {
                 let label = texts.iter().rev().cloned().collect::<Vec<_>>().join("·");
                 let reversed = ops.iter().rev().copied().collect();
@@ -270,6 +310,9 @@ pub(crate) fn build<'s>(
                     Recipe::Product(without(&transforms[..=k], j)),
                 );
             }
+            for (factors, label) in reversed_inside(k) {
+                push(Mistake::ReversedWithin(label), Recipe::Product(factors));
+            }
         }
         StepKind::Position | StepKind::Velocity | StepKind::Acceleration if n >= 2 => {
             let order = match step.kind {
@@ -300,6 +343,10 @@ pub(crate) fn build<'s>(
                     Mistake::FactorMissing(describe(point), label.clone()),
                     recipe(without(&transforms, j)),
                 );
+            }
+            for (factors, label) in reversed_inside(n - 1) {
+                let point = format!("{label}·r_{}M", n + 1);
+                push(Mistake::ReversedWithin(describe(point)), recipe(factors));
             }
         }
         _ => {}

@@ -56,11 +56,19 @@ impl Checker<'_> {
 
         self.swaps(p, read, r, cx, &mut out);
 
+        // Said after the members' angles left unsummed, and only without one.
+        let mut within = Vec::new();
         for (alt, _) in cx.alts.iter().zip(alt_hits).filter(|(_, &hit)| hit) {
             let d = match &alt.mistake {
                 Mistake::ReversedOrder(product) => Diagnosis::ReversedOrder {
                     product: product.clone(),
                 },
+                Mistake::ReversedWithin(product) => {
+                    within.push(Diagnosis::ReversedOrder {
+                        product: product.clone(),
+                    });
+                    continue;
+                }
                 Mistake::AngleReversed(angles) => Diagnosis::AngleReversed {
                     angles: angles.clone(),
                 },
@@ -121,6 +129,15 @@ impl Checker<'_> {
                     );
                     break;
                 }
+            }
+        }
+
+        if !out
+            .iter()
+            .any(|d| matches!(d, Diagnosis::NotAccumulated { .. }))
+        {
+            for d in within {
+                push(&mut out, d);
             }
         }
 
@@ -227,11 +244,18 @@ impl Checker<'_> {
             Value::Matrix(_) => Shape::Matrix,
             Value::Vector(_) => Shape::Vector,
         };
+        let mut within = Vec::new();
         for (alt, _) in cx.alts.iter().zip(supported).filter(|(_, &s)| s) {
             out.push(match &alt.mistake {
                 Mistake::ReversedOrder(product) => StepDiagnosis::ReversedOrder {
                     product: product.clone(),
                 },
+                Mistake::ReversedWithin(product) => {
+                    within.push(StepDiagnosis::ReversedOrder {
+                        product: product.clone(),
+                    });
+                    continue;
+                }
                 Mistake::AngleReversed(angles) => StepDiagnosis::AngleReversed {
                     angles: angles.clone(),
                     shape,
@@ -253,6 +277,15 @@ impl Checker<'_> {
                 .into_iter()
                 .map(StepDiagnosis::Throughout),
         );
+        // As for an entry: not beside a member's angle left unsummed throughout.
+        if !out.iter().any(|d| {
+            matches!(
+                d,
+                StepDiagnosis::Throughout(Diagnosis::NotAccumulated { .. })
+            )
+        }) {
+            out.extend(within);
+        }
         match cx.reference {
             Value::Matrix(m) => {
                 let block: Vec<Position> = (0..9).map(|i| Position::Matrix(i / 3, i % 3)).collect();

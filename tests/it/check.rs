@@ -1857,3 +1857,58 @@ fn both_phis_read_as_the_same_angle() {
     let v = entry(&c, "T_13", Position::Matrix(0, 0), "cos(ϕ2 + φ₃)");
     assert!(v.is_correct(), "{v:?}");
 }
+
+#[test]
+fn one_transforms_matrices_reversed_inside_a_later_product_are_named() {
+    // rr-paper's T_23 is T_Z6(φ3)·T_Z1(l2) (eq. 5): member 3 turns, then reaches out.
+    // A textbook's R-R translates first, T_Z1(l2)·T_Z6(φ3), and its students write the
+    // familiar l2·cos q1 + l3·cos(q1 + q2) for r_1M: that product, named.
+    let c = checker("rr-paper", true);
+    for (row, text) in [
+        (1, "l2*cos(q1) + l3*cos(q1+q2)"),
+        (2, "l2*sin(q1) + l3*sin(q1+q2)"),
+    ] {
+        let said = wrong(&c, "r_1M", v(row), text);
+        assert!(
+            said.contains(&Diagnosis::ReversedOrder {
+                product: "T_12·T_Z1(l2)·T_Z6(q2)·r_3M".into()
+            }),
+            "r_1M row {row}: {said:?}"
+        );
+    }
+    // The whole r_1M of that product: the step's finding names it too.
+    let answer = Answer::vector([
+        "l2*cos(q1) + l3*cos(q1+q2)",
+        "l2*sin(q1) + l3*sin(q1+q2)",
+        "0",
+        "1",
+    ]);
+    let r = run(&c, "r_1M", &answer);
+    assert!(
+        r.diagnoses.contains(&StepDiagnosis::ReversedOrder {
+            product: "T_12·T_Z1(l2)·T_Z6(q2)·r_3M".into()
+        }),
+        "{:?}",
+        r.diagnoses
+    );
+    // T_13 of that product differs in its last column only, l2·cos q1 for l2·cos(q1 + q2):
+    // member 3's angle left unsummed, the more direct reading, is said instead.
+    let said = wrong(&c, "T_13", m(1, 4), "l2*cos(q1)");
+    assert!(
+        said.iter()
+            .any(|d| matches!(d, Diagnosis::NotAccumulated { .. }))
+            && !said
+                .iter()
+                .any(|d| matches!(d, Diagnosis::ReversedOrder { .. })),
+        "{said:?}"
+    );
+    for d in &said {
+        assert!(true_diagnosis(&c, "l2*cos(q1)", m(1, 4), d), "{d}");
+    }
+    // The paper's own r_1M, (l2 + l3)·cos(q1 + q2), is correct, and a wrong entry that
+    // is no such product is not said to be one.
+    accepted(&c, "r_1M", v(1), "(l2 + l3)*cos(q1+q2)");
+    assert!(wrong(&c, "r_1M", v(1), "l2*cos(q1) + l3*cos(q2)")
+        .iter()
+        .all(|d| !matches!(d, Diagnosis::ReversedOrder { .. })));
+}
