@@ -10,7 +10,8 @@
 // and the step says nothing about the rotation block; the velocity without the chain
 // rule's factor is diagnosed on its cell; in Slovak and Ukrainian that slip and the
 // position given for the velocity are said in the reader's language, as the catalogue
-// writes them. Any console or page error fails the test.
+// writes them. A textbook's r_1M (l2·cos q1 + l3·cos(q1 + q2): T_23's two matrices the
+// other way round) is named as that product. Any console or page error fails the test.
 // Screenshots: tests/e2e/artifacts/depth-*.png at 1280×800 and 390×844.
 
 import { mkdir, readFile } from 'node:fs/promises';
@@ -143,9 +144,21 @@ async function main() {
         'v_1M without the chain rule',
       );
       await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'depth-2-chain-rule.png') });
+      console.log('v_1M without (q1_dot + q2_dot): said on its cell');
+
+      // A textbook's R-R translates before it turns: its r_1M is the paper's product
+      // with T_23's two matrices the other way round, and the step says which.
+      await fill(page, 'r_1M', ['l2*cos(q1) + l3*cos(q1+q2)', 'l2*sin(q1) + l3*sin(q1+q2)', '0', '1']);
+      await waitForText(
+        page,
+        'wb-step-diagnoses',
+        'This is T_12·T_Z1(l2)·T_Z6(q2)·r_3M: the order of the product is reversed.',
+        "a textbook's r_1M",
+      );
+      await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'depth-5-within-t23.png') });
+      console.log(`a textbook's r_1M: "${await text(page, 'wb-step-diagnoses')}"`);
       await page.setViewportSize({ width: 390, height: 844 });
       await page.locator('section.workbench').screenshot({ path: path.join(artifacts, 'depth-3-phone.png') });
-      console.log('v_1M without (q1_dot + q2_dot): said on its cell');
 
       check(problems.length === 0, `during the test:\n  ${problems.join('\n  ')}`);
       await inOtherLanguages(context, url);
