@@ -202,6 +202,11 @@ fn negates(angles: &BTreeSet<Symbol>, s: Symbol) -> bool {
             .any(|a| TimeDependence::split_derivative(s.name()).0 == a.name())
 }
 
+/// Elementary matrices' texts as their product in the reversed order: `T_Z1(l2)·T_Z6(phi3)`.
+fn written_reversed(texts: &[String]) -> String {
+    texts.iter().rev().cloned().collect::<Vec<_>>().join("·")
+}
+
 /// The items without the one at `j`.
 fn without<T: Clone>(items: &[T], j: usize) -> Vec<T> {
     items
@@ -260,7 +265,7 @@ pub(crate) fn build<'s>(
                 let label = (0..=upto)
                     .map(|j| {
                         if j == i {
-                            texts.iter().rev().cloned().collect::<Vec<_>>().join("·")
+                            written_reversed(&texts)
                         } else {
                             transform_label(j)
                         }
@@ -275,7 +280,7 @@ pub(crate) fn build<'s>(
         StepKind::Transform(i) => {
             let (ops, texts) = elementary(i);
             if ops.len() > 1 && ops.len() == texts.len() {
-                let label = texts.iter().rev().cloned().collect::<Vec<_>>().join("·");
+                let label = written_reversed(&texts);
                 let reversed = ops.iter().rev().copied().collect();
                 push(Mistake::ReversedOrder(label), Recipe::Product(reversed));
                 for (j, text) in texts.iter().enumerate() {

@@ -316,7 +316,8 @@ struct SourceFile {
     depth: usize,
 }
 
-fn library_files(src: &Path) -> Vec<SourceFile> {
+/// Every .rs file under `dir`, in a stable order.
+fn rust_files(dir: &Path) -> Vec<PathBuf> {
     fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
         let mut entries: Vec<PathBuf> = fs::read_dir(dir)
             .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
@@ -332,8 +333,12 @@ fn library_files(src: &Path) -> Vec<SourceFile> {
         }
     }
     let mut paths = Vec::new();
-    walk(src, &mut paths);
+    walk(dir, &mut paths);
     paths
+}
+
+fn library_files(src: &Path) -> Vec<SourceFile> {
+    rust_files(src)
         .into_iter()
         .filter_map(|path| {
             let relative = path
@@ -583,19 +588,8 @@ const MOST_LINES: usize = 900;
 
 #[test]
 fn no_source_file_is_longer_than_the_architecture_allows() {
-    let mut paths = Vec::new();
-    let mut dirs = vec![src_dir()];
-    while let Some(dir) = dirs.pop() {
-        for entry in fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
-            let path = entry.unwrap().path();
-            if path.is_dir() {
-                dirs.push(path);
-            } else if path.extension().is_some_and(|e| e == "rs") {
-                paths.push(path);
-            }
-        }
-    }
     // The whole of src/, binaries and tests in it included.
+    let paths = rust_files(&src_dir());
     assert!(paths.len() > 200, "src/ read: {} files", paths.len());
     let long: Vec<String> = paths
         .iter()
